@@ -1,0 +1,40 @@
+<?xml version="1.0"?>
+<!--
+  Roll rig: the wing is held in a steady freestream and is free to roll only.
+
+  * Translation frozen: both translational integrators set to 0 (none). JSBSim still computes the
+    translational accelerations but never integrates them, so u, v, w and the position stay constant
+    to round-off. These integrator properties are tied inside JSBSim: a <property value=...>
+    declaration cannot set them, a switch whose output is the property can, and it holds from the
+    first frame (run_ic evaluates the systems before the first integration step).
+  * Rotational integrators: rate by rectangular Euler (1), attitude by 2nd-order Adams-Bashforth
+    (3). With a roll acceleration that is constant over each step this pair reproduces the exact
+    double integrator, phi(k+1) = phi(k) + p(k) dt + a(k-1) dt^2 / 2, so the rig follows
+    phi = a t^2 / 2 to round-off under a held command (JSBSim's defaults, Euler/Euler, lag it by
+    a dt t / 2, 3e-4 rad after 2 s at dt = 1 ms).
+  * rig/alpha-deg: the angle of attack the wing tables are indexed by (a case parameter).
+-->
+<system name="roll_rig">
+
+  <property value="12.0"> rig/alpha-deg </property>
+
+  <channel name="rig">
+    <switch name="rig/integrator-rate-translational">
+      <default value="0"/>
+      <output>simulation/integrator/rate/translational</output>
+    </switch>
+    <switch name="rig/integrator-position-translational">
+      <default value="0"/>
+      <output>simulation/integrator/position/translational</output>
+    </switch>
+    <switch name="rig/integrator-rate-rotational">
+      <default value="1"/>
+      <output>simulation/integrator/rate/rotational</output>
+    </switch>
+    <switch name="rig/integrator-position-rotational">
+      <default value="3"/>
+      <output>simulation/integrator/position/rotational</output>
+    </switch>
+  </channel>
+
+</system>

@@ -1,0 +1,81 @@
+"""What to fly: a frozen, validated description of one run.
+
+Every range below is checked when a `Case` is built, and the error names the parameter and its
+allowed range. Angles are in degrees at this edge (the user's unit), converted to radians inside.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from .errors import InputError, check_range
+from .law import LAW_NAMES
+
+#: Angle of attack: the plasma moment must be positive (it vanishes at 0 deg and changes sign
+#: below, where a law that assumes a = M / I_x > 0 is meaningless) and the tables end at +-180 deg;
+#: the paper's data reach 24 deg, the reconstruction is trusted to 30 deg.
+ALPHA_RANGE_DEG = (1.0, 30.0)
+#: Target bank angle, from wings level. Phi is JSBSim's Euler angle, which wraps at +-180 deg.
+TARGET_RANGE_DEG = (-90.0, 90.0)
+#: The paper's case is 15 m/s; the tables are the 15 m/s tunnel data, so stay near it.
+AIRSPEED_RANGE_M_S = (5.0, 40.0)
+#: Step: 0 < dt <= 0.05 s (50 ms is already coarse against a 1.5 s manoeuvre).
+DT_RANGE_S = (0.0, 0.05)
+#: Duration: 0 < T <= 3600 s.
+DURATION_RANGE_S = (0.0, 3600.0)
+
+
+@dataclass(frozen=True)
+class Case:
+    """One roll manoeuvre from wings level at rest.
+
+    Parameters
+    ----------
+    alpha_deg : float
+        Angle of attack, deg, in [1, 30].
+    target_deg : float
+        Commanded bank angle, deg, in [-90, 90], not 0.
+    airspeed_m_s : float
+        Freestream speed, m/s, in [5, 40].
+    dt_s : float
+        JSBSim step and law period, s, in (0, 0.05].
+    duration_s : float or None
+        Length of the run, s, in (0, 3600]; None picks 2 T* + 1 s from the nominal
+        minimum time T* of the model (long enough to settle).
+    law : str
+        Control law, one of `LAW_NAMES`.
+
+    Examples
+    --------
+    >>> Case(alpha_deg=12.0, target_deg=10.0).dt_s
+    0.001
+    """
+
+    alpha_deg: float = 12.0
+    target_deg: float = 10.0
+    airspeed_m_s: float = 15.0
+    dt_s: float = 0.001
+    duration_s: float | None = None
+    law: str = "paper"
+
+    def __post_init__(self) -> None:
+        check_range("alpha_deg", self.alpha_deg, *ALPHA_RANGE_DEG)
+        check_range("target_deg", self.target_deg, *TARGET_RANGE_DEG)
+        if float(self.target_deg) == 0.0:
+            raise InputError("target_deg must be non-zero, in [-90, 90] (the roll starts at 0)")
+        check_range("airspeed_m_s", self.airspeed_m_s, *AIRSPEED_RANGE_M_S)
+        check_range("dt_s", self.dt_s, *DT_RANGE_S, low_open=True)
+        if self.duration_s is not None:
+            check_range("duration_s", self.duration_s, *DURATION_RANGE_S, low_open=True)
+        if self.law not in LAW_NAMES:
+            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+
+    @property
+    def target_rad(self) -> float:
+        """Commanded bank angle, rad."""
+        return math.radians(self.target_deg)
+
+    def steps(self, duration_s: float) -> int:
+        """Number of JSBSim steps that cover ``duration_s``."""
+        return max(1, int(round(duration_s / self.dt_s)))

@@ -1,0 +1,54 @@
+"""Exceptions the package raises on purpose.
+
+``InputError`` is a user's mistake (a parameter out of range, a malformed file): the CLI turns it
+into one line on stderr and exit status 2. ``JSBSimError`` is an error that JSBSim logged or
+signalled (a model that does not load, an ERROR record); it carries JSBSim's own messages.
+"""
+
+from __future__ import annotations
+
+import math
+
+
+class PlasmaFcsError(Exception):
+    """Base class of the package's exceptions."""
+
+
+class InputError(PlasmaFcsError, ValueError):
+    """A parameter or input file that the package cannot accept."""
+
+
+class JSBSimError(PlasmaFcsError, RuntimeError):
+    """JSBSim failed, or logged an error, while loading or running the model."""
+
+
+def check_range(name: str, value: float, low: float, high: float, *,
+                low_open: bool = False, high_open: bool = False) -> float:
+    """Return ``value`` as a float if it lies in the allowed range, else raise `InputError`.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's name as the user knows it (e.g. ``"--alpha"`` or ``"alpha_deg"``).
+    value : float
+        The value to check; NaN and infinities are always rejected.
+    low, high : float
+        Bounds of the allowed range.
+    low_open, high_open : bool
+        Whether the bound itself is excluded.
+
+    Examples
+    --------
+    >>> check_range("dt_s", 0.001, 0.0, 0.05, low_open=True)
+    0.001
+    """
+    interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+    try:
+        number = float(value)
+    except (TypeError, ValueError):
+        raise InputError(f"{name} must be a number in {interval}, got {value!r}") from None
+    ok = math.isfinite(number) and (number > low if low_open else number >= low) and (
+        number < high if high_open else number <= high)
+    if not ok:
+        raise InputError(f"{name} must be in {interval}, got {value!r}")
+    return number

@@ -1,0 +1,57 @@
+"""Time histories: a run's trace as a DataFrame with the unit in every column name."""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from .units import DEG_PER_RAD
+
+#: Columns of a history, in order.
+COLUMNS = ("time_s", "phi_deg", "p_deg_s", "alpha_deg", "target_deg", "u", "roll_moment_Nm")
+
+
+@dataclass(frozen=True)
+class Trace:
+    """Raw arrays of one closed-loop run, SI units, one row per JSBSim step (n_steps + 1 rows).
+
+    Row k holds the state at t_k, the law's command issued at t_k, and the roll moment that acts
+    on the wing over [t_k, t_k+1] (in the Python loop that is the previous step's command: see
+    the note on frame ordering in `plasma_fcs.rig`).
+    """
+
+    time_s: np.ndarray
+    phi_rad: np.ndarray
+    p_rad_s: np.ndarray
+    target_rad: np.ndarray
+    u: np.ndarray
+    roll_moment_Nm: np.ndarray
+
+
+def history_frame(trace: Trace, alpha_deg: float) -> pd.DataFrame:
+    """Build the history DataFrame of a run.
+
+    Parameters
+    ----------
+    trace : Trace
+        The rig's raw arrays (SI).
+    alpha_deg : float
+        The run's angle of attack, deg.
+
+    Returns
+    -------
+    pandas.DataFrame
+        Columns `COLUMNS`; row k is the state at time_s[k], the law's command u issued then, and
+        the roll moment acting over the following step.
+    """
+    return pd.DataFrame({
+        "time_s": trace.time_s,
+        "phi_deg": trace.phi_rad * DEG_PER_RAD,
+        "p_deg_s": trace.p_rad_s * DEG_PER_RAD,
+        "alpha_deg": np.full(trace.time_s.shape, float(alpha_deg)),
+        "target_deg": trace.target_rad * DEG_PER_RAD,
+        "u": trace.u,
+        "roll_moment_Nm": trace.roll_moment_Nm,
+    }, columns=list(COLUMNS))

@@ -1,0 +1,145 @@
+"""Response metrics: pure functions of a history DataFrame (no simulation here).
+
+Times measured on the history's time grid are linearly interpolated between samples, so they are
+good to a fraction of a step; the bands and fractions below are the definitions, named once.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+
+#: The paper's figure of merit: fraction of the commanded change that defines t63.
+T63_FRACTION = 0.632
+#: Arrival band, as a fraction of the commanded change. A band, not the first crossing of the
+#: target: approached with p -> 0, the crossing moves by tens of ms when a switch lands a step late.
+ARRIVAL_BAND = 0.001
+#: Settling band, as a fraction of the commanded change (enter it and stay).
+SETTLING_BAND = 0.02
+#: Electrical power of one plasma bank while on, W (the paper: 22 kV, 180 W, 4.7 kHz).
+PLASMA_POWER_W = 180.0
+
+
+@dataclass(frozen=True)
+class StepMetrics:
+    """Metrics of one roll from rest to a constant target.
+
+    Attributes
+    ----------
+    t63_s : float
+        First time phi reaches 63.2 % of the commanded change, s (the paper's "roll-mode time
+        constant"; NaN if never).
+    arrival_time_s : float
+        First time phi comes within 0.1 % of the commanded change of the target, s (NaN if never).
+    overshoot_pct : float
+        Largest excursion beyond the target, % of the commanded change (0 if none).
+    settling_time_s : float
+        Time from which phi stays within 2 % of the commanded change of the target, s (NaN if it
+        has not settled by the end of the history).
+    switches : int
+        Number of changes of the command u.
+    plasma_on_s : float
+        Time with a bank on, s.
+    plasma_energy_J : float
+        Electrical energy, J, at 180 W per bank while on.
+    final_error_deg : float
+        phi - phi_T at the end of the history, deg.
+    """
+
+    t63_s: float
+    arrival_time_s: float
+    overshoot_pct: float
+    settling_time_s: float
+    switches: int
+    plasma_on_s: float
+    plasma_energy_J: float
+    final_error_deg: float
+
+    def to_dict(self) -> dict[str, float | int | None]:
+        """The metrics as a JSON-ready dict, NaN as None."""
+        return {k: (None if isinstance(v, float) and math.isnan(v) else v)
+                for k, v in asdict(self).items()}
+
+
+def first_crossing_time(time_s: np.ndarray, values: np.ndarray, level: float) -> float:
+    """First time ``values`` reaches ``level`` from below, linearly interpolated; NaN if never.
+
+    Examples
+    --------
+    >>> first_crossing_time(np.array([0.0, 1.0, 2.0]), np.array([0.0, 0.5, 1.0]), 0.75)
+    1.5
+    """
+    above = np.flatnonzero(values >= level)
+    if above.size == 0:
+        return math.nan
+    k = int(above[0])
+    if k == 0:
+        return float(time_s[0])
+    v0, v1 = values[k - 1], values[k]
+    return float(time_s[k - 1] + (level - v0) / (v1 - v0) * (time_s[k] - time_s[k - 1]))
+
+
+def progress(history: pd.DataFrame) -> np.ndarray:
+    """Fraction of the commanded change achieved, (phi - phi_0) / (phi_T - phi_0)."""
+    phi = history["phi_deg"].to_numpy()
+    change = float(history["target_deg"].iloc[0]) - phi[0]
+    return (phi - phi[0]) / change
+
+
+def plasma_on_time_s(history: pd.DataFrame) -> float:
+    """Time with a bank on, s: each row's command holds until the next row."""
+    u = history["u"].to_numpy()
+    return float(np.sum(np.diff(history["time_s"].to_numpy())[u[:-1] != 0.0]))
+
+
+def step_metrics(history: pd.DataFrame) -> StepMetrics:
+    """Compute `StepMetrics` for a roll to the (constant) target of ``history``.
+
+    Parameters
+    ----------
+    history : pandas.DataFrame
+        With columns ``time_s, phi_deg, target_deg, u``; the target of the first row is used.
+    """
+    time = history["time_s"].to_numpy()
+    ratio = progress(history)
+    out_of_band = np.flatnonzero(np.abs(ratio - 1.0) > SETTLING_BAND)
+    if out_of_band.size == 0:
+        settling = float(time[0])
+    elif out_of_band[-1] == len(time) - 1:
+        settling = math.nan
+    else:
+        settling = float(time[out_of_band[-1] + 1])
+    on_s = plasma_on_time_s(history)
+    target = float(history["target_deg"].iloc[0])
+    return StepMetrics(
+        t63_s=first_crossing_time(time, ratio, T63_FRACTION),
+        arrival_time_s=first_crossing_time(time, ratio, 1.0 - ARRIVAL_BAND),
+        overshoot_pct=float(max(0.0, ratio.max() - 1.0) * 100.0),
+        settling_time_s=settling,
+        switches=int(np.count_nonzero(np.diff(history["u"].to_numpy()))),
+        plasma_on_s=on_s,
+        plasma_energy_J=PLASMA_POWER_W * on_s,
+        final_error_deg=float(history["phi_deg"].iloc[-1] - target),
+    )
+
+
+def minimum_time_s(change_rad: float, authority_rad_s2: float) -> float:
+    """Rest-to-rest minimum time of the double integrator, T* = 2 sqrt(|dphi| / a), s."""
+    return 2.0 * math.sqrt(abs(change_rad) / authority_rad_s2)
+
+
+def minimum_time_trajectory_rad(time_s: np.ndarray, change_rad: float,
+                                authority_rad_s2: float) -> np.ndarray:
+    """The analytic rest-to-rest minimum-time bank angle phi*(t) of the double integrator, rad.
+
+    Accelerate at a to the midpoint, decelerate at -a, arrive at T* and stay.
+    """
+    a = authority_rad_s2 * math.copysign(1.0, change_rad)
+    t_star = minimum_time_s(change_rad, authority_rad_s2)
+    t = np.clip(np.asarray(time_s, dtype=float), 0.0, t_star)
+    first = 0.5 * a * t**2
+    second = change_rad - 0.5 * a * (t_star - t) ** 2
+    return np.where(t <= 0.5 * t_star, first, second)

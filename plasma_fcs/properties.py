@@ -1,0 +1,56 @@
+"""The JSBSim properties the project uses, each named once, with its unit and meaning.
+
+The rig resolves every entry to a property node when it loads the model; a name that the model
+does not define fails there, instead of silently creating a new property on first write.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass
+
+
+@dataclass(frozen=True)
+class Property:
+    """One JSBSim property: its path, the unit of its value, what it means."""
+
+    name: str
+    unit: str
+    meaning: str
+
+
+# State read by the laws and recorded in histories.
+PHI = Property("attitude/phi-rad", "rad", "Euler bank angle")
+P = Property("velocities/p-rad_sec", "rad/s", "body-axis roll rate")
+ROLL_MOMENT = Property("moments/l-aero-lbsft", "lbf ft", "aerodynamic roll moment about the CG")
+SIM_TIME = Property("simulation/sim-time-sec", "s", "simulation time")
+
+# Actuator and authority (Systems/plasma_actuator.xml).
+PLASMA_CMD = Property("fcs/plasma-cmd", "-", "plasma command: -1 right bank, 0 off, +1 left bank")
+PLASMA_STATE = Property("fcs/plasma-state", "-", "plasma state that makes the moment")
+AUTHORITY_SCALE = Property("plasma/authority-scale", "-", "constant scale of the plasma moment")
+SINE_AMPLITUDE = Property("plasma/sine-amplitude", "-", "relative amplitude of the sinusoidal variation")
+SINE_FREQ = Property("plasma/sine-freq-hz", "Hz", "frequency of the sinusoidal variation")
+
+# Rig (Systems/roll_rig.xml) and model constants.
+RIG_ALPHA = Property("rig/alpha-deg", "deg", "angle of attack the wing tables are indexed by")
+CLP = Property("aero/coefficient/Clp-plasma", "-", "plasma roll-moment coefficient, left bank on")
+STRIP_K = Property("aero/plasma/strip-theory-k", "-", "strip-theory factor k in C_lp = k dC_z")
+CALIBRATION = Property("aero/plasma/calibration-factor", "-", "C_lp calibration over strip theory")
+QBAR = Property("aero/qbar-psf", "lbf/ft^2", "dynamic pressure")
+WING_AREA = Property("metrics/Sw-sqft", "ft^2", "wing reference area")
+WING_SPAN = Property("metrics/bw-ft", "ft", "wing span")
+IXX = Property("inertia/ixx-slugs_ft2", "slug ft^2", "roll moment of inertia")
+
+# Initial conditions.
+IC_VT = Property("ic/vt-fps", "ft/s", "initial true airspeed")
+IC_ALPHA = Property("ic/alpha-deg", "deg", "initial JSBSim angle of attack (0: body x along the flow)")
+IC_BETA = Property("ic/beta-deg", "deg", "initial sideslip")
+IC_H = Property("ic/h-sl-ft", "ft", "initial altitude above sea level")
+IC_PHI = Property("ic/phi-deg", "deg", "initial bank angle")
+IC_THETA = Property("ic/theta-deg", "deg", "initial pitch angle")
+IC_PSI = Property("ic/psi-true-deg", "deg", "initial heading")
+IC_P = Property("ic/p-rad_sec", "rad/s", "initial roll rate")
+
+ALL = (PHI, P, ROLL_MOMENT, SIM_TIME, PLASMA_CMD, PLASMA_STATE, AUTHORITY_SCALE, SINE_AMPLITUDE,
+       SINE_FREQ, RIG_ALPHA, CLP, STRIP_K, CALIBRATION, QBAR, WING_AREA, WING_SPAN, IXX, IC_VT,
+       IC_ALPHA, IC_BETA, IC_H, IC_PHI, IC_THETA, IC_PSI, IC_P)

@@ -1,0 +1,258 @@
+"""The roll rig: the only module that talks to JSBSim.
+
+It builds an FDM of the plasma wing from the aircraft XML, sets the case's angle of attack and
+airspeed, and steps the model with a control law in the loop, one law evaluation per JSBSim
+step. Properties are resolved once, through the catalogue in `properties`, to property nodes.
+JSBSim's console output goes to a logger of ours: silent unless ``verbose``, and every ERROR or
+FATAL record it receives while loading or initialising becomes a `JSBSimError`.
+
+Frame ordering. ``FGFDMExec::Run`` integrates first (with the accelerations computed at the end
+of the previous frame), then evaluates the systems and the aerodynamics. A command written from
+Python before ``run()`` is therefore seen by the aerodynamics of that frame and moves the state
+from the next frame on: the Python loop acts one step late, like a sampled controller with a
+one-sample computation delay. The command for t = 0 is set before ``run_ic`` so that the first
+step already carries it.
+"""
+
+from __future__ import annotations
+
+import sys
+from collections.abc import Callable, Sequence
+from pathlib import Path
+
+import jsbsim
+import numpy as np
+
+from . import properties as props
+from .errors import JSBSimError
+from .history import Trace
+from .resources import AIRCRAFT_NAME, jsbsim_root
+from .units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF, mps_to_fps
+
+#: A law: (phi_rad, p_rad_s, target_rad) -> plasma command in [-1, 1].
+Law = Callable[[float, float, float], float]
+
+
+class _CapturingLogger(jsbsim.FGLogger):
+    """Collects JSBSim's log records; echoes them to stderr only when verbose."""
+
+    def __init__(self, verbose: bool) -> None:
+        super().__init__()
+        self.verbose = verbose
+        self.errors: list[str] = []
+        self.warnings: list[str] = []
+        self._level = jsbsim.LogLevel.INFO
+        self._parts: list[str] = []
+
+    def set_level(self, level) -> None:
+        self._level = level
+        self._parts = []
+
+    def file_location(self, filename, line) -> None:
+        self._parts.append(f"{filename}:{line}: ")
+
+    def message(self, message) -> None:
+        self._parts.append(message)
+
+    def format(self, format) -> None:  # noqa: A002 - JSBSim's method name
+        pass
+
+    def flush(self) -> None:
+        text = "".join(self._parts).strip()
+        self._parts = []
+        if not text:
+            return
+        if self._level in (jsbsim.LogLevel.ERROR, jsbsim.LogLevel.FATAL):
+            self.errors.append(text)
+        elif self._level == jsbsim.LogLevel.WARN:
+            self.warnings.append(text)
+        if self.verbose:
+            print(text, file=sys.stderr)
+
+
+class Rig:
+    """The plasma wing on its roll rig, in one JSBSim FDM.
+
+    Parameters
+    ----------
+    alpha_deg : float
+        Angle of attack the wing tables are indexed by, deg.
+    airspeed_m_s : float
+        Freestream speed, m/s.
+    dt_s : float
+        JSBSim integration step, s.
+    root : Path, optional
+        JSBSim root folder holding ``aircraft/``; default: the packaged one.
+    verbose : bool
+        Echo JSBSim's own console output to stderr.
+
+    Raises
+    ------
+    JSBSimError
+        If the model does not load or JSBSim logs an error.
+    """
+
+    def __init__(self, *, alpha_deg: float, airspeed_m_s: float, dt_s: float,
+                 root: Path | None = None, verbose: bool = False) -> None:
+        self._logger = _CapturingLogger(verbose)
+        jsbsim.set_logger(self._logger)
+        if not verbose:
+            jsbsim.FGJSBBase().debug_lvl = 0  # no banner, no loading chatter
+        self.root = Path(root) if root is not None else jsbsim_root()
+        self.dt_s = dt_s
+        self._fdm = jsbsim.FGFDMExec(str(self.root))
+        self._fdm.disable_output()
+        try:
+            loaded = self._fdm.load_model(AIRCRAFT_NAME)
+        except jsbsim.BaseError as exc:
+            raise JSBSimError(f"JSBSim could not load {AIRCRAFT_NAME!r}: {exc}") from None
+        if not loaded:
+            raise JSBSimError(self._failure(f"JSBSim could not load {AIRCRAFT_NAME!r} from {self.root}"))
+        self._raise_logged_errors("loading the model")
+        manager = self._fdm.get_property_manager()
+        self._nodes = {}
+        for prop in props.ALL:
+            node = manager.get_node(prop.name)
+            if node is None:
+                raise JSBSimError(f"the model defines no property {prop.name!r} ({prop.meaning})")
+            self._nodes[prop] = node
+        self._fdm.set_dt(dt_s)
+        self._set(props.RIG_ALPHA, alpha_deg)
+        self._set(props.IC_VT, mps_to_fps(airspeed_m_s))
+        for prop in (props.IC_ALPHA, props.IC_BETA, props.IC_H, props.IC_PHI, props.IC_THETA,
+                     props.IC_PSI, props.IC_P):
+            self._set(prop, 0.0)
+        self.set_authority()
+        self.start(0.0)
+
+    # --- properties -----------------------------------------------------------------------
+    def _get(self, prop: props.Property) -> float:
+        return self._nodes[prop].get_double_value()
+
+    def _set(self, prop: props.Property, value: float) -> None:
+        self._nodes[prop].set_double_value(float(value))
+
+    def _failure(self, headline: str) -> str:
+        details = "; ".join(self._logger.errors)
+        return f"{headline}: {details}" if details else headline
+
+    def _raise_logged_errors(self, stage: str) -> None:
+        if self._logger.errors:
+            message = self._failure(f"JSBSim reported an error while {stage}")
+            self._logger.errors.clear()
+            raise JSBSimError(message)
+
+    @property
+    def warnings(self) -> list[str]:
+        """JSBSim WARN records received so far."""
+        return list(self._logger.warnings)
+
+    # --- model constants ------------------------------------------------------------------
+    @property
+    def ixx_kg_m2(self) -> float:
+        """Roll moment of inertia of the model, kg m^2."""
+        return self._get(props.IXX) * KGM2_PER_SLUGFT2
+
+    @property
+    def nominal_moment_Nm(self) -> float:
+        """Plasma roll moment with the left bank on at nominal authority, N m (C_lp q S b)."""
+        return (self._get(props.CLP) * self._get(props.QBAR) * self._get(props.WING_AREA)
+                * self._get(props.WING_SPAN) * NM_PER_LBFFT)
+
+    @property
+    def nominal_authority_rad_s2(self) -> float:
+        """Roll acceleration of the nominal plasma moment, M / I_x, rad/s^2."""
+        return self.nominal_moment_Nm / self.ixx_kg_m2
+
+    @property
+    def qbar_Pa(self) -> float:
+        """Dynamic pressure, Pa."""
+        return self._get(props.QBAR) * PA_PER_PSF
+
+    @property
+    def span_m(self) -> float:
+        """Wing span, m."""
+        return self._get(props.WING_SPAN) * M_PER_FT
+
+    def reconstruction_constants(self) -> dict[str, float]:
+        """The strip-theory factor and calibration factor written in the aircraft XML."""
+        return {"strip_theory_k": self._get(props.STRIP_K),
+                "calibration_factor": self._get(props.CALIBRATION)}
+
+    # --- running --------------------------------------------------------------------------
+    def set_authority(self, scale: float = 1.0, sine_amplitude: float = 0.0,
+                      sine_freq_hz: float = 0.0) -> None:
+        """Set the true plasma authority: scale * (1 + amplitude sin(2 pi f t))."""
+        self._set(props.AUTHORITY_SCALE, scale)
+        self._set(props.SINE_AMPLITUDE, sine_amplitude)
+        self._set(props.SINE_FREQ, sine_freq_hz)
+
+    def start(self, command: float) -> None:
+        """Reset to wings level at rest (t = 0) with ``command`` already applied."""
+        self._set(props.PLASMA_CMD, command)
+        try:
+            ok = self._fdm.run_ic()
+        except jsbsim.BaseError as exc:
+            raise JSBSimError(f"JSBSim failed to initialise: {exc}") from None
+        if not ok:
+            raise JSBSimError(self._failure("JSBSim failed to initialise"))
+        self._raise_logged_errors("initialising")
+
+    def hold(self, command: float, n_steps: int) -> Trace:
+        """Fly ``n_steps`` with a constant command from rest (open loop)."""
+        return self.fly(lambda phi, p, target: command, np.zeros(n_steps + 1))
+
+    def fly(self, law: Law, targets_rad: Sequence[float]) -> Trace:
+        """Fly the law from rest, one law evaluation per JSBSim step.
+
+        Parameters
+        ----------
+        law : callable
+            ``law(phi_rad, p_rad_s, target_rad) -> u``, the plasma command in [-1, 1].
+        targets_rad : array_like of float
+            The commanded bank angle at each step, rad; its length is the number of rows of the
+            trace, ``n_steps + 1`` (at least 2).
+
+        Returns
+        -------
+        Trace
+            The run's arrays, SI units.
+        """
+        targets = np.ascontiguousarray(targets_rad, dtype=float)
+        n_rows = len(targets)
+        if targets.ndim != 1 or n_rows < 2:
+            raise ValueError("targets_rad must be a 1-D sequence of at least 2 values")
+        self.start(law(0.0, 0.0, float(targets[0])))
+        get_phi = self._nodes[props.PHI].get_double_value
+        get_p = self._nodes[props.P].get_double_value
+        get_moment = self._nodes[props.ROLL_MOMENT].get_double_value
+        set_command = self._nodes[props.PLASMA_CMD].set_double_value
+        run = self._fdm.run
+        phi, p, moment, command = (np.empty(n_rows) for _ in range(4))
+        # The hot loop: bound methods, and memoryviews that write straight into the result
+        # arrays (half the cost of list appends plus conversion; benchmarks/throughput.py).
+        phi_out, p_out, moment_out, command_out = map(memoryview, (phi, p, moment, command))
+        target_in = memoryview(targets)
+        last = n_rows - 1
+        for k in range(last):
+            ph = get_phi()
+            pp = get_p()
+            u = law(ph, pp, target_in[k])
+            set_command(u)
+            phi_out[k] = ph
+            p_out[k] = pp
+            moment_out[k] = get_moment()
+            command_out[k] = u
+            run()
+        # the final row: the state reached, and the command the law would issue there
+        phi[last], p[last], moment[last] = get_phi(), get_p(), get_moment()
+        command[last] = law(phi[last], p[last], targets[last])
+        self._raise_logged_errors("running")
+        return Trace(time_s=np.arange(n_rows) * self.dt_s, phi_rad=phi, p_rad_s=p,
+                     target_rad=targets, u=command, roll_moment_Nm=moment * NM_PER_LBFFT)
+
+    def step_bare(self, n_steps: int) -> None:
+        """Step the model ``n_steps`` times with nothing in the loop (for benchmarks)."""
+        run = self._fdm.run
+        for _ in range(n_steps):
+            run()

@@ -1,0 +1,92 @@
+"""The CLI end to end, through the installed package, from an unrelated folder."""
+
+from __future__ import annotations
+
+import json
+import subprocess
+import sys
+
+import pandas as pd
+import pytest
+
+METRIC_KEYS = {"t63_s", "arrival_time_s", "overshoot_pct", "settling_time_s", "switches",
+               "plasma_on_s", "plasma_energy_J", "final_error_deg"}
+
+
+def cli(*args, cwd):
+    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
+                          capture_output=True, text=True, timeout=300)
+
+
+def test_simulate_json_reproduces_r1_and_prints_nothing_else(tmp_path):
+    run = cli("simulate", "--json", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == ""
+    lines = run.stdout.strip().splitlines()
+    assert len(lines) == 1  # no JSBSim banner, only the JSON object
+    metrics = json.loads(lines[0])
+    assert set(metrics) == METRIC_KEYS
+    assert metrics["arrival_time_s"] == pytest.approx(1.5, abs=0.1)
+    assert metrics["overshoot_pct"] <= 2.0
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_simulate_writes_csv_and_plot(tmp_path):
+    run = cli("simulate", "--alpha", "20", "--target", "-30", "--out", "h.csv", "--plot", "h.png",
+              cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert "arrival_time_s" in run.stdout
+    history = pd.read_csv(tmp_path / "h.csv")
+    assert list(history.columns) == ["time_s", "phi_deg", "p_deg_s", "alpha_deg", "target_deg",
+                                     "u", "roll_moment_Nm"]
+    assert history["phi_deg"].iloc[-1] == pytest.approx(-30.0, abs=0.1)
+    assert (tmp_path / "h.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["h.csv", "h.png"]
+
+
+@pytest.mark.parametrize(("args", "names"), [
+    (["--alpha", "nan"], ["--alpha", "[1, 30]"]),
+    (["--alpha", "0.5"], ["--alpha", "[1, 30]"]),
+    (["--alpha", "45"], ["--alpha", "[1, 30]"]),
+    (["--alpha", "twelve"], ["--alpha"]),
+    (["--target", "120"], ["--target", "[-90, 90]"]),
+    (["--target", "0"], ["--target"]),
+    (["--target", "inf"], ["--target"]),
+    (["--dt", "0"], ["--dt", "(0, 0.05]"]),
+    (["--dt", "-0.001"], ["--dt", "(0, 0.05]"]),
+    (["--dt", "0.1"], ["--dt", "(0, 0.05]"]),
+    (["--duration", "0"], ["--duration", "(0, 3600]"]),
+    (["--duration", "-1"], ["--duration"]),
+    (["--out", "missing/dir/h.csv"], ["--out", "does not exist"]),
+    (["--out", "."], ["--out"]),
+    (["--plot", "figure.jpg"], ["--plot", ".png"]),
+    (["--no-such-flag"], ["unrecognized"]),
+])
+def test_bad_input_is_one_line_exit_2_and_leaves_nothing(tmp_path, args, names):
+    out = [] if "--out" in args else ["--out", "h.csv"]  # a requested file must not appear
+    run = cli("simulate", *out, *args, cwd=tmp_path)
+    assert run.returncode == 2
+    assert run.stdout == ""
+    lines = run.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in run.stderr
+    for name in names:
+        assert name in lines[0]
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_unwritable_out_fails_before_running(tmp_path):
+    # /proc takes no new files, even for root (CI runs as root, so chmod would not do)
+    run = cli("simulate", "--out", "/proc/plasma-fcs-h.csv", cwd=tmp_path)
+    assert run.returncode == 2
+    assert run.stderr.startswith("plasma-fcs simulate: error: --out: cannot write")
+    assert list(tmp_path.iterdir()) == []
+
+
+def test_no_subcommand_is_a_usage_error(tmp_path):
+    run = cli(cwd=tmp_path)
+    assert run.returncode == 2 and len(run.stderr.strip().splitlines()) == 1
+
+
+def test_help_lists_simulate(tmp_path):
+    run = cli("--help", cwd=tmp_path)
+    assert run.returncode == 0 and "simulate" in run.stdout

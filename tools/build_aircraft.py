@@ -1,0 +1,415 @@
+"""Build ``aircraft/plasma_wing/plasma_wing.xml`` from the facts the paper states.
+
+The paper's C_z and C_lp figures are lost; only a handful of numbers survive in
+its text. This script rebuilds smooth tables that hold every one of them and
+writes them, with their provenance, into the JSBSim aircraft file. Run it from
+the repository root after changing any assumption below::
+
+    python tools/build_aircraft.py
+
+It needs numpy only and is not part of the installed package: the generated XML
+is what ships. Every number it derives is printed into the XML comments.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import numpy as np
+
+KGM2_PER_SLUGFT2 = 4.4482216152605 * 0.3048  # exact: 1 slug ft^2 = 1 lbf s^2 ft
+KG_PER_LBM = 0.45359237  # exact
+
+ROOT = Path(__file__).resolve().parents[1]
+SECTION_CSV = ROOT / "tools" / "data" / "naca0015_section_re1e6.csv"
+OUT = ROOT / "aircraft" / "plasma_wing" / "plasma_wing.xml"
+
+# --- geometry and mass, as the paper states them (SI) ----------------------
+SPAN_M = 3.0
+CHORD_M = 0.3
+AREA_M2 = SPAN_M * CHORD_M
+MASS_KG = 5.4
+IXX = MASS_KG * SPAN_M**2 / 12.0  # 4.05 kg m^2, the paper's value
+IYY = MASS_KG * CHORD_M**2 / 12.0  # thin uniform slab
+IZZ = IXX + IYY  # perpendicular-axis theorem for a thin slab
+RHO_KG_M3 = 1.225
+SPEED_M_S = 15.0
+QBAR_PA = 0.5 * RHO_KG_M3 * SPEED_M_S**2  # 137.8 Pa
+
+# --- plasma strips (assumption: each 0.75 m bank centred on its semi-span) --
+STRIP_SPAN_M = 0.75
+STRIP_INNER_M = (SPAN_M / 2 - STRIP_SPAN_M) / 2  # 0.375 m
+STRIP_ARM_M = STRIP_INNER_M + STRIP_SPAN_M / 2  # 0.75 m
+STRIP_AREA_M2 = STRIP_SPAN_M * CHORD_M
+STRIP_K = STRIP_AREA_M2 * STRIP_ARM_M / (AREA_M2 * SPAN_M)  # 0.0625
+
+# --- stated facts the tables must hold --------------------------------------
+ALPHA_FACT_DEG = 12.0
+CZ_OFF_FACT = 0.705
+CZ_ON_FACT = 0.73
+STALL_OFF_DEG = 17.0  # tunnel model (AR 3) stall: 2-D stall 12-13 deg + induced angle ~4 deg
+STALL_SHIFT_DEG = 3.0  # "plasma actuation can slightly increase stall angle by 3deg"
+STALL_WIDTH_DEG = 1.2  # width of the separation sigmoid: a quick drop beyond stall
+# R1: 0 -> 10 deg at alpha = 12 deg in about 1.5 s, no damping: T* = 2 sqrt(dphi Ix / M)
+R1_TARGET_DEG = 10.0
+R1_TIME_S = 1.5
+
+
+def section_data() -> np.ndarray:
+    return np.loadtxt(SECTION_CSV, delimiter=",", comments="#", skiprows=3)
+
+
+def post_stall_amplitude(data: np.ndarray) -> float:
+    """Least-squares A in C = A sin(2 alpha) over the measured 30..150 deg section data."""
+    alpha, cl = data[:, 0], data[:, 1]
+    mask = (alpha >= 30) & (alpha <= 150)
+    s = np.sin(2 * np.radians(alpha[mask]))
+    return float(s @ cl[mask] / (s @ s))
+
+
+def sigmoid(alpha_deg, centre_deg):
+    return 1.0 / (1.0 + np.exp((np.abs(alpha_deg) - centre_deg) / STALL_WIDTH_DEG))
+
+
+def cz(alpha_deg, slope_per_rad, centre_deg, amp):
+    """Attached linear lift blended into the post-stall A sin(2 alpha) by a sigmoid."""
+    sig = sigmoid(alpha_deg, centre_deg)
+    alpha = np.radians(alpha_deg)
+    return sig * slope_per_rad * alpha + (1 - sig) * amp * np.sin(2 * alpha)
+
+
+def bisect(f, lo, hi, tol=1e-12):
+    flo = f(lo)
+    for _ in range(200):
+        mid = 0.5 * (lo + hi)
+        fm = f(mid)
+        if (fm > 0) == (flo > 0):
+            lo, flo = mid, fm
+        else:
+            hi = mid
+        if hi - lo < tol:
+            break
+    return 0.5 * (lo + hi)
+
+
+def argmax(f, lo=5.0, hi=30.0):
+    """Golden-section search for the maximum of a unimodal f on [lo, hi]."""
+    g = (math.sqrt(5) - 1) / 2
+    a, b = lo, hi
+    for _ in range(200):
+        c, d = b - g * (b - a), a + g * (b - a)
+        if f(c) > f(d):
+            b = d
+        else:
+            a = c
+    return 0.5 * (a + b)
+
+
+def fit(amp):
+    """Solve sigmoid centres, lift slope and plasma slope gain for the stated facts."""
+
+    def slope_for(centre):
+        return bisect(lambda s: cz(ALPHA_FACT_DEG, s, centre, amp) - CZ_OFF_FACT, 1.0, 8.0)
+
+    centre_off = bisect(
+        lambda c: argmax(lambda a: cz(a, slope_for(c), c, amp)) - STALL_OFF_DEG, 15.0, 25.0
+    )
+    slope = slope_for(centre_off)
+
+    def gain_for(centre):
+        return bisect(lambda e: cz(ALPHA_FACT_DEG, slope * (1 + e), centre, amp) - CZ_ON_FACT,
+                      -0.5, 0.5)
+
+    stall_on = STALL_OFF_DEG + STALL_SHIFT_DEG
+    centre_on = bisect(
+        lambda c: argmax(lambda a: cz(a, slope * (1 + gain_for(c)), c, amp)) - stall_on,
+        centre_off, centre_off + 8.0,
+    )
+    return centre_off, centre_on, slope, gain_for(centre_on)
+
+
+def breakpoints():
+    outer = np.arange(35, 181, 5)
+    return np.concatenate([-outer[::-1], np.arange(-30, 31, 1), outer]).astype(float)
+
+
+def table_1d(alpha, values, fmt="{:.6f}"):
+    return "\n".join(f"            {a:7.1f}  {fmt.format(v)}" for a, v in zip(alpha, values))
+
+
+def main() -> None:
+    data = section_data()
+    amp = post_stall_amplitude(data)
+    centre_off, centre_on, slope, gain = fit(amp)
+    alpha = breakpoints()
+    cz_off = cz(alpha, slope, centre_off, amp)
+    cz_on = cz(alpha, slope * (1 + gain), centre_on, amp)
+    dcz = cz_on - cz_off
+
+    # Drag: section cd (|alpha|, Re 1e6) plus induced drag of the AR-3 tunnel model where the flow
+    # is attached. Drag does not enter the roll rig (translation is frozen); it is carried so the
+    # model is a complete wing.
+    cd_section = np.interp(np.abs(alpha), data[:, 0], data[:, 2])
+    aspect_tunnel = 0.9 / 0.3
+    cd = cd_section + sigmoid(alpha, centre_off) * cz_off**2 / (math.pi * 0.9 * aspect_tunnel)
+
+    i12 = int(np.where(alpha == ALPHA_FACT_DEG)[0][0])
+    dcz12 = float(dcz[i12])
+    clp_strip12 = STRIP_K * dcz12
+    dphi = math.radians(R1_TARGET_DEG)
+    moment_r1 = 4 * dphi * IXX / R1_TIME_S**2
+    clp_r1 = moment_r1 / (QBAR_PA * AREA_M2 * SPAN_M)
+    calibration = clp_r1 / clp_strip12
+    clp = calibration * STRIP_K * dcz
+
+    a0 = 6.3
+    helmbold = lambda aspect: a0 / (math.sqrt(1 + (a0 / (math.pi * aspect)) ** 2)
+                                    + a0 / (math.pi * aspect))
+    i20 = int(np.where(alpha == 20.0)[0][0])
+    facts = dict(
+        amp=amp, centre_off=centre_off, centre_on=centre_on, slope=slope, gain=gain,
+        stall_on=STALL_OFF_DEG + STALL_SHIFT_DEG, dcz12=dcz12, clp_strip12=clp_strip12,
+        moment_strip12=clp_strip12 * QBAR_PA * AREA_M2 * SPAN_M, moment_r1=moment_r1,
+        clp_r1=clp_r1, calibration=calibration, gain_pct=100 * gain, a_ar3=helmbold(3.0), a_ar10=helmbold(10.0),
+        dcz_peak_deg=float(alpha[np.argmax(dcz)]), clp20=float(clp[i20]),
+        moment20=float(clp[i20]) * QBAR_PA * AREA_M2 * SPAN_M,
+    )
+    OUT.write_text(TEMPLATE.format(
+        ixx=IXX, iyy=IYY, izz=IZZ, mass=MASS_KG, ixx_e=IXX / KGM2_PER_SLUGFT2,
+        area_ft2=AREA_M2 / 0.3048**2, span_ft=SPAN_M / 0.3048, chord_ft=CHORD_M / 0.3048,
+        iyy_e=IYY / KGM2_PER_SLUGFT2, izz_e=IZZ / KGM2_PER_SLUGFT2, mass_e=MASS_KG / KG_PER_LBM, span=SPAN_M, chord=CHORD_M, area=AREA_M2,
+        strip_span=STRIP_SPAN_M, strip_inner=STRIP_INNER_M, strip_outer=STRIP_INNER_M + STRIP_SPAN_M,
+        strip_arm=STRIP_ARM_M, strip_area=STRIP_AREA_M2, strip_k=STRIP_K, width=STALL_WIDTH_DEG,
+        strip_fraction=STRIP_AREA_M2 / AREA_M2, qbar=QBAR_PA,
+        cz_off=table_1d(alpha, cz_off), cz_on=table_1d(alpha, cz_on), cd=table_1d(alpha, cd),
+        clp=table_1d(alpha, clp, "{:.7f}"), **facts,
+    ))
+    print(f"wrote {OUT.relative_to(ROOT)}")
+    for key, value in facts.items():
+        print(f"  {key:15s} {value:.6g}")
+
+
+TEMPLATE = """<?xml version="1.0"?>
+<!--
+  plasma_wing: the NACA 0015 wing of Wei, Niu, Chen & Huang, "Airfoil Roll Control by Bang-Bang
+  Optimal Control Method with Plasma Actuators" (arXiv 1204.2491), on a roll rig.
+
+  GENERATED by tools/build_aircraft.py - edit that script, not this file. Every table below is a
+  reconstruction: the paper's C_z and C_lp figures are lost, only the facts in its text survive.
+
+  Units: SI in the metrics and mass balance; JSBSim converts. Tables are indexed by the rig's angle
+  of attack rig/alpha-deg (degrees), set by the case, not by JSBSim's own aero/alpha: the body
+  x-axis is put along the freestream so that rolling about it keeps the angle of attack constant
+  (the paper's assumption q = r = 0, theta = psi = 0, alpha fixed).
+-->
+<fdm_config name="plasma_wing" version="2.0" release="BETA"
+            xmlns:xsi="http://www.w3.org/2001/XMLSchema-instance"
+            xsi:noNamespaceSchemaLocation="http://jsbsim.sourceforge.net/JSBSim.xsd">
+
+  <fileheader>
+    <author>plasma-fcs</author>
+    <filecreationdate>2026-12-14</filecreationdate>
+    <version>1.0</version>
+    <description>NACA 0015 wing, 3 m span, 0.3 m chord, rolled by two banks of DBD plasma
+      actuators, on a roll rig (translation frozen, non-rotating planet).</description>
+    <reference refID="arXiv:1204.2491" author="Q. Wei, Z. Niu, B. Chen, X. Huang"
+               title="Airfoil Roll Control by Bang-Bang Optimal Control Method with Plasma Actuators"
+               date="2012"/>
+    <reference refID="SAND80-2114" author="R. E. Sheldahl, P. C. Klimas"
+               title="Aerodynamic Characteristics of Seven Symmetrical Airfoil Sections Through
+                      180-Degree Angle of Attack" date="1981"/>
+  </fileheader>
+
+  <!-- The rig does not turn with the Earth: without this, phi drifts about 0.25 deg/min. -->
+  <planet name="non-rotating WGS84 Earth (roll rig)">
+    <rotation_rate unit="RAD/SEC">0</rotation_rate>
+  </planet>
+
+  <metrics>
+    <!-- {area:.2f} m^2, {span:.2f} m, {chord:.2f} m, in feet with the exact factor (JSBSim's own M
+         factor is rounded to 8 digits). -->
+    <wingarea unit="FT2"> {area_ft2:.10f} </wingarea>
+    <wingspan unit="FT"> {span_ft:.10f} </wingspan>
+    <chord unit="FT"> {chord_ft:.10f} </chord>
+    <htailarea unit="M2"> 0 </htailarea>
+    <htailarm unit="M"> 0 </htailarm>
+    <vtailarea unit="M2"> 0 </vtailarea>
+    <vtailarm unit="M"> 0 </vtailarm>
+    <!-- Aerodynamic reference point at the CG: the wing's forces make no moment about it. -->
+    <location name="AERORP" unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <location name="EYEPOINT" unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+    <location name="VRP" unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+  </metrics>
+
+  <!-- Uniform thin slab, 5.4 kg over 3 m x 0.3 m: Ixx = m b^2/12 = 4.05 kg m^2 (the paper's value),
+       Iyy = m c^2/12, Izz = Ixx + Iyy. Symmetric about the x-z plane: no products of inertia. -->
+  <mass_balance>
+    <!-- Given in slug ft^2 and lbm with exact factors: JSBSim's own KG*M2 factor is rounded
+         (4.05 kg m^2 would load as 4.04964). {ixx:.4f} / {iyy:.4f} / {izz:.4f} kg m^2, {mass:.2f} kg. -->
+    <ixx unit="SLUG*FT2"> {ixx_e:.10f} </ixx>
+    <iyy unit="SLUG*FT2"> {iyy_e:.10f} </iyy>
+    <izz unit="SLUG*FT2"> {izz_e:.10f} </izz>
+    <ixy unit="SLUG*FT2"> 0 </ixy>
+    <ixz unit="SLUG*FT2"> 0 </ixz>
+    <iyz unit="SLUG*FT2"> 0 </iyz>
+    <emptywt unit="LBS"> {mass_e:.10f} </emptywt>
+    <location name="CG" unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+  </mass_balance>
+
+  <!-- A wing on a rig: no contact with the ground. -->
+  <ground_reactions/>
+
+  <system file="roll_rig"/>
+  <system file="plasma_actuator"/>
+
+  <aerodynamics>
+
+    <!--
+      C_z(alpha), plasma off and on: force coefficient F_z / (qbar S) of the paper's wind-tunnel
+      model (0.9 m x 0.3 m, aspect ratio 3) at 15 m/s, used here as the lift coefficient.
+
+      Reconstruction. Each table is attached linear lift blended into a post-stall branch by a
+      separation sigmoid of width {width:.1f} deg:
+          C_z = s(alpha) * a * alpha + (1 - s(alpha)) * A * sin(2 alpha),
+          s = 1 / (1 + exp((|alpha| - alpha_c) / {width:.1f} deg)),
+      odd in alpha by construction. A = {amp:.4f} is the least-squares fit of A sin(2 alpha) to the
+      measured NACA 0015 section data from 30 to 150 deg (Sheldahl & Klimas, Re 1e6). The other
+      constants are solved so that the tables hold every fact the paper states:
+        * C_z(12 deg) = 0.705 plasma off, 0.73 plasma on (+3.56 %);
+        * near-linear below stall: a = {slope:.4f} /rad, the Helmbold slope of an aspect-ratio-3
+          wing with the section slope a0 = 6.3 /rad is {a_ar3:.3f} /rad;
+        * baseline stall (maximum C_z) at 17 deg: the 2-D section stalls at 12-13 deg (Re 3.6e5-1e6)
+          and the AR-3 model sees an induced angle of about 4 deg there (alpha_c = {centre_off:.4f} deg);
+        * plasma stall 3 deg later, at {stall_on:.0f} deg (alpha_c = {centre_on:.4f} deg), and plasma
+          raises the attached slope by {gain_pct:.3f} % - the only low-alpha fact, the 12-deg point;
+        * the increment C_z,on - C_z,off is largest at {dcz_peak_deg:.0f} deg (paper: large near 20 deg).
+      Tunnel model vs simulation wing: the 3 m x 0.3 m simulation wing has aspect ratio 10, for
+      which the same Helmbold formula gives {a_ar10:.2f} /rad. The paper says it converted the
+      coefficients "taking geometry difference into account" without saying how. This model keeps
+      the measured (AR-3) coefficients unchanged for the simulation wing - the reading under which
+      the paper's quoted 0.705 / 0.73 are the simulation's own values - and says so.
+    -->
+    <function name="aero/coefficient/Cz-off">
+      <description>C_z plasma off (reconstructed, see above)</description>
+      <table>
+        <independentVar lookup="row">rig/alpha-deg</independentVar>
+        <tableData>
+{cz_off}
+        </tableData>
+      </table>
+    </function>
+
+    <function name="aero/coefficient/Cz-on">
+      <description>C_z with a plasma bank on (reconstructed, see above)</description>
+      <table>
+        <independentVar lookup="row">rig/alpha-deg</independentVar>
+        <tableData>
+{cz_on}
+        </tableData>
+      </table>
+    </function>
+
+    <!--
+      C_lp(alpha): plasma roll-moment coefficient L_p / (qbar S b) with the LEFT bank on (right wing
+      down, positive body roll). The right bank gives -C_lp. Both banks on is not used.
+
+      Derived from the lift increment by strip theory: the left bank raises the lift of its own strip,
+      C_lp = k * (C_z,on - C_z,off),  k = S_strip * y_strip / (S b).
+      Assumed geometry: each bank spans {strip_span:.2f} m ("evenly covering the left and right wings")
+      centred on its semi-span, y = {strip_inner:.3f}..{strip_outer:.3f} m, arm {strip_arm:.3f} m, area
+      {strip_area:.3f} m^2:  k = {strip_area:.3f} * {strip_arm:.3f} / ({area:.1f} * {span:.1f}) = {strip_k:.5f}.
+      Strip theory at 12 deg: C_lp = {strip_k:.5f} * {dcz12:.4f} = {clp_strip12:.6f}, M = {moment_strip12:.3f} N m.
+
+      CALIBRATION TO R1. The paper's nominal case (0 -> 10 deg at 12 deg in about 1.5 s, no damping)
+      needs M = 4 dphi Ix / T*^2 = {moment_r1:.4f} N m, C_lp(12 deg) = {clp_r1:.6f} with
+      qbar S b = {qbar:.1f} * {area:.1f} * {span:.1f} N m. The table below is the strip-theory value times
+      the calibration factor {calibration:.4f}. The paper gives no way to tell which of its unstated
+      choices (strip position, reference area of the tunnel C_z, conversion to the simulation wing)
+      accounts for the factor; it is kept visible here and in the report.
+      At 20 deg: C_lp = {clp20:.5f}, M = {moment20:.2f} N m.
+    -->
+    <function name="aero/coefficient/Clp-plasma">
+      <description>C_lp(alpha), left bank on, calibrated (factor {calibration:.4f} over strip theory)</description>
+      <table>
+        <independentVar lookup="row">rig/alpha-deg</independentVar>
+        <tableData>
+{clp}
+        </tableData>
+      </table>
+    </function>
+
+    <!-- Constants of the reconstruction, readable by the report. -->
+    <function name="aero/plasma/strip-theory-k">
+      <value> {strip_k:.6f} </value>
+    </function>
+    <function name="aero/plasma/calibration-factor">
+      <value> {calibration:.6f} </value>
+    </function>
+
+    <axis name="LIFT">
+      <!-- Each bank raises the lift of its own strip ({strip_fraction:.2f} of the wing area). -->
+      <function name="aero/force/lift">
+        <description>Lift: qbar S (C_z,off + strip fraction * |state| * (C_z,on - C_z,off))</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <sum>
+            <property>aero/coefficient/Cz-off</property>
+            <product>
+              <value> {strip_fraction:.4f} </value>
+              <abs><property>fcs/plasma-state</property></abs>
+              <difference>
+                <property>aero/coefficient/Cz-on</property>
+                <property>aero/coefficient/Cz-off</property>
+              </difference>
+            </product>
+          </sum>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="DRAG">
+      <!-- Section cd (Sheldahl & Klimas, Re 1e6) plus the attached-flow induced drag of the AR-3
+           tunnel model, C_z^2 / (pi 0.9 3). The paper gives no drag data; plasma on is assumed not
+           to change drag. Drag does not act on the rig (translation is frozen). -->
+      <function name="aero/force/drag">
+        <description>Drag: qbar S C_D(alpha)</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <table>
+            <independentVar lookup="row">rig/alpha-deg</independentVar>
+            <tableData>
+{cd}
+            </tableData>
+          </table>
+        </product>
+      </function>
+    </axis>
+
+    <axis name="ROLL">
+      <!-- Paper dynamics: the plasma moment is the only roll moment (no aerodynamic roll damping).
+           fcs/plasma-state is -1 (right bank on), 0 (off) or +1 (left bank on); plasma/authority
+           scales the moment (Monte Carlo scale, sinusoidal variation). -->
+      <function name="aero/moment/roll-plasma">
+        <description>Plasma roll moment: qbar S b C_lp(alpha) state authority</description>
+        <product>
+          <property>aero/qbar-psf</property>
+          <property>metrics/Sw-sqft</property>
+          <property>metrics/bw-ft</property>
+          <property>aero/coefficient/Clp-plasma</property>
+          <property>fcs/plasma-state</property>
+          <property>plasma/authority</property>
+        </product>
+      </function>
+    </axis>
+
+  </aerodynamics>
+
+</fdm_config>
+"""
+
+
+if __name__ == "__main__":
+    main()
