@@ -109,6 +109,40 @@ def _case_from_flags(case_type, args: argparse.Namespace):
         raise InputError(message) from None
 
 
+def _add_script(sub) -> None:
+    parser = sub.add_parser(
+        "script", help="run a packaged JSBSim script (the XML law, no Python in the loop)",
+        description="Run one of the packaged JSBSim <runscript> files at its own dt, exactly as "
+                    "the stock jsbsim runner would, and write its CSV output.")
+    parser.add_argument("name", metavar="NAME", nargs="?",
+                        help="script name, e.g. roll_10deg (see --list)")
+    parser.add_argument("--out", default=".", metavar="DIR",
+                        help="existing folder for the CSV output (default: the current folder)")
+    parser.add_argument("--list", action="store_true", help="list the packaged scripts")
+    parser.add_argument("--verbose", action="store_true", help="show JSBSim's own console output")
+    parser.set_defaults(handler=_script)
+
+
+def _script(args: argparse.Namespace) -> int:
+    from pathlib import Path
+
+    from .resources import script_file, script_names
+    from .rig import run_script
+
+    if args.list:
+        print("\n".join(script_names()))
+        return EXIT_OK
+    if args.name is None:
+        raise InputError(f"NAME is required, one of {', '.join(script_names())}")
+    script = script_file(args.name)
+    out = Path(args.out)
+    if not out.is_dir():
+        raise InputError(f"--out must be an existing folder, got {args.out!r}")
+    for path in run_script(script, out, verbose=args.verbose):
+        print(path)
+    return EXIT_OK
+
+
 def build_parser() -> argparse.ArgumentParser:
     """The ``plasma-fcs`` argument parser."""
     parser = _Parser(prog="plasma-fcs",
@@ -116,6 +150,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
     _add_simulate(sub)
+    _add_script(sub)
     return parser
 
 

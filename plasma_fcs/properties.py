@@ -41,16 +41,18 @@ WING_AREA = Property("metrics/Sw-sqft", "ft^2", "wing reference area")
 WING_SPAN = Property("metrics/bw-ft", "ft", "wing span")
 IXX = Property("inertia/ixx-slugs_ft2", "slug ft^2", "roll moment of inertia")
 
-# Initial conditions.
+# The XML law (Systems/bang_bang_law.xml).
+LAW_ENABLED = Property("law/enabled", "-", "1: the XML law drives the actuator; 0: Python does")
+LAW_TARGET = Property("law/target-deg", "deg", "target bank angle of the XML law")
+LAW_AUTHORITY = Property("law/authority-rad_sec2", "rad/s^2",
+                         "nominal roll acceleration M / I_x from the model's table (both laws)")
+
+# Initial conditions (the rest comes from aircraft/plasma_wing/rig_wings_level.xml).
 IC_VT = Property("ic/vt-fps", "ft/s", "initial true airspeed")
-IC_ALPHA = Property("ic/alpha-deg", "deg", "initial JSBSim angle of attack (0: body x along the flow)")
-IC_BETA = Property("ic/beta-deg", "deg", "initial sideslip")
-IC_H = Property("ic/h-sl-ft", "ft", "initial altitude above sea level")
-IC_PHI = Property("ic/phi-deg", "deg", "initial bank angle")
-IC_THETA = Property("ic/theta-deg", "deg", "initial pitch angle")
-IC_PSI = Property("ic/psi-true-deg", "deg", "initial heading")
-IC_P = Property("ic/p-rad_sec", "rad/s", "initial roll rate")
+
+#: The initial-condition file of every run.
+IC_FILE = "rig_wings_level"
 
 ALL = (PHI, P, ROLL_MOMENT, SIM_TIME, PLASMA_CMD, PLASMA_STATE, AUTHORITY_SCALE, SINE_AMPLITUDE,
-       SINE_FREQ, RIG_ALPHA, CLP, STRIP_K, CALIBRATION, QBAR, WING_AREA, WING_SPAN, IXX, IC_VT,
-       IC_ALPHA, IC_BETA, IC_H, IC_PHI, IC_THETA, IC_PSI, IC_P)
+       SINE_FREQ, RIG_ALPHA, CLP, STRIP_K, CALIBRATION, QBAR, WING_AREA, WING_SPAN, IXX,
+       LAW_ENABLED, LAW_TARGET, LAW_AUTHORITY, IC_VT)

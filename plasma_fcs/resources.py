@@ -38,3 +38,25 @@ def aircraft_file() -> Path:
 def scripts_dir() -> Path:
     """Return the folder of the JSBSim ``<runscript>`` files."""
     return jsbsim_root() / "scripts"
+
+
+def script_names() -> list[str]:
+    """Names of the packaged JSBSim scripts (file names without .xml)."""
+    return sorted(path.stem for path in scripts_dir().glob("*.xml"))
+
+
+def script_file(name: str) -> Path:
+    """The packaged script called ``name`` (with or without .xml).
+
+    Raises
+    ------
+    InputError
+        If there is no such script; the message lists the available names.
+    """
+    from .errors import InputError
+
+    stem = name[:-4] if name.endswith(".xml") else name
+    path = scripts_dir() / f"{stem}.xml"
+    if "/" in stem or not path.is_file():
+        raise InputError(f"NAME must be one of {', '.join(script_names())}; got {name!r}")
+    return path

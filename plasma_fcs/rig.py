@@ -16,7 +16,9 @@ step already carries it.
 
 from __future__ import annotations
 
+import os
 import sys
+import tempfile
 from collections.abc import Callable, Sequence
 from pathlib import Path
 
@@ -70,6 +72,15 @@ class _CapturingLogger(jsbsim.FGLogger):
             print(text, file=sys.stderr)
 
 
+def sim_time_grid(n_rows: int, dt_s: float) -> np.ndarray:
+    """JSBSim's own clock: t_0 = 0, t_k+1 = t_k + dt, summed in sequence as JSBSim does.
+
+    ``k * dt`` differs from it in the last bits, which decides on which step a script event such
+    as ``sim-time-sec ge 2.5`` fires; the Python path uses this grid to match it.
+    """
+    return np.concatenate(([0.0], np.cumsum(np.full(n_rows - 1, dt_s))))
+
+
 class Rig:
     """The plasma wing on its roll rig, in one JSBSim FDM.
 
@@ -116,12 +127,16 @@ class Rig:
             if node is None:
                 raise JSBSimError(f"the model defines no property {prop.name!r} ({prop.meaning})")
             self._nodes[prop] = node
+        try:
+            self._fdm.load_ic(props.IC_FILE, True)
+        except (jsbsim.BaseError, FileNotFoundError) as exc:
+            raise JSBSimError(f"JSBSim could not load the initial condition {props.IC_FILE!r}: "
+                              f"{exc}") from None
+        self._raise_logged_errors("loading the initial condition")
         self._fdm.set_dt(dt_s)
         self._set(props.RIG_ALPHA, alpha_deg)
         self._set(props.IC_VT, mps_to_fps(airspeed_m_s))
-        for prop in (props.IC_ALPHA, props.IC_BETA, props.IC_H, props.IC_PHI, props.IC_THETA,
-                     props.IC_PSI, props.IC_P):
-            self._set(prop, 0.0)
+        self._set(props.LAW_ENABLED, 0.0)  # the Python law drives
         self.set_authority()
         self.start(0.0)
 
@@ -161,8 +176,12 @@ class Rig:
 
     @property
     def nominal_authority_rad_s2(self) -> float:
-        """Roll acceleration of the nominal plasma moment, M / I_x, rad/s^2."""
-        return self.nominal_moment_Nm / self.ixx_kg_m2
+        """Roll acceleration of the nominal plasma moment, M / I_x, rad/s^2.
+
+        Read from the model (law/authority-rad_sec2), the very number the XML law uses, so that
+        the Python and XML laws agree bit for bit.
+        """
+        return self._get(props.LAW_AUTHORITY)
 
     @property
     def qbar_Pa(self) -> float:
@@ -248,7 +267,7 @@ class Rig:
         phi[last], p[last], moment[last] = get_phi(), get_p(), get_moment()
         command[last] = law(phi[last], p[last], targets[last])
         self._raise_logged_errors("running")
-        return Trace(time_s=np.arange(n_rows) * self.dt_s, phi_rad=phi, p_rad_s=p,
+        return Trace(time_s=sim_time_grid(n_rows, self.dt_s), phi_rad=phi, p_rad_s=p,
                      target_rad=targets, u=command, roll_moment_Nm=moment * NM_PER_LBFFT)
 
     def step_bare(self, n_steps: int) -> None:
@@ -256,3 +275,62 @@ class Rig:
         run = self._fdm.run
         for _ in range(n_steps):
             run()
+
+
+def run_script(script: Path, output_dir: Path, *, root: Path | None = None,
+               verbose: bool = False) -> list[Path]:
+    """Run a JSBSim ``<runscript>`` as the stock runner would, at the script's own dt.
+
+    The script's ``<output>`` files are written into a temporary folder inside ``output_dir``
+    and moved into ``output_dir`` only when the run has finished, so no reader sees a half-written
+    file and an error leaves nothing behind.
+
+    Parameters
+    ----------
+    script : Path
+        The script file.
+    output_dir : Path
+        Existing folder for the script's output files.
+    root : Path, optional
+        JSBSim root (default: the packaged one).
+    verbose : bool
+        Echo JSBSim's console output to stderr.
+
+    Returns
+    -------
+    list of Path
+        The output files written.
+
+    Raises
+    ------
+    JSBSimError
+        If JSBSim fails to load or run the script, or logs an error.
+    """
+    logger = _CapturingLogger(verbose)
+    jsbsim.set_logger(logger)
+    if not verbose:
+        jsbsim.FGJSBBase().debug_lvl = 0
+    output_dir = Path(output_dir).resolve()
+    with tempfile.TemporaryDirectory(prefix=".plasma-fcs-", dir=output_dir) as staging:
+        fdm = jsbsim.FGFDMExec(str(root if root is not None else jsbsim_root()))
+        fdm.set_output_path(staging)
+        try:
+            if not fdm.load_script(str(Path(script).resolve())):
+                raise JSBSimError(f"JSBSim could not load the script {str(script)!r}: "
+                                  + "; ".join(logger.errors))
+            if not fdm.run_ic():
+                raise JSBSimError("JSBSim failed to initialise the script: " + "; ".join(logger.errors))
+            while fdm.run():
+                pass
+        except jsbsim.BaseError as exc:
+            raise JSBSimError(f"JSBSim failed on the script {str(script)!r}: {exc}") from None
+        if logger.errors:
+            raise JSBSimError(f"JSBSim reported an error in {str(script)!r}: "
+                              + "; ".join(logger.errors))
+        del fdm  # closes the output files
+        written = []
+        for produced in sorted(Path(staging).iterdir()):
+            final = output_dir / produced.name
+            os.replace(produced, final)
+            written.append(final)
+    return written

@@ -11,7 +11,8 @@ from .case import Case
 from .history import history_frame
 from .law import paper_law
 from .metrics import StepMetrics, minimum_time_s, step_metrics
-from .rig import Rig
+from .rig import Rig, sim_time_grid
+from .series import CommandSeries, tracking
 
 #: Default run length: 2 T* + this margin, s.
 SETTLE_MARGIN_S = 1.0
@@ -63,3 +64,51 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
     return RunResult(case=case, history=history, metrics=step_metrics(history),
                      authority_rad_s2=authority, nominal_moment_Nm=rig.nominal_moment_Nm,
                      minimum_time_s=t_star)
+
+
+@dataclass(frozen=True)
+class SeriesResult:
+    """A flown command series: its history and the tracking of each command.
+
+    Attributes
+    ----------
+    series : CommandSeries
+    alpha_deg : float
+    history : pandas.DataFrame
+        As for `RunResult`; target_deg follows the commands.
+    tracking : pandas.DataFrame
+        One row per command (see `plasma_fcs.series.tracking`).
+    authority_rad_s2 : float
+        Nominal roll acceleration M / I_x assumed by the law, rad/s^2.
+    """
+
+    series: CommandSeries
+    alpha_deg: float
+    history: pd.DataFrame
+    tracking: pd.DataFrame
+    authority_rad_s2: float
+
+
+def simulate_series(series: CommandSeries, *, alpha_deg: float = 12.0, duration_s: float,
+                    dt_s: float = 0.001, airspeed_m_s: float = 15.0, verbose: bool = False
+                    ) -> SeriesResult:
+    """Fly a command series with the paper's law in Python, one evaluation per JSBSim step.
+
+    Parameters
+    ----------
+    series : CommandSeries
+    alpha_deg, airspeed_m_s, dt_s : float
+        As in `Case` (validated the same way).
+    duration_s : float
+        Length of the run, s (the last command should have time to settle).
+    """
+    Case(alpha_deg=alpha_deg, target_deg=series.targets_deg[0], airspeed_m_s=airspeed_m_s,
+         dt_s=dt_s, duration_s=duration_s)  # validates the shared parameters
+    rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s, verbose=verbose)
+    n_rows = int(round(duration_s / dt_s)) + 1
+    targets = series.targets_rad_at(sim_time_grid(n_rows, dt_s))
+    trace = rig.fly(paper_law(rig.nominal_authority_rad_s2), targets)
+    history = history_frame(trace, alpha_deg)
+    return SeriesResult(series=series, alpha_deg=alpha_deg, history=history,
+                        tracking=tracking(history, series, rig.nominal_authority_rad_s2),
+                        authority_rad_s2=rig.nominal_authority_rad_s2)

@@ -177,6 +177,7 @@ def main() -> None:
     )
     OUT.write_text(TEMPLATE.format(
         ixx=IXX, iyy=IYY, izz=IZZ, mass=MASS_KG, ixx_e=IXX / KGM2_PER_SLUGFT2,
+        nm_per_lbfft=KGM2_PER_SLUGFT2,
         area_ft2=AREA_M2 / 0.3048**2, span_ft=SPAN_M / 0.3048, chord_ft=CHORD_M / 0.3048,
         iyy_e=IYY / KGM2_PER_SLUGFT2, izz_e=IZZ / KGM2_PER_SLUGFT2, mass_e=MASS_KG / KG_PER_LBM, span=SPAN_M, chord=CHORD_M, area=AREA_M2,
         strip_span=STRIP_SPAN_M, strip_inner=STRIP_INNER_M, strip_outer=STRIP_INNER_M + STRIP_SPAN_M,
@@ -261,6 +262,8 @@ TEMPLATE = """<?xml version="1.0"?>
   <ground_reactions/>
 
   <system file="roll_rig"/>
+  <!-- The law before the actuator: the actuator must see the command of the same frame. -->
+  <system file="bang_bang_law"/>
   <system file="plasma_actuator"/>
 
   <aerodynamics>
@@ -388,20 +391,30 @@ TEMPLATE = """<?xml version="1.0"?>
       </function>
     </axis>
 
+    <!-- Paper dynamics: the plasma moment is the only roll moment (no aerodynamic roll damping).
+         fcs/plasma-state is -1 (right bank on), 0 (off) or +1 (left bank on); plasma/authority
+         scales the moment (Monte Carlo scale, sinusoidal variation). Computed first in N m, the
+         unit of the histories and CSV outputs, and handed to JSBSim in lbf ft. -->
+    <function name="aero/moment/roll-plasma-Nm">
+      <description>Plasma roll moment, N m: qbar S b C_lp(alpha) state authority</description>
+      <product>
+        <property>aero/qbar-psf</property>
+        <property>metrics/Sw-sqft</property>
+        <property>metrics/bw-ft</property>
+        <property>aero/coefficient/Clp-plasma</property>
+        <property>fcs/plasma-state</property>
+        <property>plasma/authority</property>
+        <value> {nm_per_lbfft:.17g} </value>
+      </product>
+    </function>
+
     <axis name="ROLL">
-      <!-- Paper dynamics: the plasma moment is the only roll moment (no aerodynamic roll damping).
-           fcs/plasma-state is -1 (right bank on), 0 (off) or +1 (left bank on); plasma/authority
-           scales the moment (Monte Carlo scale, sinusoidal variation). -->
       <function name="aero/moment/roll-plasma">
-        <description>Plasma roll moment: qbar S b C_lp(alpha) state authority</description>
-        <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
-          <property>aero/coefficient/Clp-plasma</property>
-          <property>fcs/plasma-state</property>
-          <property>plasma/authority</property>
-        </product>
+        <description>Plasma roll moment, lbf ft</description>
+        <quotient>
+          <property>aero/moment/roll-plasma-Nm</property>
+          <value> {nm_per_lbfft:.17g} </value>
+        </quotient>
       </function>
     </axis>
 

@@ -69,6 +69,8 @@
   <ground_reactions/>
 
   <system file="roll_rig"/>
+  <!-- The law before the actuator: the actuator must see the command of the same frame. -->
+  <system file="bang_bang_law"/>
   <system file="plasma_actuator"/>
 
   <aerodynamics>
@@ -676,20 +678,30 @@
       </function>
     </axis>
 
+    <!-- Paper dynamics: the plasma moment is the only roll moment (no aerodynamic roll damping).
+         fcs/plasma-state is -1 (right bank on), 0 (off) or +1 (left bank on); plasma/authority
+         scales the moment (Monte Carlo scale, sinusoidal variation). Computed first in N m, the
+         unit of the histories and CSV outputs, and handed to JSBSim in lbf ft. -->
+    <function name="aero/moment/roll-plasma-Nm">
+      <description>Plasma roll moment, N m: qbar S b C_lp(alpha) state authority</description>
+      <product>
+        <property>aero/qbar-psf</property>
+        <property>metrics/Sw-sqft</property>
+        <property>metrics/bw-ft</property>
+        <property>aero/coefficient/Clp-plasma</property>
+        <property>fcs/plasma-state</property>
+        <property>plasma/authority</property>
+        <value> 1.3558179483314003 </value>
+      </product>
+    </function>
+
     <axis name="ROLL">
-      <!-- Paper dynamics: the plasma moment is the only roll moment (no aerodynamic roll damping).
-           fcs/plasma-state is -1 (right bank on), 0 (off) or +1 (left bank on); plasma/authority
-           scales the moment (Monte Carlo scale, sinusoidal variation). -->
       <function name="aero/moment/roll-plasma">
-        <description>Plasma roll moment: qbar S b C_lp(alpha) state authority</description>
-        <product>
-          <property>aero/qbar-psf</property>
-          <property>metrics/Sw-sqft</property>
-          <property>metrics/bw-ft</property>
-          <property>aero/coefficient/Clp-plasma</property>
-          <property>fcs/plasma-state</property>
-          <property>plasma/authority</property>
-        </product>
+        <description>Plasma roll moment, lbf ft</description>
+        <quotient>
+          <property>aero/moment/roll-plasma-Nm</property>
+          <value> 1.3558179483314003 </value>
+        </quotient>
       </function>
     </axis>
 

@@ -13,6 +13,7 @@
     phi = a t^2 / 2 to round-off under a held command (JSBSim's defaults, Euler/Euler, lag it by
     a dt t / 2, 3e-4 rad after 2 s at dt = 1 ms).
   * rig/alpha-deg: the angle of attack the wing tables are indexed by (a case parameter).
+  * rig/p-deg_sec: the roll rate in deg/s for the outputs (JSBSim has no such property).
 -->
 <system name="roll_rig">
 
@@ -35,6 +36,15 @@
       <default value="3"/>
       <output>simulation/integrator/position/rotational</output>
     </switch>
+
+    <fcs_function name="rig/p-deg_sec">
+      <function>
+        <product>
+          <property>velocities/p-rad_sec</property>
+          <value>57.29577951308232</value>
+        </product>
+      </function>
+    </fcs_function>
   </channel>
 
 </system>
