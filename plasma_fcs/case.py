@@ -9,6 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
+from .authority import Authority
 from .errors import InputError, check_range
 from .law import LAW_NAMES
 
@@ -45,6 +46,8 @@ class Case:
         minimum time T* of the model (long enough to settle).
     law : str
         Control law, one of `LAW_NAMES`.
+    authority : Authority
+        True plasma authority of the run (the law assumes the nominal one).
 
     Examples
     --------
@@ -58,6 +61,7 @@ class Case:
     dt_s: float = 0.001
     duration_s: float | None = None
     law: str = "paper"
+    authority: Authority = Authority()
 
     def __post_init__(self) -> None:
         check_range("alpha_deg", self.alpha_deg, *ALPHA_RANGE_DEG)
@@ -70,6 +74,8 @@ class Case:
             check_range("duration_s", self.duration_s, *DURATION_RANGE_S, low_open=True)
         if self.law not in LAW_NAMES:
             raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+        if not isinstance(self.authority, Authority):
+            raise InputError("authority must be an Authority")
 
     @property
     def target_rad(self) -> float:

@@ -84,15 +84,20 @@ def first_crossing_time(time_s: np.ndarray, values: np.ndarray, level: float) ->
 
 def progress(history: pd.DataFrame) -> np.ndarray:
     """Fraction of the commanded change achieved, (phi - phi_0) / (phi_T - phi_0)."""
-    phi = history["phi_deg"].to_numpy()
-    change = float(history["target_deg"].iloc[0]) - phi[0]
-    return (phi - phi[0]) / change
+    return _progress(history["phi_deg"].to_numpy(), float(history["target_deg"].iloc[0]))
+
+
+def _progress(phi: np.ndarray, target: float) -> np.ndarray:
+    return (phi - phi[0]) / (target - phi[0])
 
 
 def plasma_on_time_s(history: pd.DataFrame) -> float:
     """Time with a bank on, s: each row's command holds until the next row."""
-    u = history["u"].to_numpy()
-    return float(np.sum(np.diff(history["time_s"].to_numpy())[u[:-1] != 0.0]))
+    return _on_time(history["time_s"].to_numpy(), history["u"].to_numpy())
+
+
+def _on_time(time: np.ndarray, u: np.ndarray) -> float:
+    return float(np.sum(np.diff(time)[u[:-1] != 0.0]))
 
 
 def step_metrics(history: pd.DataFrame) -> StepMetrics:
@@ -103,8 +108,14 @@ def step_metrics(history: pd.DataFrame) -> StepMetrics:
     history : pandas.DataFrame
         With columns ``time_s, phi_deg, target_deg, u``; the target of the first row is used.
     """
-    time = history["time_s"].to_numpy()
-    ratio = progress(history)
+    return step_metrics_arrays(history["time_s"].to_numpy(), history["phi_deg"].to_numpy(),
+                               float(history["target_deg"].iloc[0]), history["u"].to_numpy())
+
+
+def step_metrics_arrays(time: np.ndarray, phi_deg: np.ndarray, target_deg: float,
+                        u: np.ndarray) -> StepMetrics:
+    """`step_metrics` on plain arrays (s, deg, deg, -): what the study workers call."""
+    ratio = _progress(phi_deg, target_deg)
     out_of_band = np.flatnonzero(np.abs(ratio - 1.0) > SETTLING_BAND)
     if out_of_band.size == 0:
         settling = float(time[0])
@@ -112,17 +123,16 @@ def step_metrics(history: pd.DataFrame) -> StepMetrics:
         settling = math.nan
     else:
         settling = float(time[out_of_band[-1] + 1])
-    on_s = plasma_on_time_s(history)
-    target = float(history["target_deg"].iloc[0])
+    on_s = _on_time(time, u)
     return StepMetrics(
         t63_s=first_crossing_time(time, ratio, T63_FRACTION),
         arrival_time_s=first_crossing_time(time, ratio, 1.0 - ARRIVAL_BAND),
         overshoot_pct=float(max(0.0, ratio.max() - 1.0) * 100.0),
         settling_time_s=settling,
-        switches=int(np.count_nonzero(np.diff(history["u"].to_numpy()))),
+        switches=int(np.count_nonzero(np.diff(u))),
         plasma_on_s=on_s,
         plasma_energy_J=PLASMA_POWER_W * on_s,
-        final_error_deg=float(history["phi_deg"].iloc[-1] - target),
+        final_error_deg=float(phi_deg[-1] - target_deg),
     )
 
 
@@ -143,3 +153,70 @@ def minimum_time_trajectory_rad(time_s: np.ndarray, change_rad: float,
     first = 0.5 * a * t**2
     second = change_rad - 0.5 * a * (t_star - t) ** 2
     return np.where(t <= 0.5 * t_star, first, second)
+
+
+#: Points kept per phase line when measuring the distance between two of them.
+PHASE_POINTS = 2000
+
+
+@dataclass(frozen=True)
+class ResponseChange:
+    """How much a perturbed roll differs from the nominal one (the paper's R4 figures).
+
+    Attributes
+    ----------
+    max_dphi_pct : float
+        Largest |phi_perturbed(t) - phi_nominal(t)| over the common time, % of the commanded change.
+    max_dphase_pct : float
+        Largest distance between the two phase lines, in the plane (phi / dphi, p / p_peak) with
+        dphi the commanded change and p_peak the nominal peak roll rate, %: for each point of
+        either line, the distance to the nearest point of the other (a Hausdorff distance). It
+        measures how far the phase line moves, not how the rate differs at equal bank angle (which
+        is ill-conditioned near the target, where p varies as sqrt(phi_T - phi)).
+    arrival_change_s : float
+        Perturbed minus nominal arrival time, s.
+    """
+
+    max_dphi_pct: float
+    max_dphase_pct: float
+    arrival_change_s: float
+
+
+def _phase_points(history: pd.DataFrame, change_deg: float, peak_deg_s: float) -> np.ndarray:
+    step = max(1, len(history) // PHASE_POINTS)
+    return np.column_stack([history["phi_deg"].to_numpy()[::step] / change_deg,
+                            history["p_deg_s"].to_numpy()[::step] / peak_deg_s])
+
+
+def _directed_distance(a: np.ndarray, b: np.ndarray) -> float:
+    """max over points of a of the distance to the nearest point of b."""
+    nearest = np.empty(len(a))
+    for start in range(0, len(a), 500):  # bounded memory: 500 x len(b) at a time
+        block = a[start:start + 500, None, :] - b[None, :, :]
+        nearest[start:start + 500] = np.sqrt((block**2).sum(axis=2)).min(axis=1)
+    return float(nearest.max())
+
+
+def response_change(nominal: pd.DataFrame, perturbed: pd.DataFrame) -> ResponseChange:
+    """Compare a perturbed history with the nominal one (same case, same time grid).
+
+    Examples
+    --------
+    >>> import pandas as pd
+    >>> h = pd.DataFrame({"time_s": [0.0, 1.0, 2.0], "phi_deg": [0.0, 5.0, 10.0],
+    ...                   "p_deg_s": [0.0, 5.0, 0.0], "target_deg": 10.0, "u": 0.0})
+    >>> response_change(h, h).max_dphi_pct
+    0.0
+    """
+    rows = min(len(nominal), len(perturbed))
+    change = abs(float(nominal["target_deg"].iloc[0]) - float(nominal["phi_deg"].iloc[0]))
+    dphi = np.abs(perturbed["phi_deg"].to_numpy()[:rows] - nominal["phi_deg"].to_numpy()[:rows])
+    peak = float(np.max(np.abs(nominal["p_deg_s"].to_numpy())))
+    a = _phase_points(nominal, change, peak)
+    b = _phase_points(perturbed, change, peak)
+    return ResponseChange(
+        max_dphi_pct=float(dphi.max() / change * 100.0),
+        max_dphase_pct=100.0 * max(_directed_distance(a, b), _directed_distance(b, a)),
+        arrival_change_s=step_metrics(perturbed).arrival_time_s
+        - step_metrics(nominal).arrival_time_s,
+    )

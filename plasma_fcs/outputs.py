@@ -16,6 +16,15 @@ from types import TracebackType
 from .errors import InputError
 
 
+def _file_mode() -> int:
+    mask = os.umask(0)
+    os.umask(mask)
+    return 0o666 & ~mask
+
+
+_FILE_MODE = _file_mode()
+
+
 def replace_atomically(path: Path, data: bytes | str) -> None:
     """Write ``data`` to ``path`` through a temporary file in the same folder and a rename."""
     path = Path(path)
@@ -61,6 +70,7 @@ class OutputFiles:
                     raise InputError(f"{name}: cannot write to {str(final)!r} ({exc.strerror})"
                                      ) from None
                 os.close(handle)
+                os.chmod(temp, _FILE_MODE)  # mkstemp makes 0600; outputs get the usual mode
                 self._final[name] = final
                 self._temp[name] = Path(temp)
         except BaseException:

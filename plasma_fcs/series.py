@@ -107,6 +107,17 @@ class CommandSeries:
         return np.asarray(self.targets_deg)[np.maximum(index, 0)] * RAD_PER_DEG
 
 
+#: Time to settle after the last command, beyond the largest rest-to-rest minimum time, s.
+SERIES_SETTLE_MARGIN_S = 1.0
+
+
+def series_duration_s(series: CommandSeries, authority_rad_s2: float) -> float:
+    """A run length that lets the last command settle: its time + the largest step's T* + 1 s."""
+    steps = np.abs(np.diff((0.0,) + series.targets_deg)) * RAD_PER_DEG
+    longest = 2.0 * math.sqrt(float(steps.max()) / authority_rad_s2)
+    return series.times_s[-1] + longest + SERIES_SETTLE_MARGIN_S
+
+
 def minimum_time_from_state_s(error_rad: float, p_rad_s: float, authority_rad_s2: float) -> float:
     """Minimum time for the double integrator to reach rest at the target, s.
 

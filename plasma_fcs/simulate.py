@@ -1,4 +1,4 @@
-"""One run: a case flown on the rig by its law, returned as a result object."""
+"""Runs: a case (or a command series) flown on the rig by its law, returned as result objects."""
 
 from __future__ import annotations
 
@@ -8,11 +8,11 @@ import numpy as np
 import pandas as pd
 
 from .case import Case
-from .history import history_frame
+from .history import Trace, history_frame
 from .law import paper_law
 from .metrics import StepMetrics, minimum_time_s, step_metrics
 from .rig import Rig, sim_time_grid
-from .series import CommandSeries, tracking
+from .series import CommandSeries, series_duration_s, tracking
 
 #: Default run length: 2 T* + this margin, s.
 SETTLE_MARGIN_S = 1.0
@@ -44,28 +44,6 @@ class RunResult:
     minimum_time_s: float
 
 
-def simulate(case: Case, *, verbose: bool = False) -> RunResult:
-    """Fly ``case`` on a fresh rig and return its `RunResult`.
-
-    Examples
-    --------
-    >>> result = simulate(Case(alpha_deg=12.0, target_deg=10.0))   # doctest: +SKIP
-    >>> round(result.minimum_time_s, 2)                             # doctest: +SKIP
-    1.5
-    """
-    rig = Rig(alpha_deg=case.alpha_deg, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s,
-              verbose=verbose)
-    authority = rig.nominal_authority_rad_s2
-    t_star = minimum_time_s(case.target_rad, authority)
-    duration = case.duration_s if case.duration_s is not None else 2 * t_star + SETTLE_MARGIN_S
-    law = paper_law(authority)
-    trace = rig.fly(law, np.full(case.steps(duration) + 1, case.target_rad))
-    history = history_frame(trace, case.alpha_deg)
-    return RunResult(case=case, history=history, metrics=step_metrics(history),
-                     authority_rad_s2=authority, nominal_moment_Nm=rig.nominal_moment_Nm,
-                     minimum_time_s=t_star)
-
-
 @dataclass(frozen=True)
 class SeriesResult:
     """A flown command series: its history and the tracking of each command.
@@ -73,7 +51,8 @@ class SeriesResult:
     Attributes
     ----------
     series : CommandSeries
-    alpha_deg : float
+    case : Case
+        Angle of attack, step, duration and authority of the run.
     history : pandas.DataFrame
         As for `RunResult`; target_deg follows the commands.
     tracking : pandas.DataFrame
@@ -83,32 +62,90 @@ class SeriesResult:
     """
 
     series: CommandSeries
-    alpha_deg: float
+    case: Case
     history: pd.DataFrame
     tracking: pd.DataFrame
     authority_rad_s2: float
 
 
-def simulate_series(series: CommandSeries, *, alpha_deg: float = 12.0, duration_s: float,
-                    dt_s: float = 0.001, airspeed_m_s: float = 15.0, verbose: bool = False
-                    ) -> SeriesResult:
+def default_duration_s(case: Case, authority_rad_s2: float) -> float:
+    """The case's duration, or 2 T* + 1 s (long enough to settle) when it has none."""
+    if case.duration_s is not None:
+        return case.duration_s
+    return 2.0 * minimum_time_s(case.target_rad, authority_rad_s2) + SETTLE_MARGIN_S
+
+
+def fly_case(rig: Rig, case: Case, series: CommandSeries | None = None) -> pd.DataFrame:
+    """Fly ``case`` (or ``series`` at the case's alpha, dt and authority) on ``rig``.
+
+    The rig must have been built for the case's angle of attack, airspeed and step.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The history.
+    """
+    return history_frame(fly_trace(rig, case, series), case.alpha_deg)
+
+
+def fly_trace(rig: Rig, case: Case, series: CommandSeries | None = None) -> Trace:
+    """As `fly_case`, returning the rig's raw `Trace` (SI arrays)."""
+    authority = rig.nominal_authority_rad_s2
+    rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
+                      case.authority.sine_freq_hz)
+    if series is None:
+        n_rows = case.steps(default_duration_s(case, authority)) + 1
+        targets = np.full(n_rows, case.target_rad)
+    else:
+        duration = case.duration_s if case.duration_s is not None else series_duration_s(
+            series, authority)
+        n_rows = case.steps(duration) + 1
+        targets = series.targets_rad_at(sim_time_grid(n_rows, case.dt_s))
+    return rig.fly(paper_law(authority), targets)
+
+
+def rig_for(case: Case, *, verbose: bool = False) -> Rig:
+    """A fresh rig for the case's angle of attack, airspeed and step."""
+    return Rig(alpha_deg=case.alpha_deg, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s,
+               verbose=verbose)
+
+
+def simulate(case: Case, *, verbose: bool = False) -> RunResult:
+    """Fly ``case`` on a fresh rig and return its `RunResult`.
+
+    Examples
+    --------
+    >>> result = simulate(Case(alpha_deg=12.0, target_deg=10.0))   # doctest: +SKIP
+    >>> round(result.minimum_time_s, 2)                             # doctest: +SKIP
+    1.5
+    """
+    rig = rig_for(case, verbose=verbose)
+    history = fly_case(rig, case)
+    authority = rig.nominal_authority_rad_s2
+    return RunResult(case=case, history=history, metrics=step_metrics(history),
+                     authority_rad_s2=authority, nominal_moment_Nm=rig.nominal_moment_Nm,
+                     minimum_time_s=minimum_time_s(case.target_rad, authority))
+
+
+def simulate_series(series: CommandSeries, case: Case | None = None, *,
+                    verbose: bool = False) -> SeriesResult:
     """Fly a command series with the paper's law in Python, one evaluation per JSBSim step.
 
     Parameters
     ----------
     series : CommandSeries
-    alpha_deg, airspeed_m_s, dt_s : float
-        As in `Case` (validated the same way).
-    duration_s : float
-        Length of the run, s (the last command should have time to settle).
+    case : Case, optional
+        Angle of attack, airspeed, step, authority and duration (its target is ignored; default
+        duration: the last command's time plus time to settle, `series_duration_s`).
     """
-    Case(alpha_deg=alpha_deg, target_deg=series.targets_deg[0], airspeed_m_s=airspeed_m_s,
-         dt_s=dt_s, duration_s=duration_s)  # validates the shared parameters
-    rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s, verbose=verbose)
-    n_rows = int(round(duration_s / dt_s)) + 1
-    targets = series.targets_rad_at(sim_time_grid(n_rows, dt_s))
-    trace = rig.fly(paper_law(rig.nominal_authority_rad_s2), targets)
-    history = history_frame(trace, alpha_deg)
-    return SeriesResult(series=series, alpha_deg=alpha_deg, history=history,
-                        tracking=tracking(history, series, rig.nominal_authority_rad_s2),
-                        authority_rad_s2=rig.nominal_authority_rad_s2)
+    case = case if case is not None else Case(target_deg=series.targets_deg[0])
+    rig = rig_for(case, verbose=verbose)
+    history = fly_case(rig, case, series)
+    authority = rig.nominal_authority_rad_s2
+    return SeriesResult(series=series, case=case, history=history,
+                        tracking=tracking(history, series, authority), authority_rad_s2=authority)
+
+
+def nominal_authority_rad_s2(alpha_deg: float, airspeed_m_s: float = 15.0) -> float:
+    """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model)."""
+    return Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001).nominal_authority_rad_s2

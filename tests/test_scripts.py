@@ -110,7 +110,7 @@ def test_series_xml_law_equals_python_law_and_tracks_within_half_a_second(tmp_pa
     assert len(series.times_s) >= 5
     (csv,) = run_script(script_file("roll_series"), tmp_path)
     xml = pd.read_csv(csv)
-    python = simulate_series(series, alpha_deg=12.0, duration_s=script_end_s("roll_series"))
+    python = simulate_series(series, Case(duration_s=script_end_s("roll_series")))
     rows = min(len(xml), len(python.history))
     difference = np.abs(np.radians(xml["phi_deg"].to_numpy()[:rows])
                         - np.radians(python.history["phi_deg"].to_numpy()[:rows]))

@@ -1,0 +1,102 @@
+"""One study run, as a worker executes it: a spec in, a record of plain arrays out.
+
+Workers keep one rig per (alpha, airspeed, dt) for their whole life: loading the model costs far
+more than a run, and a reused rig flies exactly as a fresh one (each run resets it to t = 0 and
+sets its own authority; tests/test_rig.py checks the equality bit for bit).
+"""
+
+from __future__ import annotations
+
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+
+from .case import Case
+from .metrics import StepMetrics, step_metrics_arrays
+from .series import CommandSeries, tracking
+from .simulate import fly_trace, rig_for
+from .units import DEG_PER_RAD
+
+#: History columns kept in study outputs (alpha_deg is in the run's metrics row).
+HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "roll_moment_Nm")
+METRIC_COLUMNS = tuple(StepMetrics.__dataclass_fields__)
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """What one run of a study flies.
+
+    Attributes
+    ----------
+    index : int
+        Position in the study; results are assembled in this order.
+    case : Case
+        Angle of attack, target, step, duration and the run's true authority.
+    label : str
+        Which part of the study the run belongs to (e.g. "nominal", "mc", "1 Hz").
+    run : int
+        The run's number within its part (e.g. the Monte Carlo run number).
+    series : CommandSeries or None
+        A command series to fly instead of the case's single target.
+    history_stride : int
+        Keep every n-th history row in the study output; 0 keeps none. Metrics are always
+        computed from the full-rate history.
+    """
+
+    index: int
+    case: Case
+    label: str = ""
+    run: int = 0
+    series: CommandSeries | None = None
+    history_stride: int = 1
+
+
+@lru_cache(maxsize=16)
+def _rig(alpha_deg: float, airspeed_m_s: float, dt_s: float):
+    return rig_for(Case(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s))
+
+
+def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
+    """Fly one spec; return tables of plain arrays: ``metrics`` (one row), ``history``, ``tracking``.
+
+    Plain arrays, not DataFrames: a worker's per-run cost beside the flight itself is kept to a
+    few per cent (benchmarks/scaling.py).
+    """
+    case = spec.case
+    rig = _rig(case.alpha_deg, case.airspeed_m_s, case.dt_s)
+    trace = fly_trace(rig, case, spec.series)
+    columns = {"time_s": trace.time_s, "phi_deg": trace.phi_rad * DEG_PER_RAD,
+               "p_deg_s": trace.p_rad_s * DEG_PER_RAD, "target_deg": trace.target_rad * DEG_PER_RAD,
+               "u": trace.u, "roll_moment_Nm": trace.roll_moment_Nm}
+    row = {"index": spec.index, "label": spec.label, "run": spec.run, "alpha_deg": case.alpha_deg,
+           "target_deg": float(columns["target_deg"][0]), "authority_scale": case.authority.scale,
+           "sine_amplitude": case.authority.sine_amplitude,
+           "sine_freq_hz": case.authority.sine_freq_hz}
+    if spec.series is None:
+        row.update(asdict(step_metrics_arrays(columns["time_s"], columns["phi_deg"],
+                                              row["target_deg"], columns["u"])))
+    else:
+        row.update({name: np.nan for name in METRIC_COLUMNS})
+    tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
+    if spec.history_stride > 0:
+        kept = {c: columns[c][::spec.history_stride] for c in HISTORY_COLUMNS}
+        tables["history"] = {"index": np.full(len(kept["time_s"]), spec.index), **kept}
+    if spec.series is not None:
+        table = tracking(pd.DataFrame(columns), spec.series, rig.nominal_authority_rad_s2)
+        tables["tracking"] = {"index": np.full(len(table), spec.index),
+                              **{c: table[c].to_numpy() for c in table.columns}}
+    return tables
+
+
+def execute_chunk(specs: list[RunSpec]) -> dict[str, dict[str, np.ndarray]]:
+    """Fly a chunk of specs in order; concatenate their tables."""
+    merged: dict[str, dict[str, list[np.ndarray]]] = {}
+    for spec in specs:
+        for table, columns in execute(spec).items():
+            target = merged.setdefault(table, {})
+            for name, values in columns.items():
+                target.setdefault(name, []).append(values)
+    return {table: {name: np.concatenate(parts) for name, parts in columns.items()}
+            for table, columns in merged.items()}

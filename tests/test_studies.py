@@ -1,0 +1,188 @@
+"""The paper's studies: seeded, parallel, resumable, and their claims against physics."""
+
+from __future__ import annotations
+
+import math
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from plasma_fcs.authority import AuthorityModel
+from plasma_fcs.campaign import Execution, chunk_size_for
+from plasma_fcs.errors import InputError
+from plasma_fcs.series import PAPER_DELAY_BOUND_S, CommandSeries
+from plasma_fcs.studies import (DisturbanceStudy, MonteCarloStudy, SeriesStudy, SweepStudy,
+                                parse_range, run_study, write_outputs)
+
+SERIAL = Execution(workers=1, progress=False)
+PARALLEL = Execution(workers=2, progress=False)
+
+
+def test_sampled_scales_are_uniform_in_the_band():
+    spread, n = 0.2, 4000
+    scales = np.array([AuthorityModel(spread=spread).draw(7, i).scale for i in range(n)])
+    assert scales.min() >= 1 - spread and scales.max() <= 1 + spread
+    # mean of U[1-s, 1+s] is 1 with standard error s / sqrt(3 n); 4 standard errors
+    assert abs(scales.mean() - 1.0) < 4 * spread / math.sqrt(3 * n)
+    assert scales.std() == pytest.approx(spread / math.sqrt(3), rel=0.05)
+    # a run's draw depends on (seed, index) only
+    assert AuthorityModel(spread=spread).draw(7, 123) == AuthorityModel(spread=spread).draw(7, 123)
+    assert AuthorityModel(spread=spread).draw(8, 123) != AuthorityModel(spread=spread).draw(7, 123)
+
+
+def test_same_seed_same_numbers_for_one_and_two_workers(tmp_path):
+    study = MonteCarloStudy(runs=24, seed=3, history_stride=25)
+    serial = run_study(study, tmp_path / "serial", SERIAL)
+    parallel = run_study(study, tmp_path / "parallel", PARALLEL)
+    pd.testing.assert_frame_equal(serial.metrics, parallel.metrics)
+    pd.testing.assert_frame_equal(serial.histories, parallel.histories)
+    other_seed = run_study(MonteCarloStudy(runs=24, seed=4, history_stride=25),
+                           tmp_path / "other", PARALLEL)
+    assert not np.array_equal(other_seed.metrics["authority_scale"],
+                              serial.metrics["authority_scale"])
+
+
+def test_r2_spread_makes_overshoot_and_arrival_vary(tmp_path):
+    """R2: with +-20 % some runs overshoot clearly more than nominal, and arrival times spread."""
+    result = run_study(MonteCarloStudy(runs=100, spread=0.2, history_stride=0), tmp_path, PARALLEL)
+    nominal = result.metrics[result.metrics["label"] == "nominal"].iloc[0]
+    mc = result.metrics[result.metrics["label"] == "mc"]
+    assert len(mc) == 100
+    assert mc["overshoot_pct"].max() > nominal["overshoot_pct"] + 2.0
+    assert mc["arrival_time_s"].max() - mc["arrival_time_s"].min() > 0.05
+    # a weaker moment than nominal is what overshoots: the law starts braking where the nominal
+    # moment would stop in time, and the weaker one cannot
+    strong = mc[mc["authority_scale"] > 1.1]["overshoot_pct"]
+    weak = mc[mc["authority_scale"] < 0.9]["overshoot_pct"]
+    assert weak.min() > strong.max()
+
+
+def ideal_max_dphi_pct(a: float, target: float, amplitude: float, freq_hz: float, dt: float,
+                       duration: float) -> float:
+    """Max |phi_perturbed - phi_nominal| in % of the target for an ideal double integrator
+    phi'' = a u (1 + A sin(2 pi f t)), integrated exactly over each step, flown by the paper's
+    law sampled every dt with a one-sample delay (as the Python loop on JSBSim acts)."""
+
+    def fly(amp):
+        w = 2 * math.pi * freq_hz
+        phi = p = 0.0
+        applied = None
+        out = [0.0]
+        for k in range(int(round(duration / dt))):
+            t = k * dt
+            s = phi + p * abs(p) / (2 * a) - target
+            u = 1.0 if s < 0 else -1.0 if s > 0 else 1.0 if p < 0 else -1.0 if p > 0 else 0.0
+            acting = u if applied is None else applied
+            applied = u
+            if amp:
+                dv = a * acting * (dt - amp / w * (math.cos(w * (t + dt)) - math.cos(w * t)))
+                dx = p * dt + a * acting * (dt * dt / 2 + amp / w * dt * math.cos(w * t)
+                                            - amp / w**2 * (math.sin(w * (t + dt)) - math.sin(w * t)))
+            else:
+                dv, dx = a * acting * dt, p * dt + 0.5 * a * acting * dt * dt
+            phi, p = phi + dx, p + dv
+            out.append(phi)
+        return np.array(out)
+
+    return float(np.abs(fly(amplitude) - fly(0.0)).max() / target * 100)
+
+
+def test_r4_disturbance_matches_the_ideal_double_integrator(tmp_path):
+    result = run_study(DisturbanceStudy(freqs_hz=(1.0, 30.0), amplitude=0.2), tmp_path, SERIAL)
+    table = result.disturbance_table().set_index("freq_hz")
+    a = result.authority_rad_s2[12.0]
+    duration = float(result.history_of(0)["time_s"].iloc[-1])
+    ideal = {f: ideal_max_dphi_pct(a, math.radians(10), 0.2, f, 0.001, duration) for f in (1, 30)}
+    # JSBSim's integrators against exact per-step integration: within 0.05 percentage points
+    assert table.loc[1.0, "max_dphi_pct"] == pytest.approx(ideal[1], abs=0.05)
+    assert table.loc[30.0, "max_dphi_pct"] == pytest.approx(ideal[30], abs=0.05)
+    assert 4.5 < ideal[1] < 5.5  # "close to 5 %": the paper's "< 5 %" is on the edge
+    assert table.loc[30.0, "max_dphi_pct"] < 0.1 * table.loc[1.0, "max_dphi_pct"]
+    assert abs(table.loc[30.0, "arrival_change_s"]) < abs(table.loc[1.0, "arrival_change_s"])
+
+
+def test_r5_every_reached_command_within_half_a_second(tmp_path):
+    series = CommandSeries.parse("0:10,3:-20,6:30,9:0")
+    result = run_study(SeriesStudy(series, amplitude=0.2, freq_hz=1.0), tmp_path, SERIAL)
+    table = result.tracking
+    assert set(table["index"]) == {0, 1}  # nominal and perturbed
+    reached = table[table["reached"]]
+    assert len(reached) >= 6  # 3 of 4 commands in each run; 30 deg at 6 s is superseded
+    assert (reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all()
+    superseded = table[~table["reached"]]
+    assert set(superseded["target_deg"]) == {30.0}  # 50 deg needs 3.4 s, it gets 3 s
+
+
+def test_sweep_t63_below_level3_and_best_near_20_deg(tmp_path):
+    """R3: every t63 below the 10 s the paper quotes, most effective near alpha = 20 deg."""
+    study = SweepStudy(targets_deg=(10.0, 90.0), alphas_deg=(4.0, 12.0, 20.0, 24.0), runs=8)
+    result = run_study(study, tmp_path, PARALLEL)
+    table = result.sweep_table()
+    assert table["below_level3"].all()
+    by_alpha = table[table["target_deg"] == 10.0].set_index("alpha_deg")["t63_mean_s"]
+    assert by_alpha.idxmin() == 20.0
+    assert len(table) == 5  # (12, 10) is shared by both lines and flown once
+
+
+def test_resume_flies_only_missing_chunks_and_matches(tmp_path):
+    study = MonteCarloStudy(runs=40, history_stride=50)
+    full = run_study(study, tmp_path / "full", SERIAL)
+    partial_dir = tmp_path / "partial"
+    run_study(study, partial_dir, SERIAL)
+    chunks = sorted((partial_dir / "chunks").glob("chunk-*.npz"))
+    assert len(chunks) == math.ceil(41 / chunk_size_for(41))
+    for path in chunks[1::2]:  # as if killed with half the chunks done
+        path.unlink()
+    (partial_dir / "chunks" / ".chunk-000099.npz.x.part").write_bytes(b"half")
+    resumed = run_study(study, partial_dir, Execution(workers=2, resume=True, progress=False))
+    pd.testing.assert_frame_equal(full.metrics, resumed.metrics)
+    pd.testing.assert_frame_equal(full.histories, resumed.histories)
+    assert not list((partial_dir / "chunks").glob("*.part"))
+
+
+def test_resume_refuses_a_different_study_and_plain_rerun_refuses_to_overwrite(tmp_path):
+    run_study(MonteCarloStudy(runs=3), tmp_path, SERIAL)
+    with pytest.raises(InputError, match="already holds a study"):
+        run_study(MonteCarloStudy(runs=3), tmp_path, SERIAL)
+    with pytest.raises(InputError, match="different study"):
+        run_study(MonteCarloStudy(runs=4), tmp_path, Execution(workers=1, resume=True))
+
+
+def test_outputs_are_written_whole(tmp_path):
+    result = run_study(MonteCarloStudy(runs=5, history_stride=20), tmp_path, SERIAL)
+    summary = write_outputs(result, tmp_path, "csv")
+    names = sorted(p.name for p in tmp_path.iterdir())
+    assert names == ["chunks", "histories.csv", "mc1.png", "runs.csv", "study.json",
+                     "summary.csv", "summary.json"]
+    histories = pd.read_csv(tmp_path / "histories.csv")
+    assert set(histories["index"]) == set(range(6))
+    assert set(summary["summary"]) == {"t63_s", "arrival_time_s", "overshoot_pct", "switches",
+                                       "plasma_energy_J"}
+    assert set(summary["summary"]["t63_s"]) == {"count", "mean", "std", "min", "max", "p5",
+                                                "p50", "p95"}
+    write_outputs(result, tmp_path, "parquet")
+    parquet = pd.read_parquet(tmp_path / "histories.parquet")
+    pd.testing.assert_frame_equal(parquet, histories, check_dtype=False)
+
+
+@pytest.mark.parametrize(("make", "needle"), [
+    (lambda: MonteCarloStudy(runs=0), "--runs"),
+    (lambda: MonteCarloStudy(runs=-5), "--runs"),
+    (lambda: MonteCarloStudy(spread=1.0), "spread"),
+    (lambda: MonteCarloStudy(spread=-0.1), "spread"),
+    (lambda: MonteCarloStudy(seed=-1), "--seed"),
+    (lambda: DisturbanceStudy(freqs_hz=(0.0,)), "--freq"),
+    (lambda: DisturbanceStudy(amplitude=1.5), "--amplitude"),
+    (lambda: parse_range("10:5:1", "--targets"), "--targets"),
+    (lambda: parse_range("1:x:1", "--alphas"), "--alphas"),
+    (lambda: parse_range("1:10:0", "--alphas"), "STEP > 0"),
+    (lambda: SweepStudy(targets_deg=(100.0,)), "target_deg"),
+    (lambda: CommandSeries.parse("1:10,3:20"), "start at time 0"),
+    (lambda: CommandSeries.parse("0:10,3"), "TIME:TARGET"),
+    (lambda: CommandSeries.parse("0:10,3:10"), "change the target"),
+    (lambda: CommandSeries.parse("0:10,5:20,4:30"), "increasing"),
+])
+def test_bad_study_inputs(make, needle):
+    with pytest.raises(InputError, match=needle):
+        make()
