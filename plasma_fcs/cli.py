@@ -329,6 +329,111 @@ def _describe(summary: dict) -> str:
     return "\n".join(lines)
 
 
+def _add_check(sub) -> None:
+    from .milspec import CATEGORIES, CLASSES
+
+    parser = sub.add_parser(
+        "check", help="evaluate a time history against MIL-F-8785C roll criteria",
+        description="Evaluate any roll time history (a plasma-fcs history, a JSBSim script CSV, "
+                    "your own simulation or flight-test data) with columns time_s, phi_deg, "
+                    "p_deg_s, u (and target_deg for the paper's t63) against MIL-F-8785C. The "
+                    "held command is the first segment of constant non-zero u.")
+    parser.add_argument("--history", required=True, metavar="FILE.csv", help="the time history")
+    parser.add_argument("--class", dest="flight_class", default="I", metavar="CLASS",
+                        help=f"airplane Class, one of {', '.join(CLASSES)} (default I)")
+    parser.add_argument("--category", default="A", metavar="CAT",
+                        help=f"Flight Phase Category, one of {', '.join(CATEGORIES)} (default A)")
+    parser.add_argument("--speed-range", default=None, metavar="RANGE",
+                        help="Class III (L, M, H) or IV (VL, L, M, H) speed range, Categories A, B")
+    parser.add_argument("--json", action="store_true",
+                        help="print a JSON list of {criterion, value, unit, level, limits, "
+                             "reference, reason}")
+    parser.set_defaults(handler=_check)
+
+
+def _check(args: argparse.Namespace) -> int:
+    import pandas as pd
+
+    from .flying_qualities import evaluate
+    from .milspec import check_class
+
+    check_class(args.flight_class, args.category)
+    try:
+        frame = pd.read_csv(args.history)
+    except FileNotFoundError:
+        raise InputError(f"--history: no such file {args.history!r}") from None
+    except (OSError, ValueError, UnicodeDecodeError) as exc:
+        raise InputError(f"--history: cannot read {args.history!r} as CSV ({exc})") from None
+    criteria = evaluate(frame, args.flight_class, args.category, args.speed_range)
+    if args.json:
+        print(json.dumps([c.to_dict() for c in criteria], allow_nan=False))
+        return EXIT_OK
+    print(f"MIL-F-8785C roll criteria, Class {args.flight_class}, Category {args.category}: "
+          f"{args.history}")
+    for c in criteria:
+        value = "n/a" if c.value is None else f"{c.value:.4g} {c.unit}".strip()
+        level = "beyond 3" if c.level is None and not c.reason.startswith("not evaluated") \
+            else ("-" if c.level is None else str(c.level))
+        print(f"  {c.criterion:22s} {value:>12s}  Level {level:8s} {c.reference}")
+        print(f"  {'':22s} {c.reason}")
+    return EXIT_OK
+
+
+def _add_report(sub) -> None:
+    from .milspec import CATEGORIES, CLASSES
+
+    parser = sub.add_parser(
+        "report", help="the main job: the paper's whole study and a MIL-F-8785C report",
+        description="Fly the paper's studies (nominal, Monte Carlo, sweeps, disturbances, command "
+                    "series) in parallel, check its claims R1-R5, evaluate MIL-F-8785C roll "
+                    "criteria, and write OUT/index.html, OUT/report.md, figures and CSV tables.")
+    parser.add_argument("--out", default="report", metavar="DIR",
+                        help="output folder (default ./report; created if missing)")
+    parser.add_argument("--class", dest="flight_class", default="I", metavar="CLASS",
+                        help=f"MIL-F-8785C Class, one of {', '.join(CLASSES)} (default I)")
+    parser.add_argument("--category", default="all", metavar="CAT",
+                        help=f"Flight Phase Category, {', '.join(CATEGORIES)} or all (default)")
+    parser.add_argument("--speed-range", default=None, metavar="RANGE",
+                        help="Class III (L, M, H) or IV (VL, L, M, H) speed range")
+    parser.add_argument("--runs", type=_int, default=100, metavar="N",
+                        help="Monte Carlo runs, and runs per sweep point (default 100)")
+    parser.add_argument("--seed", type=_int, default=0, metavar="K")
+    parser.add_argument("--workers", type=_int, default=None, metavar="N",
+                        help="worker processes (default: all cores)")
+    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
+                        help="run the studies on an existing Dask scheduler")
+    parser.add_argument("--resume", action="store_true",
+                        help="reuse the finished runs in OUT/studies")
+    parser.add_argument("--json", action="store_true",
+                        help="print the R1-R5 and MIL-F-8785C tables as one JSON object")
+    parser.set_defaults(handler=_report)
+
+
+def _report(args: argparse.Namespace) -> int:
+    from .campaign import Execution
+    from .milspec import CATEGORIES
+    from .report import ReportOptions, build_report
+
+    categories = CATEGORIES if args.category == "all" else (args.category,)
+    options = ReportOptions(flight_class=args.flight_class, categories=tuple(categories),
+                            speed_range=args.speed_range, runs=args.runs, seed=args.seed,
+                            execution=Execution(workers=args.workers, scheduler=args.scheduler,
+                                                resume=args.resume,
+                                                progress=False if args.json else None))
+    summary = build_report(args.out, options)
+    if args.json:
+        print(json.dumps(summary, allow_nan=False))
+    else:
+        for row in summary["claims"]:
+            print(f"{row['claim']}: {row['holds']:<10s} {row['measured']}")
+        for row in summary["milspec"]:
+            value = "n/a" if row["value"] is None else f"{row['value']:.4g} {row['unit']}"
+            print(f"Class {row['class']} Cat {row['category']} {row['criterion']:22s} "
+                  f"{value:>12s}  Level {row['level']}")
+        print(f"report written to {args.out}/index.html and {args.out}/report.md")
+    return EXIT_OK
+
+
 def _one_line(exc: BaseException) -> str:
     return " ".join(str(exc).split())
 
@@ -342,6 +447,8 @@ def build_parser() -> argparse.ArgumentParser:
     _add_simulate(sub)
     _add_script(sub)
     _add_studies(sub)
+    _add_check(sub)
+    _add_report(sub)
     return parser
 
 

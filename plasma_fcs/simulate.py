@@ -149,3 +149,19 @@ def simulate_series(series: CommandSeries, case: Case | None = None, *,
 def nominal_authority_rad_s2(alpha_deg: float, airspeed_m_s: float = 15.0) -> float:
     """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model)."""
     return Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001).nominal_authority_rad_s2
+
+
+def simulate_hold(case: Case, command: float, duration_s: float, *,
+                  verbose: bool = False) -> pd.DataFrame:
+    """Hold the plasma ``command`` (-1, 0 or +1) from wings level at rest for ``duration_s``:
+    the open-loop step response that MIL-F-8785C's roll criteria are defined on.
+
+    Returns
+    -------
+    pandas.DataFrame
+        The history (target_deg is 0: there is no target).
+    """
+    rig = rig_for(case, verbose=verbose)
+    rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
+                      case.authority.sine_freq_hz)
+    return history_frame(rig.hold(float(command), case.steps(duration_s)), case.alpha_deg)

@@ -400,20 +400,20 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
     if study.kind == "montecarlo":
         table = result.summary()
         summary = {"kind": study.kind, "runs": study.runs, "spread": study.spread,
-                   "seed": study.seed, "nominal": _records(result.metrics[
+                   "seed": study.seed, "nominal": json_records(result.metrics[
                        result.metrics["label"] == "nominal"].drop(columns=["index", "run"]))[0],
-                   "summary": {r.pop("metric"): r for r in _records(table)}}
+                   "summary": {r.pop("metric"): r for r in json_records(table)}}
         draw = study_plots.plot_montecarlo
     elif study.kind == "sweep":
         table = result.sweep_table()
         summary = {"kind": study.kind, "runs_per_point": study.runs, "spread": study.spread,
                    "seed": study.seed, "level3_t63_s": PAPER_LEVEL3_T63_S,
-                   "points": _records(table)}
+                   "points": json_records(table)}
         draw = study_plots.plot_sweep
     elif study.kind == "disturbance":
         table = result.disturbance_table()
         summary = {"kind": study.kind, "amplitude": study.amplitude, "alpha_deg": study.alpha_deg,
-                   "target_deg": study.target_deg, "frequencies": _records(table)}
+                   "target_deg": study.target_deg, "frequencies": json_records(table)}
         draw = study_plots.plot_disturbance
     else:
         table = result.tracking.merge(result.metrics[["index", "label"]], on="index")
@@ -423,7 +423,7 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
                    "delay_bound_s": PAPER_DELAY_BOUND_S,
                    "max_abs_delay_s": float(reached["delay_s"].abs().max()),
                    "all_within_bound": bool((reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all()),
-                   "commands": _records(table)}
+                   "commands": json_records(table)}
         draw = study_plots.plot_series
     with OutputFiles(targets) as files:
         result.metrics.to_csv(files.temporary("runs.csv"), index=False)
@@ -442,7 +442,7 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
     return summary
 
 
-def _records(frame: pd.DataFrame) -> list[dict]:
+def json_records(frame: pd.DataFrame) -> list[dict]:
     """Rows as JSON-ready dicts: numpy scalars to Python, NaN to None."""
     out = []
     for row in frame.to_dict(orient="records"):

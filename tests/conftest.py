@@ -4,12 +4,11 @@ straight from the aircraft XML so that references are hand-derived, not taken fr
 from __future__ import annotations
 
 import math
-import xml.etree.ElementTree as ET
 
 import numpy as np
 import pytest
 
-from plasma_fcs.resources import aircraft_file
+from plasma_fcs import model_data
 
 # The paper's case, SI (DESIGN.md section 2). These are the physics references.
 RHO_KG_M3 = 1.225
@@ -28,22 +27,12 @@ def _in_tmp_dir(tmp_path, monkeypatch):
 
 def xml_table(function_name: str) -> tuple[np.ndarray, np.ndarray]:
     """Rows (alpha_deg, value) of the 1-D table inside the named aerodynamics function."""
-    root = ET.parse(aircraft_file()).getroot()
-    for function in root.iter("function"):
-        if function.get("name") == function_name:
-            data = function.find("table/tableData").text
-            rows = np.array([[float(x) for x in line.split()] for line in data.strip().splitlines()])
-            return rows[:, 0], rows[:, 1]
-    raise KeyError(function_name)
+    return model_data.table(function_name)
 
 
 def xml_value(function_name: str) -> float:
     """The constant <value> of the named aerodynamics function."""
-    root = ET.parse(aircraft_file()).getroot()
-    for function in root.iter("function"):
-        if function.get("name") == function_name:
-            return float(function.find("value").text)
-    raise KeyError(function_name)
+    return model_data.constant(function_name)
 
 
 def clp_at(alpha_deg: float) -> float:
