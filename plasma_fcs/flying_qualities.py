@@ -107,8 +107,10 @@ def validate_history(frame: pd.DataFrame, source: str = "history") -> pd.DataFra
 
 
 def unwrapped_phi_deg(history: pd.DataFrame) -> np.ndarray:
-    """The bank angle without the Euler angle's jumps at +-180 deg, deg."""
-    return np.degrees(np.unwrap(np.radians(history["phi_deg"].to_numpy())))
+    """The bank angle without the Euler angle's jumps at +-180 deg, deg (exact where none)."""
+    phi = history["phi_deg"].to_numpy()
+    turns = np.concatenate(([0.0], np.cumsum(-np.round(np.diff(phi) / 360.0))))
+    return phi + 360.0 * turns
 
 
 def held_segment(history: pd.DataFrame) -> tuple[int, int] | None:

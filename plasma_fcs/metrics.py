@@ -76,8 +76,8 @@ def first_crossing_time(time_s: np.ndarray, values: np.ndarray, level: float) ->
     if above.size == 0:
         return math.nan
     k = int(above[0])
-    if k == 0:
-        return float(time_s[0])
+    if k == 0 or values[k] == level:  # exactly on a sample: that sample's time, no round-off
+        return float(time_s[k])
     v0, v1 = values[k - 1], values[k]
     return float(time_s[k - 1] + (level - v0) / (v1 - v0) * (time_s[k] - time_s[k - 1]))
 

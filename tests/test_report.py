@@ -1,0 +1,104 @@
+"""plasma-fcs report, the main job, run as a user runs it: defaults, installed package."""
+
+from __future__ import annotations
+
+import json
+import shutil
+import subprocess
+import sys
+import tempfile
+from html.parser import HTMLParser
+
+import matplotlib.image as mpimg
+import pytest
+
+VOID = {"meta", "img", "br", "hr", "link", "input"}
+
+
+@pytest.fixture(scope="module")
+def report(tmp_path_factory):
+    folder = tmp_path_factory.mktemp("report")
+    run = subprocess.run([sys.executable, "-m", "plasma_fcs", "report", "--json"], cwd=folder,
+                         capture_output=True, text=True, timeout=1800)
+    assert run.returncode == 0, run.stderr
+    return folder / "report", json.loads(run.stdout)
+
+
+class _Page(HTMLParser):
+    def __init__(self):
+        super().__init__()
+        self.stack, self.images, self.errors, self.text = [], [], [], []
+
+    def handle_starttag(self, tag, attrs):
+        if tag == "img":
+            self.images.append(dict(attrs)["src"])
+        if tag not in VOID:
+            self.stack.append(tag)
+
+    def handle_endtag(self, tag):
+        if not self.stack or self.stack.pop() != tag:
+            self.errors.append(tag)
+
+    def handle_data(self, data):
+        self.text.append(data)
+
+
+def test_report_writes_html_markdown_figures_and_tables(report):
+    folder, summary = report
+    for name in ("index.html", "report.md", "claims.csv", "milspec.csv", "metrics.csv",
+                 "sweep.csv", "disturbance.csv", "tracking.csv"):
+        assert (folder / name).stat().st_size > 0, name
+    page = _Page()
+    page.feed((folder / "index.html").read_text())
+    assert page.errors == [] and page.stack == []
+    assert len(page.images) == 7
+    markdown = (folder / "report.md").read_text()
+    for src in page.images:
+        assert (folder / src).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
+        assert f"]({src})" in markdown  # the same content in both
+    text = " ".join(page.text)
+    for needle in ("R1", "R5", "tau_R", "paper_t63", "roll_performance", "Assumptions",
+                   "calibration factor"):
+        assert needle in text and needle in markdown
+
+
+def test_report_numbers(report):
+    _, summary = report
+    claims = {row["claim"]: row for row in summary["claims"]}
+    assert list(claims) == ["R1", "R2", "R3", "R4", "R5"]
+    assert claims["R1"]["holds"] == "yes" and claims["R3"]["holds"] == "yes"
+    assert claims["R5"]["holds"] == "yes"
+    table = summary["milspec"]
+    assert len(table) == 12  # four criteria, Categories A, B, C
+    tau = [row for row in table if row["criterion"] == "tau_R"]
+    assert all(row["level"] == "beyond 3" and row["value"] is None for row in tau)
+    assert all("unbounded" in row["reason"] for row in tau)
+
+
+def test_report_renders_in_headless_chromium(report):
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.skip("Chromium is not installed (Debian package chromium)")
+    folder, _ = report
+    shot = folder / "shot.png"
+    with tempfile.TemporaryDirectory() as profile:
+        subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
+                        "--no-first-run", "--disable-background-networking",
+                        "--disable-component-update", "--disable-sync",
+                        f"--user-data-dir={profile}", "--window-size=1280,4000",
+                        f"--screenshot={shot}", (folder / "index.html").as_uri()],
+                       capture_output=True, timeout=120, check=True)
+    pixels = mpimg.imread(shot)[..., :3]
+    assert pixels.std() > 0.05  # text, tables and figures, not a blank page
+    dark = (pixels.mean(axis=2) < 0.5).mean()
+    assert 0.005 < dark < 0.6
+
+
+def test_report_rejects_bad_options(tmp_path):
+    for args, needle in ((["--class", "V"], "--class"), (["--category", "Z"], "--category"),
+                         (["--runs", "0"], "--runs"), (["--class", "IV"], "--speed-range")):
+        run = subprocess.run([sys.executable, "-m", "plasma_fcs", "report", "--out", "r", *args],
+                             cwd=tmp_path, capture_output=True, text=True, timeout=120)
+        assert run.returncode == 2 and needle in run.stderr
+        assert len(run.stderr.strip().splitlines()) == 1
+        assert list(tmp_path.iterdir()) == []
