@@ -25,6 +25,18 @@ AIRSPEED_RANGE_M_S = (5.0, 40.0)
 DT_RANGE_S = (0.0, 0.05)
 #: Duration: 0 < T <= 3600 s.
 DURATION_RANGE_S = (0.0, 3600.0)
+DYNAMICS = ("paper", "physical")
+ROLL_AXES = ("wind", "body")
+#: Plasma on/off lag: 0 (instantaneous, the paper) to 1 s.
+LAG_RANGE_S = (0.0, 1.0)
+#: Default plasma lag of the physical dynamics, in convective times c / U. ASSUMPTION: the paper
+#: gives none. A DBD actuator's body force follows its voltage within a few AC cycles (4.7 kHz:
+#: well under a millisecond); what lags is the flow, the separated shear layer reattaching or
+#: separating again, which takes the order of a few convective times c / U (0.02 s at 15 m/s).
+LAG_CONVECTIVE_TIMES = 2.0
+#: Hold band of the "hold" law: (0, 5] deg; default 0.05 deg.
+HOLD_BAND_RANGE_DEG = (0.0, 5.0)
+CHORD_M = 0.3
 
 
 @dataclass(frozen=True)
@@ -48,6 +60,15 @@ class Case:
         Control law, one of `LAW_NAMES`.
     authority : Authority
         True plasma authority of the run (the law assumes the nominal one).
+    dynamics : {"paper", "physical"}
+        The paper's dynamics (no roll damping) or strip theory with roll damping.
+    roll_axis : {"wind", "body"}
+        Roll about the freestream (alpha constant, the paper) or the body axis (alpha into beta).
+    plasma_lag_s : float or None
+        First-order plasma lag, s, in [0, 1]; None: 0 for the paper dynamics, 2 c / U (0.04 s at
+        15 m/s) for the physical ones.
+    hold_band_deg : float
+        Half-width of the hold law's band, deg, in (0, 5].
 
     Examples
     --------
@@ -62,6 +83,10 @@ class Case:
     duration_s: float | None = None
     law: str = "paper"
     authority: Authority = Authority()
+    dynamics: str = "paper"
+    roll_axis: str = "wind"
+    plasma_lag_s: float | None = None
+    hold_band_deg: float = 0.05
 
     def __post_init__(self) -> None:
         check_range("alpha_deg", self.alpha_deg, *ALPHA_RANGE_DEG)
@@ -76,6 +101,22 @@ class Case:
             raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         if not isinstance(self.authority, Authority):
             raise InputError("authority must be an Authority")
+        if self.dynamics not in DYNAMICS:
+            raise InputError(f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}")
+        if self.roll_axis not in ROLL_AXES:
+            raise InputError(f"roll_axis must be one of {', '.join(ROLL_AXES)}, "
+                             f"got {self.roll_axis!r}")
+        if self.plasma_lag_s is not None:
+            check_range("plasma_lag_s", self.plasma_lag_s, *LAG_RANGE_S)
+        check_range("hold_band_deg", self.hold_band_deg, *HOLD_BAND_RANGE_DEG, low_open=True)
+
+    @property
+    def lag_s(self) -> float:
+        """The plasma lag in force, s (the default of the dynamics when none is given)."""
+        if self.plasma_lag_s is not None:
+            return float(self.plasma_lag_s)
+        return LAG_CONVECTIVE_TIMES * CHORD_M / self.airspeed_m_s if self.dynamics == "physical" \
+            else 0.0
 
     @property
     def target_rad(self) -> float:

@@ -7,13 +7,14 @@ step as ``law(phi_rad, p_rad_s, target_rad) -> u`` with u in {-1, 0, +1}: +1 the
 
 from __future__ import annotations
 
+import math
 from collections.abc import Callable
 
 from .errors import check_range
 
 Law = Callable[[float, float, float], float]
 
-LAW_NAMES = ("paper",)
+LAW_NAMES = ("paper", "damped", "hold")
 
 
 def paper_switching_function(error_rad: float, p_rad_s: float, authority_rad_s2: float) -> float:
@@ -77,5 +78,99 @@ def paper_law(authority_rad_s2: float) -> Law:
         if p_rad_s > 0.0:
             return -1.0
         return 0.0
+
+    return law
+
+
+def damped_switching_function(error_rad: float, p_rad_s: float, authority_rad_s2: float,
+                              tau_s: float) -> float:
+    """Switching function of the time-optimal law for phi'' = -phi'/tau + a u, |u| <= 1, rad.
+
+    sigma = e + tau p - a tau^2 sgn(p) ln(1 + |p| / (a tau)): the final arcs into the target at
+    rest (u = -1 arriving with p > 0, u = +1 with p < 0) are sigma = 0; as tau -> inf it becomes
+    the paper's e + p |p| / (2a).
+
+    Examples
+    --------
+    >>> round(damped_switching_function(0.0, 0.0, 0.3, 0.2), 12)
+    0.0
+    """
+    a, tau = authority_rad_s2, tau_s
+    sign = 1.0 if p_rad_s > 0 else -1.0 if p_rad_s < 0 else 0.0
+    return error_rad + tau * p_rad_s - a * tau * tau * sign * math.log1p(abs(p_rad_s) / (a * tau))
+
+
+def damped_law(authority_rad_s2: float, tau_s: float) -> Law:
+    """Time-optimal bang-bang law for the damped roll phi'' = -phi'/tau + a u.
+
+    u = -sgn(sigma), and u = -sgn(p) on sigma = 0 (0 at the target at rest); see
+    `damped_switching_function`.
+
+    Parameters
+    ----------
+    authority_rad_s2 : float
+        Nominal plasma roll acceleration a = M / I_x, rad/s^2 (> 0).
+    tau_s : float
+        Roll-mode time constant I_x / (-L_p), s (> 0; infinity gives the paper's law).
+
+    Examples
+    --------
+    >>> law = damped_law(0.31, 0.2)
+    >>> law(0.0, 0.0, 0.1745), law(0.1745, 0.05, 0.1745)
+    (1.0, -1.0)
+    """
+    check_range("authority_rad_s2", authority_rad_s2, 0.0, math.inf, low_open=True, high_open=True)
+    if tau_s == math.inf:
+        return paper_law(authority_rad_s2)
+    check_range("tau_s", tau_s, 0.0, math.inf, low_open=True, high_open=True)
+    a, tau = authority_rad_s2, tau_s
+    scale, inverse = a * tau * tau, 1.0 / (a * tau)
+    log1p = math.log1p
+
+    def law(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
+        if p_rad_s > 0.0:
+            s = phi_rad - target_rad + tau * p_rad_s - scale * log1p(p_rad_s * inverse)
+        elif p_rad_s < 0.0:
+            s = phi_rad - target_rad + tau * p_rad_s + scale * log1p(-p_rad_s * inverse)
+        else:
+            s = phi_rad - target_rad
+        if s < 0.0:
+            return 1.0
+        if s > 0.0:
+            return -1.0
+        if p_rad_s < 0.0:
+            return 1.0
+        if p_rad_s > 0.0:
+            return -1.0
+        return 0.0
+
+    return law
+
+
+def hold_law(authority_rad_s2: float, band_rad: float) -> Law:
+    """The paper's law with a hold band: both banks off while |phi - phi_T| <= band.
+
+    Inside the band the actuators rest instead of chattering; outside it the paper's law acts.
+
+    Parameters
+    ----------
+    authority_rad_s2 : float
+        Nominal plasma roll acceleration a = M / I_x, rad/s^2.
+    band_rad : float
+        Half-width of the hold band, rad (> 0).
+
+    Examples
+    --------
+    >>> law = hold_law(0.31, 0.001)
+    >>> law(0.1745, 0.0, 0.1745), law(0.0, 0.0, 0.1745)
+    (0.0, 1.0)
+    """
+    check_range("band_rad", band_rad, 0.0, math.pi, low_open=True)
+    paper = paper_law(authority_rad_s2)
+
+    def law(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
+        if -band_rad <= phi_rad - target_rad <= band_rad:
+            return 0.0
+        return paper(phi_rad, p_rad_s, target_rad)
 
     return law

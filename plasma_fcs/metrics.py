@@ -141,6 +141,38 @@ def minimum_time_s(change_rad: float, authority_rad_s2: float) -> float:
     return 2.0 * math.sqrt(abs(change_rad) / authority_rad_s2)
 
 
+def minimum_time_damped_s(change_rad: float, authority_rad_s2: float, tau_s: float) -> float:
+    """Rest-to-rest minimum time of the damped roll phi'' = -phi'/tau + a u, |u| <= 1, s.
+
+    One switch: full command for t1, then full opposite command for t2 until the rate is zero.
+    Integrating both arcs in closed form gives t2 = tau ln(2 - exp(-t1/tau)) and the distance
+    |dphi| = a tau (t1 - t2); t1 is found by bisection (the distance grows with t1). Without
+    damping (tau infinite) or with a divergent roll mode (tau <= 0) it returns the double
+    integrator's T* = 2 sqrt(|dphi| / a).
+
+    Examples
+    --------
+    >>> round(minimum_time_damped_s(0.1, 0.1, 1e9), 6)    # tau -> inf: 2 sqrt(dphi / a)
+    2.0
+    """
+    distance, a, tau = abs(change_rad), authority_rad_s2, tau_s
+    if not math.isfinite(tau) or tau <= 0:
+        return minimum_time_s(change_rad, a)
+
+    def second(t1: float) -> float:
+        return tau * math.log(2.0 - math.exp(-t1 / tau))
+
+    low, high = 0.0, distance / (a * tau) + 10 * tau  # at high the distance exceeds |dphi|
+    for _ in range(200):
+        mid = 0.5 * (low + high)
+        if a * tau * (mid - second(mid)) < distance:
+            low = mid
+        else:
+            high = mid
+    t1 = 0.5 * (low + high)
+    return t1 + second(t1)
+
+
 def minimum_time_trajectory_rad(time_s: np.ndarray, change_rad: float,
                                 authority_rad_s2: float) -> np.ndarray:
     """The analytic rest-to-rest minimum-time bank angle phi*(t) of the double integrator, rad.

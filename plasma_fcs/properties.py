@@ -32,8 +32,14 @@ SINE_AMPLITUDE = Property("plasma/sine-amplitude", "-", "relative amplitude of t
 SINE_FREQ = Property("plasma/sine-freq-hz", "Hz", "frequency of the sinusoidal variation")
 
 # Rig (Systems/roll_rig.xml) and model constants.
-RIG_ALPHA = Property("rig/alpha-deg", "deg", "angle of attack the wing tables are indexed by")
-CLP = Property("aero/coefficient/Clp-plasma", "-", "plasma roll-moment coefficient, left bank on")
+RIG_ALPHA = Property("rig/alpha-deg", "deg", "the case's angle of attack")
+RIG_ALPHA_EFFECTIVE = Property("rig/alpha-effective-deg", "deg",
+                               "angle of attack the wing tables are indexed by")
+DYNAMICS = Property("rig/dynamics", "-", "0: the paper's dynamics, 1: physical (strip theory)")
+ROLL_AXIS = Property("rig/roll-axis", "-", "0: roll about the wind axis, 1: about the body axis")
+PLASMA_LAG = Property("plasma/lag-s", "s", "first-order lag of the plasma state (0: none)")
+CLP = Property("aero/coefficient/Clp-nominal", "-",
+               "plasma roll-moment coefficient at the case's alpha, left bank on")
 STRIP_K = Property("aero/plasma/strip-theory-k", "-", "strip-theory factor k in C_lp = k dC_z")
 CALIBRATION = Property("aero/plasma/calibration-factor", "-", "C_lp calibration over strip theory")
 QBAR = Property("aero/qbar-psf", "lbf/ft^2", "dynamic pressure")
@@ -49,10 +55,14 @@ LAW_AUTHORITY = Property("law/authority-rad_sec2", "rad/s^2",
 
 # Initial conditions (the rest comes from aircraft/plasma_wing/rig_wings_level.xml).
 IC_VT = Property("ic/vt-fps", "ft/s", "initial true airspeed")
+IC_ALPHA = Property("ic/alpha-deg", "deg", "initial JSBSim angle of attack (body-axis roll)")
+IC_THETA = Property("ic/theta-deg", "deg", "initial pitch angle (body-axis roll: = alpha)")
+IC_P = Property("ic/p-rad_sec", "rad/s", "initial roll rate (roll-damping probe)")
 
 #: The initial-condition file of every run.
 IC_FILE = "rig_wings_level"
 
 ALL = (PHI, P, ROLL_MOMENT, SIM_TIME, PLASMA_CMD, PLASMA_STATE, AUTHORITY_SCALE, SINE_AMPLITUDE,
-       SINE_FREQ, RIG_ALPHA, CLP, STRIP_K, CALIBRATION, QBAR, WING_AREA, WING_SPAN, IXX,
-       LAW_ENABLED, LAW_TARGET, LAW_AUTHORITY, IC_VT)
+       SINE_FREQ, RIG_ALPHA, RIG_ALPHA_EFFECTIVE, DYNAMICS, ROLL_AXIS, PLASMA_LAG, CLP, STRIP_K,
+       CALIBRATION, QBAR, WING_AREA, WING_SPAN, IXX, LAW_ENABLED, LAW_TARGET, LAW_AUTHORITY,
+       IC_VT, IC_ALPHA, IC_THETA, IC_P)

@@ -92,6 +92,12 @@ class Rig:
         Freestream speed, m/s.
     dt_s : float
         JSBSim integration step, s.
+    dynamics : {"paper", "physical"}
+        The paper's (no roll damping) or strip theory with roll damping.
+    roll_axis : {"wind", "body"}
+        Roll about the freestream (alpha constant) or about the body x-axis (alpha into beta).
+    plasma_lag_s : float
+        First-order lag of the plasma state, s (0: instantaneous).
     root : Path, optional
         JSBSim root folder holding ``aircraft/``; default: the packaged one.
     verbose : bool
@@ -104,8 +110,10 @@ class Rig:
     """
 
     def __init__(self, *, alpha_deg: float, airspeed_m_s: float, dt_s: float,
+                 dynamics: str = "paper", roll_axis: str = "wind", plasma_lag_s: float = 0.0,
                  root: Path | None = None, verbose: bool = False) -> None:
         self._logger = _CapturingLogger(verbose)
+        self._damping: float | None = None
         jsbsim.set_logger(self._logger)
         if not verbose:
             jsbsim.FGJSBBase().debug_lvl = 0  # no banner, no loading chatter
@@ -136,6 +144,12 @@ class Rig:
         self._fdm.set_dt(dt_s)
         self._set(props.RIG_ALPHA, alpha_deg)
         self._set(props.IC_VT, mps_to_fps(airspeed_m_s))
+        self._set(props.DYNAMICS, {"paper": 0.0, "physical": 1.0}[dynamics])
+        self._set(props.ROLL_AXIS, {"wind": 0.0, "body": 1.0}[roll_axis])
+        if roll_axis == "body":  # pitched up by alpha in a level freestream, rolling about body x
+            self._set(props.IC_ALPHA, alpha_deg)
+            self._set(props.IC_THETA, alpha_deg)
+        self._set(props.PLASMA_LAG, plasma_lag_s)
         self._set(props.LAW_ENABLED, 0.0)  # the Python law drives
         self.set_authority()
         self.start(0.0)
@@ -193,6 +207,31 @@ class Rig:
         """Wing span, m."""
         return self._get(props.WING_SPAN) * M_PER_FT
 
+    def roll_damping_Nm_s(self, probe_rad_s: float = 1e-3) -> float:
+        """Small-p roll damping L_p = dL/dp of the model, N m s/rad, plasma off.
+
+        Measured, not assumed: the rig is started with a small roll rate and the aerodynamic
+        roll moment JSBSim computes at that state is divided by it (0 for the paper dynamics).
+        """
+        if probe_rad_s == 1e-3 and self._damping is not None:
+            return self._damping
+        self._set(props.IC_P, probe_rad_s)
+        try:
+            self.start(0.0)
+            moment = self._get(props.ROLL_MOMENT) * NM_PER_LBFFT
+        finally:
+            self._set(props.IC_P, 0.0)
+            self.start(0.0)
+        if probe_rad_s == 1e-3:
+            self._damping = moment / probe_rad_s
+        return moment / probe_rad_s
+
+    def roll_time_constant_s(self) -> float:
+        """Roll-mode time constant I_x / (-L_p), s: infinite without roll damping, negative when
+        the roll mode diverges (a stalled wing autorotates: its lift slope is negative)."""
+        damping = self.roll_damping_Nm_s()
+        return self.ixx_kg_m2 / -damping if damping != 0 else float("inf")
+
     def reconstruction_constants(self) -> dict[str, float]:
         """The strip-theory factor and calibration factor written in the aircraft XML."""
         return {"strip_theory_k": self._get(props.STRIP_K),
@@ -210,6 +249,9 @@ class Rig:
         """Reset to wings level at rest (t = 0) with ``command`` already applied."""
         self._set(props.PLASMA_CMD, command)
         try:
+            # run_ic does not rewind the clock after a run: without this a reused rig would start
+            # its sinusoidal authority, plasma lag and XML-law sampling at the old time.
+            self._fdm.set_sim_time(0.0)
             ok = self._fdm.run_ic()
         except jsbsim.BaseError as exc:
             raise JSBSimError(f"JSBSim failed to initialise: {exc}") from None

@@ -54,8 +54,10 @@ class RunSpec:
 
 
 @lru_cache(maxsize=16)
-def _rig(alpha_deg: float, airspeed_m_s: float, dt_s: float):
-    return rig_for(Case(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s))
+def _rig(alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str, roll_axis: str,
+         lag_s: float):
+    return rig_for(Case(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s,
+                        dynamics=dynamics, roll_axis=roll_axis, plasma_lag_s=lag_s))
 
 
 def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
@@ -65,13 +67,16 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
     few per cent (benchmarks/scaling.py).
     """
     case = spec.case
-    rig = _rig(case.alpha_deg, case.airspeed_m_s, case.dt_s)
+    rig = _rig(case.alpha_deg, case.airspeed_m_s, case.dt_s, case.dynamics, case.roll_axis,
+               case.lag_s)
     trace = fly_trace(rig, case, spec.series)
     columns = {"time_s": trace.time_s, "phi_deg": trace.phi_rad * DEG_PER_RAD,
                "p_deg_s": trace.p_rad_s * DEG_PER_RAD, "target_deg": trace.target_rad * DEG_PER_RAD,
                "u": trace.u, "roll_moment_Nm": trace.roll_moment_Nm}
     row = {"index": spec.index, "label": spec.label, "run": spec.run, "alpha_deg": case.alpha_deg,
-           "target_deg": float(columns["target_deg"][0]), "authority_scale": case.authority.scale,
+           "target_deg": float(columns["target_deg"][0]), "law": case.law,
+           "dynamics": case.dynamics, "plasma_lag_s": case.lag_s,
+           "authority_scale": case.authority.scale,
            "sine_amplitude": case.authority.sine_amplitude,
            "sine_freq_hz": case.authority.sine_freq_hz}
     if spec.series is None:

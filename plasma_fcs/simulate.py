@@ -2,6 +2,7 @@
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 
 import numpy as np
@@ -9,8 +10,8 @@ import pandas as pd
 
 from .case import Case
 from .history import Trace, history_frame
-from .law import paper_law
-from .metrics import StepMetrics, minimum_time_s, step_metrics
+from .law import damped_law, hold_law, paper_law
+from .metrics import StepMetrics, minimum_time_damped_s, minimum_time_s, step_metrics
 from .rig import Rig, sim_time_grid
 from .series import CommandSeries, series_duration_s, tracking
 
@@ -68,11 +69,24 @@ class SeriesResult:
     authority_rad_s2: float
 
 
-def default_duration_s(case: Case, authority_rad_s2: float) -> float:
-    """The case's duration, or 2 T* + 1 s (long enough to settle) when it has none."""
+def default_duration_s(case: Case, authority_rad_s2: float, tau_s: float = math.inf) -> float:
+    """The case's duration, or 2 T_min + 1 s (long enough to settle) when it has none; T_min is
+    the minimum time of the nominal model (damped when ``tau_s`` is finite)."""
     if case.duration_s is not None:
         return case.duration_s
-    return 2.0 * minimum_time_s(case.target_rad, authority_rad_s2) + SETTLE_MARGIN_S
+    return 2.0 * minimum_time_damped_s(case.target_rad, authority_rad_s2, tau_s) + SETTLE_MARGIN_S
+
+
+def law_for(case: Case, rig: Rig):
+    """The case's law, with the nominal model numbers it needs, read from the rig."""
+    authority = rig.nominal_authority_rad_s2
+    if case.law == "damped":
+        tau = rig.roll_time_constant_s()
+        # a divergent roll mode (stalled wing) has no damped-law form: the paper's law applies
+        return damped_law(authority, tau if tau > 0 else math.inf)
+    if case.law == "hold":
+        return hold_law(authority, math.radians(case.hold_band_deg))
+    return paper_law(authority)
 
 
 def fly_case(rig: Rig, case: Case, series: CommandSeries | None = None) -> pd.DataFrame:
@@ -91,22 +105,25 @@ def fly_case(rig: Rig, case: Case, series: CommandSeries | None = None) -> pd.Da
 def fly_trace(rig: Rig, case: Case, series: CommandSeries | None = None) -> Trace:
     """As `fly_case`, returning the rig's raw `Trace` (SI arrays)."""
     authority = rig.nominal_authority_rad_s2
+    law = law_for(case, rig)
     rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
                       case.authority.sine_freq_hz)
     if series is None:
-        n_rows = case.steps(default_duration_s(case, authority)) + 1
+        tau = rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
+        n_rows = case.steps(default_duration_s(case, authority, tau)) + 1
         targets = np.full(n_rows, case.target_rad)
     else:
         duration = case.duration_s if case.duration_s is not None else series_duration_s(
             series, authority)
         n_rows = case.steps(duration) + 1
         targets = series.targets_rad_at(sim_time_grid(n_rows, case.dt_s))
-    return rig.fly(paper_law(authority), targets)
+    return rig.fly(law, targets)
 
 
 def rig_for(case: Case, *, verbose: bool = False) -> Rig:
     """A fresh rig for the case's angle of attack, airspeed and step."""
     return Rig(alpha_deg=case.alpha_deg, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s,
+               dynamics=case.dynamics, roll_axis=case.roll_axis, plasma_lag_s=case.lag_s,
                verbose=verbose)
 
 

@@ -112,3 +112,17 @@ def test_a_reused_rig_repeats_a_fresh_one_exactly():
     fresh = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001).fly(law, targets)
     np.testing.assert_array_equal(first.phi_rad, fresh.phi_rad)
     np.testing.assert_array_equal(first.u, fresh.u)
+
+
+@pytest.mark.parametrize("dynamics", ["paper", "physical"])
+def test_a_reused_rig_restarts_its_clock_lag_and_disturbance(dynamics):
+    """Time-dependent parts (sinusoidal authority, plasma lag) restart at t = 0 on reuse."""
+    from plasma_fcs.authority import Authority
+    from plasma_fcs.simulate import fly_case, rig_for
+    case = Case(dynamics=dynamics, plasma_lag_s=0.04, authority=Authority(1.0, 0.2, 3.3))
+    reused = rig_for(case)
+    first = fly_case(reused, case)
+    second = fly_case(reused, case)
+    fresh = fly_case(rig_for(case), case)
+    np.testing.assert_array_equal(first["phi_deg"], second["phi_deg"])
+    np.testing.assert_array_equal(first["phi_deg"], fresh["phi_deg"])

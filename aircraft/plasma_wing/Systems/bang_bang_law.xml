@@ -10,7 +10,7 @@
   (s = 0 with p = 0 is the target at rest, which the paper leaves open: both banks off.)
 
   a = M / I_x is the NOMINAL roll acceleration of the plasma moment at the case's angle of attack,
-  from the model's own table: law/authority-rad_sec2 = C_lp(alpha) qbar S b / I_x (lbf ft per
+  from the model's own table at the case's alpha: law/authority-rad_sec2 = C_lp(alpha) qbar S b / I_x (lbf ft per
   slug ft^2 is rad/s^2). The law never sees plasma/authority: it does not know the true moment.
   The Python path reads law/authority-rad_sec2 too, so both laws use the same number, bit for bit.
 
@@ -43,7 +43,7 @@
       <function>
         <quotient>
           <product>
-            <property>aero/coefficient/Clp-plasma</property>
+            <property>aero/coefficient/Clp-nominal</property>
             <property>aero/qbar-psf</property>
             <property>metrics/Sw-sqft</property>
             <property>metrics/bw-ft</property>

@@ -11,6 +11,9 @@
   computed in it is integrated by JSBSim over the next step, [t, t + dt]. The sine is evaluated at
   t + dt/2, the midpoint of that step (the best constant over it); at 30 Hz and 1 ms steps,
   evaluating it at t would shift its phase by 5 deg.
+  Lag: with plasma/lag-s > 0 the state follows the command through a first-order lag of that time
+  constant (physical dynamics; default there 2 c / U = 0.04 s, see plasma_fcs.case); 0, the
+  default, switches instantly as the paper assumes.
   The law always uses the nominal authority: the point of the variation is that the law does not
   know the true moment.
 -->
@@ -20,6 +23,7 @@
   <property value="1"> plasma/authority-scale </property>
   <property value="0"> plasma/sine-amplitude </property>
   <property value="0"> plasma/sine-freq-hz </property>
+  <property value="0"> plasma/lag-s </property>
 
   <channel name="plasma">
     <fcs_function name="plasma/authority">
@@ -56,10 +60,44 @@
       </test>
     </switch>
 
-    <pure_gain name="fcs/plasma-state">
-      <input>plasma/command</input>
-      <gain>1</gain>
-    </pure_gain>
+    <!-- The lag, discretised exactly for a command held over each step:
+           x(t + dt) = x + (command - x) (1 - exp(-dt / lag)),
+         restarting from 0 (banks off) at t = 0. Written out rather than as a JSBSim lag_filter
+         because run_ic does not reset a filter's past states: a reused rig would start from the
+         end of its previous run. The function reads its own previous output. -->
+    <fcs_function name="plasma/state-lagged">
+      <function>
+        <ifthen>
+          <eq><property>simulation/sim-time-sec</property><value>0</value></eq>
+          <value>0</value>
+          <sum>
+            <property>plasma/state-lagged</property>
+            <product>
+              <difference>
+                <property>plasma/command</property>
+                <property>plasma/state-lagged</property>
+              </difference>
+              <difference>
+                <value>1</value>
+                <exp>
+                  <quotient>
+                    <product><value>-1</value><property>simulation/dt</property></product>
+                    <max><property>plasma/lag-s</property><value>1e-9</value></max>
+                  </quotient>
+                </exp>
+              </difference>
+            </product>
+          </sum>
+        </ifthen>
+      </function>
+    </fcs_function>
+
+    <switch name="fcs/plasma-state">
+      <default value="plasma/command"/>
+      <test value="plasma/state-lagged">
+        plasma/lag-s GT 0
+      </test>
+    </switch>
   </channel>
 
 </system>
