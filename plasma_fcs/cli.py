@@ -8,6 +8,7 @@ from __future__ import annotations
 
 import argparse
 import json
+import math
 import sys
 from collections.abc import Sequence
 
@@ -51,6 +52,7 @@ def _add_simulate(sub) -> None:
                         help="run length, s (default 2 T* + 1 s, long enough to settle)")
     parser.add_argument("--dt", type=_float, default=0.001, metavar="S",
                         help=f"JSBSim step, s, in (0, {DT_RANGE_S[1]:g}] (default 0.001)")
+    _add_dynamics_flags(parser)
     parser.add_argument("--authority-scale", type=_float, default=1.0, metavar="X",
                         help="true plasma moment = X times nominal, X in (0, 10] (the law still "
                              "assumes nominal; default 1)")
@@ -63,6 +65,26 @@ def _add_simulate(sub) -> None:
     parser.add_argument("--json", action="store_true", help="print the metrics as one JSON object")
     parser.add_argument("--verbose", action="store_true", help="show JSBSim's own console output")
     parser.set_defaults(handler=_simulate)
+
+
+def _add_dynamics_flags(parser) -> None:
+    from .case import DYNAMICS, ROLL_AXES
+    from .law import LAW_NAMES
+
+    parser.add_argument("--dynamics", default="paper", choices=DYNAMICS,
+                        help="paper: phi'' = +-M/I_x, no roll damping (default); physical: strip "
+                             "theory with roll damping and plasma lag")
+    parser.add_argument("--roll-axis", default="wind", choices=ROLL_AXES,
+                        help="roll about the freestream, alpha constant (default), or about the "
+                             "body x-axis, alpha trading into sideslip")
+    parser.add_argument("--plasma-lag", type=_float, default=None, metavar="S",
+                        help="first-order plasma on/off lag, s, in [0, 1] (default 0 for paper "
+                             "dynamics, 2c/U = 0.04 s for physical)")
+    parser.add_argument("--law", default="paper", choices=LAW_NAMES,
+                        help="paper: the paper's bang-bang law (default); damped: time-optimal for "
+                             "the damped roll; hold: the paper's law with a hold band")
+    parser.add_argument("--hold-band", type=_float, default=0.05, metavar="DEG",
+                        help="half-width of the hold law's band, deg, in (0, 5] (default 0.05)")
 
 
 def _check_png(name: str, path: str | None) -> None:
@@ -89,10 +111,13 @@ def _simulate(args: argparse.Namespace) -> int:
         print(json.dumps(metrics, allow_nan=False))
     else:
         print(f"roll 0 -> {case.target_deg:g} deg at alpha = {case.alpha_deg:g} deg, "
-              f"{case.airspeed_m_s:g} m/s, dt = {case.dt_s:g} s")
+              f"{case.airspeed_m_s:g} m/s, dt = {case.dt_s:g} s, {case.dynamics} dynamics, "
+              f"{case.roll_axis}-axis roll, plasma lag {case.lag_s:g} s, {case.law} law")
         print(f"  nominal plasma moment M = {result.nominal_moment_Nm:.4f} N m, "
               f"a = M/I_x = {result.authority_rad_s2:.4f} rad/s^2, "
-              f"minimum time T* = {result.minimum_time_s:.4f} s")
+              f"minimum time of the nominal model {result.minimum_time_s:.4f} s"
+              + ("" if math.isinf(result.roll_time_constant_s) else
+                 f", roll-mode time constant {result.roll_time_constant_s:.4f} s"))
         for key, value in metrics.items():
             shown = "n/a" if value is None else (f"{value:.4f}" if isinstance(value, float) else value)
             print(f"  {key:18s} {shown}")
@@ -100,7 +125,8 @@ def _simulate(args: argparse.Namespace) -> int:
 
 
 _FLAG_OF_FIELD = {"alpha_deg": "--alpha", "target_deg": "--target", "dt_s": "--dt",
-                  "duration_s": "--duration"}
+                  "duration_s": "--duration", "plasma_lag_s": "--plasma-lag",
+                  "hold_band_deg": "--hold-band"}
 
 
 def _authority_from_flags(args: argparse.Namespace):
@@ -126,7 +152,9 @@ def _case_from_flags(case_type, args: argparse.Namespace):
     authority = _authority_from_flags(args)
     try:
         return case_type(alpha_deg=args.alpha, target_deg=args.target, dt_s=args.dt,
-                         duration_s=args.duration, authority=authority)
+                         duration_s=args.duration, authority=authority, dynamics=args.dynamics,
+                         roll_axis=args.roll_axis, plasma_lag_s=args.plasma_lag, law=args.law,
+                         hold_band_deg=args.hold_band)
     except InputError as exc:
         message = str(exc)
         for field, flag in _FLAG_OF_FIELD.items():

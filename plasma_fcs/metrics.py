@@ -252,3 +252,23 @@ def response_change(nominal: pd.DataFrame, perturbed: pd.DataFrame) -> ResponseC
         arrival_change_s=step_metrics(perturbed).arrival_time_s
         - step_metrics(nominal).arrival_time_s,
     )
+
+
+#: After arrival, the actuator activity and residual error are measured from this long after it.
+AFTER_ARRIVAL_DELAY_S = 0.5
+
+
+def after_arrival(time: np.ndarray, phi_deg: np.ndarray, target_deg: float, u: np.ndarray,
+                  arrival_time_s: float) -> tuple[float, float]:
+    """(switches per second, max |phi - phi_T| in deg) from 0.5 s after arrival to the end.
+
+    NaN for both when the roll never arrives or the record ends before that window opens.
+    """
+    if math.isnan(arrival_time_s):
+        return math.nan, math.nan
+    window = time >= arrival_time_s + AFTER_ARRIVAL_DELAY_S
+    if window.sum() < 2:
+        return math.nan, math.nan
+    span = float(time[window][-1] - time[window][0])
+    switches = int(np.count_nonzero(np.diff(u[window])))
+    return switches / span, float(np.max(np.abs(phi_deg[window] - target_deg)))

@@ -232,6 +232,24 @@ class Rig:
         damping = self.roll_damping_Nm_s()
         return self.ixx_kg_m2 / -damping if damping != 0 else float("inf")
 
+    def linearised_roll_time_constant_s(self) -> float:
+        """Roll-mode time constant from JSBSim's own linearisation at wings level, s.
+
+        -1 / A[P, P] of FGLinearization's state-space model (inf when A[P, P] = 0, the paper
+        dynamics). The model carries a null engine because the linearisation needs engine 0.
+        """
+        self.start(0.0)
+        try:
+            linear = jsbsim.FGLinearization(self._fdm)
+            system = linear.system_matrix
+            index = list(linear.x_names).index("P")
+        except jsbsim.BaseError as exc:
+            raise JSBSimError(f"JSBSim's linearisation failed: {exc}") from None
+        finally:
+            self.start(0.0)
+        rate = float(system[index, index])
+        return -1.0 / rate if rate != 0.0 else float("inf")
+
     def reconstruction_constants(self) -> dict[str, float]:
         """The strip-theory factor and calibration factor written in the aircraft XML."""
         return {"strip_theory_k": self._get(props.STRIP_K),
@@ -262,6 +280,27 @@ class Rig:
     def hold(self, command: float, n_steps: int) -> Trace:
         """Fly ``n_steps`` with a constant command from rest (open loop)."""
         return self.fly(lambda phi, p, target: command, np.zeros(n_steps + 1))
+
+    def continue_hold(self, command: float, n_steps: int) -> Trace:
+        """Go on ``n_steps`` more with a constant command from where the rig is (no restart).
+
+        Returns only the new rows (times from the current simulation time)."""
+        set_command = self._nodes[props.PLASMA_CMD].set_double_value
+        phi, p = [], []
+        for _ in range(n_steps):
+            set_command(command)
+            self._fdm.run()
+            phi.append(self._get(props.PHI))
+            p.append(self._get(props.P))
+        self._raise_logged_errors("running")
+        start = self._get(props.SIM_TIME) - n_steps * self.dt_s
+        return Trace(time_s=start + self.dt_s * np.arange(1, n_steps + 1), phi_rad=np.array(phi),
+                     p_rad_s=np.array(p), target_rad=np.zeros(n_steps),
+                     u=np.full(n_steps, float(command)), roll_moment_Nm=np.full(n_steps, np.nan))
+
+    def effective_alpha_deg(self) -> float:
+        """The angle of attack the wing tables see now, deg (changes in body-axis roll)."""
+        return self._get(props.RIG_ALPHA_EFFECTIVE)
 
     def fly(self, law: Law, targets_rad: Sequence[float]) -> Trace:
         """Fly the law from rest, one law evaluation per JSBSim step.

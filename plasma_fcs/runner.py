@@ -14,7 +14,7 @@ import numpy as np
 import pandas as pd
 
 from .case import Case
-from .metrics import StepMetrics, step_metrics_arrays
+from .metrics import StepMetrics, after_arrival, step_metrics_arrays
 from .series import CommandSeries, tracking
 from .simulate import fly_trace, rig_for
 from .units import DEG_PER_RAD
@@ -80,10 +80,15 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
            "sine_amplitude": case.authority.sine_amplitude,
            "sine_freq_hz": case.authority.sine_freq_hz}
     if spec.series is None:
-        row.update(asdict(step_metrics_arrays(columns["time_s"], columns["phi_deg"],
-                                              row["target_deg"], columns["u"])))
+        metrics = step_metrics_arrays(columns["time_s"], columns["phi_deg"], row["target_deg"],
+                                      columns["u"])
+        row.update(asdict(metrics))
+        rate, error = after_arrival(columns["time_s"], columns["phi_deg"], row["target_deg"],
+                                    columns["u"], metrics.arrival_time_s)
     else:
         row.update({name: np.nan for name in METRIC_COLUMNS})
+        rate, error = np.nan, np.nan
+    row.update(switch_rate_after_arrival_hz=rate, error_after_arrival_deg=error)
     tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
     if spec.history_stride > 0:
         kept = {c: columns[c][::spec.history_stride] for c in HISTORY_COLUMNS}

@@ -34,7 +34,10 @@ class RunResult:
     nominal_moment_Nm : float
         Nominal plasma moment M at the case's angle of attack, N m.
     minimum_time_s : float
-        Rest-to-rest minimum time T* of the nominal double integrator, s.
+        Rest-to-rest minimum time of the nominal model, s: the double integrator's
+        T* = 2 sqrt(dphi / a) for the paper dynamics, the damped roll's for the physical ones.
+    roll_time_constant_s : float
+        The model's roll-mode time constant I_x / (-L_p), s (inf without roll damping).
     """
 
     case: Case
@@ -43,6 +46,7 @@ class RunResult:
     authority_rad_s2: float
     nominal_moment_Nm: float
     minimum_time_s: float
+    roll_time_constant_s: float = math.inf
 
 
 @dataclass(frozen=True)
@@ -139,9 +143,11 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
     rig = rig_for(case, verbose=verbose)
     history = fly_case(rig, case)
     authority = rig.nominal_authority_rad_s2
+    tau = rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
     return RunResult(case=case, history=history, metrics=step_metrics(history),
                      authority_rad_s2=authority, nominal_moment_Nm=rig.nominal_moment_Nm,
-                     minimum_time_s=minimum_time_s(case.target_rad, authority))
+                     minimum_time_s=minimum_time_damped_s(case.target_rad, authority, tau),
+                     roll_time_constant_s=tau)
 
 
 def simulate_series(series: CommandSeries, case: Case | None = None, *,
@@ -166,6 +172,13 @@ def simulate_series(series: CommandSeries, case: Case | None = None, *,
 def nominal_authority_rad_s2(alpha_deg: float, airspeed_m_s: float = 15.0) -> float:
     """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model)."""
     return Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001).nominal_authority_rad_s2
+
+
+def physical_roll_time_constant_s(alpha_deg: float, airspeed_m_s: float = 15.0) -> float:
+    """The physical model's roll-mode time constant I_x / (-L_p) at ``alpha_deg``, s (negative:
+    a divergent roll mode, the stalled wing autorotates)."""
+    return Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001,
+               dynamics="physical").roll_time_constant_s()
 
 
 def simulate_hold(case: Case, command: float, duration_s: float, *,

@@ -25,7 +25,8 @@ from .metrics import response_change
 from .outputs import OutputFiles
 from .runner import RunSpec
 from .series import PAPER_DELAY_BOUND_S, CommandSeries
-from .simulate import default_duration_s, nominal_authority_rad_s2
+from .metrics import minimum_time_damped_s
+from .simulate import default_duration_s, nominal_authority_rad_s2, physical_roll_time_constant_s
 
 #: Metrics summarised over a Monte Carlo.
 SUMMARY_METRICS = ("t63_s", "arrival_time_s", "overshoot_pct", "switches", "plasma_energy_J")
@@ -253,6 +254,59 @@ class SeriesStudy:
         return specs
 
 
+@dataclass(frozen=True)
+class LawComparisonStudy:
+    """Beyond the paper: each law on the physical dynamics (roll damping), for targets at one
+    alpha and a target over alpha, with the plasma lag at zero (the laws' own model) and at its
+    default, against the true minimum time of the damped model.
+
+    Parameters
+    ----------
+    targets_deg, alphas_deg : tuple of float
+        As in `SweepStudy` (the issue: 10..90 deg at 12 deg, and 10 deg at 4..24 deg).
+    laws : tuple of str
+        Laws to compare (`plasma_fcs.law.LAW_NAMES`).
+    lags_s : tuple of float or None
+        Plasma lags; None is the physical default 2 c / U.
+    hold_band_deg : float
+        The hold law's band.
+    """
+
+    targets_deg: tuple[float, ...] = tuple(float(x) for x in range(10, 91, 10))
+    alphas_deg: tuple[float, ...] = tuple(float(x) for x in range(4, 25, 2))
+    laws: tuple[str, ...] = ("paper", "damped", "hold")
+    lags_s: tuple[float | None, ...] = (0.0, None)
+    target_alpha_deg: float = 12.0
+    alpha_target_deg: float = 10.0
+    hold_band_deg: float = 0.05
+    dt_s: float = 0.001
+    kind: str = field(default="laws", init=False)
+
+    def __post_init__(self) -> None:
+        object.__setattr__(self, "targets_deg", tuple(float(x) for x in self.targets_deg))
+        object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
+        if not self.laws or not self.lags_s:
+            raise InputError("the comparison needs at least one law and one lag")
+        list(self._cases())  # builds, and so validates, every case
+
+    def points(self) -> list[tuple[float, float]]:
+        points = [(self.target_alpha_deg, t) for t in self.targets_deg]
+        points += [(a, self.alpha_target_deg) for a in self.alphas_deg]
+        return list(dict.fromkeys(points))
+
+    def _cases(self):
+        for alpha, target in self.points():
+            for law in self.laws:
+                for lag in self.lags_s:
+                    yield Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s, law=law,
+                               dynamics="physical", plasma_lag_s=lag,
+                               hold_band_deg=self.hold_band_deg)
+
+    def specs(self) -> list[RunSpec]:
+        return [RunSpec(i, case, f"{case.law}, lag {case.lag_s:g} s", 0, history_stride=0)
+                for i, case in enumerate(self._cases())]
+
+
 def nominal_duration(case: Case) -> float:
     """2 T* + 1 s at the case's nominal authority."""
     return default_duration_s(case, nominal_authority_rad_s2(case.alpha_deg, case.airspeed_m_s))
@@ -284,6 +338,8 @@ class StudyResult:
         Series studies: one row per command and run.
     authority_rad_s2 : dict
         The law's nominal roll acceleration at each alpha flown, rad/s^2.
+    roll_time_constant_s : dict
+        Law comparisons: the physical model's roll-mode time constant at each alpha, s.
     """
 
     study: object
@@ -291,6 +347,7 @@ class StudyResult:
     histories: pd.DataFrame | None
     tracking: pd.DataFrame | None
     authority_rad_s2: dict
+    roll_time_constant_s: dict = field(default_factory=dict)
 
     def summary(self) -> pd.DataFrame:
         """Monte Carlo: statistics of the random runs' metrics."""
@@ -324,6 +381,30 @@ class StudyResult:
                          "overshoot_pct": row["overshoot_pct"], "switches": int(row["switches"])})
         return pd.DataFrame(rows)
 
+    def law_table(self) -> pd.DataFrame:
+        """Law comparison: each run against the true minimum time of the damped model.
+
+        T_min is the rest-to-rest minimum time of phi'' = -phi'/tau + a u with the model's own a
+        and tau at that alpha (`metrics.minimum_time_damped_s`, closed form); NaN where the roll
+        mode diverges (stalled wing, tau < 0), which has no such form.
+        """
+        rows = []
+        for _, row in self.metrics.iterrows():
+            alpha = float(row["alpha_deg"])
+            tau = self.roll_time_constant_s[alpha]
+            t_min = (minimum_time_damped_s(math.radians(row["target_deg"]),
+                                           self.authority_rad_s2[alpha], tau)
+                     if 0 < tau < math.inf else math.nan)
+            rows.append({"alpha_deg": alpha, "target_deg": row["target_deg"], "law": row["law"],
+                         "plasma_lag_s": row["plasma_lag_s"], "tau_R_s": tau,
+                         "minimum_time_s": t_min, "arrival_time_s": row["arrival_time_s"],
+                         "arrival_over_minimum": row["arrival_time_s"] / t_min,
+                         "overshoot_pct": row["overshoot_pct"], "switches": int(row["switches"]),
+                         "plasma_energy_J": row["plasma_energy_J"],
+                         "switch_rate_after_arrival_hz": row["switch_rate_after_arrival_hz"],
+                         "error_after_arrival_deg": row["error_after_arrival_deg"]})
+        return pd.DataFrame(rows)
+
     def history_of(self, index: int) -> pd.DataFrame:
         """The history of run ``index`` (with target_deg), as a DataFrame."""
         if self.histories is None:
@@ -347,9 +428,11 @@ def run_study(study, out_dir: Path, execution: Execution = Execution()) -> Study
     metrics = tables["metrics"]
     metrics["label"] = metrics["label"].astype(str)
     alphas = sorted(set(float(a) for a in metrics["alpha_deg"]))
+    taus = ({a: physical_roll_time_constant_s(a) for a in alphas} if study.kind == "laws" else {})
     return StudyResult(study=study, metrics=metrics, histories=tables.get("history"),
                        tracking=tables.get("tracking"),
-                       authority_rad_s2={a: nominal_authority_rad_s2(a) for a in alphas})
+                       authority_rad_s2={a: nominal_authority_rad_s2(a) for a in alphas},
+                       roll_time_constant_s=taus)
 
 
 def _history_format(requested: str) -> str:
@@ -390,6 +473,7 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
         targets["histories"] = out_dir / f"histories.{fmt}"
     table_name, figure_name = {"montecarlo": ("summary.csv", "mc1.png"),
                                "sweep": ("sweep.csv", "mc2.png"),
+                               "laws": ("laws.csv", "laws.png"),
                                "disturbance": ("disturbance.csv", "disturbance.png"),
                                "series": ("tracking.csv", "tvphi.png")}[study.kind]
     targets[table_name] = out_dir / table_name
@@ -410,6 +494,10 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
                    "seed": study.seed, "level3_t63_s": PAPER_LEVEL3_T63_S,
                    "points": json_records(table)}
         draw = study_plots.plot_sweep
+    elif study.kind == "laws":
+        table = result.law_table()
+        summary = {"kind": study.kind, "laws": list(study.laws), "runs": json_records(table)}
+        draw = study_plots.plot_laws
     elif study.kind == "disturbance":
         table = result.disturbance_table()
         summary = {"kind": study.kind, "amplitude": study.amplitude, "alpha_deg": study.alpha_deg,

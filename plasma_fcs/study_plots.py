@@ -136,3 +136,36 @@ def plot_series(result: StudyResult, path: Path) -> None:
     ax.legend(loc="best")
     fig.savefig(path, format="png", dpi=DPI)
     plt.close(fig)
+
+
+def plot_laws(result: StudyResult, path: Path) -> None:
+    """Law comparison on the physical dynamics: arrival over the true minimum time, and the
+    switch rate after arrival, against target (one alpha) and against alpha (one target)."""
+    study = result.study
+    table = result.law_table()
+    fig, axes = plt.subplots(2, 2, figsize=(12, 7.5), constrained_layout=True)
+    lines = [(table[table["alpha_deg"] == study.target_alpha_deg], "target_deg",
+              f"target [deg] (alpha = {study.target_alpha_deg:g} deg)"),
+             (table[table["target_deg"] == study.alpha_target_deg], "alpha_deg",
+              f"angle of attack [deg] (target = {study.alpha_target_deg:g} deg)")]
+    for column, (rows, x, label) in enumerate(lines):
+        for (law, lag), group in rows.groupby(["law", "plasma_lag_s"], sort=False):
+            group = group.sort_values(x)
+            style = "-" if lag == 0 else "--"
+            name = f"{law}, lag {lag:g} s"
+            axes[0, column].plot(group[x], group["arrival_over_minimum"], style, marker="o",
+                                 ms=3, label=name)
+            axes[1, column].plot(group[x], group["switch_rate_after_arrival_hz"], style,
+                                 marker="o", ms=3, label=name)
+        axes[0, column].axhspan(0.98, 1.02, color="tab:green", alpha=0.15, label="+-2 %")
+        axes[0, column].set_ylabel("arrival / true minimum time")
+        axes[1, column].axhline(2.0, color="tab:red", ls=":", lw=1, label="2 switches/s")
+        axes[1, column].set_yscale("symlog", linthresh=1.0)
+        axes[1, column].set_ylabel("switches per second after arrival")
+        for ax in axes[:, column]:
+            ax.set_xlabel(label)
+            ax.grid(alpha=0.3)
+        axes[0, column].legend(fontsize=7)
+    fig.suptitle("Laws on the physical dynamics (roll damping from strip theory)")
+    fig.savefig(path, format="png", dpi=DPI)
+    plt.close(fig)

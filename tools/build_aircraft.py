@@ -386,6 +386,18 @@ TEMPLATE = """<?xml version="1.0"?>
   <!-- A wing on a rig: no contact with the ground. -->
   <ground_reactions/>
 
+  <!-- No propulsion: a null engine (zero power, engine/plasma_fcs_null.xml), only so that
+       JSBSim's linearisation, which dereferences engine 0, can be used on this model. -->
+  <propulsion>
+    <engine file="plasma_fcs_null">
+      <feed> 0 </feed>
+      <thruster file="plasma_fcs_direct">
+        <location unit="M"> <x> 0 </x> <y> 0 </y> <z> 0 </z> </location>
+        <orient unit="DEG"> <pitch> 0 </pitch> <roll> 0 </roll> <yaw> 0 </yaw> </orient>
+      </thruster>
+    </engine>
+  </propulsion>
+
   <system file="roll_rig"/>
   <!-- The law before the actuator: the actuator must see the command of the same frame. -->
   <system file="bang_bang_law"/>
