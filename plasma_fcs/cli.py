@@ -269,6 +269,29 @@ def _add_studies(sub) -> None:
     series.add_argument("--freq", type=_float, default=1.0, metavar="HZ")
     series.add_argument("--alpha", type=_float, default=12.0, metavar="DEG")
     series.set_defaults(handler=_series)
+    _add_compare(sub)
+
+
+def _add_compare(sub) -> None:
+    compare = _study_parser(sub, "compare", "laws on the physical dynamics (roll damping)",
+                            "Fly each law (paper, damped, hold) on the physical dynamics, with "
+                            "the plasma lag at 0 and at its default, and compare arrival time "
+                            "with the true minimum time of the damped model.")
+    compare.add_argument("--targets", default="10:90:10", metavar="START:STOP:STEP",
+                         help="targets at alpha = 12 deg, deg (default 10:90:10)")
+    compare.add_argument("--alphas", default="4:24:2", metavar="START:STOP:STEP",
+                         help="angles of attack for a 10 deg target, deg (default 4:24:2)")
+    compare.add_argument("--hold-band", type=_float, default=0.05, metavar="DEG",
+                         help="the hold law's band, deg (default 0.05)")
+    compare.set_defaults(handler=_compare)
+
+
+def _compare(args):
+    from .studies import LawComparisonStudy, parse_range
+    return _run_study(args, LawComparisonStudy(
+        targets_deg=parse_range(args.targets, "--targets"),
+        alphas_deg=parse_range(args.alphas, "--alphas"), hold_band_deg=args.hold_band,
+        dt_s=args.dt))
 
 
 def _montecarlo(args):
@@ -340,6 +363,19 @@ def _describe(summary: dict) -> str:
             lines.append(f"  {p['alpha_deg']:6g} {p['target_deg']:7g} {p['t63_mean_s']:8.3f} "
                          f"{p['t63_min_s']:8.3f} {p['t63_max_s']:8.3f}  "
                          f"{'yes' if p['below_level3'] else 'NO'}")
+        return "\n".join(lines)
+    if kind == "laws":
+        lines = [f"laws on the physical dynamics: arrival / true minimum time (T_min of the damped "
+                 f"model; '-' where the roll mode diverges)",
+                 f"  {'alpha':>6s} {'target':>7s} {'law':>7s} {'lag s':>6s} {'T_min s':>8s} "
+                 f"{'arr/T_min':>9s} {'sw/s after':>10s} {'err deg':>8s}"]
+        for r in summary["runs"]:
+            cells = [r["minimum_time_s"], r["arrival_over_minimum"],
+                     r["switch_rate_after_arrival_hz"], r["error_after_arrival_deg"]]
+            shown = ["-" if v is None else f"{v:.3f}" for v in cells]
+            lines.append(f"  {r['alpha_deg']:6g} {r['target_deg']:7g} {r['law']:>7s} "
+                         f"{r['plasma_lag_s']:6.3f} {shown[0]:>8s} {shown[1]:>9s} {shown[2]:>10s} "
+                         f"{shown[3]:>8s}")
         return "\n".join(lines)
     if kind == "disturbance":
         lines = [f"+-{100 * summary['amplitude']:g} % sinusoidal plasma moment against nominal",
@@ -456,8 +492,8 @@ def _report(args: argparse.Namespace) -> int:
             print(f"{row['claim']}: {row['holds']:<10s} {row['measured']}")
         for row in summary["milspec"]:
             value = "n/a" if row["value"] is None else f"{row['value']:.4g} {row['unit']}"
-            print(f"Class {row['class']} Cat {row['category']} {row['criterion']:22s} "
-                  f"{value:>12s}  Level {row['level']}")
+            print(f"{row['dynamics']:8s} Class {row['class']} Cat {row['category']} "
+                  f"{row['criterion']:22s} {value:>12s}  Level {row['level']}")
         print(f"report written to {args.out}/index.html and {args.out}/report.md")
     return EXIT_OK
 

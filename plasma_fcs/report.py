@@ -30,12 +30,15 @@ from .plots import plot_nominal  # noqa: E402
 from .report_render import Section, to_html, to_markdown  # noqa: E402
 from .series import PAPER_DELAY_BOUND_S, CommandSeries  # noqa: E402
 from .simulate import simulate, simulate_hold  # noqa: E402
-from .studies import (PAPER_LEVEL3_T63_S, DisturbanceStudy, MonteCarloStudy, SeriesStudy,  # noqa: E402
-                      SweepStudy, json_records, run_study)
+from .studies import (PAPER_LEVEL3_T63_S, DisturbanceStudy, LawComparisonStudy,  # noqa: E402
+                      MonteCarloStudy, SeriesStudy, SweepStudy, json_records, run_study)
 
 #: How long the full command is held for the MIL-F-8785C roll criteria, s: beyond every Level 3
 #: roll-performance time of the tables carried (6 s, Class III Category C).
 HOLD_S = 6.0
+#: The physical dynamics roll at a few deg/s: hold long enough for the tables' largest bank
+#: change (90 deg) to show how far beyond Level 3 it is.
+PHYSICAL_HOLD_S = 40.0
 SERIES_COMMANDS = "0:10,3:-20,6:30,9:0"
 TITLE = "plasma-fcs: plasma-actuator roll control of a NACA 0015 wing - flying-qualities report"
 
@@ -80,6 +83,7 @@ def _studies(options: ReportOptions) -> dict:
         "sweep": SweepStudy(runs=options.runs, spread=0.2, seed=options.seed),
         "disturbance": DisturbanceStudy(freqs_hz=(1.0, 30.0), amplitude=0.2),
         "series": SeriesStudy(CommandSeries.parse(SERIES_COMMANDS), amplitude=0.2, freq_hz=1.0),
+        "laws": LawComparisonStudy(),
     }
 
 
@@ -101,28 +105,34 @@ def build_report(out_dir: Path, options: ReportOptions = ReportOptions()) -> dic
     work.mkdir(exist_ok=True)
 
     nominal = simulate(Case())
+    physical = simulate(Case(dynamics="physical"))
     results = {kind: run_study(study, work / kind, options.execution)
                for kind, study in _studies(options).items()}
     holds = {command: simulate_hold(Case(), command, HOLD_S) for command in (1.0, -1.0)}
+    physical_holds = {command: simulate_hold(Case(dynamics="physical"), command, PHYSICAL_HOLD_S)
+                      for command in (1.0, -1.0)}
 
     claims = claims_table(nominal, results)
-    fq_table = milspec_table(nominal.history, holds, options)
-    metrics = pd.concat([frame.assign(study=kind) for kind, frame in
-                         ((k, r.metrics) for k, r in results.items())], ignore_index=True)
+    fq_table = pd.concat([milspec_table(nominal.history, holds, options).assign(dynamics="paper"),
+                          milspec_table(physical.history, physical_holds, options).assign(
+                              dynamics="physical")], ignore_index=True)
+    metrics = pd.concat([r.metrics.assign(study=k) for k, r in results.items()],
+                        ignore_index=True)
     metrics = metrics[["study"] + [c for c in metrics.columns if c != "study"]]
 
     figures = {name: out_dir / "figures" / f"{name}.png" for name in
-               ("model", "nominal", "montecarlo", "sweep", "disturbance", "series", "hold")}
+               ("model", "nominal", "montecarlo", "sweep", "disturbance", "series", "hold",
+                "dynamics", "laws")}
     figures["model"].parent.mkdir(exist_ok=True)
     tables = {"claims": claims, "milspec": fq_table, "metrics": metrics,
               "sweep": results["sweep"].sweep_table(),
               "disturbance": results["disturbance"].disturbance_table(),
-              "tracking": results["series"].tracking,
+              "tracking": results["series"].tracking, "laws": results["laws"].law_table(),
               "montecarlo_summary": results["montecarlo"].summary()}
     targets = {f"fig:{k}": v for k, v in figures.items()}
     targets.update({f"csv:{k}": out_dir / f"{k}.csv" for k in tables})
     targets.update({"index.html": out_dir / "index.html", "report.md": out_dir / "report.md"})
-    sections = _sections(options, nominal, results, holds, claims, fq_table)
+    sections = _sections(options, nominal, physical, results, claims, fq_table)
     with OutputFiles(targets) as files:
         plot_model(files.temporary("fig:model"))
         plot_nominal(nominal, files.temporary("fig:nominal"))
@@ -131,6 +141,8 @@ def build_report(out_dir: Path, options: ReportOptions = ReportOptions()) -> dic
         study_plots.plot_disturbance(results["disturbance"], files.temporary("fig:disturbance"))
         study_plots.plot_series(results["series"], files.temporary("fig:series"))
         plot_hold(holds, files.temporary("fig:hold"))
+        plot_dynamics(nominal, physical, physical_holds, files.temporary("fig:dynamics"))
+        study_plots.plot_laws(results["laws"], files.temporary("fig:laws"))
         for name, frame in tables.items():
             frame.to_csv(files.temporary(f"csv:{name}"), index=False)
         files.temporary("report.md").write_text(to_markdown(TITLE, sections))
@@ -280,9 +292,32 @@ def plot_hold(holds: dict, path: Path) -> None:
     plt.close(fig)
 
 
+def plot_dynamics(paper, physical, physical_holds: dict, path: Path) -> None:
+    """Paper against physical dynamics: the nominal roll, and the held full command."""
+    fig, (ax_t, ax_p) = plt.subplots(1, 2, figsize=(11, 4), constrained_layout=True)
+    for result, label in ((paper, "paper dynamics (no roll damping)"),
+                          (physical, f"physical (tau_R = {physical.roll_time_constant_s:.3f} s, "
+                                     f"lag {physical.case.lag_s:g} s)")):
+        ax_t.plot(result.history["time_s"], result.history["phi_deg"], label=label)
+    ax_t.axhline(10.0, color="grey", ls=":", lw=0.8)
+    ax_t.set_xlabel("time [s]")
+    ax_t.set_ylabel("bank angle phi [deg]")
+    ax_t.set_title("0 -> 10 deg at alpha = 12 deg, the paper's law")
+    held = physical_holds[1.0]
+    ax_p.plot(held["time_s"], held["p_deg_s"], label="physical, left bank held")
+    ax_p.set_xlabel("time [s]")
+    ax_p.set_ylabel("roll rate p [deg/s]")
+    ax_p.set_title("Held full command: the rate levels off at a tau")
+    for ax in (ax_t, ax_p):
+        ax.grid(alpha=0.3)
+        ax.legend(fontsize=8)
+    fig.savefig(path, format="png", dpi=110)
+    plt.close(fig)
+
+
 # --- text -----------------------------------------------------------------------------------
 
-def _sections(options, nominal, results, holds, claims, fq_table) -> list[Section]:
+def _sections(options, nominal, physical, results, claims, fq_table) -> list[Section]:
     m = nominal.metrics
     k = model_data.constant(model_data.STRIP_K)
     factor = model_data.constant(model_data.CALIBRATION)
@@ -309,8 +344,9 @@ def _sections(options, nominal, results, holds, claims, fq_table) -> list[Sectio
             "(time to half the step) every step larger than about 4.4 deg at 12 deg exceeds 0.5 s: "
             "see tracking.csv, column t50_s."),
         Section(f"MIL-F-8785C roll criteria, Class {options.flight_class}, Category "
-                f"{categories}").table(fq_table[["category", "criterion", "value", "unit",
-                                                   "level", "limits", "reference", "reason"]]).p(
+                f"{categories}").table(fq_table[["dynamics", "category", "criterion", "value",
+                                                   "unit", "level", "limits", "reference",
+                                                   "reason"]]).p(
             "Two different things are called 'roll-mode time constant'. paper_t63 is the paper's "
             "figure: the closed-loop bank angle reaching 63.2 % of the command, compared, as the "
             "paper does, with the 10 s Level 3 bound. tau_R is the specification's: the first-order "
@@ -343,6 +379,7 @@ def _sections(options, nominal, results, holds, claims, fq_table) -> list[Sectio
         Section("(f) A series of roll commands (Fig. TVphi)").figure(
             "figures/series.png", f"Commands {SERIES_COMMANDS} (s:deg), nominal and with 20 % at "
             "1 Hz.").table(results["series"].tracking.drop(columns=["index"])),
+        _physical_section(physical, results["laws"]),
         Section("(i) Assumptions").items(_assumptions(k, factor)),
         Section("Files").items([
             "claims.csv, milspec.csv: the two tables above", "metrics.csv: every run's metrics, "
@@ -351,6 +388,60 @@ def _sections(options, nominal, results, holds, claims, fq_table) -> list[Sectio
             "(plasma-fcs report --resume continues an interrupted report)"]),
     ]
     return sections
+
+
+def _physical_section(physical, laws) -> Section:
+    """Paper against physical dynamics: what the simplification hides, and the laws."""
+    table = laws.law_table()
+    tau = physical.roll_time_constant_s
+    rate = math.degrees(physical.authority_rad_s2 * tau)
+    attached = table[(table["minimum_time_s"].notna()) & (table["alpha_deg"] <= 14.0)]
+    best = attached[(attached["law"] == "damped") & (attached["plasma_lag_s"] == 0.0)]
+    hold = attached[(attached["law"] == "hold") & (attached["plasma_lag_s"] == 0.0)]
+    hold_lag = attached[(attached["law"] == "hold") & (attached["plasma_lag_s"] > 0.0)]
+    m = physical.metrics
+    ixx = physical.nominal_moment_Nm / physical.authority_rad_s2  # M / a
+    shown = table[table["alpha_deg"] == 12.0][["target_deg", "law", "plasma_lag_s",
+                                                "minimum_time_s", "arrival_time_s",
+                                                "arrival_over_minimum", "overshoot_pct",
+                                                "switches", "plasma_energy_J",
+                                                "switch_rate_after_arrival_hz",
+                                                "error_after_arrival_deg"]]
+    return (Section("Beyond the paper: physical dynamics and laws that know them")
+            .p("The paper's dynamics leave out the wing's own roll damping. The physical dynamics "
+               "cut the wing into 24 strips, each seeing alpha + p y / U through the same C_z "
+               "tables, with each plasma bank on its own strips and a first-order plasma lag of "
+               f"{physical.case.lag_s:g} s (2 c / U, an assumption). At alpha = 12 deg the damping "
+               f"is L_p = {-ixx / tau:.1f} N m s/rad (strip theory, C_l_p = -a/6): the roll mode "
+               f"has tau_R = {tau:.3f} s, and the damping balances the full plasma moment "
+               f"({physical.nominal_moment_Nm:.2f} N m) at a steady rate of only a tau = "
+               f"{rate:.2f} deg/s. The 10 deg roll takes {m.arrival_time_s:.2f} s instead of "
+               "the paper's 1.44 s.")
+            .figure("figures/dynamics.png", "The nominal roll under both dynamics, and the held "
+                    "full command under the physical ones.")
+            .p("MIL-F-8785C (table above, rows 'physical'): tau_R now exists and is Level 1, but "
+               "roll performance - a 60 deg bank change - is far beyond Level 3. The paper's model "
+               "hides both: it has no roll mode at all, and it rolls 60 deg in 2.6 s.")
+            .p("Laws (laws.csv; figure below): each law against the true minimum time of the "
+               "damped model (closed form, checked against an ODE solver in the tests). With the "
+               f"lag at zero - the laws' own model - the damped time-optimal law arrives within "
+               f"{100 * (best['arrival_over_minimum'].max() - 1):.1f} % of the minimum for alpha up "
+               "to 14 deg, the paper's law within "
+               f"{100 * (attached[(attached['law'] == 'paper') & (attached['plasma_lag_s'] == 0)]['arrival_over_minimum'].max() - 1):.1f} %; "
+               "but the paper's law then chatters at the target, about 100 switches per second. "
+               f"The hold law (band 0.05 deg) stops that: at most "
+               f"{hold['switch_rate_after_arrival_hz'].max():.1f} switches per second after "
+               f"arrival, error within {hold['error_after_arrival_deg'].max():.3f} deg. With the "
+               f"plasma lag the laws overshoot their own model and limit-cycle: the hold law then "
+               f"switches up to {hold_lag['switch_rate_after_arrival_hz'].max():.0f} times per "
+               f"second with errors up to {hold_lag['error_after_arrival_deg'].max():.2f} deg, "
+               "and no law knows the lag. Near and beyond stall (16-24 deg) the lift slope falls "
+               "and turns negative: the roll damping fades, then the roll mode diverges (the "
+               "stalled wing autorotates) and no linear minimum time exists; at 20-22 deg the "
+               "plasma cannot stop the autorotation.")
+            .figure("figures/laws.png", "Arrival over the true minimum time, and switch rate after "
+                    "arrival, for each law with and without the plasma lag.")
+            .table(shown))
 
 
 def _assumptions(k: float, factor: float) -> list[str]:

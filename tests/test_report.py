@@ -51,7 +51,7 @@ def test_report_writes_html_markdown_figures_and_tables(report):
     page = _Page()
     page.feed((folder / "index.html").read_text())
     assert page.errors == [] and page.stack == []
-    assert len(page.images) == 7
+    assert len(page.images) == 9
     markdown = (folder / "report.md").read_text()
     for src in page.images:
         assert (folder / src).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
@@ -69,10 +69,16 @@ def test_report_numbers(report):
     assert claims["R1"]["holds"] == "yes" and claims["R3"]["holds"] == "yes"
     assert claims["R5"]["holds"] == "yes"
     table = summary["milspec"]
-    assert len(table) == 12  # four criteria, Categories A, B, C
-    tau = [row for row in table if row["criterion"] == "tau_R"]
-    assert all(row["level"] == "beyond 3" and row["value"] is None for row in tau)
-    assert all("unbounded" in row["reason"] for row in tau)
+    assert len(table) == 24  # four criteria, Categories A, B, C, two dynamics
+    tau = {row["dynamics"]: row for row in table if row["criterion"] == "tau_R"
+           and row["category"] == "A"}
+    assert tau["paper"]["level"] == "beyond 3" and tau["paper"]["value"] is None
+    assert "unbounded" in tau["paper"]["reason"]
+    # the honest model has a roll mode (Level 1) but rolls far too slowly (beyond Level 3)
+    assert tau["physical"]["level"] == "1" and 0.15 < tau["physical"]["value"] < 0.3
+    performance = {row["dynamics"]: row for row in table if row["criterion"] == "roll_performance"
+                   and row["category"] == "A"}
+    assert performance["paper"]["level"] == "3" and performance["physical"]["level"] == "beyond 3"
 
 
 def test_report_renders_in_headless_chromium(report):
