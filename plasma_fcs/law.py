@@ -37,6 +37,20 @@ def paper_switching_function(error_rad: float, p_rad_s: float, authority_rad_s2:
     return error_rad + p_rad_s * abs(p_rad_s) / (2.0 * authority_rad_s2)
 
 
+def bang(switching: float, p_rad_s: float) -> float:
+    """The bang-bang command of a switching function value: -sgn(s), and -sgn(p) on s = 0
+    (0 at the target at rest)."""
+    if switching < 0.0:
+        return 1.0
+    if switching > 0.0:
+        return -1.0
+    if p_rad_s < 0.0:
+        return 1.0
+    if p_rad_s > 0.0:
+        return -1.0
+    return 0.0
+
+
 def paper_law(authority_rad_s2: float) -> Law:
     """The paper's time-optimal bang-bang law, its Eq. (criterion), for the double integrator.
 
@@ -67,7 +81,8 @@ def paper_law(authority_rad_s2: float) -> Law:
     half_inverse = 0.5 / authority_rad_s2
 
     def law(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
-        # Inline form of paper_switching_function: this runs once per JSBSim step.
+        # Inline form of paper_switching_function and bang: this runs once per JSBSim step, and
+        # the two calls would cost a tenth of a step (benchmarks/throughput.py).
         s = phi_rad + p_rad_s * abs(p_rad_s) * half_inverse - target_rad
         if s < 0.0:
             return 1.0
@@ -134,15 +149,7 @@ def damped_law(authority_rad_s2: float, tau_s: float) -> Law:
             s = phi_rad - target_rad + tau * p_rad_s + scale * log1p(-p_rad_s * inverse)
         else:
             s = phi_rad - target_rad
-        if s < 0.0:
-            return 1.0
-        if s > 0.0:
-            return -1.0
-        if p_rad_s < 0.0:
-            return 1.0
-        if p_rad_s > 0.0:
-            return -1.0
-        return 0.0
+        return bang(s, p_rad_s)
 
     return law
 

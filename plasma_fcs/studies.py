@@ -88,6 +88,22 @@ def summarize(metrics: pd.DataFrame, columns=SUMMARY_METRICS) -> pd.DataFrame:
 
 # --- study descriptions -------------------------------------------------------------------
 
+def _freeze_lines(study) -> None:
+    """Targets and alphas of a two-line study (sweep, law comparison) as tuples of floats."""
+    object.__setattr__(study, "targets_deg", tuple(float(x) for x in study.targets_deg))
+    object.__setattr__(study, "alphas_deg", tuple(float(x) for x in study.alphas_deg))
+    if not study.targets_deg and not study.alphas_deg:
+        raise InputError("--targets and --alphas cannot both be empty")
+
+
+def _line_points(study) -> list[tuple[float, float]]:
+    """(alpha, target) of a two-line study: targets at one alpha, then alphas at one target,
+    each point once."""
+    points = [(study.target_alpha_deg, t) for t in study.targets_deg]
+    points += [(a, study.alpha_target_deg) for a in study.alphas_deg]
+    return list(dict.fromkeys(points))
+
+
 @dataclass(frozen=True)
 class MonteCarloStudy:
     """R2: the plasma moment drawn uniformly in [1 - s, 1 + s] times nominal, per run.
@@ -159,10 +175,7 @@ class SweepStudy:
     kind: str = field(default="sweep", init=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "targets_deg", tuple(float(x) for x in self.targets_deg))
-        object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
-        if not self.targets_deg and not self.alphas_deg:
-            raise InputError("--targets and --alphas cannot both be empty")
+        _freeze_lines(self)
         _check_count("--runs", self.runs, 1, MAX_RUNS)
         _check_count("--seed", self.seed, 0, 2**63 - 1)
         AuthorityModel(spread=self.spread)
@@ -171,9 +184,7 @@ class SweepStudy:
 
     def points(self) -> list[tuple[float, float]]:
         """Unique (alpha, target) points: the target line first, then the alpha line."""
-        points = [(self.target_alpha_deg, t) for t in self.targets_deg]
-        points += [(a, self.alpha_target_deg) for a in self.alphas_deg]
-        return list(dict.fromkeys(points))
+        return _line_points(self)
 
     def specs(self) -> list[RunSpec]:
         model = AuthorityModel(spread=self.spread)
@@ -283,16 +294,14 @@ class LawComparisonStudy:
     kind: str = field(default="laws", init=False)
 
     def __post_init__(self) -> None:
-        object.__setattr__(self, "targets_deg", tuple(float(x) for x in self.targets_deg))
-        object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
+        _freeze_lines(self)
         if not self.laws or not self.lags_s:
             raise InputError("the comparison needs at least one law and one lag")
         list(self._cases())  # builds, and so validates, every case
 
     def points(self) -> list[tuple[float, float]]:
-        points = [(self.target_alpha_deg, t) for t in self.targets_deg]
-        points += [(a, self.alpha_target_deg) for a in self.alphas_deg]
-        return list(dict.fromkeys(points))
+        """Unique (alpha, target) points: the target line first, then the alpha line."""
+        return _line_points(self)
 
     def _cases(self):
         for alpha, target in self.points():

@@ -35,3 +35,14 @@ def test_wheel_in_a_fresh_venv_runs_simulate(tmp_path):
                             "print(r.jsbsim_root())"], cwd=elsewhere, capture_output=True,
                            text=True, check=True)
     assert Path(where.stdout.strip()).is_relative_to(env_dir)
+    # the packaged scripts, and the physical dynamics (strip system, null engine), from the wheel
+    script = subprocess.run([str(env_dir / "bin" / "plasma-fcs"), "script", "roll_10deg", "--out",
+                             str(elsewhere)], cwd=elsewhere, capture_output=True, text=True,
+                            timeout=300)
+    assert script.returncode == 0, script.stderr
+    assert (elsewhere / "roll_10deg.csv").is_file()
+    physical = subprocess.run([str(env_dir / "bin" / "plasma-fcs"), "simulate", "--dynamics",
+                               "physical", "--json"], cwd=elsewhere, capture_output=True,
+                              text=True, timeout=300)
+    assert physical.returncode == 0, physical.stderr
+    assert json.loads(physical.stdout)["arrival_time_s"] > 2.5  # roll damping slows it down
