@@ -10,7 +10,8 @@ import pytest
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from conftest import AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, SPEED_M_S, hand_authority_rad_s2, xml_table
+from conftest import (AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, SPEED_M_S, hand_authority_rad_s2,
+                      xml_table, xml_value)
 from plasma_fcs import flying_qualities as fq
 from plasma_fcs.case import Case
 from plasma_fcs.law import damped_law, damped_switching_function, hold_law, paper_law
@@ -22,10 +23,10 @@ from plasma_fcs.simulate import simulate, simulate_hold
 PHYSICS_REL = 0.02
 
 
-def table_slope_per_rad(alpha_deg: float) -> float:
-    """The C_z,off table's own lift slope at a breakpoint: the mean of the two segments either
-    side, which is what strips rolling both ways (alpha +- p y / U) see."""
-    alpha, cz = xml_table("aero/coefficient/Cz-off")
+def table_slope_per_rad(alpha_deg: float, name: str = "aero/coefficient/Cz-off") -> float:
+    """A table's own slope at a breakpoint, per rad: the mean of the two segments either side,
+    which is what strips rolling both ways (alpha +- p y / U) see."""
+    alpha, cz = xml_table(name)
     i = int(np.flatnonzero(alpha == alpha_deg)[0])
     left = (cz[i] - cz[i - 1]) / math.radians(alpha[i] - alpha[i - 1])
     right = (cz[i + 1] - cz[i]) / math.radians(alpha[i + 1] - alpha[i])
@@ -45,15 +46,33 @@ def test_small_p_roll_damping_is_strip_theory(alpha_deg):
     assert Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001).roll_damping_Nm_s() == 0.0
 
 
+def plasma_bank_damping_Nm_s(alpha_deg: float) -> float:
+    """Extra damping while a bank is on: its lift increment K dC_z also sees alpha + p y / U.
+
+    dL/dp = -qbar c K dC_z'(alpha) / U * integral of y^2 over the bank (0.375..1.125 m)."""
+    _, on = xml_table("aero/coefficient/Cz-on")
+    alpha, off = xml_table("aero/coefficient/Cz-off")
+    i = int(np.flatnonzero(alpha == alpha_deg)[0])
+    increment = on - off
+    slope = 0.5 * (increment[i + 1] - increment[i - 1]) / math.radians(1.0)
+    calibration = xml_value("aero/plasma/calibration-factor")
+    second_moment = (1.125**3 - 0.375**3) / 3
+    return -QBAR_PA * 0.3 * calibration * slope / SPEED_M_S * second_moment
+
+
 @pytest.mark.parametrize("alpha_deg", [4.0, 12.0])
 def test_roll_time_constant_fit_and_linearisation_match_ix_over_lp(alpha_deg):
-    expected = IXX_KG_M2 / -strip_theory_damping_Nm_s(alpha_deg)
+    plasma_off = IXX_KG_M2 / -strip_theory_damping_Nm_s(alpha_deg)
+    # under the held command the bank's own increment adds damping: the step response's tau
+    plasma_on = IXX_KG_M2 / -(strip_theory_damping_Nm_s(alpha_deg)
+                              + plasma_bank_damping_Nm_s(alpha_deg))
     case = Case(alpha_deg=alpha_deg, dynamics="physical", plasma_lag_s=0.0)
     tau, fit = fq.tau_r(simulate_hold(case, 1.0, 3.0), "I", "A")
-    assert tau.value == pytest.approx(expected, rel=PHYSICS_REL)
+    assert tau.value == pytest.approx(plasma_on, rel=PHYSICS_REL)
+    assert tau.value == pytest.approx(plasma_off, rel=0.03)  # and within 3 % of plasma off
     assert fit.r_squared > 0.999 and tau.level == 1  # well under Table VII's 1.0 s
     rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical")
-    assert rig.linearised_roll_time_constant_s() == pytest.approx(expected, rel=PHYSICS_REL)
+    assert rig.linearised_roll_time_constant_s() == pytest.approx(plasma_off, rel=PHYSICS_REL)
     assert Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0,
                dt_s=0.001).linearised_roll_time_constant_s() == math.inf
 
