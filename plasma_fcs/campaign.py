@@ -231,7 +231,7 @@ def _ignore_sigint() -> None:
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     from . import runner
-    runner._rig.cache_clear()  # a forked worker builds its own rigs
+    runner._thread_rig.cache_clear()  # a forked worker builds its own rigs
 
 
 def _indexed_chunk(item: tuple[int, list[RunSpec]]) -> tuple[int, dict]:

@@ -37,6 +37,8 @@ LAG_CONVECTIVE_TIMES = 2.0
 #: Hold band of the "hold" law: (0, 5] deg; default 0.05 deg.
 HOLD_BAND_RANGE_DEG = (0.0, 5.0)
 CHORD_M = 0.3
+#: The sinusoidal authority is sampled once per step (at mid-step): at least ten steps a period.
+MAX_SINE_CYCLES_PER_STEP = 0.1
 
 
 @dataclass(frozen=True)
@@ -101,6 +103,10 @@ class Case:
             raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         if not isinstance(self.authority, Authority):
             raise InputError("authority must be an Authority")
+        if self.authority.sine_freq_hz * self.dt_s > MAX_SINE_CYCLES_PER_STEP:
+            raise InputError(f"sine frequency must be at most {MAX_SINE_CYCLES_PER_STEP:g} / dt = "
+                             f"{MAX_SINE_CYCLES_PER_STEP / self.dt_s:g} Hz at dt = {self.dt_s:g} s "
+                             f"(ten steps per period), got {self.authority.sine_freq_hz:g} Hz")
         if self.dynamics not in DYNAMICS:
             raise InputError(f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}")
         if self.roll_axis not in ROLL_AXES:

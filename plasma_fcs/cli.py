@@ -9,6 +9,8 @@ from __future__ import annotations
 import argparse
 import json
 import math
+import os
+import signal
 import sys
 from collections.abc import Sequence
 
@@ -192,6 +194,8 @@ def _script(args: argparse.Namespace) -> int:
     out = Path(args.out)
     if not out.is_dir():
         raise InputError(f"--out must be an existing folder, got {args.out!r}")
+    if not os.access(out, os.W_OK):
+        raise InputError(f"--out: cannot write to {args.out!r}")
     for path in run_script(script, out, verbose=args.verbose):
         print(path)
     return EXIT_OK
@@ -341,6 +345,12 @@ def _run_study(args, study) -> int:
     return EXIT_OK
 
 
+def _num(value, spec: str = ".3f", width: int = 0) -> str:
+    """A number for a summary line; '-' for a missing one (NaN and infinities are None in JSON)."""
+    text = "-" if value is None else format(value, spec)
+    return f"{text:>{width}s}" if width else text
+
+
 def _describe(summary: dict) -> str:
     """A short human-readable account of a study summary."""
     kind = summary["kind"]
@@ -352,16 +362,15 @@ def _describe(summary: dict) -> str:
         for name, stats in summary["summary"].items():
             nominal = summary["nominal"][name]
             cells = [nominal] + [stats.get(k) for k in ("mean", "std", "min", "p95", "max")]
-            lines.append(f"  {name:16s} " + " ".join(
-                f"{'n/a':>9s}" if v is None else f"{v:9.4g}" for v in cells))
+            lines.append(f"  {name:16s} " + " ".join(_num(v, ".4g", 9) for v in cells))
         return "\n".join(lines)
     if kind == "sweep":
         lines = [f"t63 (paper's roll-mode time constant), {summary['runs_per_point']} runs per "
                  f"point; MIL-F-8785C Level 3 bound {summary['level3_t63_s']:g} s",
                  f"  {'alpha':>6s} {'target':>7s} {'mean':>8s} {'min':>8s} {'max':>8s}  < 10 s"]
         for p in summary["points"]:
-            lines.append(f"  {p['alpha_deg']:6g} {p['target_deg']:7g} {p['t63_mean_s']:8.3f} "
-                         f"{p['t63_min_s']:8.3f} {p['t63_max_s']:8.3f}  "
+            lines.append(f"  {p['alpha_deg']:6g} {p['target_deg']:7g} {_num(p['t63_mean_s'], '.3f', 8)} "
+                         f"{_num(p['t63_min_s'], '.3f', 8)} {_num(p['t63_max_s'], '.3f', 8)}  "
                          f"{'yes' if p['below_level3'] else 'NO'}")
         return "\n".join(lines)
     if kind == "laws":
@@ -372,7 +381,7 @@ def _describe(summary: dict) -> str:
         for r in summary["runs"]:
             cells = [r["minimum_time_s"], r["arrival_over_minimum"],
                      r["switch_rate_after_arrival_hz"], r["error_after_arrival_deg"]]
-            shown = ["-" if v is None else f"{v:.3f}" for v in cells]
+            shown = [_num(v) for v in cells]
             lines.append(f"  {r['alpha_deg']:6g} {r['target_deg']:7g} {r['law']:>7s} "
                          f"{r['plasma_lag_s']:6.3f} {shown[0]:>8s} {shown[1]:>9s} {shown[2]:>10s} "
                          f"{shown[3]:>8s}")
@@ -381,11 +390,12 @@ def _describe(summary: dict) -> str:
         lines = [f"+-{100 * summary['amplitude']:g} % sinusoidal plasma moment against nominal",
                  f"  {'f [Hz]':>7s} {'max dphi %':>11s} {'phase %':>8s} {'d arrival s':>12s}"]
         for f in summary["frequencies"]:
-            lines.append(f"  {f['freq_hz']:7g} {f['max_dphi_pct']:11.3f} "
-                         f"{f['max_dphase_pct']:8.3f} {f['arrival_change_s']:12.4f}")
+            lines.append(f"  {f['freq_hz']:7g} {_num(f['max_dphi_pct'], '.3f', 11)} "
+                         f"{_num(f['max_dphase_pct'], '.3f', 8)} "
+                         f"{_num(f['arrival_change_s'], '.4f', 12)}")
         return "\n".join(lines)
     lines = [f"tracking delay (excess over the time-optimal response), bound "
-             f"{summary['delay_bound_s']:g} s: max |delay| = {summary['max_abs_delay_s']:.3f} s"]
+             f"{summary['delay_bound_s']:g} s: max |delay| = {_num(summary['max_abs_delay_s'])} s"]
     for c in summary["commands"]:
         delay = "superseded" if c["delay_s"] is None else f"{c['delay_s']:+.3f} s"
         lines.append(f"  {c['label']:18s} t = {c['command_time_s']:6g} s -> "
@@ -498,6 +508,10 @@ def _report(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
+def _terminate(signum, frame):
+    raise KeyboardInterrupt
+
+
 def _one_line(exc: BaseException) -> str:
     return " ".join(str(exc).split())
 
@@ -520,6 +534,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the exit status."""
     parser = build_parser()
     args = parser.parse_args(argv)
+    # A kill is an interrupt: unwinding removes the reserved temporary outputs (outputs.py).
+    signal.signal(signal.SIGTERM, _terminate)
     try:
         return args.handler(args)
     except Interrupted as exc:

@@ -35,6 +35,8 @@ from .metrics import T63_FRACTION, first_crossing_time
 REQUIRED_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "u")
 #: A fitted tau this many times longer than the held segment cannot be told from a ramp.
 UNBOUNDED_TAU_FACTOR = 20.0
+#: MIL-F-8785C Table VII, Level 3 roll-mode time constant, s: the bound the paper compares its
+#: t63 with (its own figure of merit, not the spec's tau_R).
 PAPER_T63_BOUND_S = 10.0
 PAPER_T63_REFERENCE = ("the paper's figure of merit, compared as the paper does with "
                        "MIL-F-8785C 3.3.1.2, Table VII (p. 23), Level 3: 10 s")
@@ -210,8 +212,12 @@ def paper_t63(history: pd.DataFrame) -> Criterion:
                      " not tau_R, so only its 10 s Level 3 comparison is made")
 
 
-def tau_r(history: pd.DataFrame, flight_class: str, category: str) -> tuple[Criterion, RateFit | None]:
-    """MIL-F-8785C tau_R from a first-order fit to the held-command roll rate."""
+def tau_r(history: pd.DataFrame, flight_class: str, category: str,
+          fit: RateFit | None = None) -> tuple[Criterion, RateFit | None]:
+    """MIL-F-8785C tau_R from a first-order fit to the held-command roll rate.
+
+    ``fit``, when given, is the fit of this history's held segment from an earlier call (the fit
+    does not depend on Class or Category; only the limits do)."""
     requirement = milspec.roll_mode_time_constant(flight_class, category)
     limits, ref = _limits(requirement), requirement.reference
     segment = held_segment(history)
@@ -224,7 +230,8 @@ def tau_r(history: pd.DataFrame, flight_class: str, category: str) -> tuple[Crit
                          "not evaluated: the held command lasts fewer than 5 samples"), None
     time = history["time_s"].to_numpy()[start:end]
     direction = math.copysign(1.0, history["u"].iloc[start])
-    fit = fit_rate_response(time, direction * history["p_deg_s"].to_numpy()[start:end])
+    if fit is None:
+        fit = fit_rate_response(time, direction * history["p_deg_s"].to_numpy()[start:end])
     held = time[-1] - time[0]
     if fit.unbounded:
         return Criterion("tau_R", None, "s", None, limits, ref,
@@ -289,6 +296,10 @@ def roll_rate_oscillation(history: pd.DataFrame, category: str) -> Criterion:
         return Criterion("roll_rate_oscillation", None, "-", 1, limits, ref,
                          "the roll rate has no peak under the held command: no oscillation")
     peak = int(interior[0])
+    if rate[peak] <= 0:
+        return Criterion("roll_rate_oscillation", None, "-", None, limits, ref,
+                         "not evaluated: the roll rate's first peak is not in the commanded "
+                         "direction")
     after = rate[peak:]
     minima = np.flatnonzero((after[1:-1] < after[:-2]) & (after[1:-1] <= after[2:])) + 1
     if minima.size == 0:

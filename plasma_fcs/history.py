@@ -44,7 +44,8 @@ def history_frame(trace: Trace, alpha_deg: float) -> pd.DataFrame:
     -------
     pandas.DataFrame
         Columns `COLUMNS`; row k is the state at time_s[k], the law's command u issued then, and
-        the roll moment acting over the following step.
+        the roll moment acting over the following step. alpha_deg is the case's angle of attack;
+        in body-axis roll the wing's own angle of attack changes as it rolls (it is not recorded).
     """
     return pd.DataFrame({
         "time_s": trace.time_s,

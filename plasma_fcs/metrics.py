@@ -40,7 +40,7 @@ class StepMetrics:
         Time from which phi stays within 2 % of the commanded change of the target, s (NaN if it
         has not settled by the end of the history).
     switches : int
-        Number of changes of the command u.
+        Number of changes of the applied command u (the last row's command is never applied).
     plasma_on_s : float
         Time with a bank on, s.
     plasma_energy_J : float
@@ -82,18 +82,8 @@ def first_crossing_time(time_s: np.ndarray, values: np.ndarray, level: float) ->
     return float(time_s[k - 1] + (level - v0) / (v1 - v0) * (time_s[k] - time_s[k - 1]))
 
 
-def progress(history: pd.DataFrame) -> np.ndarray:
-    """Fraction of the commanded change achieved, (phi - phi_0) / (phi_T - phi_0)."""
-    return _progress(history["phi_deg"].to_numpy(), float(history["target_deg"].iloc[0]))
-
-
 def _progress(phi: np.ndarray, target: float) -> np.ndarray:
     return (phi - phi[0]) / (target - phi[0])
-
-
-def plasma_on_time_s(history: pd.DataFrame) -> float:
-    """Time with a bank on, s: each row's command holds until the next row."""
-    return _on_time(history["time_s"].to_numpy(), history["u"].to_numpy())
 
 
 def _on_time(time: np.ndarray, u: np.ndarray) -> float:
@@ -129,7 +119,7 @@ def step_metrics_arrays(time: np.ndarray, phi_deg: np.ndarray, target_deg: float
         arrival_time_s=first_crossing_time(time, ratio, 1.0 - ARRIVAL_BAND),
         overshoot_pct=float(max(0.0, ratio.max() - 1.0) * 100.0),
         settling_time_s=settling,
-        switches=int(np.count_nonzero(np.diff(u))),
+        switches=int(np.count_nonzero(np.diff(u[:-1]))),  # the last row's command is not applied
         plasma_on_s=on_s,
         plasma_energy_J=PLASMA_POWER_W * on_s,
         final_error_deg=float(phi_deg[-1] - target_deg),

@@ -13,8 +13,12 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
-from .simulate import RunResult  # noqa: E402
+from typing import TYPE_CHECKING  # noqa: E402
+
 from .units import DEG_PER_RAD, RAD_PER_DEG  # noqa: E402
+
+if TYPE_CHECKING:  # a type only: plotting must not pull in the simulator
+    from .simulate import RunResult
 
 
 def switching_curve_deg(target_deg: float, authority_rad_s2: float,

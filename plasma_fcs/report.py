@@ -27,7 +27,7 @@ from .errors import InputError  # noqa: E402
 from .metrics import ARRIVAL_BAND  # noqa: E402
 from .outputs import OutputFiles  # noqa: E402
 from .plots import plot_nominal  # noqa: E402
-from .report_render import Section, to_html, to_markdown  # noqa: E402
+from .report_render import Section, _cell, to_html, to_markdown  # noqa: E402
 from .series import PAPER_DELAY_BOUND_S, CommandSeries  # noqa: E402
 from .simulate import simulate, simulate_hold  # noqa: E402
 from .studies import (PAPER_LEVEL3_T63_S, DisturbanceStudy, LawComparisonStudy,  # noqa: E402
@@ -217,15 +217,17 @@ def milspec_table(closed_loop: pd.DataFrame, holds: dict, options: ReportOptions
     command; roll performance from both held commands, the worse of left and right.
     """
     rows = []
+    t63 = fq.paper_t63(closed_loop)
+    _, fit = fq.tau_r(holds[1.0], options.flight_class, options.categories[0])  # fit once
     for category in options.categories:
-        t63 = fq.paper_t63(closed_loop)
-        tau, _ = fq.tau_r(holds[1.0], options.flight_class, category)
+        tau, _ = fq.tau_r(holds[1.0], options.flight_class, category, fit=fit)
         performance = [fq.roll_performance(holds[c], options.flight_class, category,
                                            options.speed_range) for c in (1.0, -1.0)]
         worst = max(performance, key=lambda c: math.inf if c.value is None else c.value)
         oscillation = fq.roll_rate_oscillation(holds[1.0], category)
         for c in (t63, tau, worst, oscillation):
-            level = "beyond 3" if c.level is None else str(c.level)
+            level = str(c.level) if c.level is not None else (
+                "-" if c.reason.startswith("not evaluated") else "beyond 3")
             limits = ", ".join(f"{k}: {v:g}" if isinstance(v, float) else f"{k}: {v}"
                                for k, v in c.limits.items())
             rows.append({"class": options.flight_class, "category": category,
@@ -252,7 +254,8 @@ def plot_model(path: Path) -> None:
         ax_z.axvline(alpha[keep][np.argmax(values[keep])], ls=":", color=colour, lw=1)
     ax_z.set_xlabel("angle of attack [deg]")
     ax_z.set_ylabel("C_z = F_z / (q S)")
-    ax_z.set_title("Lift (reconstructed; stall 17 deg, plasma 20 deg)")
+    stall_off, stall_on = (alpha[keep][np.argmax(v[keep])] for v in (off, on))
+    ax_z.set_title(f"Lift (reconstructed; stall {stall_off:g} deg, plasma {stall_on:g} deg)")
     ax_z.grid(alpha=0.3)
     ax_z.legend(loc="lower right", fontsize=8)
     k, factor = model_data.constant(model_data.STRIP_K), model_data.constant(model_data.CALIBRATION)
@@ -379,7 +382,7 @@ def _sections(options, nominal, physical, results, claims, fq_table) -> list[Sec
         Section("(f) A series of roll commands (Fig. TVphi)").figure(
             "figures/series.png", f"Commands {SERIES_COMMANDS} (s:deg), nominal and with 20 % at "
             "1 Hz.").table(results["series"].tracking.drop(columns=["index"])),
-        _physical_section(physical, results["laws"]),
+        _physical_section(nominal, physical, results["laws"], fq_table),
         Section("(i) Assumptions").items(_assumptions(k, factor)),
         Section("Files").items([
             "claims.csv, milspec.csv: the two tables above", "metrics.csv: every run's metrics, "
@@ -390,9 +393,28 @@ def _sections(options, nominal, physical, results, claims, fq_table) -> list[Sec
     return sections
 
 
-def _physical_section(physical, laws) -> Section:
+def _physical_section(paper, physical, laws, fq_table) -> Section:
     """Paper against physical dynamics: what the simplification hides, and the laws."""
     table = laws.law_table()
+    category = str(fq_table["category"].iloc[0])
+
+    def cell(dynamics: str, criterion: str, column: str):
+        rows = fq_table[(fq_table["dynamics"] == dynamics) & (fq_table["category"] == category)
+                        & (fq_table["criterion"] == criterion)]
+        return rows[column].iloc[0]
+
+    phys_tau, phys_tau_level = cell("physical", "tau_R", "value"), cell("physical", "tau_R", "level")
+    paper_tau_level = cell("paper", "tau_R", "level")
+    phys_perf = cell("physical", "roll_performance", "value")
+    phys_perf_level = cell("physical", "roll_performance", "level")
+    paper_perf = cell("paper", "roll_performance", "value")
+    bank = float(cell("paper", "roll_performance", "limits").split("bank_change_deg: ")[1])
+    paper0 = table[(table["law"] == "paper") & (table["plasma_lag_s"] == 0.0)]
+    negative = sorted(a for a, tau in laws.roll_time_constant_s.items() if tau < 0)
+    diverging = ", ".join(f"{a:g}" for a in negative) + " deg" if negative else "no alpha flown"
+    lost = sorted(set(table[table["overshoot_pct"] > 100.0]["alpha_deg"]))
+    runaway = (f"; at alpha = {', '.join(f'{a:g}' for a in lost)} deg the plasma cannot stop the "
+               "autorotation (overshoot beyond 100 %)" if lost else "")
     tau = physical.roll_time_constant_s
     rate = math.degrees(physical.authority_rad_s2 * tau)
     attached = table[(table["minimum_time_s"].notna()) & (table["alpha_deg"] <= 14.0)]
@@ -415,30 +437,35 @@ def _physical_section(physical, laws) -> Section:
                f"is L_p = {-ixx / tau:.1f} N m s/rad (strip theory, C_l_p = -a/6): the roll mode "
                f"has tau_R = {tau:.3f} s, and the damping balances the full plasma moment "
                f"({physical.nominal_moment_Nm:.2f} N m) at a steady rate of only a tau = "
-               f"{rate:.2f} deg/s. The 10 deg roll takes {m.arrival_time_s:.2f} s instead of "
-               "the paper's 1.44 s.")
+               f"{rate:.2f} deg/s. The 10 deg roll takes {m.arrival_time_s:.2f} s, against "
+               f"{paper.metrics.arrival_time_s:.2f} s with the paper's dynamics (the paper: about "
+               "1.5 s).")
             .figure("figures/dynamics.png", "The nominal roll under both dynamics, and the held "
                     "full command under the physical ones.")
-            .p("MIL-F-8785C (table above, rows 'physical'): tau_R now exists and is Level 1, but "
-               "roll performance - a 60 deg bank change - is far beyond Level 3. The paper's model "
-               "hides both: it has no roll mode at all, and it rolls 60 deg in 2.6 s.")
+            .p(f"MIL-F-8785C (table above, rows 'physical', Category {category}): tau_R now exists "
+               f"({_cell(phys_tau)} s, Level {phys_tau_level}), but roll performance - a "
+               f"{bank:g} deg bank change - takes {_cell(phys_perf)} s (Level {phys_perf_level}). "
+               f"The paper's model hides both: it has no roll mode at all (tau_R "
+               f"{paper_tau_level}), and it makes the same bank change in {_cell(paper_perf)} s.")
             .p("Laws (laws.csv; figure below): each law against the true minimum time of the "
                "damped model (closed form, checked against an ODE solver in the tests). With the "
                f"lag at zero - the laws' own model - the damped time-optimal law arrives within "
                f"{100 * (best['arrival_over_minimum'].max() - 1):.1f} % of the minimum for alpha up "
                "to 14 deg, the paper's law within "
                f"{100 * (attached[(attached['law'] == 'paper') & (attached['plasma_lag_s'] == 0)]['arrival_over_minimum'].max() - 1):.1f} %; "
-               "but the paper's law then chatters at the target, about 100 switches per second. "
+               "but the paper's law then chatters at the target, up to "
+               f"{paper0['switch_rate_after_arrival_hz'].max():.0f} switches per second. "
                f"The hold law (band 0.05 deg) stops that: at most "
                f"{hold['switch_rate_after_arrival_hz'].max():.1f} switches per second after "
                f"arrival, error within {hold['error_after_arrival_deg'].max():.3f} deg. With the "
                f"plasma lag the laws overshoot their own model and limit-cycle: the hold law then "
                f"switches up to {hold_lag['switch_rate_after_arrival_hz'].max():.0f} times per "
                f"second with errors up to {hold_lag['error_after_arrival_deg'].max():.2f} deg, "
-               "and no law knows the lag. Near and beyond stall (16-24 deg) the lift slope falls "
-               "and turns negative: the roll damping fades, then the roll mode diverges (the "
-               "stalled wing autorotates) and no linear minimum time exists; at 20-22 deg the "
-               "plasma cannot stop the autorotation.")
+               "and no law knows the lag. Near and beyond stall the lift slope falls and turns "
+               "negative: the roll damping fades, then the roll mode diverges (the stalled wing "
+               f"autorotates; tau < 0 at alpha = {diverging}) and no linear minimum time "
+               f"exists{runaway}. The laws use the plasma-off roll damping as their model; with a "
+               "bank on, its own lift increment adds a few per cent of damping.")
             .figure("figures/laws.png", "Arrival over the true minimum time, and switch rate after "
                     "arrival, for each law with and without the plasma lag.")
             .table(shown))

@@ -19,20 +19,19 @@ from __future__ import annotations
 import os
 import sys
 import tempfile
-from collections.abc import Callable, Sequence
+from collections.abc import Sequence
 from pathlib import Path
 
 import jsbsim
 import numpy as np
 
 from . import properties as props
-from .errors import JSBSimError
+from .errors import InputError, JSBSimError
 from .history import Trace
+from .law import Law
 from .resources import AIRCRAFT_NAME, jsbsim_root
 from .units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF, mps_to_fps
 
-#: A law: (phi_rad, p_rad_s, target_rad) -> plasma command in [-1, 1].
-Law = Callable[[float, float, float], float]
 
 
 class _CapturingLogger(jsbsim.FGLogger):
@@ -112,6 +111,9 @@ class Rig:
     def __init__(self, *, alpha_deg: float, airspeed_m_s: float, dt_s: float,
                  dynamics: str = "paper", roll_axis: str = "wind", plasma_lag_s: float = 0.0,
                  root: Path | None = None, verbose: bool = False) -> None:
+        if dynamics not in ("paper", "physical") or roll_axis not in ("wind", "body"):
+            raise InputError(f"dynamics must be paper or physical and roll_axis wind or body, got "
+                             f"{dynamics!r} and {roll_axis!r}")
         self._logger = _CapturingLogger(verbose)
         self._damping: float | None = None
         jsbsim.set_logger(self._logger)
@@ -250,11 +252,6 @@ class Rig:
         rate = float(system[index, index])
         return -1.0 / rate if rate != 0.0 else float("inf")
 
-    def reconstruction_constants(self) -> dict[str, float]:
-        """The strip-theory factor and calibration factor written in the aircraft XML."""
-        return {"strip_theory_k": self._get(props.STRIP_K),
-                "calibration_factor": self._get(props.CALIBRATION)}
-
     # --- running --------------------------------------------------------------------------
     def set_authority(self, scale: float = 1.0, sine_amplitude: float = 0.0,
                       sine_freq_hz: float = 0.0) -> None:
@@ -265,6 +262,7 @@ class Rig:
 
     def start(self, command: float) -> None:
         """Reset to wings level at rest (t = 0) with ``command`` already applied."""
+        jsbsim.set_logger(self._logger)  # the logger is per thread: reclaim it for this rig
         self._set(props.PLASMA_CMD, command)
         try:
             # run_ic does not rewind the clock after a run: without this a reused rig would start
@@ -284,17 +282,17 @@ class Rig:
     def continue_hold(self, command: float, n_steps: int) -> Trace:
         """Go on ``n_steps`` more with a constant command from where the rig is (no restart).
 
-        Returns only the new rows (times from the current simulation time)."""
+        Returns only the new rows, at JSBSim's clock; the roll moment is not recorded (NaN)."""
         set_command = self._nodes[props.PLASMA_CMD].set_double_value
-        phi, p = [], []
+        time, phi, p = [], [], []
         for _ in range(n_steps):
             set_command(command)
             self._fdm.run()
+            time.append(self._get(props.SIM_TIME))
             phi.append(self._get(props.PHI))
             p.append(self._get(props.P))
         self._raise_logged_errors("running")
-        start = self._get(props.SIM_TIME) - n_steps * self.dt_s
-        return Trace(time_s=start + self.dt_s * np.arange(1, n_steps + 1), phi_rad=np.array(phi),
+        return Trace(time_s=np.array(time), phi_rad=np.array(phi),
                      p_rad_s=np.array(p), target_rad=np.zeros(n_steps),
                      u=np.full(n_steps, float(command)), roll_moment_Nm=np.full(n_steps, np.nan))
 
@@ -347,7 +345,7 @@ class Rig:
         # the final row: the state reached, and the command the law would issue there
         phi[last], p[last], moment[last] = get_phi(), get_p(), get_moment()
         command[last] = law(phi[last], p[last], targets[last])
-        self._raise_logged_errors("running")
+        self._raise_logged_errors("running")  # start() made this rig's logger current
         return Trace(time_s=sim_time_grid(n_rows, self.dt_s), phi_rad=phi, p_rad_s=p,
                      target_rad=targets, u=command, roll_moment_Nm=moment * NM_PER_LBFFT)
 
@@ -392,7 +390,11 @@ def run_script(script: Path, output_dir: Path, *, root: Path | None = None,
     if not verbose:
         jsbsim.FGJSBBase().debug_lvl = 0
     output_dir = Path(output_dir).resolve()
-    with tempfile.TemporaryDirectory(prefix=".plasma-fcs-", dir=output_dir) as staging:
+    try:
+        staging_dir = tempfile.TemporaryDirectory(prefix=".plasma-fcs-", dir=output_dir)
+    except OSError as exc:
+        raise InputError(f"--out: cannot write to {str(output_dir)!r} ({exc.strerror})") from None
+    with staging_dir as staging:
         fdm = jsbsim.FGFDMExec(str(root if root is not None else jsbsim_root()))
         fdm.set_output_path(staging)
         try:

@@ -7,6 +7,7 @@ sets its own authority; tests/test_rig.py checks the equality bit for bit).
 
 from __future__ import annotations
 
+import threading
 from dataclasses import asdict, dataclass
 from functools import lru_cache
 
@@ -53,9 +54,17 @@ class RunSpec:
     history_stride: int = 1
 
 
-@lru_cache(maxsize=16)
 def _rig(alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str, roll_axis: str,
          lag_s: float):
+    # One cache per thread: a Dask worker may run several tasks at once in threads, and a JSBSim
+    # FDM (and its logger) must not be shared between them.
+    return _thread_rig(threading.get_ident(), alpha_deg, airspeed_m_s, dt_s, dynamics, roll_axis,
+                       lag_s)
+
+
+@lru_cache(maxsize=16)
+def _thread_rig(thread: int, alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str,
+                roll_axis: str, lag_s: float):
     return rig_for(Case(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s,
                         dynamics=dynamics, roll_axis=roll_axis, plasma_lag_s=lag_s))
 

@@ -11,7 +11,8 @@ import pandas as pd
 from .case import Case
 from .history import Trace, history_frame
 from .law import damped_law, hold_law, paper_law
-from .metrics import StepMetrics, minimum_time_damped_s, minimum_time_s, step_metrics
+from .errors import InputError
+from .metrics import StepMetrics, minimum_time_damped_s, step_metrics
 from .rig import Rig, sim_time_grid
 from .series import CommandSeries, series_duration_s, tracking
 
@@ -114,7 +115,9 @@ def fly_trace(rig: Rig, case: Case, series: CommandSeries | None = None) -> Trac
                       case.authority.sine_freq_hz)
     if series is None:
         tau = rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
-        n_rows = case.steps(default_duration_s(case, authority, tau)) + 1
+        # a weaker true moment than nominal needs longer: size the run for the weaker of the two
+        slowest = authority * min(1.0, case.authority.scale)
+        n_rows = case.steps(default_duration_s(case, slowest, tau)) + 1
         targets = np.full(n_rows, case.target_rad)
     else:
         duration = case.duration_s if case.duration_s is not None else series_duration_s(
@@ -144,15 +147,16 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
     history = fly_case(rig, case)
     authority = rig.nominal_authority_rad_s2
     tau = rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
+    # a divergent roll mode (tau < 0, stalled wing) has no rest-to-rest minimum time
+    t_min = minimum_time_damped_s(case.target_rad, authority, tau) if tau > 0 else math.nan
     return RunResult(case=case, history=history, metrics=step_metrics(history),
                      authority_rad_s2=authority, nominal_moment_Nm=rig.nominal_moment_Nm,
-                     minimum_time_s=minimum_time_damped_s(case.target_rad, authority, tau),
-                     roll_time_constant_s=tau)
+                     minimum_time_s=t_min, roll_time_constant_s=tau)
 
 
 def simulate_series(series: CommandSeries, case: Case | None = None, *,
                     verbose: bool = False) -> SeriesResult:
-    """Fly a command series with the paper's law in Python, one evaluation per JSBSim step.
+    """Fly a command series with the case's law in Python, one evaluation per JSBSim step.
 
     Parameters
     ----------
@@ -162,6 +166,9 @@ def simulate_series(series: CommandSeries, case: Case | None = None, *,
         duration: the last command's time plus time to settle, `series_duration_s`).
     """
     case = case if case is not None else Case(target_deg=series.targets_deg[0])
+    if case.dynamics != "paper":
+        raise InputError("command series fly the paper dynamics only: their tracking delay is "
+                         "measured against the double integrator's time-optimal response")
     rig = rig_for(case, verbose=verbose)
     history = fly_case(rig, case, series)
     authority = rig.nominal_authority_rad_s2

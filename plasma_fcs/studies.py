@@ -21,6 +21,7 @@ from .authority import Authority, AuthorityModel
 from .campaign import Execution, run_campaign
 from .case import Case
 from .errors import InputError, check_range
+from .flying_qualities import PAPER_T63_BOUND_S
 from .metrics import response_change
 from .outputs import OutputFiles
 from .runner import RunSpec
@@ -30,9 +31,7 @@ from .simulate import default_duration_s, nominal_authority_rad_s2, physical_rol
 
 #: Metrics summarised over a Monte Carlo.
 SUMMARY_METRICS = ("t63_s", "arrival_time_s", "overshoot_pct", "switches", "plasma_energy_J")
-#: MIL-F-8785C Table VII, Level 3 roll-mode time constant, s: the bound the paper compares its
-#: t63 with (its own figure of merit, not the spec's tau_R).
-PAPER_LEVEL3_T63_S = 10.0
+PAPER_LEVEL3_T63_S = PAPER_T63_BOUND_S
 MAX_RUNS = 10_000_000
 HISTORY_FORMATS = ("auto", "csv", "parquet")
 
@@ -252,7 +251,7 @@ class SeriesStudy:
 
     def __post_init__(self) -> None:
         check_range("--amplitude", self.amplitude, 0.0, 1.0, high_open=True)
-        check_range("--freq", self.freq_hz, 0.0, 1000.0)
+        check_range("--freq", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
         Case(alpha_deg=self.alpha_deg, target_deg=self.series.targets_deg[0], dt_s=self.dt_s)
 
     def specs(self) -> list[RunSpec]:
@@ -366,15 +365,25 @@ class StudyResult:
         """Sweep: t63 statistics per (alpha, target), with the nominal run's t63."""
         rows = []
         for (alpha, target), group in self.metrics.groupby(["alpha_deg", "target_deg"], sort=False):
-            mc = group[group["label"] == "mc"]["t63_s"].to_numpy()
+            t63 = group[group["label"] == "mc"]["t63_s"].to_numpy(dtype=float)
+            reached = t63[np.isfinite(t63)]  # a run may never reach 63 % (a very weak moment)
             nominal = group[group["label"] == "nominal"]["t63_s"].to_numpy()
-            rows.append({"alpha_deg": alpha, "target_deg": target, "runs": len(mc),
-                         "t63_nominal_s": nominal[0] if nominal.size else math.nan,
-                         "t63_mean_s": mc.mean(), "t63_std_s": mc.std(ddof=1) if len(mc) > 1 else 0.0,
-                         "t63_min_s": mc.min(), "t63_max_s": mc.max(),
-                         "t63_p5_s": np.percentile(mc, 5), "t63_p95_s": np.percentile(mc, 95),
-                         "below_level3": bool(mc.max() < PAPER_LEVEL3_T63_S)})
-        return pd.DataFrame(rows)
+            stats = ({"t63_mean_s": reached.mean(), "t63_min_s": reached.min(),
+                      "t63_max_s": reached.max(), "t63_p5_s": np.percentile(reached, 5),
+                      "t63_p95_s": np.percentile(reached, 95),
+                      "t63_std_s": reached.std(ddof=1) if reached.size > 1 else 0.0}
+                     if reached.size else dict.fromkeys(("t63_mean_s", "t63_min_s", "t63_max_s",
+                                                         "t63_p5_s", "t63_p95_s", "t63_std_s"),
+                                                        math.nan))
+            rows.append({"alpha_deg": alpha, "target_deg": target, "runs": len(t63),
+                         "runs_not_reaching_63pct": int(len(t63) - reached.size),
+                         "t63_nominal_s": nominal[0] if nominal.size else math.nan, **stats,
+                         "below_level3": bool(reached.size == len(t63) and len(t63) > 0
+                                              and reached.max() < PAPER_LEVEL3_T63_S)})
+        columns = ["alpha_deg", "target_deg", "runs", "runs_not_reaching_63pct", "t63_nominal_s",
+                   "t63_mean_s", "t63_std_s", "t63_min_s", "t63_max_s", "t63_p5_s",
+                   "t63_p95_s", "below_level3"]
+        return pd.DataFrame(rows, columns=columns)
 
     def disturbance_table(self) -> pd.DataFrame:
         """Disturbance: the change of each perturbed run against the nominal one."""
@@ -426,7 +435,7 @@ def run_study(study, out_dir: Path, execution: Execution = Execution()) -> Study
 
     Parameters
     ----------
-    study : MonteCarloStudy, SweepStudy, DisturbanceStudy or SeriesStudy
+    study : MonteCarloStudy, SweepStudy, DisturbanceStudy, SeriesStudy or LawComparisonStudy
     out_dir : Path
         The study's folder: ``study.json`` and ``chunks/`` (the finished runs) go there.
     execution : Execution
@@ -518,8 +527,10 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
         reached = table[table["reached"].astype(bool)]
         summary = {"kind": study.kind, "alpha_deg": study.alpha_deg,
                    "delay_bound_s": PAPER_DELAY_BOUND_S,
-                   "max_abs_delay_s": float(reached["delay_s"].abs().max()),
-                   "all_within_bound": bool((reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all()),
+                   "max_abs_delay_s": (float(reached["delay_s"].abs().max()) if len(reached)
+                                       else None),
+                   "all_within_bound": bool(len(reached) and
+                                            (reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all()),
                    "commands": json_records(table)}
         draw = study_plots.plot_series
     with OutputFiles(targets) as files:
@@ -540,13 +551,13 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
 
 
 def json_records(frame: pd.DataFrame) -> list[dict]:
-    """Rows as JSON-ready dicts: numpy scalars to Python, NaN to None."""
+    """Rows as JSON-ready dicts: numpy scalars to Python, NaN and infinities to None."""
     out = []
     for row in frame.to_dict(orient="records"):
         clean = {}
         for key, value in row.items():
             if isinstance(value, (np.floating, float)):
-                value = None if math.isnan(value) else float(value)
+                value = float(value) if math.isfinite(value) else None  # JSON has no NaN or inf
             elif isinstance(value, np.integer):
                 value = int(value)
             elif isinstance(value, np.bool_):

@@ -11,8 +11,13 @@ matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
 
+from typing import TYPE_CHECKING  # noqa: E402
+
+from .flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S  # noqa: E402
 from .plots import switching_curve_deg  # noqa: E402
-from .studies import PAPER_LEVEL3_T63_S, StudyResult  # noqa: E402
+
+if TYPE_CHECKING:  # a type only: plotting must not pull in the simulator
+    from .studies import StudyResult
 
 DPI = 110
 

@@ -18,23 +18,11 @@ N_PER_LBF = 4.4482216152605
 NM_PER_LBFFT = N_PER_LBF * M_PER_FT
 #: kg m^2 per slug ft^2 (1 slug = 1 lbf s^2 / ft).
 KGM2_PER_SLUGFT2 = N_PER_LBF * M_PER_FT  # 1 slug ft^2 = 1 lbf s^2 ft
-#: kg/m^3 per slug/ft^3.
-KGM3_PER_SLUGFT3 = N_PER_LBF / M_PER_FT**4
 #: pascals per pound-force per square foot.
 PA_PER_PSF = N_PER_LBF / M_PER_FT**2
 
 DEG_PER_RAD = 180.0 / math.pi
 RAD_PER_DEG = math.pi / 180.0
-
-
-def deg_to_rad(angle_deg: float) -> float:
-    """Convert an angle from degrees to radians."""
-    return angle_deg * RAD_PER_DEG
-
-
-def rad_to_deg(angle_rad: float) -> float:
-    """Convert an angle from radians to degrees."""
-    return angle_rad * DEG_PER_RAD
 
 
 def mps_to_fps(speed_m_s: float) -> float:

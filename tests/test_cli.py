@@ -60,6 +60,12 @@ def test_simulate_writes_csv_and_plot(tmp_path):
     (["--out", "missing/dir/h.csv"], ["--out", "does not exist"]),
     (["--out", "."], ["--out"]),
     (["--plot", "figure.jpg"], ["--plot", ".png"]),
+    (["--authority-sine", "0.2:300"], ["sine frequency", "100 Hz"]),
+    (["--authority-sine", "0.2"], ["--authority-sine"]),
+    (["--authority-scale", "0"], ["--authority-scale"]),
+    (["--plasma-lag", "-0.1"], ["--plasma-lag", "[0, 1]"]),
+    (["--hold-band", "0"], ["--hold-band"]),
+    (["--dynamics", "real"], ["--dynamics"]),
     (["--no-such-flag"], ["unrecognized"]),
 ])
 def test_bad_input_is_one_line_exit_2_and_leaves_nothing(tmp_path, args, names):

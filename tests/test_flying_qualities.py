@@ -139,3 +139,13 @@ def test_check_rejects_bad_csvs_with_one_line(tmp_path, content, args, needle):
     lines = run.stderr.strip().splitlines()
     assert len(lines) == 1 and needle in lines[0], run.stderr
     assert run.stdout == ""
+
+
+def test_a_first_peak_at_zero_rate_is_not_evaluated_and_json_stays_valid(tmp_path):
+    t = np.arange(10) * 0.1
+    rate = np.array([0.0, -1.0, 0.0, -0.5, 0.0, 1.0, 2.0, 3.0, 4.0, 5.0])
+    history(t, rate).to_csv(tmp_path / "h.csv", index=False)
+    run = cli("--history", "h.csv", "--json", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    oscillation = json.loads(run.stdout)[3]
+    assert oscillation["level"] is None and oscillation["reason"].startswith("not evaluated")

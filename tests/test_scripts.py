@@ -138,7 +138,8 @@ def test_script_command_from_the_installed_package(tmp_path):
 
 
 @pytest.mark.parametrize(("args", "needle"), [
-    (["no_such_script"], "roll_10deg"), (["roll_10deg", "--out", "missing"], "--out"), ([], "NAME")])
+    (["no_such_script"], "roll_10deg"), (["roll_10deg", "--out", "missing"], "--out"), ([], "NAME"),
+    (["roll_10deg", "--out", "/proc"], "--out")])
 def test_script_command_rejects_bad_input(tmp_path, args, needle):
     run = subprocess.run([sys.executable, "-m", "plasma_fcs", "script", *args],
                          capture_output=True, text=True, timeout=300, cwd=tmp_path)

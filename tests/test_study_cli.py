@@ -110,3 +110,14 @@ def test_dask_cluster_gives_the_local_pool_numbers(tmp_path):
     assert via_cli.returncode == 0, via_cli.stderr
     pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "cli" / "runs.csv"),
                                   local.metrics.reset_index(drop=True), check_dtype=False)
+
+
+def test_weak_moments_are_flown_long_enough_and_summaries_survive(tmp_path):
+    """spread 0.99 draws moments down to 1 % of nominal: runs are sized for the weaker moment,
+    and a run that still never reaches 63 % is counted, not allowed to break the tables."""
+    run = cli("sweep", "--runs", "12", "--spread", "0.99", "--targets", "10", "--alphas", "12",
+              "--out", "out", "--json", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    (point,) = json.loads(run.stdout)["points"]
+    assert point["runs"] == 12 and point["runs_not_reaching_63pct"] == 0
+    assert point["t63_max_s"] > 3 * point["t63_nominal_s"]  # the weak draws are really weak
