@@ -26,7 +26,8 @@ import numpy as np
 from plasma_fcs.campaign import Execution
 from plasma_fcs.law import paper_law
 from plasma_fcs.rig import Rig
-from plasma_fcs.studies import MonteCarloStudy, run_study
+from plasma_fcs.studies import MonteCarloStudy
+from plasma_fcs.study_results import run_study
 
 
 def timed_study(study: MonteCarloStudy, workers: int) -> float:

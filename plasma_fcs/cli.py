@@ -15,26 +15,9 @@ import sys
 from collections.abc import Sequence
 
 from .campaign import Interrupted
+from .cli_common import EXIT_INTERRUPTED, EXIT_OK, EXIT_USAGE, _float, _int, _Parser
+from .cli_studies import add_study_commands
 from .errors import InputError, PlasmaFcsError
-
-EXIT_OK = 0
-EXIT_USAGE = 2
-EXIT_INTERRUPTED = 130
-
-
-class _Parser(argparse.ArgumentParser):
-    """An argparse parser whose errors are one line (no usage dump) and exit status 2."""
-
-    def error(self, message: str):  # noqa: D401 - argparse's signature
-        self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")
-
-
-def _float(text: str) -> float:
-    """Parse a float; NaN and infinities pass through to the range checks that reject them."""
-    try:
-        return float(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not a number: {text!r}") from None
 
 
 def _add_simulate(sub) -> None:
@@ -201,208 +184,6 @@ def _script(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _int(text: str) -> int:
-    try:
-        return int(text)
-    except ValueError:
-        raise argparse.ArgumentTypeError(f"not an integer: {text!r}") from None
-
-
-def _study_parser(sub, name: str, help_text: str, description: str):
-    parser = sub.add_parser(name, help=help_text, description=description)
-    parser.add_argument("--out", required=True, metavar="DIR",
-                        help="output folder (created if missing; its parent must exist)")
-    parser.add_argument("--workers", type=_int, default=None, metavar="N",
-                        help="worker processes (default: all cores)")
-    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                        help="run on an existing Dask distributed scheduler, e.g. "
-                             "tcp://127.0.0.1:8786 (needs plasma-fcs[cluster])")
-    parser.add_argument("--resume", action="store_true",
-                        help="continue the study in --out, flying only the missing runs")
-    parser.add_argument("--json", action="store_true",
-                        help="print the summary as one JSON object (and no progress line)")
-    parser.add_argument("--history-format", default="auto", choices=("auto", "csv", "parquet"),
-                        help="histories file format (auto: Parquet when pyarrow is installed)")
-    parser.add_argument("--dt", type=_float, default=0.001, metavar="S", help="JSBSim step, s")
-    return parser
-
-
-def _add_studies(sub) -> None:
-    mc = _study_parser(sub, "montecarlo", "R2: Monte Carlo over the plasma moment",
-                       "Fly the nominal roll N times with the true plasma moment drawn uniformly "
-                       "in [1 - S, 1 + S] x nominal (the law assumes nominal).")
-    mc.add_argument("--runs", type=_int, default=100, metavar="N", help="runs (default 100)")
-    mc.add_argument("--spread", type=_float, default=0.2, metavar="S", help="S in [0, 1) (0.2)")
-    mc.add_argument("--seed", type=_int, default=0, metavar="K", help="seed (default 0)")
-    mc.add_argument("--alpha", type=_float, default=12.0, metavar="DEG")
-    mc.add_argument("--target", type=_float, default=10.0, metavar="DEG")
-    mc.add_argument("--history-stride", type=_int, default=10, metavar="N",
-                    help="keep every N-th history sample in the histories file (0: none; "
-                         "default 10, i.e. 100 Hz at dt = 1 ms)")
-    mc.set_defaults(handler=_montecarlo)
-
-    sweep = _study_parser(sub, "sweep", "R3: t63 against target and angle of attack",
-                          "Monte Carlo t63 (the paper's 'roll-mode time constant') for targets at "
-                          "alpha = 12 deg and for a 10 deg target over alpha (Fig. MC2).")
-    sweep.add_argument("--targets", default="10:90:10", metavar="START:STOP:STEP",
-                       help="targets at alpha = 12 deg, deg (default 10:90:10)")
-    sweep.add_argument("--alphas", default="4:24:2", metavar="START:STOP:STEP",
-                       help="angles of attack for a 10 deg target, deg (default 4:24:2)")
-    sweep.add_argument("--runs", type=_int, default=100, metavar="N", help="runs per point")
-    sweep.add_argument("--spread", type=_float, default=0.2, metavar="S")
-    sweep.add_argument("--seed", type=_int, default=0, metavar="K")
-    sweep.set_defaults(handler=_sweep)
-
-    dist = _study_parser(sub, "disturbance", "R4: sinusoidal variation of the plasma moment",
-                         "Fly the nominal roll with the true moment varied as 1 + A sin(2 pi f t) "
-                         "and compare with the nominal run.")
-    dist.add_argument("--freq", type=_float, nargs="+", default=[1.0, 30.0], metavar="HZ",
-                      help="frequencies, Hz (default 1 30)")
-    dist.add_argument("--amplitude", type=_float, default=0.2, metavar="A", help="A in (0, 1)")
-    dist.add_argument("--alpha", type=_float, default=12.0, metavar="DEG")
-    dist.add_argument("--target", type=_float, default=10.0, metavar="DEG")
-    dist.set_defaults(handler=_disturbance)
-
-    series = _study_parser(sub, "series", "R5: a series of roll commands",
-                           "Fly a series of roll commands, nominal and with a sinusoidal variation "
-                           "of the moment, and report each command's tracking delay.")
-    series.add_argument("--commands", default="0:10,3:-20,6:30,9:0", metavar="T:DEG,...",
-                        help="TIME:TARGET pairs, s:deg (default 0:10,3:-20,6:30,9:0)")
-    series.add_argument("--amplitude", type=_float, default=0.2, metavar="A",
-                        help="variation amplitude for the perturbed run (0: nominal only)")
-    series.add_argument("--freq", type=_float, default=1.0, metavar="HZ")
-    series.add_argument("--alpha", type=_float, default=12.0, metavar="DEG")
-    series.set_defaults(handler=_series)
-    _add_compare(sub)
-
-
-def _add_compare(sub) -> None:
-    compare = _study_parser(sub, "compare", "laws on the physical dynamics (roll damping)",
-                            "Fly each law (paper, damped, hold) on the physical dynamics, with "
-                            "the plasma lag at 0 and at its default, and compare arrival time "
-                            "with the true minimum time of the damped model.")
-    compare.add_argument("--targets", default="10:90:10", metavar="START:STOP:STEP",
-                         help="targets at alpha = 12 deg, deg (default 10:90:10)")
-    compare.add_argument("--alphas", default="4:24:2", metavar="START:STOP:STEP",
-                         help="angles of attack for a 10 deg target, deg (default 4:24:2)")
-    compare.add_argument("--hold-band", type=_float, default=0.05, metavar="DEG",
-                         help="the hold law's band, deg (default 0.05)")
-    compare.set_defaults(handler=_compare)
-
-
-def _compare(args):
-    from .studies import LawComparisonStudy, parse_range
-    return _run_study(args, LawComparisonStudy(
-        targets_deg=parse_range(args.targets, "--targets"),
-        alphas_deg=parse_range(args.alphas, "--alphas"), hold_band_deg=args.hold_band,
-        dt_s=args.dt))
-
-
-def _montecarlo(args):
-    from .studies import MonteCarloStudy
-    return _run_study(args, MonteCarloStudy(runs=args.runs, spread=args.spread, seed=args.seed,
-                                            alpha_deg=args.alpha, target_deg=args.target,
-                                            dt_s=args.dt, history_stride=args.history_stride))
-
-
-def _sweep(args):
-    from .studies import SweepStudy, parse_range
-    return _run_study(args, SweepStudy(targets_deg=parse_range(args.targets, "--targets"),
-                                       alphas_deg=parse_range(args.alphas, "--alphas"),
-                                       runs=args.runs, spread=args.spread, seed=args.seed,
-                                       dt_s=args.dt))
-
-
-def _disturbance(args):
-    from .studies import DisturbanceStudy
-    return _run_study(args, DisturbanceStudy(freqs_hz=tuple(args.freq), amplitude=args.amplitude,
-                                             alpha_deg=args.alpha, target_deg=args.target,
-                                             dt_s=args.dt))
-
-
-def _series(args):
-    from .series import CommandSeries
-    from .studies import SeriesStudy
-    return _run_study(args, SeriesStudy(CommandSeries.parse(args.commands),
-                                        amplitude=args.amplitude, freq_hz=args.freq,
-                                        alpha_deg=args.alpha, dt_s=args.dt))
-
-
-def _run_study(args, study) -> int:
-    from .campaign import Execution
-    from .studies import _history_format, run_study, write_outputs
-
-    _history_format(args.history_format)  # fail before flying anything
-    execution = Execution(workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-                          progress=False if args.json else None)
-    result = run_study(study, args.out, execution)
-    summary = write_outputs(result, args.out, args.history_format)
-    if args.json:
-        print(json.dumps(summary, allow_nan=False))
-    else:
-        print(_describe(summary))
-        print(f"written to {args.out}")
-    return EXIT_OK
-
-
-def _num(value, spec: str = ".3f", width: int = 0) -> str:
-    """A number for a summary line; '-' for a missing one (NaN and infinities are None in JSON)."""
-    text = "-" if value is None else format(value, spec)
-    return f"{text:>{width}s}" if width else text
-
-
-def _describe(summary: dict) -> str:
-    """A short human-readable account of a study summary."""
-    kind = summary["kind"]
-    if kind == "montecarlo":
-        lines = [f"Monte Carlo: {summary['runs']} runs, spread {summary['spread']:g}, "
-                 f"seed {summary['seed']}"]
-        lines.append(f"  {'metric':16s} {'nominal':>9s} {'mean':>9s} {'std':>9s} {'min':>9s} "
-                     f"{'p95':>9s} {'max':>9s}")
-        for name, stats in summary["summary"].items():
-            nominal = summary["nominal"][name]
-            cells = [nominal] + [stats.get(k) for k in ("mean", "std", "min", "p95", "max")]
-            lines.append(f"  {name:16s} " + " ".join(_num(v, ".4g", 9) for v in cells))
-        return "\n".join(lines)
-    if kind == "sweep":
-        lines = [f"t63 (paper's roll-mode time constant), {summary['runs_per_point']} runs per "
-                 f"point; MIL-F-8785C Level 3 bound {summary['level3_t63_s']:g} s",
-                 f"  {'alpha':>6s} {'target':>7s} {'mean':>8s} {'min':>8s} {'max':>8s}  < 10 s"]
-        for p in summary["points"]:
-            lines.append(f"  {p['alpha_deg']:6g} {p['target_deg']:7g} {_num(p['t63_mean_s'], '.3f', 8)} "
-                         f"{_num(p['t63_min_s'], '.3f', 8)} {_num(p['t63_max_s'], '.3f', 8)}  "
-                         f"{'yes' if p['below_level3'] else 'NO'}")
-        return "\n".join(lines)
-    if kind == "laws":
-        lines = [f"laws on the physical dynamics: arrival / true minimum time (T_min of the damped "
-                 f"model; '-' where the roll mode diverges)",
-                 f"  {'alpha':>6s} {'target':>7s} {'law':>7s} {'lag s':>6s} {'T_min s':>8s} "
-                 f"{'arr/T_min':>9s} {'sw/s after':>10s} {'err deg':>8s}"]
-        for r in summary["runs"]:
-            cells = [r["minimum_time_s"], r["arrival_over_minimum"],
-                     r["switch_rate_after_arrival_hz"], r["error_after_arrival_deg"]]
-            shown = [_num(v) for v in cells]
-            lines.append(f"  {r['alpha_deg']:6g} {r['target_deg']:7g} {r['law']:>7s} "
-                         f"{r['plasma_lag_s']:6.3f} {shown[0]:>8s} {shown[1]:>9s} {shown[2]:>10s} "
-                         f"{shown[3]:>8s}")
-        return "\n".join(lines)
-    if kind == "disturbance":
-        lines = [f"+-{100 * summary['amplitude']:g} % sinusoidal plasma moment against nominal",
-                 f"  {'f [Hz]':>7s} {'max dphi %':>11s} {'phase %':>8s} {'d arrival s':>12s}"]
-        for f in summary["frequencies"]:
-            lines.append(f"  {f['freq_hz']:7g} {_num(f['max_dphi_pct'], '.3f', 11)} "
-                         f"{_num(f['max_dphase_pct'], '.3f', 8)} "
-                         f"{_num(f['arrival_change_s'], '.4f', 12)}")
-        return "\n".join(lines)
-    lines = [f"tracking delay (excess over the time-optimal response), bound "
-             f"{summary['delay_bound_s']:g} s: max |delay| = {_num(summary['max_abs_delay_s'])} s"]
-    for c in summary["commands"]:
-        delay = "superseded" if c["delay_s"] is None else f"{c['delay_s']:+.3f} s"
-        lines.append(f"  {c['label']:18s} t = {c['command_time_s']:6g} s -> "
-                     f"{c['target_deg']:6g} deg: {delay}")
-    return "\n".join(lines)
-
-
 def _add_check(sub) -> None:
     from .milspec import CATEGORIES, CLASSES
 
@@ -524,7 +305,7 @@ def build_parser() -> argparse.ArgumentParser:
     sub.required = True
     _add_simulate(sub)
     _add_script(sub)
-    _add_studies(sub)
+    add_study_commands(sub)
     _add_check(sub)
     _add_report(sub)
     return parser

@@ -30,8 +30,10 @@ from .plots import plot_nominal  # noqa: E402
 from .report_render import Section, _cell, to_html, to_markdown  # noqa: E402
 from .series import PAPER_DELAY_BOUND_S, CommandSeries  # noqa: E402
 from .simulate import simulate, simulate_hold  # noqa: E402
-from .studies import (PAPER_LEVEL3_T63_S, DisturbanceStudy, LawComparisonStudy,  # noqa: E402
-                      MonteCarloStudy, SeriesStudy, SweepStudy, json_records, run_study)
+from .flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S  # noqa: E402
+from .studies import (DisturbanceStudy, LawComparisonStudy, MonteCarloStudy,  # noqa: E402
+                      SeriesStudy, SweepStudy)
+from .study_results import json_records, run_study  # noqa: E402
 
 #: How long the full command is held for the MIL-F-8785C roll criteria, s: beyond every Level 3
 #: roll-performance time of the tables carried (6 s, Class III Category C).

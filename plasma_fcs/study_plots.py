@@ -17,7 +17,7 @@ from .flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S  # noqa: E
 from .plots import switching_curve_deg  # noqa: E402
 
 if TYPE_CHECKING:  # a type only: plotting must not pull in the simulator
-    from .studies import StudyResult
+    from .study_results import StudyResult
 
 DPI = 110
 

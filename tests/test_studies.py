@@ -13,7 +13,8 @@ from plasma_fcs.campaign import Execution, chunk_size_for
 from plasma_fcs.errors import InputError
 from plasma_fcs.series import PAPER_DELAY_BOUND_S, CommandSeries
 from plasma_fcs.studies import (DisturbanceStudy, MonteCarloStudy, SeriesStudy, SweepStudy,
-                                parse_range, run_study, write_outputs)
+                                parse_range)
+from plasma_fcs.study_results import run_study, write_outputs
 
 SERIAL = Execution(workers=1, progress=False)
 PARALLEL = Execution(workers=2, progress=False)

@@ -13,7 +13,8 @@ import pandas as pd
 import pytest
 
 from plasma_fcs.campaign import Execution
-from plasma_fcs.studies import MonteCarloStudy, run_study
+from plasma_fcs.studies import MonteCarloStudy
+from plasma_fcs.study_results import run_study
 
 
 def cli(*args, cwd, **kwargs):
