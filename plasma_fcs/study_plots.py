@@ -166,6 +166,7 @@ def plot_laws(result: StudyResult, path: Path) -> None:
         axes[0, column].set_ylabel("arrival / true minimum time")
         axes[1, column].axhline(2.0, color="tab:red", ls=":", lw=1, label="2 switches/s")
         axes[1, column].set_yscale("symlog", linthresh=1.0)
+        axes[1, column].set_ylim(bottom=0.0)
         axes[1, column].set_ylabel("switches per second after arrival")
         for ax in axes[:, column]:
             ax.set_xlabel(label)
