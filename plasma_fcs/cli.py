@@ -184,9 +184,20 @@ def _script(args: argparse.Namespace) -> int:
     return EXIT_OK
 
 
-def _add_check(sub) -> None:
+def _add_class_flags(parser, category_default: str) -> None:
+    """--class, --category and --speed-range: which MIL-F-8785C rows apply."""
     from .milspec import CATEGORIES, CLASSES
 
+    choices = ", ".join(CATEGORIES) + (" or all" if category_default == "all" else "")
+    parser.add_argument("--class", dest="flight_class", default="I", metavar="CLASS",
+                        help=f"MIL-F-8785C airplane Class, one of {', '.join(CLASSES)} (default I)")
+    parser.add_argument("--category", default=category_default, metavar="CAT",
+                        help=f"Flight Phase Category, {choices} (default {category_default})")
+    parser.add_argument("--speed-range", default=None, metavar="RANGE",
+                        help="Class III (L, M, H) or IV (VL, L, M, H) speed range, Categories A, B")
+
+
+def _add_check(sub) -> None:
     parser = sub.add_parser(
         "check", help="evaluate a time history against MIL-F-8785C roll criteria",
         description="Evaluate any roll time history (a plasma-fcs history, a JSBSim script CSV, "
@@ -194,12 +205,7 @@ def _add_check(sub) -> None:
                     "p_deg_s, u (and target_deg for the paper's t63) against MIL-F-8785C. The "
                     "held command is the first segment of constant non-zero u.")
     parser.add_argument("--history", required=True, metavar="FILE.csv", help="the time history")
-    parser.add_argument("--class", dest="flight_class", default="I", metavar="CLASS",
-                        help=f"airplane Class, one of {', '.join(CLASSES)} (default I)")
-    parser.add_argument("--category", default="A", metavar="CAT",
-                        help=f"Flight Phase Category, one of {', '.join(CATEGORIES)} (default A)")
-    parser.add_argument("--speed-range", default=None, metavar="RANGE",
-                        help="Class III (L, M, H) or IV (VL, L, M, H) speed range, Categories A, B")
+    _add_class_flags(parser, category_default="A")
     parser.add_argument("--json", action="store_true",
                         help="print a JSON list of {criterion, value, unit, level, limits, "
                              "reference, reason}")
@@ -227,16 +233,12 @@ def _check(args: argparse.Namespace) -> int:
           f"{args.history}")
     for c in criteria:
         value = "n/a" if c.value is None else f"{c.value:.4g} {c.unit}".strip()
-        level = "beyond 3" if c.level is None and not c.reason.startswith("not evaluated") \
-            else ("-" if c.level is None else str(c.level))
-        print(f"  {c.criterion:22s} {value:>12s}  Level {level:8s} {c.reference}")
+        print(f"  {c.criterion:22s} {value:>12s}  Level {c.level_label:8s} {c.reference}")
         print(f"  {'':22s} {c.reason}")
     return EXIT_OK
 
 
 def _add_report(sub) -> None:
-    from .milspec import CATEGORIES, CLASSES
-
     parser = sub.add_parser(
         "report", help="the main job: the paper's whole study and a MIL-F-8785C report",
         description="Fly the paper's studies (nominal, Monte Carlo, sweeps, disturbances, command "
@@ -244,12 +246,7 @@ def _add_report(sub) -> None:
                     "criteria, and write OUT/index.html, OUT/report.md, figures and CSV tables.")
     parser.add_argument("--out", default="report", metavar="DIR",
                         help="output folder (default ./report; created if missing)")
-    parser.add_argument("--class", dest="flight_class", default="I", metavar="CLASS",
-                        help=f"MIL-F-8785C Class, one of {', '.join(CLASSES)} (default I)")
-    parser.add_argument("--category", default="all", metavar="CAT",
-                        help=f"Flight Phase Category, {', '.join(CATEGORIES)} or all (default)")
-    parser.add_argument("--speed-range", default=None, metavar="RANGE",
-                        help="Class III (L, M, H) or IV (VL, L, M, H) speed range")
+    _add_class_flags(parser, category_default="all")
     parser.add_argument("--runs", type=_int, default=100, metavar="N",
                         help="Monte Carlo runs, and runs per sweep point (default 100)")
     parser.add_argument("--seed", type=_int, default=0, metavar="K")

@@ -57,6 +57,13 @@ class Criterion:
     def to_dict(self) -> dict:
         return asdict(self)
 
+    @property
+    def level_label(self) -> str:
+        """The Level for people: "1", "2", "3", "beyond 3", or "-" when not evaluated."""
+        if self.level is not None:
+            return str(self.level)
+        return "-" if self.reason.startswith("not evaluated") else "beyond 3"
+
 
 @dataclass(frozen=True)
 class RateFit:

@@ -30,6 +30,13 @@ class Trace:
     roll_moment_Nm: np.ndarray
 
 
+def history_columns(trace: Trace) -> dict[str, np.ndarray]:
+    """The trace as unit-named arrays (deg, deg/s, N m): every history column but alpha_deg."""
+    return {"time_s": trace.time_s, "phi_deg": trace.phi_rad * DEG_PER_RAD,
+            "p_deg_s": trace.p_rad_s * DEG_PER_RAD, "target_deg": trace.target_rad * DEG_PER_RAD,
+            "u": trace.u, "roll_moment_Nm": trace.roll_moment_Nm}
+
+
 def history_frame(trace: Trace, alpha_deg: float) -> pd.DataFrame:
     """Build the history DataFrame of a run.
 
@@ -47,12 +54,6 @@ def history_frame(trace: Trace, alpha_deg: float) -> pd.DataFrame:
         the roll moment acting over the following step. alpha_deg is the case's angle of attack;
         in body-axis roll the wing's own angle of attack changes as it rolls (it is not recorded).
     """
-    return pd.DataFrame({
-        "time_s": trace.time_s,
-        "phi_deg": trace.phi_rad * DEG_PER_RAD,
-        "p_deg_s": trace.p_rad_s * DEG_PER_RAD,
-        "alpha_deg": np.full(trace.time_s.shape, float(alpha_deg)),
-        "target_deg": trace.target_rad * DEG_PER_RAD,
-        "u": trace.u,
-        "roll_moment_Nm": trace.roll_moment_Nm,
-    }, columns=list(COLUMNS))
+    columns = history_columns(trace)
+    columns["alpha_deg"] = np.full(trace.time_s.shape, float(alpha_deg))
+    return pd.DataFrame(columns, columns=list(COLUMNS))

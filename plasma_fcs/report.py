@@ -228,14 +228,12 @@ def milspec_table(closed_loop: pd.DataFrame, holds: dict, options: ReportOptions
         worst = max(performance, key=lambda c: math.inf if c.value is None else c.value)
         oscillation = fq.roll_rate_oscillation(holds[1.0], category)
         for c in (t63, tau, worst, oscillation):
-            level = str(c.level) if c.level is not None else (
-                "-" if c.reason.startswith("not evaluated") else "beyond 3")
             limits = ", ".join(f"{k}: {v:g}" if isinstance(v, float) else f"{k}: {v}"
                                for k, v in c.limits.items())
             rows.append({"class": options.flight_class, "category": category,
                          "criterion": c.criterion,
                          "value": None if c.value is None else round(c.value, 4),
-                         "unit": c.unit, "level": level, "limits": limits,
+                         "unit": c.unit, "level": c.level_label, "limits": limits,
                          "reference": c.reference, "reason": c.reason})
     return pd.DataFrame(rows)
 
@@ -282,8 +280,7 @@ def plot_hold(holds: dict, path: Path) -> None:
     fig, (ax_phi, ax_p) = plt.subplots(1, 2, figsize=(11, 3.8), constrained_layout=True)
     for command, history in holds.items():
         label = "left bank held (u = +1)" if command > 0 else "right bank held (u = -1)"
-        ax_phi.plot(history["time_s"], np.degrees(np.unwrap(np.radians(history["phi_deg"]))),
-                    label=label)
+        ax_phi.plot(history["time_s"], fq.unwrapped_phi_deg(history), label=label)
         ax_p.plot(history["time_s"], history["p_deg_s"], label=label)
     ax_phi.set_xlabel("time [s]")
     ax_phi.set_ylabel("bank angle change [deg]")

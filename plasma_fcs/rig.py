@@ -32,6 +32,9 @@ from .law import Law
 from .resources import AIRCRAFT_NAME, jsbsim_root
 from .units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF, mps_to_fps
 
+#: Roll rate of the damping probe, rad/s: p y / U stays within 0.006 deg at the tips, inside
+#: one segment of the 1-deg tables on each side.
+DAMPING_PROBE_RAD_S = 1e-3
 
 
 class _CapturingLogger(jsbsim.FGLogger):
@@ -209,24 +212,23 @@ class Rig:
         """Wing span, m."""
         return self._get(props.WING_SPAN) * M_PER_FT
 
-    def roll_damping_Nm_s(self, probe_rad_s: float = 1e-3) -> float:
+    def roll_damping_Nm_s(self) -> float:
         """Small-p roll damping L_p = dL/dp of the model, N m s/rad, plasma off.
 
         Measured, not assumed: the rig is started with a small roll rate and the aerodynamic
         roll moment JSBSim computes at that state is divided by it (0 for the paper dynamics).
+        Measured once per rig: it depends only on the rig's configuration.
         """
-        if probe_rad_s == 1e-3 and self._damping is not None:
-            return self._damping
-        self._set(props.IC_P, probe_rad_s)
-        try:
-            self.start(0.0)
-            moment = self._get(props.ROLL_MOMENT) * NM_PER_LBFFT
-        finally:
-            self._set(props.IC_P, 0.0)
-            self.start(0.0)
-        if probe_rad_s == 1e-3:
-            self._damping = moment / probe_rad_s
-        return moment / probe_rad_s
+        if self._damping is None:
+            self._set(props.IC_P, DAMPING_PROBE_RAD_S)
+            try:
+                self.start(0.0)
+                moment = self._get(props.ROLL_MOMENT) * NM_PER_LBFFT
+            finally:
+                self._set(props.IC_P, 0.0)
+                self.start(0.0)
+            self._damping = moment / DAMPING_PROBE_RAD_S
+        return self._damping
 
     def roll_time_constant_s(self) -> float:
         """Roll-mode time constant I_x / (-L_p), s: infinite without roll damping, negative when

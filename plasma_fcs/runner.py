@@ -15,10 +15,10 @@ import numpy as np
 import pandas as pd
 
 from .case import Case
+from .history import history_columns
 from .metrics import StepMetrics, after_arrival, step_metrics_arrays
 from .series import CommandSeries, tracking
 from .simulate import fly_trace, rig_for
-from .units import DEG_PER_RAD
 
 #: History columns kept in study outputs (alpha_deg is in the run's metrics row).
 HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "roll_moment_Nm")
@@ -79,9 +79,7 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
     rig = _rig(case.alpha_deg, case.airspeed_m_s, case.dt_s, case.dynamics, case.roll_axis,
                case.lag_s)
     trace = fly_trace(rig, case, spec.series)
-    columns = {"time_s": trace.time_s, "phi_deg": trace.phi_rad * DEG_PER_RAD,
-               "p_deg_s": trace.p_rad_s * DEG_PER_RAD, "target_deg": trace.target_rad * DEG_PER_RAD,
-               "u": trace.u, "roll_moment_Nm": trace.roll_moment_Nm}
+    columns = history_columns(trace)
     row = {"index": spec.index, "label": spec.label, "run": spec.run, "alpha_deg": case.alpha_deg,
            "target_deg": float(columns["target_deg"][0]), "law": case.law,
            "dynamics": case.dynamics, "plasma_lag_s": case.lag_s,

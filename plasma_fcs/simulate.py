@@ -10,8 +10,8 @@ import pandas as pd
 
 from .case import Case
 from .history import Trace, history_frame
-from .law import damped_law, hold_law, paper_law
 from .errors import InputError
+from .law import damped_law, hold_law, paper_law
 from .metrics import StepMetrics, minimum_time_damped_s, step_metrics
 from .rig import Rig, sim_time_grid
 from .series import CommandSeries, series_duration_s, tracking
@@ -82,6 +82,18 @@ def default_duration_s(case: Case, authority_rad_s2: float, tau_s: float = math.
     return 2.0 * minimum_time_damped_s(case.target_rad, authority_rad_s2, tau_s) + SETTLE_MARGIN_S
 
 
+def apply_authority(rig: Rig, case: Case) -> None:
+    """Give the rig the case's true plasma authority (the law keeps assuming the nominal one)."""
+    rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
+                      case.authority.sine_freq_hz)
+
+
+def model_roll_time_constant_s(rig: Rig, case: Case) -> float:
+    """The nominal model's roll-mode time constant: the rig's for the physical dynamics,
+    infinite for the paper's (no roll damping)."""
+    return rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
+
+
 def law_for(case: Case, rig: Rig):
     """The case's law, with the nominal model numbers it needs, read from the rig."""
     authority = rig.nominal_authority_rad_s2
@@ -111,10 +123,9 @@ def fly_trace(rig: Rig, case: Case, series: CommandSeries | None = None) -> Trac
     """As `fly_case`, returning the rig's raw `Trace` (SI arrays)."""
     authority = rig.nominal_authority_rad_s2
     law = law_for(case, rig)
-    rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
-                      case.authority.sine_freq_hz)
+    apply_authority(rig, case)
     if series is None:
-        tau = rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
+        tau = model_roll_time_constant_s(rig, case)
         # a weaker true moment than nominal needs longer: size the run for the weaker of the two
         slowest = authority * min(1.0, case.authority.scale)
         n_rows = case.steps(default_duration_s(case, slowest, tau)) + 1
@@ -146,7 +157,7 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
     rig = rig_for(case, verbose=verbose)
     history = fly_case(rig, case)
     authority = rig.nominal_authority_rad_s2
-    tau = rig.roll_time_constant_s() if case.dynamics == "physical" else math.inf
+    tau = model_roll_time_constant_s(rig, case)
     # a divergent roll mode (tau < 0, stalled wing) has no rest-to-rest minimum time
     t_min = minimum_time_damped_s(case.target_rad, authority, tau) if tau > 0 else math.nan
     return RunResult(case=case, history=history, metrics=step_metrics(history),
@@ -199,6 +210,5 @@ def simulate_hold(case: Case, command: float, duration_s: float, *,
         The history (target_deg is 0: there is no target).
     """
     rig = rig_for(case, verbose=verbose)
-    rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
-                      case.authority.sine_freq_hz)
+    apply_authority(rig, case)
     return history_frame(rig.hold(float(command), case.steps(duration_s)), case.alpha_deg)

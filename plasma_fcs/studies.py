@@ -20,7 +20,6 @@ from .case import Case
 from .errors import InputError, check_range
 from .runner import RunSpec
 from .series import CommandSeries
-from .simulate import default_duration_s, nominal_authority_rad_s2
 MAX_RUNS = 10_000_000
 
 
@@ -199,12 +198,12 @@ class DisturbanceStudy:
         Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s)
 
     def specs(self) -> list[RunSpec]:
+        # every run gets the nominal case's default length (a unit scale; the sine alone does not
+        # lengthen it), so all share one time grid
         nominal = Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s)
-        duration = nominal_duration(nominal)
-        specs = [RunSpec(0, replace(nominal, duration_s=duration), "nominal")]
+        specs = [RunSpec(0, nominal, "nominal")]
         for i, f in enumerate(self.freqs_hz):
-            case = replace(nominal, duration_s=duration,
-                         authority=Authority(1.0, self.amplitude, f))
+            case = replace(nominal, authority=Authority(1.0, self.amplitude, f))
             specs.append(RunSpec(i + 1, case, f"{f:g} Hz", i))
         return specs
 
@@ -284,11 +283,6 @@ class LawComparisonStudy:
     def specs(self) -> list[RunSpec]:
         return [RunSpec(i, case, f"{case.law}, lag {case.lag_s:g} s", 0, history_stride=0)
                 for i, case in enumerate(self._cases())]
-
-
-def nominal_duration(case: Case) -> float:
-    """2 T* + 1 s at the case's nominal authority."""
-    return default_duration_s(case, nominal_authority_rad_s2(case.alpha_deg, case.airspeed_m_s))
 
 
 def parameters(study) -> dict:
