@@ -96,3 +96,12 @@ def test_no_subcommand_is_a_usage_error(tmp_path):
 def test_help_lists_simulate(tmp_path):
     run = cli("--help", cwd=tmp_path)
     assert run.returncode == 0 and "simulate" in run.stdout
+
+
+def test_a_closed_pipe_is_not_a_traceback(tmp_path):
+    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", "simulate"], cwd=tmp_path,
+                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process.stdout.readline()
+    process.stdout.close()  # like `| head -1`
+    stderr = process.stderr.read().decode()
+    assert process.wait(timeout=300) == 0 and "Traceback" not in stderr
