@@ -101,7 +101,6 @@ def test_help_lists_simulate(tmp_path):
 def test_a_closed_pipe_is_not_a_traceback(tmp_path):
     process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", "simulate"], cwd=tmp_path,
                                stdout=subprocess.PIPE, stderr=subprocess.PIPE)
-    process.stdout.readline()
-    process.stdout.close()  # like `| head -1`
+    process.stdout.close()  # the reader is gone before the first line (imports take ~0.5 s)
     stderr = process.stderr.read().decode()
     assert process.wait(timeout=300) == 0 and "Traceback" not in stderr
