@@ -23,8 +23,8 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.flying_qualities import evaluate
-from plasma_fcs.history_file import read_history
+from plasma_fcs.grading.flying_qualities import evaluate
+from plasma_fcs.grading.history_file import read_history
 
 TAU_S = 0.2
 GAIN_DEG_S = 3.5

@@ -26,8 +26,8 @@ import tempfile
 import time
 from pathlib import Path
 
-from plasma_fcs import report_envelope
-from plasma_fcs.campaign import Execution
+from plasma_fcs.report import envelope as report_envelope
+from plasma_fcs.execution.campaign import Execution
 
 BUDGET_S = 30.0
 
@@ -48,7 +48,8 @@ def timed_section(workers: int) -> tuple[float, float]:
 
 
 def timed_report(workers: int) -> float:
-    from plasma_fcs.report import ReportOptions, build_report
+    from plasma_fcs.report.data import ReportOptions
+    from plasma_fcs.report.build import build_report
 
     with tempfile.TemporaryDirectory() as folder:
         t0 = time.perf_counter()

@@ -31,11 +31,11 @@ from pathlib import Path
 
 import numpy as np
 
-from plasma_fcs.campaign import Execution
-from plasma_fcs.law import paper_law
-from plasma_fcs.rig import Rig
-from plasma_fcs.studies import MonteCarloStudy
-from plasma_fcs.study_results import run_study
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.laws.bang_bang import paper_law
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.studies.definitions import MonteCarloStudy
+from plasma_fcs.studies.results import run_study
 
 
 def timed_study(study: MonteCarloStudy, workers: int) -> float:
@@ -58,9 +58,9 @@ def timed_bare_runs(study: MonteCarloStudy) -> float:
 
 
 def timed_gust_study(seeds: int, workers: int = 2) -> float:
-    from plasma_fcs.campaign import run_campaign
-    from plasma_fcs.gusts import GustCase, GustSpec
-    from plasma_fcs.turbulence import parse_turbulence
+    from plasma_fcs.execution.campaign import run_campaign
+    from plasma_fcs.runs.gusts import GustCase, GustSpec
+    from plasma_fcs.runs.turbulence import parse_turbulence
 
     light = parse_turbulence("light")
     specs = [GustSpec(index=k, case=GustCase(light, seed=k, control="compensated", window_s=60.0,

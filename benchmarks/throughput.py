@@ -26,10 +26,12 @@ import time
 
 import numpy as np
 
-from plasma_fcs.adaptive import adaptive_law
-from plasma_fcs.law import compensated_law, damped_law, hold_law, paper_law
-from plasma_fcs.rig import FreeFlight, Rig
-from plasma_fcs.turbulence import parse_turbulence
+from plasma_fcs.laws.adaptive import adaptive_law
+from plasma_fcs.laws.compensated import compensated_law
+from plasma_fcs.laws.bang_bang import damped_law, hold_law, paper_law
+from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.turbulence import parse_turbulence
 
 
 def main() -> None:

@@ -4,8 +4,8 @@ The package reproduces Wei, Niu, Chen & Huang, "Airfoil Roll Control by Bang-Ban
 Method with Plasma Actuators" (arXiv 1204.2491) on a JSBSim roll rig and checks it against
 MIL-F-8785C. Data flows one way: case -> rig (the only JSBSim code) <- law -> history -> metrics;
 studies fly many cases (parallel, seeded, resumable) into result objects of DataFrames; figures
-come back as `matplotlib.figure.Figure` objects (`plasma_fcs.plots`, `plasma_fcs.study_plots`);
-``plasma_fcs.report.build_report`` writes the whole report.
+come back as `matplotlib.figure.Figure` objects (`plasma_fcs.plot.runs`, `plasma_fcs.plot.studies`);
+``plasma_fcs.report.build.build_report`` writes the whole report.
 
 Examples
 --------
@@ -26,21 +26,20 @@ The flying-qualities envelope and actuator sizing return DataFrames (``.table``)
 >>> size(level=1, criterion="roll_performance").table           # doctest: +SKIP
 """
 
-from .authority import Authority, AuthorityModel
-from .campaign import Execution, Interrupted
-from .case import Case
-from .errors import InputError, JSBSimError, PlasmaFcsError
-from .flying_qualities import Criterion, evaluate
-from .metrics import StepMetrics, step_metrics
-from .flight_envelope import envelope
-from .series import CommandSeries
-from .simulate import RunResult, SeriesResult, simulate, simulate_hold, simulate_series
-from .sizing_map import size
-from .studies import (DisturbanceStudy, LawComparisonStudy, MonteCarloStudy, SeriesStudy,
-                      SweepStudy)
-from .study_results import StudyResult, run_study, write_outputs
+from plasma_fcs.runs.authority import Authority, AuthorityModel
+from plasma_fcs.execution.campaign import Execution, Interrupted
+from plasma_fcs.runs.case import Case
+from plasma_fcs.errors import InputError, JSBSimError, PlasmaFcsError
+from plasma_fcs.grading.flying_qualities import Criterion, evaluate
+from plasma_fcs.grading.metrics import StepMetrics, step_metrics
+from plasma_fcs.studies.envelope import envelope
+from plasma_fcs.runs.series import CommandSeries
+from plasma_fcs.runs.simulate import RunResult, SeriesResult, simulate, simulate_hold, simulate_series
+from plasma_fcs.studies.sizing_map import size
+from plasma_fcs.studies.definitions import DisturbanceStudy, LawComparisonStudy, MonteCarloStudy, SeriesStudy, SweepStudy
+from plasma_fcs.studies.results import StudyResult, run_study, write_outputs
 
-__version__ = "0.1.0"
+from plasma_fcs.version import VERSION as __version__
 
 __all__ = ["Authority", "AuthorityModel", "Case", "CommandSeries", "Criterion",
            "DisturbanceStudy", "Execution", "InputError", "Interrupted", "JSBSimError",

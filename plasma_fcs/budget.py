@@ -17,7 +17,7 @@ from __future__ import annotations
 
 import math
 
-from .errors import InputError
+from plasma_fcs.errors import InputError
 
 MAX_RUN_STEPS = 4_000_000
 #: Memory of one step of a run: its history arrays, the DataFrame and the metrics' temporaries.

@@ -30,7 +30,7 @@ import tempfile
 from pathlib import Path
 from types import TracebackType
 
-from .errors import EnvironmentFailure, InputError, PlasmaFcsError
+from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError
 
 #: Longest part of the final name kept in the temporary's name: the temporary adds a dot, eight
 #: random characters and ``.part`` (14 more), and must itself fit in NAME_MAX = 255.

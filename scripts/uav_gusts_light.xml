@@ -12,7 +12,7 @@
   * the paper's bang-bang law in its JSBSim system (bang_bang_law.xml, shared with the rig)
     engages and holds the wings level (law/target-deg 0) through the plasma banks alone.
   The UAV flies at 100 m over terrain at 0 ft, so the altitude above sea level FGWinds evaluates
-  the model at is the height above ground the specification means (plasma_fcs.turbulence).
+  the model at is the height above ground the specification means (plasma_fcs.runs.turbulence).
 
   Run it with the stock jsbsim runner from a checkout (simulation rate 1000, as the README says for
   every script), or with "plasma-fcs script uav_gusts_light" from the installed package.

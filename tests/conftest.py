@@ -8,7 +8,7 @@ import math
 import numpy as np
 import pytest
 
-from plasma_fcs import model_data
+from plasma_fcs.vehicles import model_data
 
 # The paper's case, SI (DESIGN.md section 2). These are the physics references.
 RHO_KG_M3 = 1.225

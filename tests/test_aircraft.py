@@ -8,7 +8,7 @@ import numpy as np
 import pytest
 
 from conftest import AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, xml_table, xml_value
-from plasma_fcs.rig import Rig
+from plasma_fcs.fdm.rig import Rig
 
 # The tolerance on the two stated lift points.
 CZ_TOL = 0.005

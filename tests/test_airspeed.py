@@ -19,12 +19,12 @@ import pytest
 
 from conftest import (AREA_M2, IXX_KG_M2, QBAR_PA, RHO_KG_M3, SPAN_M, SPEED_M_S, clp_at,
                       xml_table, xml_value)
-from plasma_fcs.case import Case
+from plasma_fcs.runs.case import Case
 from plasma_fcs.errors import InputError
-from plasma_fcs.rig import Rig
-from plasma_fcs.simulate import simulate_hold
-from plasma_fcs.studies import LawComparisonStudy, MonteCarloStudy, SeriesStudy
-from plasma_fcs.series import CommandSeries
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.simulate import simulate_hold
+from plasma_fcs.studies.definitions import LawComparisonStudy, MonteCarloStudy, SeriesStudy
+from plasma_fcs.runs.series import CommandSeries
 
 #: The issue's bound on the moment's change with airspeed in the linear range.
 MOMENT_REL = 0.01

@@ -109,7 +109,7 @@ def test_a_closed_pipe_is_not_a_traceback(tmp_path):
 def _all_parsers():
     import argparse
 
-    from plasma_fcs.cli import build_parser
+    from plasma_fcs.cli.main import build_parser
 
     parser = build_parser()
     sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))

@@ -10,17 +10,16 @@ import pytest
 
 from conftest import IXX_KG_M2, hand_authority_rad_s2, hand_minimum_time_s
 from test_physical import plasma_bank_damping_Nm_s, strip_theory_damping_Nm_s
-from plasma_fcs.adaptive import adaptive_law
-from plasma_fcs.authority import Authority, AuthorityModel
-from plasma_fcs.case import Case
+from plasma_fcs.laws.adaptive import adaptive_law
+from plasma_fcs.runs.authority import Authority, AuthorityModel
+from plasma_fcs.runs.case import Case
 from plasma_fcs.errors import InputError
-from plasma_fcs.history import ESTIMATE_COLUMN
-from plasma_fcs.law import compensated_law
-from plasma_fcs.metrics import (PLASMA_POWER_W, after_arrival, minimum_time_damped_s,
-                                minimum_time_s, minimum_time_trajectory_rad, step_metrics)
-from plasma_fcs.rig import Rig
-from plasma_fcs.sensors import Sensors
-from plasma_fcs.simulate import fly_case, rig_for, simulate
+from plasma_fcs.fdm.history import ESTIMATE_COLUMN
+from plasma_fcs.laws.compensated import compensated_law
+from plasma_fcs.grading.metrics import PLASMA_POWER_W, after_arrival, minimum_time_damped_s, minimum_time_s, minimum_time_trajectory_rad, step_metrics
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.runs.simulate import fly_case, rig_for, simulate
 
 DT_S = 0.001
 #: The issue's targets, paper dynamics, compensated law.
@@ -108,7 +107,7 @@ def test_physical_dynamics_with_lag_settle_without_chatter(law, alpha_deg, targe
                                 h["u"].to_numpy(), m.arrival_time_s)
     assert rate <= PHYSICAL_SWITCH_RATE_HZ
     assert error <= PHYSICAL_ERROR_DEG
-    # against the plant's own minimum time (found on JSBSim, plasma_fcs.plant_minimum_time), and
+    # against the plant's own minimum time (found on JSBSim, plasma_fcs.runs.plant_minimum_time), and
     # against the linear damped roll's closed form with the damping the full command really
     # flies (its bank adds damping: hand-derived, strip theory)
     assert m.arrival_time_s <= ARRIVAL_FACTOR * result.minimum_time_s

@@ -10,10 +10,11 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.law import compensated_law
-from plasma_fcs.metrics import after_arrival, step_metrics
-from plasma_fcs.resources import jsbsim_root, script_file
-from plasma_fcs.rig import Rig, run_script
+from plasma_fcs.laws.compensated import compensated_law
+from plasma_fcs.grading.metrics import after_arrival, step_metrics
+from plasma_fcs.vehicles.resources import jsbsim_root, script_file
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.fdm.scripts import run_script
 
 #: The issue's bound on the XML and Python paths' difference over the script.
 EQUIVALENCE_RAD = 1e-9

@@ -59,8 +59,8 @@ def test_importing_the_plotting_modules_keeps_the_users_backend():
     import sys
 
     code = ("import matplotlib; matplotlib.use('svg'); "
-            "import plasma_fcs.plots, plasma_fcs.study_plots, plasma_fcs.report, "
-            "plasma_fcs.report_figures; import sys; "
+            "import plasma_fcs.plot.runs, plasma_fcs.plot.studies, plasma_fcs.report.build, "
+            "plasma_fcs.plot.model; import sys; "
             "sys.exit(matplotlib.get_backend().lower() != 'svg' "
             "or 'matplotlib.pyplot' in sys.modules)")
     assert subprocess.run([sys.executable, "-c", code], timeout=120).returncode == 0
@@ -70,9 +70,9 @@ def test_plotting_functions_return_figures():
     from matplotlib.figure import Figure
 
     from plasma_fcs import Case, Execution, MonteCarloStudy, run_study, simulate
-    from plasma_fcs.plots import plot_nominal
-    from plasma_fcs.report_figures import plot_model
-    from plasma_fcs.study_plots import plot_montecarlo
+    from plasma_fcs.plot.runs import plot_nominal
+    from plasma_fcs.plot.model import plot_model
+    from plasma_fcs.plot.studies import plot_montecarlo
 
     mc = run_study(MonteCarloStudy(runs=2), execution=Execution(workers=1, progress=False))
     for fig in (plot_nominal(simulate(Case())), plot_model(), plot_montecarlo(mc)):

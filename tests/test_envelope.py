@@ -12,12 +12,12 @@ import sys
 import pandas as pd
 import pytest
 
-from plasma_fcs import flight_envelope
-from plasma_fcs import flying_qualities as fq
-from plasma_fcs.campaign import Execution
-from plasma_fcs.case import Case
-from plasma_fcs.flight_envelope import EnvelopeStudy, run_envelope
-from plasma_fcs.simulate import simulate, simulate_hold
+from plasma_fcs.studies import envelope as flight_envelope
+from plasma_fcs.grading import flying_qualities as fq
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.runs.case import Case
+from plasma_fcs.studies.envelope import EnvelopeStudy, run_envelope
+from plasma_fcs.runs.simulate import simulate, simulate_hold
 
 SERIAL = Execution(workers=1, progress=False)
 

@@ -11,7 +11,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs import flying_qualities as fq
+from plasma_fcs.grading import flying_qualities as fq
 
 DT = 0.001
 

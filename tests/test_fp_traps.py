@@ -25,9 +25,10 @@ CHILD = """
 import ctypes, ctypes.util, math, sys, tempfile
 from pathlib import Path
 import numpy as np
-from plasma_fcs.law import paper_law
-from plasma_fcs.resources import script_file, script_names
-from plasma_fcs.rig import Rig, run_script
+from plasma_fcs.laws.bang_bang import paper_law
+from plasma_fcs.vehicles.resources import script_file, script_names
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.fdm.scripts import run_script
 
 libm = ctypes.CDLL(ctypes.util.find_library("m"))
 if libm.feenableexcept({mask}) == -1:

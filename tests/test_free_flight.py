@@ -18,12 +18,15 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs import free_flight, milspec
-from plasma_fcs.cli import main
+from plasma_fcs.runs import free_flight
+from plasma_fcs.grading import milspec
+from plasma_fcs.cli.main import main
 from plasma_fcs.errors import JSBSimError
-from plasma_fcs.modes import classify, response_roots
-from plasma_fcs.resources import script_file
-from plasma_fcs.rig import FreeFlight, Rig, run_script
+from plasma_fcs.grading.modes import classify, response_roots
+from plasma_fcs.vehicles.resources import script_file
+from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.fdm.scripts import run_script
 
 REPO = Path(__file__).resolve().parents[1]
 DERIVATIVES = REPO / "tools" / "data" / "plasma_uav_derivatives.json"
@@ -138,7 +141,7 @@ def test_trim_lift_balances_the_weight():
     weight = data["mass"]["mass_kg"] * 9.80665
     alpha = math.radians(trim.alpha_deg)
     full, wing = data["avl"]["full"], data["avl"]["wing"]
-    from plasma_fcs import model_data
+    from plasma_fcs.vehicles import model_data
     table_alpha, cz = model_data.table("aero/coefficient/Cz-off")
     lift = qs * (np.interp(trim.alpha_deg, table_alpha, cz) + (full["CLa"] - wing["CLa"]) * alpha
                  + full["CLde"] * math.radians(trim.elevator_deg))
@@ -287,9 +290,9 @@ def test_simulate_uav_history_columns(tmp_path, capsys):
 
 
 def test_rig_history_keeps_its_columns():
-    from plasma_fcs.case import Case
-    from plasma_fcs.history import COLUMNS
-    from plasma_fcs.simulate import simulate
+    from plasma_fcs.runs.case import Case
+    from plasma_fcs.fdm.history import COLUMNS
+    from plasma_fcs.runs.simulate import simulate
 
     assert list(simulate(Case(duration_s=0.1)).history.columns) == list(COLUMNS)
 

@@ -13,13 +13,13 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.campaign import Execution
-from plasma_fcs.case import Case
-from plasma_fcs.gust_study import GustStudy, intensity_limit, run_gust_study
-from plasma_fcs.gusts import GustCase, fly_gust, gust_metrics
-from plasma_fcs.rig import FreeFlight
-from plasma_fcs.simulate_free_flight import simulate_uav
-from plasma_fcs.turbulence import NONE, parse_turbulence
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.runs.case import Case
+from plasma_fcs.studies.gusts import GustStudy, intensity_limit, run_gust_study
+from plasma_fcs.runs.gusts import GustCase, fly_gust, gust_metrics
+from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.runs.simulate_free_flight import simulate_uav
+from plasma_fcs.runs.turbulence import NONE, parse_turbulence
 
 #: The issue's bound on JSBSim's gust statistics against the specification.
 GUST_SIGMA_RTOL = 0.20
@@ -43,7 +43,7 @@ KT = 1852.0 / 3600.0
 
 def milspec_low_altitude(w20_kt: float, h_m: float, span_m: float) -> dict[str, float]:
     """MIL-F-8785C's low-altitude model, written out here from the specification (Figs. 10, 11
-    and the roll-gust spectrum Phi_p; plasma_fcs.turbulence cites them), feet inside."""
+    and the roll-gust spectrum Phi_p; plasma_fcs.runs.turbulence cites them), feet inside."""
     h, b = h_m / FT, span_m / FT
     sigma_w = 0.1 * w20_kt * KT / FT
     sigma_u = sigma_w / (0.177 + 0.000823 * h) ** 0.4
@@ -104,7 +104,7 @@ REUSE_ATOL_RAD = 1e-11
 
 
 def test_turbulence_off_is_issue_12s_free_flight():
-    from plasma_fcs.simulate import fly_trace
+    from plasma_fcs.runs.simulate import fly_trace
 
     case = Case(target_deg=10.0, dt_s=0.005, duration_s=3.0, law="compensated",
                 dynamics="physical")
@@ -210,8 +210,8 @@ SCRIPT_AIRSPEED_BAND_M_S = 3.0
 
 @pytest.mark.freeflight
 def test_stock_script_flies_the_xml_law_in_light_turbulence(tmp_path):
-    from plasma_fcs.resources import script_file
-    from plasma_fcs.rig import run_script
+    from plasma_fcs.vehicles.resources import script_file
+    from plasma_fcs.fdm.scripts import run_script
 
     frame = pd.read_csv(run_script(script_file("uav_gusts_light"), tmp_path)[0])
     assert frame["time_s"].iloc[-1] == pytest.approx(61.0)
@@ -234,9 +234,9 @@ def test_stock_script_flies_the_xml_law_in_light_turbulence(tmp_path):
 
 @pytest.mark.freeflight
 def test_report_section_answers_first_and_draws_its_figures(tmp_path):
-    from plasma_fcs.plots import save_png
-    from plasma_fcs.report_gusts import gust_report
-    from plasma_fcs.report_render import to_markdown
+    from plasma_fcs.plot.runs import save_png
+    from plasma_fcs.report.gusts import gust_report
+    from plasma_fcs.report.render import to_markdown
 
     study = GustStudy(seeds=2, window_s=2.0, limit_grid_kt=(2.0, 30.0), dt_s=0.002,
                       series="0:5")

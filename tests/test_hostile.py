@@ -20,7 +20,6 @@ import threading
 import time
 from pathlib import Path
 
-import pandas as pd
 import pytest
 
 #: Rows of the default simulate history (0 -> 10 deg, dt 1 ms, 2 T* + 1 s = 4.0 s): 4001 rows and
@@ -33,7 +32,7 @@ def cli(*args, cwd, timeout=300, **kwargs):
                           capture_output=True, text=True, timeout=timeout, **kwargs)
 
 
-#: A study's progress line on stderr (plasma_fcs.progress, off a terminal): not an error line.
+#: A study's progress line on stderr (plasma_fcs.execution.progress, off a terminal): not an error line.
 PROGRESS_LINE = re.compile(r"^\w+ \d+ runs( \(\d+ \+ \d+ nominal\))?: \d+/\d+")
 
 
@@ -199,9 +198,9 @@ def _state(pid):
 BAD_MODEL_RUNNER = """
 import sys
 from pathlib import Path
-import plasma_fcs.rig as rig
+import plasma_fcs.fdm.door as rig
 rig.jsbsim_root = lambda: Path(sys.argv[1])  # a copy of the model, tampered
-from plasma_fcs.cli import main
+from plasma_fcs.cli.main import main
 sys.exit(main(sys.argv[2:]))
 """
 
@@ -212,7 +211,7 @@ def crashing_model(tmp_path):
     JSBSim throw from where Python cannot catch it (std::terminate, SIGABRT)."""
     import shutil
 
-    from plasma_fcs.resources import jsbsim_root
+    from plasma_fcs.vehicles.resources import jsbsim_root
 
     root = tmp_path / "root"
     for part in ("aircraft", "engine"):
@@ -340,8 +339,8 @@ def test_script_output_that_is_a_folder_is_one_line(tmp_path):
 
 def test_a_script_that_would_never_end_is_refused(tmp_path):
     from plasma_fcs.errors import InputError
-    from plasma_fcs.resources import script_file
-    from plasma_fcs.rig import run_script
+    from plasma_fcs.vehicles.resources import script_file
+    from plasma_fcs.fdm.scripts import run_script
 
     text = script_file("roll_10deg").read_text()
     for bad in ('end="1e9" dt="0.001"', 'end="4.0" dt="-0.001"'):
@@ -552,7 +551,7 @@ def test_check_refuses_a_header_of_millions_of_columns(tmp_path):
 
 
 def test_read_history_caps_rows_and_reads_only_needed_columns(tmp_path, history_csv, monkeypatch):
-    from plasma_fcs import history_file
+    from plasma_fcs.grading import history_file
     from plasma_fcs.errors import InputError
 
     frame = history_file.read_history(str(history_csv))

@@ -5,7 +5,7 @@ from __future__ import annotations
 import pytest
 
 from plasma_fcs.errors import InputError
-from plasma_fcs.law import paper_law, paper_switching_function
+from plasma_fcs.laws.bang_bang import paper_law, paper_switching_function
 
 # a = 0.5 makes 1/(2a) = 1, so the s = 0 cases below are exact in floating point.
 A = 0.5

@@ -11,12 +11,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.campaign import Execution
-from plasma_fcs.law import LAW_NAMES
-from plasma_fcs.law_scenarios import SCENARIOS, ScenarioComparisonStudy
-from plasma_fcs.sensors import Sensors
-from plasma_fcs.studies import MonteCarloStudy
-from plasma_fcs.study_results import run_study
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.laws.bang_bang import LAW_NAMES
+from plasma_fcs.studies.law_scenarios import SCENARIOS, ScenarioComparisonStudy
+from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.studies.definitions import MonteCarloStudy
+from plasma_fcs.studies.results import run_study
 
 
 def cli(*args, cwd):

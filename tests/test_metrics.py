@@ -8,8 +8,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.metrics import (PLASMA_POWER_W, first_crossing_time,
-                                minimum_time_trajectory_rad, step_metrics)
+from plasma_fcs.grading.metrics import PLASMA_POWER_W, first_crossing_time, minimum_time_trajectory_rad, step_metrics
 
 DT = 0.01
 
@@ -68,7 +67,7 @@ def test_minimum_time_trajectory_is_the_double_integrator():
 def test_directed_distance_is_the_brute_force_hausdorff_half():
     import numpy as np
 
-    from plasma_fcs.metrics import _directed_distance
+    from plasma_fcs.grading.metrics import _directed_distance
 
     rng = np.random.default_rng(3)
     a, b = rng.normal(size=(300, 2)), rng.normal(size=(200, 2)) + 0.5
@@ -77,7 +76,7 @@ def test_directed_distance_is_the_brute_force_hausdorff_half():
 
 
 def test_damped_minimum_time_tends_to_the_double_integrator_without_rounding_loss():
-    from plasma_fcs.metrics import minimum_time_damped_s, minimum_time_s
+    from plasma_fcs.grading.metrics import minimum_time_damped_s, minimum_time_s
 
     for tau in (1e3, 1e6, 1e9):  # ln(2 - exp(-x)) lost t1 - t2 to rounding here (2.83 at 1e9)
         assert minimum_time_damped_s(0.1, 0.1, tau) == pytest.approx(

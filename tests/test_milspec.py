@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import pytest
 
-from plasma_fcs import milspec
+from plasma_fcs.grading import milspec
 from plasma_fcs.errors import InputError
 
 

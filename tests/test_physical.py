@@ -12,12 +12,12 @@ from scipy.optimize import brentq
 
 from conftest import (AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, SPEED_M_S, hand_authority_rad_s2,
                       xml_table, xml_value)
-from plasma_fcs import flying_qualities as fq
-from plasma_fcs.case import Case
-from plasma_fcs.law import damped_law, damped_switching_function, hold_law, paper_law
-from plasma_fcs.metrics import after_arrival, minimum_time_damped_s, step_metrics
-from plasma_fcs.rig import Rig
-from plasma_fcs.simulate import simulate, simulate_hold
+from plasma_fcs.grading import flying_qualities as fq
+from plasma_fcs.runs.case import Case
+from plasma_fcs.laws.bang_bang import damped_law, damped_switching_function, hold_law, paper_law
+from plasma_fcs.grading.metrics import after_arrival, minimum_time_damped_s, step_metrics
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.simulate import simulate, simulate_hold
 
 #: The issue's tolerance on damping and time constant against strip theory.
 PHYSICS_REL = 0.02

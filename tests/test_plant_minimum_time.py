@@ -11,7 +11,7 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from conftest import IXX_KG_M2, QBAR_PA, SPEED_M_S, hand_minimum_time_s, xml_table, xml_value
-from plasma_fcs.plant_minimum_time import plant_minimum_time
+from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
 
 #: The issue's bound: JSBSim's numerical minimum against scipy's integration of the same model.
 SCIPY_REL = 0.002
@@ -86,9 +86,9 @@ def test_numerical_minimum_time_is_the_double_integrators_without_damping():
 
 
 def test_the_law_comparison_measures_arrival_against_the_plants_own_minimum(tmp_path):
-    from plasma_fcs.campaign import Execution
-    from plasma_fcs.studies import LawComparisonStudy
-    from plasma_fcs.study_results import run_study
+    from plasma_fcs.execution.campaign import Execution
+    from plasma_fcs.studies.definitions import LawComparisonStudy
+    from plasma_fcs.studies.results import run_study
 
     study = LawComparisonStudy(targets_deg=(30.0,), alphas_deg=(), laws=("damped",),
                                lags_s=(0.0,))

@@ -12,7 +12,7 @@ from html.parser import HTMLParser
 import matplotlib.image as mpimg
 import pytest
 
-from plasma_fcs import report_render as render
+from plasma_fcs.report import render
 
 VOID = {"meta", "img", "br", "hr", "link", "input", "wbr"}
 

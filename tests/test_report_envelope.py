@@ -5,9 +5,9 @@ from __future__ import annotations
 
 import pytest
 
-from plasma_fcs import report_envelope
-from plasma_fcs.campaign import Execution
-from plasma_fcs.sizing import SizingProblem, size_point
+from plasma_fcs.report import envelope as report_envelope
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.studies.sizing import SizingProblem, size_point
 
 
 @pytest.fixture(scope="module")

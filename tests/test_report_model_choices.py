@@ -5,8 +5,8 @@ from __future__ import annotations
 
 import pytest
 
-from plasma_fcs.report_model_choices import airspeed_table, model_choices_section, wing_table
-from plasma_fcs.report_render import to_markdown
+from plasma_fcs.report.model_choices import airspeed_table, model_choices_section, wing_table
+from plasma_fcs.report.render import to_markdown
 
 #: The issue's bounds (tests/test_airspeed.py): moment within 1 %, tau_R U within 2 %.
 MOMENT_REL, TAU_REL = 0.01, 0.02

@@ -8,12 +8,12 @@ import numpy as np
 import pytest
 
 from conftest import clp_at, hand_authority_rad_s2, hand_minimum_time_s
-from plasma_fcs.metrics import minimum_time_trajectory_rad, step_metrics
-from plasma_fcs.case import Case
-from plasma_fcs.history import history_frame
-from plasma_fcs.law import paper_law
-from plasma_fcs.rig import Rig
-from plasma_fcs.simulate import simulate
+from plasma_fcs.grading.metrics import minimum_time_trajectory_rad, step_metrics
+from plasma_fcs.runs.case import Case
+from plasma_fcs.fdm.history import history_frame
+from plasma_fcs.laws.bang_bang import paper_law
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.simulate import simulate
 
 #: The issue's bound on the open-loop double integrator over 2 s.
 OPEN_LOOP_TOL_RAD = 1e-4
@@ -117,8 +117,8 @@ def test_a_reused_rig_repeats_a_fresh_one_exactly():
 @pytest.mark.parametrize("dynamics", ["paper", "physical"])
 def test_a_reused_rig_restarts_its_clock_lag_and_disturbance(dynamics):
     """Time-dependent parts (sinusoidal authority, plasma lag) restart at t = 0 on reuse."""
-    from plasma_fcs.authority import Authority
-    from plasma_fcs.simulate import fly_case, rig_for
+    from plasma_fcs.runs.authority import Authority
+    from plasma_fcs.runs.simulate import fly_case, rig_for
     case = Case(dynamics=dynamics, plasma_lag_s=0.04, authority=Authority(1.0, 0.2, 3.3))
     reused = rig_for(case)
     first = fly_case(reused, case)

@@ -13,13 +13,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.case import Case
-from plasma_fcs.law import paper_law
-from plasma_fcs.metrics import step_metrics
-from plasma_fcs.resources import jsbsim_root, script_file, script_names
-from plasma_fcs.rig import Rig, run_script
-from plasma_fcs.series import PAPER_DELAY_BOUND_S, CommandSeries, tracking
-from plasma_fcs.simulate import simulate, simulate_series
+from plasma_fcs.runs.case import Case
+from plasma_fcs.laws.bang_bang import paper_law
+from plasma_fcs.grading.metrics import step_metrics
+from plasma_fcs.vehicles.resources import jsbsim_root, script_file, script_names
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.fdm.scripts import run_script
+from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S, CommandSeries, tracking
+from plasma_fcs.runs.simulate import simulate, simulate_series
 
 REPO = Path(__file__).resolve().parents[1]
 SCRIPTS = ["roll_10deg", "roll_10deg_compensated", "roll_series", "roll_sine_1hz", "roll_sine_30hz"]

@@ -15,10 +15,11 @@ from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
 from conftest import IXX_KG_M2, QBAR_PA, SPEED_M_S, hand_authority_rad_s2, xml_table, xml_value
-from plasma_fcs import sizing, sizing_map
-from plasma_fcs.campaign import Execution
-from plasma_fcs.sizing import SizingProblem, size_point
-from plasma_fcs.sizing_map import size
+from plasma_fcs.studies import sizing
+from plasma_fcs.studies import sizing_map
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.studies.sizing import SizingProblem, size_point
+from plasma_fcs.studies.sizing_map import size
 
 #: The issue's tolerance on the closed form of the paper dynamics (the 1 ms step and the
 #: one-step command delay move the 1.3-2.6 s roll-performance time by well under 0.1 %).

@@ -8,13 +8,12 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.authority import AuthorityModel
-from plasma_fcs.campaign import Execution, chunk_size_for
+from plasma_fcs.runs.authority import AuthorityModel
+from plasma_fcs.execution.campaign import Execution, chunk_size_for
 from plasma_fcs.errors import InputError
-from plasma_fcs.series import PAPER_DELAY_BOUND_S, CommandSeries
-from plasma_fcs.studies import (DisturbanceStudy, MonteCarloStudy, SeriesStudy, SweepStudy,
-                                parse_range)
-from plasma_fcs.study_results import run_study, write_outputs
+from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S, CommandSeries
+from plasma_fcs.studies.definitions import DisturbanceStudy, MonteCarloStudy, SeriesStudy, SweepStudy, parse_range
+from plasma_fcs.studies.results import run_study, write_outputs
 
 SERIAL = Execution(workers=1, progress=False)
 PARALLEL = Execution(workers=2, progress=False)

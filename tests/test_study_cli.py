@@ -3,7 +3,6 @@
 from __future__ import annotations
 
 import json
-import os
 import signal
 import subprocess
 import sys
@@ -12,9 +11,9 @@ import time
 import pandas as pd
 import pytest
 
-from plasma_fcs.campaign import Execution
-from plasma_fcs.studies import MonteCarloStudy
-from plasma_fcs.study_results import run_study
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.studies.definitions import MonteCarloStudy
+from plasma_fcs.studies.results import run_study
 
 
 def cli(*args, cwd, **kwargs):

@@ -31,7 +31,7 @@ def test_wheel_in_a_fresh_venv_runs_simulate(tmp_path):
     assert run.returncode == 0, run.stderr
     metrics = json.loads(run.stdout)
     assert abs(metrics["arrival_time_s"] - 1.5) <= 0.1
-    where = subprocess.run([str(python), "-c", "import plasma_fcs.resources as r; "
+    where = subprocess.run([str(python), "-c", "import plasma_fcs.vehicles.resources as r; "
                             "print(r.jsbsim_root())"], cwd=elsewhere, capture_output=True,
                            text=True, check=True)
     assert Path(where.stdout.strip()).is_relative_to(env_dir)

@@ -11,10 +11,10 @@ import numpy as np
 import pytest
 
 from conftest import AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, SPEED_M_S
-from plasma_fcs import model_data
-from plasma_fcs.case import Case
-from plasma_fcs.rig import Rig
-from plasma_fcs.simulate import simulate
+from plasma_fcs.vehicles import model_data
+from plasma_fcs.runs.case import Case
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.simulate import simulate
 
 #: The issue's bound on the AR-10 slope against Helmbold's.
 HELMBOLD_REL = 0.005

@@ -8,7 +8,7 @@
   Switched on by autopilot/enabled (the channel runs only then, so FGTrim and FGLinearization,
   and every run of issue 12, see the bare aircraft); the coordinator also needs
   autopilot/coordination 1. The references are the trim's, written by the Python door at every
-  start (plasma_fcs.rig.FreeFlight.set_autopilot): autopilot/theta-ref-rad,
+  start (plasma_fcs.fdm.free_flight.FreeFlight.set_autopilot): autopilot/theta-ref-rad,
   autopilot/airspeed-ref-fps, autopilot/throttle-trim-norm. The pitch trim FGTrim found stays on
   fcs/pitch-trim-cmd-norm; the loops add to it.
 

@@ -25,7 +25,7 @@
   t = 0 (run_ic) there is no previous sample and the law evaluates the current one, as the Python
   loop does before run_ic. A script event that changes law/target-deg at time t_e therefore acts
   from the first sample at or after t_e, as the Python series does. The arithmetic is done in the
-  same order as in plasma_fcs.law, so the two laws switch at the same steps and the trajectories
+  same order as in plasma_fcs.laws.bang_bang, so the two laws switch at the same steps and the trajectories
   agree to 1e-12 rad in phi (tests/test_scripts.py; measured a few 1e-16 rad, one-ulp differences
   of the moment between the two runs).
 

@@ -1,7 +1,7 @@
 <?xml version="1.0"?>
 <!--
   The compensated bang-bang law (issue 9) in JSBSim flight-control components: the time-optimal
-  law for the paper dynamics as JSBSim samples them. Derivation: plasma_fcs.law.compensated_law.
+  law for the paper dynamics as JSBSim samples them. Derivation: plasma_fcs.laws.compensated.compensated_law.
 
   Switched on by compensated/enabled (the channel runs only then; the plasma actuator takes
   compensated/command while it is 1). Target bank angle from law/target-deg, nominal authority
@@ -12,7 +12,7 @@
   loop, one frame late; at t = 0 (run_ic) it evaluates the current sample with no pending command.
   Its memory is JSBSim's own: the pending command u_k-1 is compensated/command read before it is
   recomputed (a function reading its own previous output), and p_k-1 is held one frame longer by
-  compensated/p-prev2-rad_sec. The arithmetic follows plasma_fcs.law.CompensatedLaw's lattice
+  compensated/p-prev2-rad_sec. The arithmetic follows plasma_fcs.laws.compensated.CompensatedLaw's lattice
   branch operation by operation, so the two paths agree to round-off (tests/test_compensated_xml.py).
 
   Here as in Python: the off-lattice rest band (compensated/in-band). Not here: the damped-roll and plasma-lag branch of the Python law (it needs log1p, the lag-

@@ -14,7 +14,7 @@
   t + dt/2, the midpoint of that step (the best constant over it); at 30 Hz and 1 ms steps,
   evaluating it at t would shift its phase by 5 deg.
   Lag: with plasma/lag-s > 0 the state follows the command through a first-order lag of that time
-  constant (physical dynamics; default there 2 c / U = 0.04 s, see plasma_fcs.case); 0, the
+  constant (physical dynamics; default there 2 c / U = 0.04 s, see plasma_fcs.runs.case); 0, the
   default, switches instantly as the paper assumes.
   The law always uses the nominal authority: the point of the variation is that the law does not
   know the true moment.

@@ -18,7 +18,7 @@
   <sensor>'s bits are fixed at load time. Input beyond the range clips to it.
 
   Delay: a <sensor>'s <delay> is also fixed at load (in frames); the rig applies the run's delay,
-  a whole number of steps, to these outputs (plasma_fcs.rig).
+  a whole number of steps, to these outputs (plasma_fcs.fdm.door).
 -->
 <system name="sensors">
 

@@ -1,0 +1,144 @@
+"""One study run, as a worker executes it: a spec in, a record of plain arrays out.
+
+Workers keep one rig per (alpha, airspeed, dt) for their whole life: loading the model costs far
+more than a run, and a reused rig flies exactly as a fresh one (each run resets it to t = 0 and
+sets its own authority; tests/test_rig.py checks the equality bit for bit).
+"""
+
+from __future__ import annotations
+
+import threading
+from collections.abc import Callable
+from dataclasses import asdict, dataclass
+from functools import lru_cache
+
+import numpy as np
+import pandas as pd
+
+from plasma_fcs.runs.case import Case
+from plasma_fcs.fdm.history import history_columns
+from plasma_fcs.grading.metrics import StepMetrics, after_arrival, step_metrics_arrays
+from plasma_fcs.runs.series import CommandSeries, tracking
+from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
+
+#: History columns kept in study outputs (alpha_deg is in the run's metrics row).
+HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "roll_moment_Nm")
+METRIC_COLUMNS = tuple(StepMetrics.__dataclass_fields__)
+#: The ``run`` number of a study's nominal run: the random runs count from 0 (run i draws from
+#: (seed, i)), so the nominal one needs a number of its own.
+NOMINAL_RUN = -1
+
+
+@dataclass(frozen=True)
+class RunSpec:
+    """What one run of a study flies.
+
+    Attributes
+    ----------
+    index : int
+        Position in the study; results are assembled in this order.
+    case : Case
+        Angle of attack, target, step, duration and the run's true authority.
+    label : str
+        Which part of the study the run belongs to (e.g. "nominal", "mc", "1 Hz").
+    run : int
+        The run's number within its part (e.g. the Monte Carlo run number); `NOMINAL_RUN` (-1)
+        for a nominal run.
+    series : CommandSeries or None
+        A command series to fly instead of the case's single target.
+    history_stride : int
+        Keep every n-th history row in the study output; 0 keeps none. Metrics are always
+        computed from the full-rate history.
+    hold_command : float or None
+        Fly this constant plasma command open loop for the case's ``duration_s`` instead of the
+        law (the held-command response the MIL-F-8785C roll criteria are defined on).
+    evaluate : callable or None
+        ``evaluate(rig, spec, columns) -> dict`` of extra scalar metric columns, computed in the
+        worker from the full-rate history columns (and, for sizing, further flights of the same
+        rig). A module-level function or a `functools.partial` of one, so that it pickles. Every
+        spec of a study must give the same keys.
+    """
+
+    index: int
+    case: Case
+    label: str = ""
+    run: int = 0
+    series: CommandSeries | None = None
+    history_stride: int = 1
+    hold_command: float | None = None
+    evaluate: Callable | None = None
+
+
+def _rig(alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str, roll_axis: str,
+         lag_s: float, plasma_scaling: str = "cmu", wing: str = "ar3"):
+    # One cache per thread: a Dask worker may run several tasks at once in threads, and a JSBSim
+    # FDM (and its logger) must not be shared between them.
+    return _thread_rig(threading.get_ident(), alpha_deg, airspeed_m_s, dt_s, dynamics, roll_axis,
+                       lag_s, plasma_scaling, wing)
+
+
+@lru_cache(maxsize=16)
+def _thread_rig(thread: int, alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str,
+                roll_axis: str, lag_s: float, plasma_scaling: str, wing: str):
+    return rig_for(Case(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s,
+                        dynamics=dynamics, roll_axis=roll_axis, plasma_lag_s=lag_s,
+                        plasma_scaling=plasma_scaling, wing=wing))
+
+
+def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
+    """Fly one spec; return tables of plain arrays: ``metrics`` (one row), ``history``, ``tracking``.
+
+    Plain arrays, not DataFrames: a worker's per-run cost beside the flight itself is kept to a
+    few per cent (benchmarks/scaling.py).
+    """
+    case = spec.case
+    rig = _rig(case.alpha_deg, case.airspeed_m_s, case.dt_s, case.dynamics, case.roll_axis,
+               case.lag_s, case.plasma_scaling, case.wing)
+    if spec.hold_command is not None:
+        trace = hold_trace(rig, case, spec.hold_command, case.duration_s)
+    else:
+        trace = fly_trace(rig, case, spec.series)
+    columns = history_columns(trace)
+    row = {"index": spec.index, "label": spec.label, "run": spec.run, "alpha_deg": case.alpha_deg,
+           "target_deg": float(columns["target_deg"][0]), "law": case.law,
+           "dynamics": case.dynamics, "plasma_lag_s": case.lag_s,
+           "airspeed_m_s": case.airspeed_m_s, "plasma_scaling": case.plasma_scaling,
+           "wing": case.wing,
+           "authority_scale": case.authority.scale,
+           "sine_amplitude": case.authority.sine_amplitude,
+           "sine_freq_hz": case.authority.sine_freq_hz}
+    if spec.series is None and spec.hold_command is None:
+        metrics = step_metrics_arrays(columns["time_s"], columns["phi_deg"], row["target_deg"],
+                                      columns["u"])
+        row.update(asdict(metrics))
+        rate, error = after_arrival(columns["time_s"], columns["phi_deg"], row["target_deg"],
+                                    columns["u"], metrics.arrival_time_s)
+    else:
+        row.update({name: np.nan for name in METRIC_COLUMNS})
+        rate, error = np.nan, np.nan
+    row.update(switch_rate_after_arrival_hz=rate, error_after_arrival_deg=error)
+    if spec.evaluate is not None:
+        row.update(spec.evaluate(rig, spec, columns))
+    tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
+    if spec.history_stride > 0:
+        kept = {c: columns[c][::spec.history_stride] for c in HISTORY_COLUMNS}
+        tables["history"] = {"index": np.full(len(kept["time_s"]), spec.index), **kept}
+    if spec.series is not None:
+        table = tracking(pd.DataFrame(columns), spec.series, rig.nominal_authority_rad_s2)
+        tables["tracking"] = {"index": np.full(len(table), spec.index),
+                              **{c: table[c].to_numpy() for c in table.columns}}
+    return tables
+
+
+def execute_chunk(specs: list[RunSpec]) -> dict[str, dict[str, np.ndarray]]:
+    """Fly a chunk of specs in order; concatenate their tables."""
+    merged: dict[str, dict[str, list[np.ndarray]]] = {}
+    for spec in specs:
+        # a spec that knows how to fly itself (plasma_fcs.runs.gusts.GustSpec) does; a RunSpec is a rig run
+        own = getattr(spec, "execute", None)
+        for table, columns in (own() if own is not None else execute(spec)).items():
+            target = merged.setdefault(table, {})
+            for name, values in columns.items():
+                target.setdefault(name, []).append(values)
+    return {table: {name: np.concatenate(parts) for name, parts in columns.items()}
+            for table, columns in merged.items()}

@@ -1,0 +1,175 @@
+"""The adaptive law: the compensated law with an online estimate of the plasma authority (and of
+the roll damping on the physical dynamics), by recursive least squares on the measured roll
+acceleration against the applied command.
+
+Identification. Over the step [t_k-1, t_k] the rate changes by exactly dt times the acceleration
+JSBSim computed at the end of frame k - 1 (Euler on the rate; see `plasma_fcs.laws.compensated.compensated_law`):
+
+    (p_k - p_k-1) / dt = a x_k-1 - d p_k-1,
+
+with x_k-1 the plasma state of that frame (the law's own model of it, from the commands it issued
+and the known lag) and d = 1 / tau the roll damping (0 on the paper dynamics). This is linear in
+theta = (a, d): recursive least squares with a forgetting factor estimates it sample by sample.
+The first steps of the first arc identify a (x = +-1 there); the forgetting factor lets the
+estimate follow a slow variation of the authority (the paper's sinusoidal disturbance) with a
+memory of dt / (1 - lambda). The estimate starts from the nominal model's values and is clipped to
+a stated range, so that one bad sample cannot flip the law; samples with the plasma off carry no
+information on a and leave it unchanged (their regressor is zero).
+"""
+
+from __future__ import annotations
+
+import math
+
+from plasma_fcs.errors import check_range
+from plasma_fcs.laws.compensated import CompensatedLaw
+
+#: Forgetting factor lambda: a memory of dt / (1 - lambda) = 200 steps (0.2 s at 1 ms). The
+#: trade-off: a short memory follows the paper's 1 Hz disturbance but chases its 30 Hz one, a
+#: long one averages the 30 Hz one out but lags the 1 Hz one. Measured overshoot at 1 Hz / 30 Hz
+#: (+-20 %, alpha 12 deg, 10 deg): lambda 0.95: 0.07 / 2.5 %; 0.99: 0.05 / 0.56 %; 0.995:
+#: 0.19 / 0.29 %; 0.999: 3.4 / 0.15 %. 0.995 keeps both under 0.5 %.
+FORGETTING = 0.995
+#: The estimates stay within these factors of the nominal values (the paper's uncertainty is
+#: +-20 %; +-50 % leaves room for it and bounds what a bad sample can do).
+AUTHORITY_BOUNDS = (0.5, 1.5)
+DAMPING_BOUNDS = (0.5, 2.0)
+#: Initial covariance, relative to the square of the nominal value: loose, so that the first
+#: samples of the first arc identify the authority (the measured acceleration is exact on the
+#: rig: a gain near 1 / x takes it in a few samples; the clip bounds what one sample can do).
+INITIAL_COVARIANCE = 100.0
+#: Cap on the covariance (relative), so that long stretches without excitation (plasma off,
+#: the forgetting factor inflating it) do not make the next sample's gain unbounded.
+MAX_COVARIANCE = 100.0
+
+
+class AdaptiveLaw(CompensatedLaw):
+    """`CompensatedLaw` whose authority (and damping) follow a recursive least-squares estimate.
+
+    Built by `adaptive_law`. ``estimates`` holds the authority estimate each call used, rad/s^2.
+    """
+
+    def __init__(self, authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
+                 lag_s: float = 0.0, forgetting: float = FORGETTING, rest_band_rad: float = 0.0,
+                 rest_rate_rad_s: float = 0.0, noisy: bool = False) -> None:
+        check_range("forgetting", forgetting, 0.0, 1.0, low_open=True)
+        self.noisy = bool(noisy)
+        self.nominal_authority_rad_s2 = float(authority_rad_s2)
+        self.nominal_tau_s = float(tau_s)
+        self.forgetting = float(forgetting)
+        super().__init__(authority_rad_s2, dt_s, tau_s, lag_s, rest_band_rad, rest_rate_rad_s)
+
+    def reset(self) -> None:
+        super().reset()
+        self.fast_call = None  # the estimate changes the law every step: the general path
+        a0 = self.nominal_authority_rad_s2
+        d0 = 0.0 if self.nominal_tau_s == math.inf else 1.0 / self.nominal_tau_s
+        self._theta = [a0, d0]
+        # covariance [[paa, pad], [pad, pdd]] in absolute units
+        self._paa = INITIAL_COVARIANCE * a0 * a0
+        self._pdd = INITIAL_COVARIANCE * d0 * d0
+        self._pad = 0.0
+        self._x_prev = 0.0
+        self._p_last: float | None = None
+        self.estimates: list[float] = []
+        if self.authority_rad_s2 != a0:
+            self.set_authority(a0)
+
+    def _update(self, p_rad_s: float) -> None:
+        """One RLS step on the acceleration measured over the last step."""
+        y = (p_rad_s - self._p_last) / self.dt_s
+        # the regressor of that step: with a sensor delay of d steps, the state d steps earlier
+        x = self._x_ago(self._delay) if self._delay else self._x_prev
+        q = -self._p_last
+        a, d = self._theta
+        lam = self.forgetting
+        damped = self.nominal_tau_s != math.inf
+        if damped:
+            paa, pad, pdd = self._paa, self._pad, self._pdd
+            # gain k = P phi / (lam + phi' P phi), phi = (x, q)
+            px, pq = paa * x + pad * q, pad * x + pdd * q
+            denominator = lam + x * px + q * pq
+            ka, kd = px / denominator, pq / denominator
+            residual = y - (a * x + d * q)
+            a, d = a + ka * residual, d + kd * residual
+            paa, pad, pdd = (paa - ka * px) / lam, (pad - ka * pq) / lam, (pdd - kd * pq) / lam
+            d0, a0 = 1.0 / self.nominal_tau_s, self.nominal_authority_rad_s2
+            # cap the covariance by scaling it as a whole (it stays positive definite)
+            scale = max(paa / (MAX_COVARIANCE * a0 * a0), pdd / (MAX_COVARIANCE * d0 * d0), 1.0)
+            paa, pad, pdd = paa / scale, pad / scale, pdd / scale
+            if not (math.isfinite(a) and math.isfinite(d) and paa * pdd - pad * pad > 0.0):
+                return  # a degenerate sample: keep the previous estimate
+            self._pad, self._pdd = pad, pdd
+            d = min(max(d, DAMPING_BOUNDS[0] * d0), DAMPING_BOUNDS[1] * d0)
+        else:
+            paa = self._paa
+            px = paa * x
+            k = px / (lam + x * px)
+            a = a + k * (y - a * x)
+            paa = (paa - k * px) / lam
+        a0 = self.nominal_authority_rad_s2
+        self._paa = min(paa, MAX_COVARIANCE * a0 * a0)
+        a = min(max(a, AUTHORITY_BOUNDS[0] * a0), AUTHORITY_BOUNDS[1] * a0)
+        self._theta = [a, d]
+        self._apply_authority(a)  # bounded above: no need to check it again
+        if damped and d > 0.0:
+            self._set_damping(1.0 / d)
+
+    def _set_damping(self, tau_s: float) -> None:
+        if tau_s <= self.lag_s:
+            return
+        self.tau_s = tau_s
+        self._inv_tau = 1.0 / tau_s
+        ratio = tau_s / (tau_s - self.lag_s)
+        self._c1, self._c2 = self.lag_s * ratio, self.lag_s * self.lag_s * ratio
+        self._apply_authority(self.authority_rad_s2)  # the bands depend on tau
+
+    @property
+    def damping_estimate_s(self) -> float:
+        """The current estimate of the roll-mode time constant, s (inf on the paper dynamics)."""
+        return self.tau_s
+
+    def __call__(self, phi_rad: float, p_rad_s: float, target_rad: float) -> float:
+        if self._u is not None and not self.noisy:
+            if self._p_last is not None:
+                self._update(p_rad_s)
+            self._p_last = p_rad_s
+        x_now = self._x
+        u = super().__call__(phi_rad, p_rad_s, target_rad)
+        self._x_prev = x_now
+        self.estimates.append(self.authority_rad_s2)
+        return u
+
+
+def adaptive_law(authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
+                 lag_s: float = 0.0, forgetting: float = FORGETTING, rest_band_rad: float = 0.0,
+                 rest_rate_rad_s: float = 0.0, noisy: bool = False) -> AdaptiveLaw:
+    """The compensated law with a recursive least-squares estimate of the authority and damping.
+
+    Parameters
+    ----------
+    authority_rad_s2 : float
+        Nominal plasma roll acceleration a = M / I_x, rad/s^2 (> 0): the starting estimate.
+    dt_s, tau_s, lag_s, rest_band_rad, rest_rate_rad_s : float
+        As in `plasma_fcs.laws.compensated.compensated_law` (tau_s: the starting estimate of the damping).
+    forgetting : float
+        RLS forgetting factor lambda, in (0, 1].
+    noisy : bool
+        The law reads noisy or quantised sensors: identification is off and the law keeps the
+        nominal values (a delay alone is no obstacle: the law pairs each sample with the command
+        that acted then) (a rate noise of 0.2 deg/s differenced over 1 ms is a 5 rad/s^2 noise on
+        the measured acceleration, 16 times the authority; see the module docstring).
+
+    Returns
+    -------
+    AdaptiveLaw
+        ``law(phi_rad, p_rad_s, target_rad) -> u``, with ``reset()`` and ``estimates``.
+
+    Examples
+    --------
+    >>> law = adaptive_law(0.31, 0.001)
+    >>> law.reset(); law(0.0, 0.0, 0.1745)
+    1.0
+    """
+    return AdaptiveLaw(authority_rad_s2, dt_s, tau_s, lag_s, forgetting, rest_band_rad,
+                       rest_rate_rad_s, noisy)

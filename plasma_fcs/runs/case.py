@@ -1,0 +1,175 @@
+"""What to fly: a frozen, validated description of one run.
+
+Every range below is checked when a `Case` is built, and the error names the parameter and its
+allowed range. Angles are in degrees at this edge (the user's unit), converted to radians inside.
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import dataclass
+
+from plasma_fcs.runs.authority import Authority
+from plasma_fcs.fdm.door import PLASMA_SCALINGS
+from plasma_fcs.vehicles.resources import WINGS
+from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.laws.bang_bang import LAW_NAMES
+from plasma_fcs.runs.sensors import Sensors
+
+#: Angle of attack: the plasma moment must be positive (it vanishes at 0 deg and changes sign
+#: below, where a law that assumes a = M / I_x > 0 is meaningless) and the tables end at +-180 deg;
+#: the paper's data reach 24 deg, the reconstruction is trusted to 30 deg.
+ALPHA_RANGE_DEG = (1.0, 30.0)
+#: Target bank angle, from wings level. Phi is JSBSim's Euler angle, which wraps at +-180 deg.
+TARGET_RANGE_DEG = (-90.0, 90.0)
+#: Smallest target magnitude, deg: the metrics' bands are fractions of the commanded change (the
+#: arrival band is 0.1 % of it), and below 0.01 deg (a 1e-5 deg band) they drown in the
+#: integration's rounding; a target of 1e-310 deg made them infinite.
+MIN_ABS_TARGET_DEG = 0.01
+#: The paper's case is 15 m/s and the tables are the 15 m/s tunnel data; the plasma increment
+#: follows the airspeed through its C_mu (`plasma_scaling`), saturating below 7.5 m/s. Outside
+#: 5-40 m/s the Reynolds number (1e5-8e5 on the 0.3 m chord) leaves the tunnel data's regime.
+AIRSPEED_RANGE_M_S = (5.0, 40.0)
+#: Step: 0 < dt <= 0.05 s (50 ms is already coarse against a 1.5 s manoeuvre).
+DT_RANGE_S = (0.0, 0.05)
+#: Duration: 0 < T <= 3600 s.
+DURATION_RANGE_S = (0.0, 3600.0)
+DYNAMICS = ("paper", "physical")
+#: Plasma authority against airspeed. "cmu" (default): the increment scales with the actuator's
+#: momentum coefficient C_mu ~ 1/qbar, linear below a saturation (aircraft XML, before the axes),
+#: so the moment stays about constant; "constant": the 15 m/s coefficient at every speed, moment
+#: ~ qbar. Identical at 15 m/s.
+#: Reading of the tunnel data: "ar3" (default) the AR-3 tunnel model's coefficients as measured,
+#: the paper's own reading; "ar10" converted to the AR-10 simulation wing by Helmbold's slope
+#: (5.16 against 3.37 /rad, the plasma increment by the same factor, C_lp recalibrated to R1).
+ROLL_AXES = ("wind", "body")
+#: Plasma on/off lag: 0 (instantaneous, the paper) to 1 s.
+LAG_RANGE_S = (0.0, 1.0)
+#: Default plasma lag of the physical dynamics, in convective times c / U. ASSUMPTION: the paper
+#: gives none. A DBD actuator's body force follows its voltage within a few AC cycles (4.7 kHz:
+#: well under a millisecond); what lags is the flow, the separated shear layer reattaching or
+#: separating again, which takes the order of a few convective times c / U (0.02 s at 15 m/s).
+LAG_CONVECTIVE_TIMES = 2.0
+#: Hold band of the "hold" law: (0, 5] deg; default 0.05 deg.
+HOLD_BAND_RANGE_DEG = (0.0, 5.0)
+CHORD_M = 0.3
+#: The sinusoidal authority is sampled once per step (at mid-step): at least ten steps a period.
+MAX_SINE_CYCLES_PER_STEP = 0.1
+
+
+@dataclass(frozen=True)
+class Case:
+    """One roll manoeuvre from wings level at rest.
+
+    Parameters
+    ----------
+    alpha_deg : float
+        Angle of attack, deg, in [1, 30].
+    target_deg : float
+        Commanded bank angle, deg, in [-90, 90], at least 0.01 deg from 0.
+    airspeed_m_s : float
+        Freestream speed, m/s, in [5, 40].
+    dt_s : float
+        JSBSim step and law period, s, in (0, 0.05].
+    duration_s : float or None
+        Length of the run, s, in (0, 3600] and at least ``dt_s``; None picks 2 T* + 1 s from the nominal
+        minimum time T* of the model (long enough to settle).
+    law : str
+        Control law, one of `LAW_NAMES`.
+    authority : Authority
+        True plasma authority of the run (the law assumes the nominal one).
+    dynamics : {"paper", "physical"}
+        The paper's dynamics (no roll damping) or strip theory with roll damping.
+    roll_axis : {"wind", "body"}
+        Roll about the freestream (alpha constant, the paper) or the body axis (alpha into beta).
+    plasma_lag_s : float or None
+        First-order plasma lag, s, in [0, 1]; None: 0 for the paper dynamics, 2 c / U (0.04 s at
+        15 m/s) for the physical ones.
+    hold_band_deg : float
+        Half-width of the hold law's band, deg, in (0, 5].
+    plasma_scaling : {"cmu", "constant"}
+        The plasma increment against airspeed: scaled with C_mu (default; the moment stays about
+        constant) or the 15 m/s coefficient held (moment ~ qbar). The same at 15 m/s.
+    sensors : Sensors
+        What the law reads (`plasma_fcs.runs.sensors`); default: the true state.
+    wing : {"ar3", "ar10"}
+        The tunnel data as measured on the AR-3 model (default, the paper's reading) or converted
+        to the AR-10 simulation wing by Helmbold's slope.
+    sensors : Sensors
+        What the law reads (`plasma_fcs.runs.sensors`); default: the true state.
+
+    Examples
+    --------
+    >>> Case(alpha_deg=12.0, target_deg=10.0).dt_s
+    0.001
+    """
+
+    alpha_deg: float = 12.0
+    target_deg: float = 10.0
+    airspeed_m_s: float = 15.0
+    dt_s: float = 0.001
+    duration_s: float | None = None
+    law: str = "paper"
+    authority: Authority = Authority()
+    dynamics: str = "paper"
+    roll_axis: str = "wind"
+    plasma_lag_s: float | None = None
+    hold_band_deg: float = 0.05
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+    sensors: Sensors = Sensors()
+
+    def __post_init__(self) -> None:
+        check_range("alpha_deg", self.alpha_deg, *ALPHA_RANGE_DEG)
+        check_range("target_deg", self.target_deg, *TARGET_RANGE_DEG)
+        if abs(float(self.target_deg)) < MIN_ABS_TARGET_DEG:
+            raise InputError(f"target_deg must be at least {MIN_ABS_TARGET_DEG:g} deg away from 0, "
+                             f"in [-90, 90] (the roll starts at 0), got {self.target_deg!r}")
+        check_range("airspeed_m_s", self.airspeed_m_s, *AIRSPEED_RANGE_M_S)
+        check_range("dt_s", self.dt_s, *DT_RANGE_S, low_open=True)
+        if self.duration_s is not None:
+            check_range("duration_s", self.duration_s, *DURATION_RANGE_S, low_open=True)
+            if float(self.duration_s) < float(self.dt_s):
+                raise InputError(f"duration_s must be at least one step, dt_s = {self.dt_s:g} s; "
+                                 f"got {self.duration_s:g} s")
+        if self.law not in LAW_NAMES:
+            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+        if not isinstance(self.authority, Authority):
+            raise InputError("authority must be an Authority")
+        if self.authority.sine_freq_hz * self.dt_s > MAX_SINE_CYCLES_PER_STEP:
+            raise InputError(f"authority sine frequency must be at most "
+                             f"{MAX_SINE_CYCLES_PER_STEP:g} / dt_s = "
+                             f"{MAX_SINE_CYCLES_PER_STEP / self.dt_s:g} Hz at dt_s = {self.dt_s:g} s "
+                             f"(ten steps per period), got {self.authority.sine_freq_hz:g} Hz")
+        if self.dynamics not in DYNAMICS:
+            raise InputError(f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}")
+        if self.roll_axis not in ROLL_AXES:
+            raise InputError(f"roll_axis must be one of {', '.join(ROLL_AXES)}, "
+                             f"got {self.roll_axis!r}")
+        if self.plasma_lag_s is not None:
+            check_range("plasma_lag_s", self.plasma_lag_s, *LAG_RANGE_S)
+        check_range("hold_band_deg", self.hold_band_deg, *HOLD_BAND_RANGE_DEG, low_open=True)
+        if self.plasma_scaling not in PLASMA_SCALINGS:
+            raise InputError(f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                             f"got {self.plasma_scaling!r}")
+        if self.wing not in WINGS:
+            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
+        if not isinstance(self.sensors, Sensors):
+            raise InputError("sensors must be a Sensors")
+
+    @property
+    def lag_s(self) -> float:
+        """The plasma lag in force, s (the default of the dynamics when none is given)."""
+        if self.plasma_lag_s is not None:
+            return float(self.plasma_lag_s)
+        return LAG_CONVECTIVE_TIMES * CHORD_M / self.airspeed_m_s if self.dynamics == "physical" \
+            else 0.0
+
+    @property
+    def target_rad(self) -> float:
+        """Commanded bank angle, rad."""
+        return math.radians(self.target_deg)
+
+    def steps(self, duration_s: float) -> int:
+        """Number of JSBSim steps that cover ``duration_s``."""
+        return max(1, int(round(duration_s / self.dt_s)))

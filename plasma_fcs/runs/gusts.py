@@ -1,0 +1,339 @@
+"""Free flight in turbulence: one gust run, its metrics, and the run a campaign worker executes.
+
+A gust run flies the trimmed UAV (`plasma_fcs.fdm.free_flight.FreeFlight`) in JSBSim's MIL-F-8785C turbulence
+(`plasma_fcs.runs.turbulence`), with the inner loops of ``Systems/uav_autopilot.xml`` holding pitch
+(elevator) and airspeed (throttle) and, optionally, the rudder coordinating; the bank angle is
+the plasma's alone, commanded by one of the project's laws from Python, one evaluation per
+JSBSim step, or left alone (``law="none"``: no roll control, the baseline).
+
+Assumptions a flight-test engineer would ask about, all stated here and in the report:
+
+* The laws' model is the free-flight roll mode: the nominal plasma authority M / I_x of the UAV's
+  own model at its trim angle of attack, and τ_R from JSBSim's linearisation of the trimmed UAV
+  (issue 12; `FreeFlight.roll_time_constant_s`), never the rig's. The plasma lag is the physical
+  dynamics' default 2 c / U.
+* Run = a lead-in (`LEAD_IN_S`, excluded from the statistics: the gust filters start from rest
+  and need a few correlation times of the lateral gust, L_u / 2V = 8.8 s at 100 m, to become
+  stationary) followed by the evaluation window (60 s by default).
+* A bank hold at a non-zero target starts in that bank (ic/phi), wings released from the trim's
+  α, θ and airspeed, so that "plasma" and "none" are compared from the same state; a wings-level
+  hold starts from trim.
+* Holding the bank means |φ - φ_T| <= 5 deg throughout the window and RMS <= 2 deg
+  (`HOLD_PEAK_DEG`, `HOLD_RMS_DEG`).
+* Plasma energy: 180 W per bank while on (the paper's figure), both banks never on together.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+import threading
+from dataclasses import dataclass
+from functools import lru_cache
+
+import numpy as np
+
+from plasma_fcs.runs.case import Case
+from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.fdm.history import history_columns
+from plasma_fcs.grading.metrics import PLASMA_POWER_W
+from plasma_fcs.runs.series import CommandSeries
+from plasma_fcs.runs.turbulence import NONE, Turbulence
+from plasma_fcs.units import RAD_PER_DEG
+
+#: The bank-hold criterion of the issue: peak and RMS bank error over the window, deg.
+HOLD_PEAK_DEG = 5.0
+HOLD_RMS_DEG = 2.0
+#: Lead-in excluded from the statistics, s (module docstring).
+LEAD_IN_S = 10.0
+#: Control choices: one of the project's laws, or none (the plasma stays off).
+CONTROLS = ("paper", "damped", "hold", "compensated", "adaptive", "none")
+#: Targets a bank hold accepts, deg (the UAV has no trim beyond a steep turn).
+GUST_TARGET_RANGE_DEG = (-45.0, 45.0)
+#: Window length, s (at most an hour of flight per run).
+WINDOW_RANGE_S = (1.0, 3600.0)
+#: History columns kept by a study run.
+GUST_HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "beta_deg",
+                        "airspeed_m_s")
+
+
+@dataclass(frozen=True)
+class GustCase:
+    """What one gust run flies.
+
+    Parameters
+    ----------
+    turbulence : Turbulence
+        Intensity (`plasma_fcs.runs.turbulence.parse_turbulence`); NONE: still air.
+    seed : int
+        The gust field (JSBSim's atmosphere/randomseed is seed + 1), in [0, 2**31 - 2].
+    target_deg : float
+        Bank angle to hold, deg, in [-45, 45].
+    control : str
+        A law name (`CONTROLS`) or "none".
+    window_s : float
+        Evaluation window after the lead-in, s.
+    dt_s : float
+        JSBSim step, s.
+    airspeed_m_s : float
+        Trim airspeed, m/s.
+    coordination : bool
+        Rudder turn coordinator on.
+    series : CommandSeries or None
+        A command series (times from the start of the window) instead of one held target.
+
+    Examples
+    --------
+    >>> from plasma_fcs.runs.turbulence import parse_turbulence
+    >>> GustCase(parse_turbulence("light"), seed=3).duration_s
+    70.0
+    """
+
+    turbulence: Turbulence = NONE
+    seed: int = 0
+    target_deg: float = 0.0
+    control: str = "compensated"
+    window_s: float = 60.0
+    dt_s: float = 0.001
+    airspeed_m_s: float = 15.0
+    coordination: bool = True
+    series: CommandSeries | None = None
+    lead_in_s: float = LEAD_IN_S
+
+    def __post_init__(self) -> None:
+        if not isinstance(self.turbulence, Turbulence):
+            raise InputError("turbulence must be a Turbulence (plasma_fcs.runs.turbulence)")
+        if self.control not in CONTROLS:
+            raise InputError(f"control must be one of {', '.join(CONTROLS)}, got {self.control!r}")
+        check_range("seed", self.seed, 0, 2 ** 31 - 2)
+        check_range("target_deg", self.target_deg, *GUST_TARGET_RANGE_DEG)
+        check_range("window_s", self.window_s, *WINDOW_RANGE_S)
+        check_range("lead_in_s", self.lead_in_s, 0.0, 600.0)
+        # the law case validates dt and airspeed with the project's ranges
+        self.law_case()
+
+    @property
+    def duration_s(self) -> float:
+        return self.lead_in_s + self.window_s
+
+    @property
+    def n_steps(self) -> int:
+        return int(round(self.duration_s / self.dt_s))
+
+    def law_case(self) -> Case:
+        """The `Case` the law is built from: the free-flight (physical) dynamics at the trim."""
+        law = self.control if self.control != "none" else "paper"
+        return Case(target_deg=self.target_deg or 10.0, dt_s=self.dt_s, law=law,
+                    dynamics="physical", airspeed_m_s=self.airspeed_m_s)
+
+    def targets_rad(self, time_s: np.ndarray) -> np.ndarray:
+        if self.series is None:
+            return np.full(time_s.shape, self.target_deg * RAD_PER_DEG)
+        inside = np.maximum(time_s - self.lead_in_s, 0.0)
+        before = time_s < self.lead_in_s
+        targets = self.series.targets_rad_at(inside)
+        targets[before] = self.target_deg * RAD_PER_DEG
+        return targets
+
+
+@dataclass(frozen=True)
+class GustMetrics:
+    """Bank-holding figures of one gust run over its window.
+
+    Attributes
+    ----------
+    rms_error_deg, peak_error_deg : float
+        RMS and largest |φ - φ_T| over the window, deg.
+    duty : float
+        Fraction of the window with a plasma bank on.
+    plasma_energy_J : float
+        Electrical energy over the window, J (180 W per bank on).
+    switches_per_s : float
+        Changes of the plasma command per second over the window.
+    holds : bool
+        peak <= 5 deg and RMS <= 2 deg.
+    rms_beta_deg, airspeed_error_m_s : float
+        RMS sideslip and largest |V - V_trim| over the window (the inner loops' quality).
+    """
+
+    rms_error_deg: float
+    peak_error_deg: float
+    duty: float
+    plasma_energy_J: float
+    switches_per_s: float
+    holds: bool
+    rms_beta_deg: float
+    airspeed_error_m_s: float
+
+
+def gust_metrics(time_s: np.ndarray, phi_deg: np.ndarray, target_deg: np.ndarray, u: np.ndarray,
+                 beta_deg: np.ndarray, airspeed_m_s: np.ndarray, window_start_s: float,
+                 trim_airspeed_m_s: float) -> GustMetrics:
+    """`GustMetrics` of the rows at and after ``window_start_s`` (pure: arrays in, numbers out).
+
+    >>> t = np.arange(0.0, 2.0, 0.5)
+    >>> m = gust_metrics(t, np.array([9., 1., -1., 3.]), np.zeros(4), np.array([0, 1, 1, -1]),
+    ...                  np.zeros(4), np.full(4, 15.0), 0.5, 15.0)
+    >>> m.peak_error_deg, round(m.rms_error_deg, 3), m.holds
+    (3.0, 1.915, True)
+    """
+    inside = time_s >= window_start_s - 1e-9
+    if inside.sum() < 2:
+        raise ValueError("the window holds fewer than two rows")
+    t, error = time_s[inside], phi_deg[inside] - target_deg[inside]
+    command = u[inside]
+    dt = float(np.median(np.diff(t)))
+    span_s = t[-1] - t[0] + dt
+    on_s = float(np.count_nonzero(command[:-1]) * dt)
+    rms = float(np.sqrt(np.mean(error ** 2)))
+    peak = float(np.max(np.abs(error)))
+    return GustMetrics(rms_error_deg=rms, peak_error_deg=peak, duty=on_s / (span_s - dt),
+                       plasma_energy_J=PLASMA_POWER_W * on_s,
+                       switches_per_s=float(np.count_nonzero(np.diff(command))) / span_s,
+                       holds=bool(peak <= HOLD_PEAK_DEG and rms <= HOLD_RMS_DEG),
+                       rms_beta_deg=float(np.sqrt(np.mean(beta_deg[inside] ** 2))),
+                       airspeed_error_m_s=float(np.max(np.abs(airspeed_m_s[inside]
+                                                              - trim_airspeed_m_s))))
+
+
+def vehicle_for(case: GustCase):
+    """A freshly trimmed UAV for the case (37 ms: cheap beside a run), carrying the roll model of
+    its configuration, which is measured once per thread.
+
+    Fresh, not reused: JSBSim's initial condition object rebuilds its orientation from the Euler
+    angles of the last one at every ic/phi or ic/theta write, so a reused FDM starts each run a
+    few ulps away from the last (psi 0 becomes 2 pi), and a bang-bang loop in turbulence
+    amplifies that to visible differences: a run must not depend on what its worker flew before.
+    """
+    from plasma_fcs.fdm.free_flight import FreeFlight
+
+    lag_s = case.law_case().lag_s
+    vehicle = FreeFlight(airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s, plasma_lag_s=lag_s)
+    vehicle._gust_roll_model = _thread_model(threading.get_ident(), case.airspeed_m_s, case.dt_s,
+                                             lag_s)
+    return vehicle
+
+
+@lru_cache(maxsize=8)
+def _thread_model(thread: int, airspeed_m_s: float, dt_s: float, lag_s: float):
+    from plasma_fcs.fdm.free_flight import FreeFlight
+
+    return roll_model(FreeFlight(airspeed_m_s=airspeed_m_s, dt_s=dt_s, plasma_lag_s=lag_s))
+
+
+@dataclass(frozen=True)
+class RollModel:
+    """The laws' model of the free-flight roll mode, read once at the trim: the nominal authority
+    M / I_x (the model's law/authority-rad_sec2 follows the angle of attack after a run, so it is
+    read before any) and tau_R of JSBSim's linearisation."""
+
+    nominal_authority_rad_s2: float
+    tau_s: float
+
+    def roll_time_constant_s(self) -> float:
+        return self.tau_s
+
+
+def roll_model(vehicle) -> RollModel:
+    """``vehicle``'s `RollModel`, measured on first use and kept with it (the vehicles of
+    `vehicle_for` are measured right after their trim)."""
+    model = getattr(vehicle, "_gust_roll_model", None)
+    if model is None:
+        model = RollModel(vehicle.nominal_authority_rad_s2, vehicle.roll_time_constant_s())
+        vehicle._gust_roll_model = model
+    return model
+
+
+def _off(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
+    return 0.0
+
+
+def gust_law(case: GustCase, vehicle):
+    """The case's law built on the free-flight roll mode of ``vehicle`` (or the plasma off)."""
+    if case.control == "none":
+        return _off
+    from plasma_fcs.runs.simulate import law_for
+
+    return law_for(case.law_case(), roll_model(vehicle))
+
+
+@dataclass(frozen=True)
+class GustRun:
+    """One gust run: the case, its history columns (SI-named arrays) and metrics."""
+
+    case: GustCase
+    columns: dict
+    metrics: GustMetrics
+    trim_airspeed_m_s: float
+
+
+def fly_gust(case: GustCase, vehicle=None) -> GustRun:
+    """Fly one gust run on JSBSim and measure it.
+
+    Parameters
+    ----------
+    case : GustCase
+    vehicle : FreeFlight, optional
+        A trimmed UAV at the case's airspeed and step (default: a fresh one, `vehicle_for`).
+
+    Examples
+    --------
+    >>> from plasma_fcs.runs.turbulence import parse_turbulence
+    >>> run = fly_gust(GustCase(parse_turbulence("light"), window_s=5.0))   # doctest: +SKIP
+    >>> run.metrics.rms_error_deg > 0                                        # doctest: +SKIP
+    True
+    """
+    vehicle = vehicle if vehicle is not None else vehicle_for(case)
+    law = gust_law(case, vehicle)  # first: the model is read at the trim, before any run
+    turbulence = case.turbulence
+    vehicle.set_turbulence(turbulence.w20_fps, turbulence.severity, case.seed)
+    vehicle.set_autopilot(True, case.coordination)
+    vehicle.set_initial_bank(case.target_deg)
+    time_s = np.arange(case.n_steps + 1) * case.dt_s
+    try:
+        trace = vehicle.fly(law, case.targets_rad(time_s))
+    finally:
+        vehicle.set_initial_bank(0.0)
+    columns = history_columns(trace)
+    columns.update(trace.extra)
+    trim_v = vehicle.trim.airspeed_m_s
+    metrics = gust_metrics(columns["time_s"], columns["phi_deg"], columns["target_deg"],
+                           columns["u"], columns["beta_deg"], columns["airspeed_m_s"],
+                           case.lead_in_s, trim_v)
+    return GustRun(case=case, columns=columns, metrics=metrics, trim_airspeed_m_s=trim_v)
+
+
+@dataclass(frozen=True)
+class GustSpec:
+    """One run of a gust campaign (`plasma_fcs.execution.campaign`): ``execute()`` is what a worker runs.
+
+    Attributes
+    ----------
+    index : int
+        Position in the study.
+    case : GustCase
+    label : str
+        The study part ("hold 0", "hold 20", "series").
+    history_stride : int
+        Keep every n-th history row (0: none).
+    """
+
+    index: int
+    case: GustCase
+    label: str = ""
+    history_stride: int = 0
+
+    def execute(self) -> dict[str, dict[str, np.ndarray]]:
+        run = fly_gust(self.case)
+        case = self.case
+        row = {"index": self.index, "label": self.label, "seed": case.seed,
+               "turbulence": case.turbulence.name, "w20_kt": case.turbulence.w20_kt,
+               "target_deg": case.target_deg, "control": case.control,
+               "coordination": case.coordination, "window_s": case.window_s,
+               "dt_s": case.dt_s, "airspeed_m_s": case.airspeed_m_s,
+               **dataclasses.asdict(run.metrics)}
+        tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
+        if self.history_stride > 0:
+            kept = {c: run.columns[c][::self.history_stride] for c in GUST_HISTORY_COLUMNS}
+            tables["history"] = {"index": np.full(len(kept["time_s"]), self.index), **kept}
+        return tables
+

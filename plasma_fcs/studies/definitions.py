@@ -1,0 +1,398 @@
+"""The paper's studies, described: Monte Carlo (R2), sweeps of t63 over target and alpha (R3),
+sinusoidal disturbances (R4), a command series (R5), and beyond the paper a comparison of laws on
+the physical dynamics.
+
+Each study is a frozen, validated description that expands into `RunSpec`s;
+`plasma_fcs.studies.results.run_study` flies them through `plasma_fcs.execution.campaign` (parallel, seeded,
+resumable) and returns a result object of DataFrames.
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field, replace
+
+import numpy as np
+
+from plasma_fcs.runs.authority import Authority, AuthorityModel
+from plasma_fcs.runs.case import Case
+from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.laws.bang_bang import LAW_NAMES
+from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
+from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.runs.series import CommandSeries
+MAX_RUNS = 10_000_000
+
+
+def _check_count(name: str, value: int, low: int, high: int) -> int:
+    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not low <= value <= high:
+        raise InputError(f"{name} must be an integer in [{low}, {high}], got {value!r}")
+    return int(value)
+
+
+def parse_range(text: str, name: str) -> tuple[float, ...]:
+    """Parse ``START:STOP:STEP`` (inclusive) or a single value into a tuple of floats.
+
+    Examples
+    --------
+    >>> parse_range("10:30:10", "--targets")
+    (10.0, 20.0, 30.0)
+    """
+    parts = str(text).split(":")
+    try:
+        numbers = [float(x) for x in parts]
+    except ValueError:
+        raise InputError(f"{name} must be START:STOP:STEP or a number, got {text!r}") from None
+    if len(numbers) == 1:
+        numbers = [numbers[0], numbers[0], 1.0]
+    if len(numbers) != 3 or not all(math.isfinite(x) for x in numbers):
+        raise InputError(f"{name} must be START:STOP:STEP or a number, got {text!r}")
+    start, stop, step = numbers
+    if step <= 0 or stop < start:
+        raise InputError(f"{name} needs STEP > 0 and START <= STOP, got {text!r}")
+    count = int(math.floor((stop - start) / step + 1e-9)) + 1
+    if count > 1000:
+        raise InputError(f"{name} gives {count} values; at most 1000")
+    return tuple(round(start + i * step, 10) for i in range(count))
+
+
+# --- study descriptions -------------------------------------------------------------------
+
+def _check_law(study) -> None:
+    if study.law not in LAW_NAMES:
+        raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {study.law!r}")
+    if not isinstance(study.sensors, Sensors):
+        raise InputError("sensors must be a Sensors")
+
+
+def run_sensors(sensors: Sensors, seed: int, index: int) -> Sensors:
+    """The sensors of run ``index`` of a study seeded with ``seed``: the same noise levels, a
+    noise seed drawn from (seed, index, sensors.seed) only, so that it does not depend on the
+    worker or the order."""
+    if not sensors.active:
+        return sensors
+    state = np.random.SeedSequence([int(seed), int(index), int(sensors.seed)]).generate_state(1)
+    return replace(sensors, seed=int(state[0]) & 0x7FFFFFFF)
+
+
+def _flow(study) -> dict:
+    """The freestream of every case of a study: airspeed and plasma scaling (`Case` fields).
+
+    Every study carries ``airspeed_m_s`` (m/s, in [5, 40], default 15), ``plasma_scaling``
+    ("cmu", the default, or "constant") and ``wing`` ("ar3", the default, or "ar10"), validated
+    as `Case` validates them."""
+    return {"airspeed_m_s": study.airspeed_m_s, "plasma_scaling": study.plasma_scaling,
+            "wing": study.wing}
+
+
+def _freeze_lines(study) -> None:
+    """Targets and alphas of a two-line study (sweep, law comparison) as tuples of floats."""
+    object.__setattr__(study, "targets_deg", tuple(float(x) for x in study.targets_deg))
+    object.__setattr__(study, "alphas_deg", tuple(float(x) for x in study.alphas_deg))
+    if not study.targets_deg and not study.alphas_deg:
+        raise InputError("--targets and --alphas cannot both be empty")
+
+
+def _line_points(study) -> list[tuple[float, float]]:
+    """(alpha, target) of a two-line study: targets at one alpha, then alphas at one target,
+    each point once."""
+    points = [(study.target_alpha_deg, t) for t in study.targets_deg]
+    points += [(a, study.alpha_target_deg) for a in study.alphas_deg]
+    return list(dict.fromkeys(points))
+
+
+@dataclass(frozen=True)
+class MonteCarloStudy:
+    """R2: the plasma moment drawn uniformly in [1 - s, 1 + s] times nominal, per run.
+
+    Parameters
+    ----------
+    runs : int
+        Number of random runs, in [1, 1e7] (the paper: 100). A nominal run is flown besides.
+    spread : float
+        s, in [0, 1) (the paper: 0.2).
+    seed : int
+        Seed of the study, >= 0; run i draws from (seed, i).
+    alpha_deg, target_deg, dt_s : float
+        The case (validated as `Case`).
+    history_stride : int
+        Keep every n-th history sample in the histories file (0: none), in [0, 1e6].
+    law : str
+        The law flown (`plasma_fcs.laws.bang_bang.LAW_NAMES`; the paper's by default).
+    sensors : Sensors
+        What the law reads; each run's noise seed is drawn from (seed, run).
+    airspeed_m_s, plasma_scaling, wing : float, str, str
+        The freestream and the wing of every run, as in `Case` (every study has these).
+
+    Examples
+    --------
+    >>> study = MonteCarloStudy(runs=3, seed=1)
+    >>> [(spec.label, spec.run) for spec in study.specs()]  # the nominal run is flown besides
+    [('nominal', -1), ('mc', 0), ('mc', 1), ('mc', 2)]
+    """
+
+    runs: int = 100
+    spread: float = 0.2
+    seed: int = 0
+    alpha_deg: float = 12.0
+    target_deg: float = 10.0
+    dt_s: float = 0.001
+    history_stride: int = 10
+    airspeed_m_s: float = 15.0
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+    law: str = "paper"
+    sensors: Sensors = Sensors()
+    kind: str = field(default="montecarlo", init=False)
+
+    def __post_init__(self) -> None:
+        _check_law(self)
+        _check_count("--runs", self.runs, 1, MAX_RUNS)
+        _check_count("--seed", self.seed, 0, 2**63 - 1)
+        _check_count("--history-stride", self.history_stride, 0, 1_000_000)
+        AuthorityModel(spread=self.spread)
+        self.case()
+
+    def case(self, authority: Authority = Authority(), index: int = 0) -> Case:
+        return Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s,
+                    authority=authority, law=self.law,
+                    sensors=run_sensors(self.sensors, self.seed, index), **_flow(self))
+
+    def specs(self) -> list[RunSpec]:
+        model = AuthorityModel(spread=self.spread)
+        specs = [RunSpec(0, self.case(), "nominal", NOMINAL_RUN,
+                         history_stride=self.history_stride)]
+        for run in range(self.runs):
+            specs.append(RunSpec(run + 1, self.case(model.draw(self.seed, run), run + 1), "mc",
+                                 run, history_stride=self.history_stride))
+        return specs
+
+
+@dataclass(frozen=True)
+class SweepStudy:
+    """R3: t63 over Monte Carlo runs, against target at one alpha and against alpha at one target.
+
+    Parameters
+    ----------
+    targets_deg : tuple of float
+        Targets flown at ``target_alpha_deg`` (the paper: 10..90 deg at 12 deg).
+    alphas_deg : tuple of float
+        Angles of attack flown with ``alpha_target_deg`` (the paper: 4..24 deg for 10 deg).
+    runs, spread, seed : as in `MonteCarloStudy` (runs per point).
+
+    Examples
+    --------
+    >>> study = SweepStudy(targets_deg=(10, 20), alphas_deg=(8,), runs=2)
+    >>> study.points(), len(study.specs())  # a nominal run and 2 random runs per point
+    ([(12.0, 10.0), (12.0, 20.0), (8.0, 10.0)], 9)
+    """
+
+    targets_deg: tuple[float, ...] = tuple(float(x) for x in range(10, 91, 10))
+    alphas_deg: tuple[float, ...] = tuple(float(x) for x in range(4, 25, 2))
+    runs: int = 100
+    spread: float = 0.2
+    seed: int = 0
+    target_alpha_deg: float = 12.0
+    alpha_target_deg: float = 10.0
+    dt_s: float = 0.001
+    airspeed_m_s: float = 15.0
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+    law: str = "paper"
+    sensors: Sensors = Sensors()
+    kind: str = field(default="sweep", init=False)
+
+    def __post_init__(self) -> None:
+        _check_law(self)
+        _freeze_lines(self)
+        _check_count("--runs", self.runs, 1, MAX_RUNS)
+        _check_count("--seed", self.seed, 0, 2**63 - 1)
+        AuthorityModel(spread=self.spread)
+        for alpha, target in self.points():
+            Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s, **_flow(self))
+
+    def points(self) -> list[tuple[float, float]]:
+        """Unique (alpha, target) points: the target line first, then the alpha line."""
+        return _line_points(self)
+
+    def specs(self) -> list[RunSpec]:
+        model = AuthorityModel(spread=self.spread)
+        specs: list[RunSpec] = []
+        for alpha, target in self.points():
+            index = len(specs)
+            specs.append(RunSpec(index, Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s,
+                                             law=self.law, sensors=run_sensors(
+                                                 self.sensors, self.seed, index),
+                                             **_flow(self)),
+                                 "nominal", NOMINAL_RUN, history_stride=0))
+            for run in range(self.runs):
+                index = len(specs)
+                specs.append(RunSpec(index, Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s,
+                                                 authority=model.draw(self.seed, index),
+                                                 law=self.law, sensors=run_sensors(
+                                                     self.sensors, self.seed, index),
+                                                 **_flow(self)),
+                                     "mc", run, history_stride=0))
+        return specs
+
+
+@dataclass(frozen=True)
+class DisturbanceStudy:
+    """R4: the plasma moment varied as 1 + A sin(2 pi f t) from t = 0, one run per frequency.
+
+    Parameters
+    ----------
+    freqs_hz : tuple of float
+        Frequencies, Hz, each in (0, 1000] (the paper: 1 and 30).
+    amplitude : float
+        A, in (0, 1) (the paper: 0.2).
+
+    Examples
+    --------
+    >>> [spec.label for spec in DisturbanceStudy(freqs_hz=(1.0, 30.0)).specs()]
+    ['nominal', '1 Hz', '30 Hz']
+    """
+
+    freqs_hz: tuple[float, ...] = (1.0, 30.0)
+    amplitude: float = 0.2
+    alpha_deg: float = 12.0
+    target_deg: float = 10.0
+    dt_s: float = 0.001
+    airspeed_m_s: float = 15.0
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+    law: str = "paper"
+    sensors: Sensors = Sensors()
+    kind: str = field(default="disturbance", init=False)
+
+    def __post_init__(self) -> None:
+        _check_law(self)
+        object.__setattr__(self, "freqs_hz", tuple(float(f) for f in self.freqs_hz))
+        if not self.freqs_hz:
+            raise InputError("--freq needs at least one frequency")
+        for f in self.freqs_hz:
+            check_range("--freq", f, 0.0, 1000.0, low_open=True)
+        check_range("--amplitude", self.amplitude, 0.0, 1.0, low_open=True, high_open=True)
+        Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s, **_flow(self))
+
+    def specs(self) -> list[RunSpec]:
+        # every run gets the nominal case's default length (a unit scale; the sine alone does not
+        # lengthen it), so all share one time grid
+        nominal = Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s,
+                       law=self.law, sensors=self.sensors, **_flow(self))
+        specs = [RunSpec(0, nominal, "nominal", NOMINAL_RUN)]
+        for i, f in enumerate(self.freqs_hz):
+            case = replace(nominal, authority=Authority(1.0, self.amplitude, f))
+            specs.append(RunSpec(i + 1, case, f"{f:g} Hz", i))
+        return specs
+
+
+@dataclass(frozen=True)
+class SeriesStudy:
+    """R5: a series of roll commands, nominal and (if ``amplitude`` > 0) perturbed at ``freq_hz``.
+
+    Examples
+    --------
+    >>> study = SeriesStudy(CommandSeries.parse("0:10,3:-20"), amplitude=0.2, freq_hz=1.0)
+    >>> [spec.label for spec in study.specs()]
+    ['nominal', '0.2 at 1 Hz']
+    """
+
+    series: CommandSeries
+    amplitude: float = 0.2
+    freq_hz: float = 1.0
+    alpha_deg: float = 12.0
+    dt_s: float = 0.001
+    airspeed_m_s: float = 15.0
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+    law: str = "paper"
+    sensors: Sensors = Sensors()
+    kind: str = field(default="series", init=False)
+
+    def __post_init__(self) -> None:
+        _check_law(self)
+        check_range("--amplitude", self.amplitude, 0.0, 1.0, high_open=True)
+        check_range("--freq", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
+        Case(alpha_deg=self.alpha_deg, target_deg=self.series.targets_deg[0], dt_s=self.dt_s,
+             **_flow(self))
+
+    def specs(self) -> list[RunSpec]:
+        base = Case(alpha_deg=self.alpha_deg, target_deg=self.series.targets_deg[0], dt_s=self.dt_s,
+                    law=self.law, sensors=self.sensors, **_flow(self))
+        specs = [RunSpec(0, base, "nominal", NOMINAL_RUN, series=self.series)]
+        if self.amplitude > 0:
+            perturbed = replace(base, authority=Authority(1.0, self.amplitude, self.freq_hz))
+            specs.append(RunSpec(1, perturbed, f"{self.amplitude:g} at {self.freq_hz:g} Hz",
+                                 series=self.series))
+        return specs
+
+
+@dataclass(frozen=True)
+class LawComparisonStudy:
+    """Beyond the paper: each law on the physical dynamics (roll damping), for targets at one
+    alpha and a target over alpha, with the plasma lag at zero (the laws' own model) and at its
+    default, against the plant's own minimum time (`plasma_fcs.runs.plant_minimum_time`).
+
+    Parameters
+    ----------
+    targets_deg, alphas_deg : tuple of float
+        As in `SweepStudy` (the issue: 10..90 deg at 12 deg, and 10 deg at 4..24 deg).
+    laws : tuple of str
+        Laws to compare (`plasma_fcs.laws.bang_bang.LAW_NAMES`).
+    lags_s : tuple of float or None
+        Plasma lags; None is the physical default 2 c / U.
+    hold_band_deg : float
+        The hold law's band.
+
+    Examples
+    --------
+    >>> study = LawComparisonStudy(targets_deg=(10,), alphas_deg=(), laws=("paper", "hold"))
+    >>> [spec.label for spec in study.specs()]
+    ['paper, lag 0 s', 'paper, lag 0.04 s', 'hold, lag 0 s', 'hold, lag 0.04 s']
+    """
+
+    targets_deg: tuple[float, ...] = tuple(float(x) for x in range(10, 91, 10))
+    alphas_deg: tuple[float, ...] = tuple(float(x) for x in range(4, 25, 2))
+    laws: tuple[str, ...] = ("paper", "damped", "hold")
+    lags_s: tuple[float | None, ...] = (0.0, None)
+    target_alpha_deg: float = 12.0
+    alpha_target_deg: float = 10.0
+    hold_band_deg: float = 0.05
+    dt_s: float = 0.001
+    airspeed_m_s: float = 15.0
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+    kind: str = field(default="laws", init=False)
+
+    def __post_init__(self) -> None:
+        _freeze_lines(self)
+        if not self.laws or not self.lags_s:
+            raise InputError("the comparison needs at least one law and one lag")
+        list(self._cases())  # builds, and so validates, every case
+
+    def points(self) -> list[tuple[float, float]]:
+        """Unique (alpha, target) points: the target line first, then the alpha line."""
+        return _line_points(self)
+
+    def _cases(self):
+        for alpha, target in self.points():
+            for law in self.laws:
+                for lag in self.lags_s:
+                    yield Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s, law=law,
+                               dynamics="physical", plasma_lag_s=lag,
+                               hold_band_deg=self.hold_band_deg, **_flow(self))
+
+    def specs(self) -> list[RunSpec]:
+        return [RunSpec(i, case, f"{case.law}, lag {case.lag_s:g} s", 0, history_stride=0)
+                for i, case in enumerate(self._cases())]
+
+
+def parameters(study) -> dict:
+    """The study's defining numbers, JSON-able (recorded in study.json, compared on resume)."""
+    values = asdict(study)
+    if isinstance(study, SeriesStudy):
+        values["series"] = {"times_s": list(study.series.times_s),
+                            "targets_deg": list(study.series.targets_deg)}
+    return json.loads(json.dumps(values))

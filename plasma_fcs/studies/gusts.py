@@ -1,0 +1,248 @@
+"""The gust study (``plasma-fcs gusts``): bank holds in turbulence, plasma against no roll control,
+the intensity limit of plasma alone, and a command series in gusts; a campaign over seeds.
+
+Parts (each run a `plasma_fcs.runs.gusts.GustSpec`, flown by `plasma_fcs.execution.campaign`: parallel, seeded,
+resumable, local processes or Dask):
+
+* ``hold``: wings-level and 20 deg bank holds at each intensity (light, moderate, severe by
+  default), with the law and with the plasma off, one run per seed;
+* ``limit``: wings-level holds with the law on a grid of W20 (1..15 kt by default), one run per
+  seed; the intensity limit of a seed is the largest grid W20 up to which every run holds
+  (|error| <= 5 deg, RMS <= 2 deg over the window): its spread over the seeds is the answer's;
+* ``series``: a command series (R5 in free flight) in the series intensity, one run per seed.
+
+Seed k of the study flies JSBSim's gust field ``seed + k`` in every part, so the parts see the
+same gusts (common random numbers: the plasma/no-plasma difference is not seed noise).
+"""
+
+from __future__ import annotations
+
+import json
+import math
+from dataclasses import asdict, dataclass, field
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+from plasma_fcs.execution.campaign import Execution, run_campaign
+from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.runs.gusts import GUST_HISTORY_COLUMNS, HOLD_PEAK_DEG, HOLD_RMS_DEG, GustCase, GustSpec
+from plasma_fcs.outputs import replace_atomically
+from plasma_fcs.runs.series import CommandSeries
+from plasma_fcs.runs.turbulence import LEVELS, Turbulence, parse_turbulence, turbulence_from_w20
+
+#: Default intensity grid of the limit search, kt (below light: light already defeats plasma).
+LIMIT_GRID_KT = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0)
+#: R5 in free flight: the paper's series is seconds apart; the UAV rolls at about 2 deg/s under
+#: full plasma, so its commands are 20 s apart and 10 deg in size (times from the window start).
+FREE_FLIGHT_SERIES = "0:10,20:-10,40:5"
+#: History rows kept for seed 0 (every 10th: 100 Hz at dt = 1 ms).
+HISTORY_STRIDE = 10
+
+
+@dataclass(frozen=True)
+class GustStudy:
+    """What ``plasma-fcs gusts`` flies (every field is recorded in the study's manifest)."""
+
+    kind = "gusts"
+    levels: tuple[str, ...] = ("light", "moderate", "severe")
+    bank_deg: float = 20.0
+    law: str = "compensated"
+    seeds: int = 10
+    seed: int = 0
+    limit_grid_kt: tuple[float, ...] = LIMIT_GRID_KT
+    series: str = FREE_FLIGHT_SERIES
+    series_level: str = "light"
+    window_s: float = 60.0
+    dt_s: float = 0.001
+    airspeed_m_s: float = 15.0
+    coordination: bool = True
+
+    def __post_init__(self) -> None:
+        check_range("--seeds", self.seeds, 1, 100_000)
+        check_range("--seed", self.seed, 0, 2 ** 31 - 2 - self.seeds)
+        for level in self.levels:
+            parse_turbulence(level)
+        for w20 in self.limit_grid_kt:
+            turbulence_from_w20(w20)
+        if list(self.limit_grid_kt) != sorted(set(self.limit_grid_kt)):
+            raise InputError("--limit-grid must be strictly increasing")
+        if self.law == "none":
+            raise InputError("--law must be a plasma law (none is flown beside it anyway)")
+        CommandSeries.parse(self.series, name="--series")
+        # one case validates window, dt, airspeed, law and bank
+        GustCase(control=self.law, target_deg=self.bank_deg, window_s=self.window_s,
+                 dt_s=self.dt_s, airspeed_m_s=self.airspeed_m_s)
+
+    def _case(self, turbulence: Turbulence, k: int, target: float, control: str,
+              series: CommandSeries | None = None) -> GustCase:
+        return GustCase(turbulence=turbulence, seed=self.seed + k, target_deg=target,
+                        control=control, window_s=self.window_s, dt_s=self.dt_s,
+                        airspeed_m_s=self.airspeed_m_s, coordination=self.coordination,
+                        series=series)
+
+    def specs(self) -> list[GustSpec]:
+        cases: list[tuple[str, GustCase]] = []
+        for level in self.levels:
+            turbulence = parse_turbulence(level)
+            for target in (0.0, self.bank_deg):
+                for control in (self.law, "none"):
+                    for k in range(self.seeds):
+                        cases.append((f"hold {target:g}", self._case(turbulence, k, target,
+                                                                     control)))
+        for w20 in self.limit_grid_kt:
+            for k in range(self.seeds):
+                cases.append(("limit", self._case(turbulence_from_w20(w20), k, 0.0, self.law)))
+        series = CommandSeries.parse(self.series, name="--series")
+        for k in range(self.seeds):
+            cases.append(("series", self._case(parse_turbulence(self.series_level), k,
+                                               series.targets_deg[0], self.law, series)))
+        return [GustSpec(index=i, case=case, label=label,
+                         history_stride=HISTORY_STRIDE if case.seed == self.seed else 0)
+                for i, (label, case) in enumerate(cases)]
+
+    def parameters(self) -> dict:
+        values = asdict(self)
+        values["levels"] = list(self.levels)
+        values["limit_grid_kt"] = list(self.limit_grid_kt)
+        return values
+
+
+@dataclass(frozen=True)
+class GustResult:
+    """The study's tables: one metrics row per run, the kept histories (seed 0), and summaries."""
+
+    study: GustStudy
+    runs: pd.DataFrame
+    histories: pd.DataFrame | None
+    holds: pd.DataFrame = field(default=None)
+    limit: dict = field(default=None)
+
+    def history_of(self, index: int) -> pd.DataFrame:
+        if self.histories is None:
+            raise ValueError("this study kept no histories")
+        return self.histories[self.histories["index"] == index].reset_index(drop=True)
+
+
+def hold_table(runs: pd.DataFrame) -> pd.DataFrame:
+    """Per intensity, target and control: the bank-error distribution over seeds and the plasma
+    cost (means), and the fraction of seeds that hold."""
+    parts = runs[runs["label"].str.startswith("hold")]
+    grouped = parts.groupby(["turbulence", "w20_kt", "target_deg", "control"], sort=False)
+    table = grouped.agg(
+        seeds=("seed", "size"),
+        rms_error_median_deg=("rms_error_deg", "median"),
+        rms_error_p10_deg=("rms_error_deg", lambda x: float(np.percentile(x, 10))),
+        rms_error_p90_deg=("rms_error_deg", lambda x: float(np.percentile(x, 90))),
+        peak_error_median_deg=("peak_error_deg", "median"),
+        peak_error_max_deg=("peak_error_deg", "max"),
+        duty_mean=("duty", "mean"), plasma_energy_mean_J=("plasma_energy_J", "mean"),
+        switches_per_s_mean=("switches_per_s", "mean"), hold_fraction=("holds", "mean"),
+        rms_beta_mean_deg=("rms_beta_deg", "mean"))
+    return table.reset_index()
+
+
+def intensity_limit(runs: pd.DataFrame) -> dict:
+    """The largest W20 (kt) of the limit grid up to which every run of a seed holds, per seed,
+    and its spread over the seeds (0 when even the smallest grid value fails)."""
+    parts = runs[runs["label"] == "limit"]
+    per_seed = {}
+    for seed, rows in parts.groupby("seed"):
+        rows = rows.sort_values("w20_kt")
+        limit = 0.0
+        for w20, holds in zip(rows["w20_kt"], rows["holds"]):
+            if not bool(holds):
+                break
+            limit = float(w20)
+        per_seed[int(seed)] = limit
+    values = np.array(list(per_seed.values()), dtype=float)
+    if values.size == 0:
+        return {"per_seed_kt": {}, "median_kt": math.nan}
+    return {"per_seed_kt": per_seed, "median_kt": float(np.median(values)),
+            "mean_kt": float(values.mean()), "std_kt": float(values.std(ddof=1))
+            if values.size > 1 else 0.0, "min_kt": float(values.min()),
+            "max_kt": float(values.max()), "p10_kt": float(np.percentile(values, 10)),
+            "p90_kt": float(np.percentile(values, 90)), "seeds": int(values.size)}
+
+
+def run_gust_study(study: GustStudy, out_dir: Path,
+                   execution: Execution = Execution()) -> GustResult:
+    """Fly the study (the missing runs on resume) and summarise it."""
+    tables = run_campaign(out_dir, study.kind, study.parameters(), study.specs(), execution)
+    runs = tables["metrics"]
+    for column in ("label", "turbulence", "control"):
+        runs[column] = runs[column].astype(str)
+    runs["holds"] = runs["holds"].astype(bool)
+    return GustResult(study=study, runs=runs, histories=tables.get("history"),
+                      holds=hold_table(runs), limit=intensity_limit(runs))
+
+
+def verdict(result: GustResult) -> str:
+    """The report's first sentence: does plasma alone hold the bank in light, moderate, severe?"""
+    holds, study = result.holds, result.study
+    law = study.law
+    rows = holds[(holds["control"] == law) & holds["turbulence"].isin(list(LEVELS))]
+    parts, fractions = [], []
+    for target in sorted(set(rows["target_deg"])):
+        words = []
+        for level in LEVELS:
+            row = rows[(rows["turbulence"] == level) & (rows["target_deg"] == target)]
+            if len(row):
+                fraction = float(row["hold_fraction"].iloc[0])
+                fractions.append(fraction)
+                words.append(f"{100 * fraction:.0f} % in {level}")
+        what = "wings level" if target == 0 else f"a {target:g} deg bank"
+        parts.append(f"{what} in " + ", ".join(w.split(" in ", 1)[1] + " turbulence: "
+                                                 + w.split(" in ", 1)[0] for w in words))
+    answer = ("does" if fractions and min(fractions) == 1.0 else
+              "does not" if not fractions or max(fractions) == 0.0 else "does not reliably")
+    limit = result.limit
+    return (f"No: plasma alone ({law} law) {answer} hold this UAV's bank within "
+            f"+-{HOLD_PEAK_DEG:g} deg (RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in "
+            "MIL-F-8785C light, moderate or severe turbulence" if answer != "does" else
+            f"Yes: plasma alone ({law} law) holds this UAV's bank within +-{HOLD_PEAK_DEG:g} deg "
+            f"(RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in MIL-F-8785C light, "
+            "moderate and severe turbulence") + (
+        f" (share of {study.seeds} gust fields held: " + "; ".join(parts) + "); it holds wings "
+        f"level in every gust field only up to a wind speed at 20 ft of about "
+        f"{limit['median_kt']:g} kt (median over {limit.get('seeds', 0)} seeds, range "
+        f"{limit.get('min_kt', math.nan):g}-{limit.get('max_kt', math.nan):g} kt), against "
+        f"{LEVELS['light'][0]:g} kt for light turbulence.")
+
+
+def _clean(value):
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, (np.floating, np.integer, np.bool_)):
+        return _clean(value.item())
+    if isinstance(value, dict):
+        return {str(k): _clean(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_clean(v) for v in value]
+    return value
+
+
+def write_gust_outputs(result: GustResult, out_dir: Path) -> dict:
+    """runs.csv, holds.csv, histories.csv (seed 0), summary.json; returns the summary."""
+    out_dir = Path(out_dir)
+    replace_atomically(out_dir / "runs.csv", result.runs.to_csv(index=False))
+    replace_atomically(out_dir / "holds.csv", result.holds.to_csv(index=False))
+    if result.histories is not None:
+        replace_atomically(out_dir / "histories.csv", result.histories.to_csv(index=False))
+    series = result.runs[result.runs["label"] == "series"]
+    summary = {"study": "gusts", "parameters": result.study.parameters(),
+               "verdict": verdict(result), "intensity_limit": result.limit,
+               "holds": result.holds.to_dict(orient="records"),
+               "series": {"rms_error_median_deg": float(series["rms_error_deg"].median())
+                          if len(series) else None,
+                          "peak_error_max_deg": float(series["peak_error_deg"].max())
+                          if len(series) else None}}
+    summary = _clean(summary)
+    replace_atomically(out_dir / "summary.json", json.dumps(summary, indent=1,
+                                                            allow_nan=False) + "\n")
+    return summary
+
+
+__all__ = ["GustStudy", "GustResult", "run_gust_study", "write_gust_outputs", "intensity_limit",
+           "hold_table", "verdict", "GUST_HISTORY_COLUMNS"]

@@ -1,0 +1,404 @@
+"""Actuator sizing: how much more plasma authority a MIL-F-8785C Level needs.
+
+The question is answered on the flown JSBSim response, not on a formula: the multiplier k on
+today's plasma authority (the rig's ``plasma/authority-scale``, which scales the moment in the paper
+dynamics and the plasma strips' lift increment in the physical ones) is varied, the wing is flown
+at each trial k, and a bracketing root finder (`scipy.optimize.brentq`) finds the k at which the
+criterion sits exactly on the Level's limit.
+
+* **roll performance**: the margin is phi_k(T_L) / dphi - 1, the bank reached at the Level's time
+  T_L under the held full command over the table's bank change; it is continuous and grows with k,
+  and its root is the k at which the roll-performance time equals T_L.
+* **tau_R, roll-rate oscillation, paper t63**: the margin is the criterion's distance to its limit,
+  relative (a criterion with no value that misses the Level counts -1, one that meets it +1).
+
+A criterion already met at k = 1 is reported as "already met", with the smallest multiplier that
+still meets it (below 1: the margin; met down to `MIN_MULTIPLIER`: independent of the plasma).
+A criterion that `MAX_MULTIPLIER` does not reach is "unreachable", with the limiting number.
+Grids and the ``size()`` API are in `plasma_fcs.studies.sizing_map`.
+
+What k means physically: the plasma strips of a bank must produce k times today's lift increment.
+Today's effective strip increment is read from the flown rig, dC_z = M / (qbar S b k_strip) (the
+moment M the law assumes, k_strip the strip-theory factor of the XML), and the tunnel-data
+equivalent is that over the calibration factor. The model's plasma increment is linear in the
+momentum coefficient up to a saturation (plasma_wing.xml: dC = dC(15 m/s) g, g = min(r, 4),
+r = C_mu / C_mu(15 m/s)), so the momentum coefficient needed is k times today's,
+C_mu = k C_mu,today = k r C_mu(15 m/s), and the model can give it only while k g <= 4
+(``within_cmu_saturation``). The absolute C_mu,today = F' / (qbar c) rests on an ASSUMED body force
+F' (`ASSUMED_BODY_FORCE_N_PER_M`: the paper gives 22 kV, 180 W and 4.7 kHz but no force).
+"""
+
+from __future__ import annotations
+
+import math
+from dataclasses import asdict, dataclass
+
+import numpy as np
+import pandas as pd
+
+from plasma_fcs.grading import flying_qualities as fq
+from plasma_fcs.grading import milspec
+from plasma_fcs.vehicles import model_data
+from plasma_fcs.runs.authority import Authority
+from plasma_fcs.runs.case import CHORD_M, DYNAMICS, PLASMA_SCALINGS, WINGS, Case
+from plasma_fcs.errors import InputError
+from plasma_fcs.fdm.history import history_frame
+from plasma_fcs.laws.bang_bang import LAW_NAMES
+from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
+
+CRITERIA = ("roll_performance", "tau_R", "roll_rate_oscillation", "paper_t63")
+LEVELS = (1, 2, 3)
+#: Largest multiplier searched. At x100 the strips' lift increment at alpha = 12 deg would be
+#: about 5 in C_z, several times any wing's maximum lift coefficient: beyond it a number means
+#: nothing physically. Already beyond x20 the required increment exceeds the wing's own C_z.
+MAX_MULTIPLIER = 100.0
+#: Smallest multiplier searched when a Level is already met (how much margin there is).
+MIN_MULTIPLIER = 1e-3
+#: Relative tolerance of the root finder on the multiplier.
+MULTIPLIER_RTOL = 1e-6
+#: Held command for tau_R and oscillation sizing, s: 15 roll-mode time constants of the damped
+#: wing at 15 m/s (0.2 s); on the paper dynamics the rate grows through all of it (unbounded).
+TAU_HOLD_S = 3.0
+#: ASSUMPTION: today's DBD body force per unit span of a bank, N/m. AC-DBD actuators in air at
+#: 10-30 kV produce thrusts of the order of 10-100 mN/m (Corke, Enloe & Wilkinson 2010, Annu.
+#: Rev. Fluid Mech. 42:505-529; Benard & Moreau 2014, Exp. Fluids 55:1846); the paper's 22 kV,
+#: 180 W actuators are taken at 50 mN/m. C_mu,today = F' / (qbar c) = 0.12 % at 15 m/s.
+ASSUMED_BODY_FORCE_N_PER_M = 0.05
+#: What the DBD literature reports as achievable: a strip lift increment of about 0.1 in C_z
+#: before stall (four times the paper's own 0.025 at 12 deg, 15 m/s). Steady leading-edge DBD on
+#: airfoils at Re of order 1e5 - 1e6 gives lift increments of a few hundredths to about 0.1 while
+#: the flow is attached, and larger ones (0.2-0.4) only past stall, where it reattaches a
+#: separated flow (Post & Corke 2004, AIAA J. 42(11):2177-2184; Corke et al. 2010; Benard &
+#: Moreau 2014). The number is an order of magnitude for sizing, not a measured limit of the
+#: paper's actuators; pass another with ``--achievable-delta-cz``.
+ACHIEVABLE_DELTA_CZ = 0.1
+#: The C_mu law of the model (plasma_wing.xml, aero/plasma/increment-scale): the increment grows
+#: linearly with C_mu up to this many times the C_mu of its 15 m/s data, then saturates.
+CMU_SATURATION_RATIO = 4.0
+STATUSES = ("already met", "sized", "unreachable", "autorotation")
+
+
+@dataclass(frozen=True)
+class SizingProblem:
+    """One sizing question: which multiplier makes ``criterion`` reach ``level`` at one point.
+
+    Parameters
+    ----------
+    level : int
+        1, 2 or 3 (the paper's t63 has only a Level 3 bound).
+    criterion : str
+        One of `CRITERIA`.
+    airspeed_m_s, alpha_deg : float
+        The point (validated as `Case` validates them).
+    dynamics, law, roll_axis, plasma_lag_s, dt_s, plasma_scaling, wing : as in `Case`.
+    flight_class, category, speed_range : the MIL-F-8785C rows.
+    target_deg : float
+        The closed-loop command of the t63 criterion, deg.
+    achievable_delta_cz : float
+        The strip lift increment taken as achievable, for the iso-line and the ratio.
+    """
+
+    level: int = 1
+    criterion: str = "roll_performance"
+    airspeed_m_s: float = 15.0
+    alpha_deg: float = 12.0
+    dynamics: str = "physical"
+    law: str = "paper"
+    flight_class: str = "I"
+    category: str = "A"
+    speed_range: str | None = None
+    target_deg: float = 10.0
+    dt_s: float = 0.001
+    roll_axis: str = "wind"
+    plasma_lag_s: float | None = None
+    achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ
+    plasma_scaling: str = "cmu"
+    wing: str = "ar3"
+
+    def __post_init__(self) -> None:
+        if self.wing not in WINGS:
+            raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
+        if self.plasma_scaling not in PLASMA_SCALINGS:
+            raise InputError(f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                             f"got {self.plasma_scaling!r}")
+        if isinstance(self.level, bool) or self.level not in LEVELS:
+            raise InputError(f"--level must be 1, 2 or 3, got {self.level!r}")
+        if self.criterion not in CRITERIA:
+            raise InputError(f"--criterion must be one of {', '.join(CRITERIA)}, "
+                             f"got {self.criterion!r}")
+        if self.criterion == "paper_t63" and self.level != 3:
+            raise InputError("--level: the paper's t63 has only a Level 3 bound (10 s); "
+                             "use --level 3")
+        if self.dynamics not in DYNAMICS:
+            raise InputError(f"--dynamics must be one of {', '.join(DYNAMICS)}, "
+                             f"got {self.dynamics!r}")
+        if self.law not in LAW_NAMES:
+            raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+        milspec.check_class(self.flight_class, self.category)
+        milspec.roll_performance(self.flight_class, self.category, self.speed_range)
+        if not (isinstance(self.achievable_delta_cz, (int, float))
+                and math.isfinite(self.achievable_delta_cz) and self.achievable_delta_cz > 0):
+            raise InputError(f"--achievable-delta-cz must be a number > 0, "
+                             f"got {self.achievable_delta_cz!r}")
+        for flag, name in (("--airspeed", "airspeed_m_s"), ("--alpha", "alpha_deg"),
+                           ("--target", "target_deg")):
+            try:
+                self.case()
+            except InputError as exc:
+                if str(exc).startswith(name):
+                    raise InputError(flag + str(exc)[len(name):]) from None
+                raise
+
+    def case(self, multiplier: float = 1.0, duration_s: float | None = None) -> Case:
+        return Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg,
+                    airspeed_m_s=self.airspeed_m_s, dt_s=self.dt_s, duration_s=duration_s,
+                    law=self.law, authority=Authority(scale=multiplier), dynamics=self.dynamics,
+                    roll_axis=self.roll_axis, plasma_lag_s=self.plasma_lag_s,
+                    plasma_scaling=self.plasma_scaling, wing=self.wing)
+
+    def limit(self) -> tuple[float, str, float | None]:
+        """(the Level's limit, its sense "max"/"min", the bank change in deg or None).
+
+        Examples
+        --------
+        >>> SizingProblem(level=1).limit()     # Class I, Category A: 60 deg in 1.3 s
+        (1.3, 'max', 60.0)
+        """
+        if self.criterion == "paper_t63":
+            return fq.PAPER_T63_BOUND_S, "max", None
+        if self.criterion == "roll_performance":
+            req = milspec.roll_performance(self.flight_class, self.category, self.speed_range)
+        elif self.criterion == "tau_R":
+            req = milspec.roll_mode_time_constant(self.flight_class, self.category)
+        else:
+            req = milspec.roll_rate_oscillation(self.category)
+        return req.limits[self.level - 1], req.sense, req.bank_change_deg
+
+
+@dataclass(frozen=True)
+class SizingResult:
+    """The answer to one `SizingProblem`.
+
+    Attributes
+    ----------
+    problem : SizingProblem
+    status : {"already met", "sized", "unreachable", "autorotation"}
+    multiplier : float
+        Smallest multiplier on today's authority that reaches the Level (NaN if unreachable;
+        below 1 when already met: the margin; `MIN_MULTIPLIER` when met at any authority).
+    limit : float
+        The Level's limit (s, or the oscillation ratio).
+    value_today, value_at_multiplier : float
+        The criterion flown at x1 and at the multiplier (NaN where it has no value).
+    delta_cz_today, delta_cz_required : float
+        Effective lift increment of a plasma bank's strips, today and required.
+    delta_cz_table_required : float
+        The same in the tunnel data's terms (over the calibration factor).
+    cmu_today, cmu_required : float
+        Momentum coefficient F' / (qbar c), today (ASSUMED body force) and required (linear).
+    cmu_ratio_required : float
+        The required C_mu over the C_mu of the 15 m/s data, k r (r = qbar(15 m/s) / qbar).
+    within_cmu_saturation : bool
+        Whether the model's C_mu law can give the increment at all: the increment saturates at
+        `CMU_SATURATION_RATIO` times its 15 m/s value (issue 11's g = min(r, 4)), so k g <= 4.
+    achievable_multiplier : float
+        The multiplier at which the strips would give the literature's achievable increment.
+    flights : int
+        JSBSim flights the search took.
+    reason : str
+        The answer in words, with the limiting number when unreachable.
+    """
+
+    problem: SizingProblem
+    status: str
+    multiplier: float
+    limit: float
+    value_today: float
+    value_at_multiplier: float
+    delta_cz_today: float
+    delta_cz_required: float
+    delta_cz_table_required: float
+    cmu_today: float
+    cmu_required: float
+    cmu_ratio_required: float
+    within_cmu_saturation: bool
+    achievable_multiplier: float
+    flights: int
+    reason: str
+
+    def to_dict(self) -> dict:
+        """A flat, JSON-ready dict (problem fields first; NaN as None)."""
+        out = {k: v for k, v in asdict(self.problem).items()}
+        for key, value in asdict(self).items():
+            if key != "problem":
+                out[key] = value
+        out["multiplier_over_achievable"] = self.multiplier / self.achievable_multiplier
+        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+                for k, v in out.items()}
+
+
+class _Flier:
+    """Flies one problem's trial multipliers on one rig and measures the criterion's margin."""
+
+    def __init__(self, rig, problem: SizingProblem) -> None:
+        self.rig, self.problem = rig, problem
+        self.limit, self.sense, self.bank = problem.limit()
+        self.flights = 0
+        self.cache: dict[float, tuple[float, float, str]] = {}
+
+    def _hold(self, k: float, duration_s: float) -> pd.DataFrame:
+        self.flights += 1
+        case = self.problem.case(k, duration_s)
+        return history_frame(hold_trace(self.rig, case, 1.0, duration_s), case.alpha_deg)
+
+    def criterion(self, k: float, duration_s: float | None = None) -> fq.Criterion:
+        """The criterion flown at multiplier k (the full-length flight)."""
+        p = self.problem
+        if p.criterion == "paper_t63":
+            self.flights += 1
+            # past the 10 s bound t63 is beyond Level 3 whatever it is: fly no longer than that
+            # (a weak trial authority would otherwise lengthen the run as 1 / sqrt(k))
+            case = p.case(k, duration_s=fq.PAPER_T63_BOUND_S + 1.0)
+            self.rig.start(0.0)  # the law reads its nominal authority from the state: the IC's
+            return fq.paper_t63(history_frame(fly_trace(self.rig, case), case.alpha_deg))
+        if p.criterion == "roll_performance":
+            history = self._hold(k, duration_s or 1.5 * self.limit)
+            return fq.roll_performance(history, p.flight_class, p.category, p.speed_range)
+        history = self._hold(k, duration_s or TAU_HOLD_S)
+        if p.criterion == "tau_R":
+            return fq.tau_r(history, p.flight_class, p.category)[0]
+        return fq.roll_rate_oscillation(history, p.category)
+
+    def margin(self, k: float) -> float:
+        """>= 0 when the Level is met at multiplier k."""
+        if k in self.cache:
+            return self.cache[k][0]
+        if self.problem.criterion == "roll_performance":
+            history = self._hold(k, self.limit + 2 * self.problem.dt_s)
+            time = history["time_s"].to_numpy()
+            phi = fq.unwrapped_phi_deg(history)
+            bank_at_limit = float(np.interp(self.limit, time, phi - phi[0]))
+            m = bank_at_limit / self.bank - 1.0
+            self.cache[k] = (m, math.nan, f"{bank_at_limit:.4g} deg at {self.limit:g} s")
+            return m
+        c = self.criterion(k)
+        if c.value is None:
+            m = 1.0 if (c.level is not None and c.level <= self.problem.level) else -1.0
+        elif self.sense == "max":
+            m = (self.limit - c.value) / self.limit
+        elif math.isinf(self.limit):  # Level 3 of the oscillation: only the direction counts
+            m = 1.0 if c.level is not None else -1.0
+        else:
+            m = (c.value - self.limit) / max(abs(self.limit), 1e-12)
+        self.cache[k] = (m, math.nan if c.value is None else c.value, c.reason)
+        return m
+
+
+def _root(flier: _Flier, low: float, high: float) -> float:
+    from scipy.optimize import brentq
+
+    return float(brentq(flier.margin, low, high, rtol=MULTIPLIER_RTOL, xtol=1e-12))
+
+
+def size_on_rig(rig, problem: SizingProblem) -> SizingResult:
+    """Answer ``problem`` by flying ``rig`` (built for its point) at trial multipliers."""
+    flier = _Flier(rig, problem)
+    p = problem
+    rig.start(0.0)  # the damping probe and model numbers at the initial condition
+    if p.dynamics == "physical" and rig.roll_damping_Nm_s() >= 0.0:
+        status, k = "autorotation", math.nan
+        how = (f"not sized: the roll mode diverges (roll damping {rig.roll_damping_Nm_s():+.3g} "
+               "N m s/rad >= 0, the stalled wing autorotates), so the roll criteria do not apply")
+    elif flier.margin(1.0) >= 0.0:
+        if flier.margin(MIN_MULTIPLIER) >= 0.0:
+            status, k = "already met", MIN_MULTIPLIER
+            how = (f"already met at any authority down to x{MIN_MULTIPLIER:g}: set by the roll "
+                   "dynamics, not by the plasma")
+        else:
+            status, k = "already met", _root(flier, MIN_MULTIPLIER, 1.0)
+            how = f"already met; still met down to x{k:.4g} of today's authority"
+    else:
+        low, high = 1.0, 1.0
+        step = 4.0 if p.criterion == "roll_performance" else 10.0
+        while flier.margin(high) < 0.0 and high < MAX_MULTIPLIER:
+            low, high = high, min(MAX_MULTIPLIER, high * step)
+        if flier.margin(high) < 0.0:
+            status, k = "unreachable", math.nan
+            how = _unreachable_reason(flier)
+        else:
+            status, k = "sized", _root(flier, low, high)
+            how = f"needs x{k:.4g} today's plasma authority"
+    limit = flier.limit
+    today = flier.criterion(1.0) if status != "autorotation" else None
+    at_k = flier.criterion(k) if math.isfinite(k) else None
+    # physical meaning: today's effective strip increment from the rig's moment, read at the
+    # initial condition (qbar, and the C_mu factor with it, drifts in the last bits in flight)
+    rig.start(0.0)
+    strip_k = model_data.constant(model_data.STRIP_K, p.wing)
+    calibration = model_data.constant(model_data.CALIBRATION, p.wing)
+    qbar = rig.qbar_Pa
+    dcz_today = rig.nominal_moment_Nm / (qbar * rig.wing_area_m2 * rig.span_m * strip_k)
+    cmu_today = ASSUMED_BODY_FORCE_N_PER_M / (qbar * CHORD_M)
+    achievable = p.achievable_delta_cz / dcz_today
+    value = lambda c: math.nan if c is None or c.value is None else float(c.value)  # noqa: E731
+    return SizingResult(
+        problem=p, status=status, multiplier=k, limit=limit, value_today=value(today),
+        value_at_multiplier=value(at_k), delta_cz_today=dcz_today,
+        delta_cz_required=k * dcz_today, delta_cz_table_required=k * dcz_today / calibration,
+        cmu_today=cmu_today, cmu_required=k * cmu_today,
+        cmu_ratio_required=k * rig.cmu_ratio,
+        within_cmu_saturation=bool(math.isfinite(k)
+                                   and k * rig.increment_scale <= CMU_SATURATION_RATIO),
+        achievable_multiplier=achievable,
+        flights=flier.flights,
+        reason=f"Level {p.level} {p.criterion} (limit {limit:g}) at {p.airspeed_m_s:g} m/s, "
+               f"alpha {p.alpha_deg:g} deg, {p.dynamics} dynamics: {how}")
+
+
+def _unreachable_reason(flier: _Flier) -> str:
+    p = flier.problem
+    if p.criterion == "tau_R" and p.dynamics == "paper":
+        return ("no multiplier reaches it: the paper dynamics have no roll damping, so the held-"
+                "command roll rate grows without bound at any authority and no first-order roll "
+                f"mode (tau_R) exists (flown at x1 and x{MAX_MULTIPLIER:g})")
+    if p.criterion == "roll_performance":
+        history = flier._hold(MAX_MULTIPLIER, flier.limit + 2 * p.dt_s)
+        phi = fq.unwrapped_phi_deg(history)
+        reached = float(np.interp(flier.limit, history["time_s"].to_numpy(), phi - phi[0]))
+        rate = float(history["p_deg_s"].iloc[-1])
+        speed = p.airspeed_m_s
+        span = flier.rig.span_m
+        helix = math.radians(rate) * span / (2 * speed)
+        outer = 1.0625  # centre of the outermost plasma strip, m (Systems/physical_roll.xml)
+        vanish = math.degrees(math.radians(p.alpha_deg) * speed / outer)
+        needed = flier.bank / flier.limit
+        return (f"no multiplier up to x{MAX_MULTIPLIER:g} reaches it: at x{MAX_MULTIPLIER:g} the "
+                f"wing banks {reached:.1f} deg in {flier.limit:g} s (the Level needs "
+                f"{flier.bank:g} deg, an average {needed:.1f} deg/s) and its roll rate levels "
+                f"off at {rate:.1f} deg/s (helix angle pb/2U = {helix:.3f} rad): the roll "
+                "damping caps the steady roll rate, and the rising wing's plasma strips lose "
+                "their angle of attack as it rolls (alpha - p y/U), so their lift increment "
+                f"vanishes on the outermost strip at p = alpha U / y = {vanish:.1f} deg/s, "
+                "whatever the authority")
+    c = flier.criterion(MAX_MULTIPLIER)
+    return (f"no multiplier up to x{MAX_MULTIPLIER:g} reaches it: at x{MAX_MULTIPLIER:g} "
+            f"{c.criterion} = {'n/a' if c.value is None else format(c.value, '.4g')} "
+            f"(Level {c.level_label}; {c.reason})")
+
+
+def size_point(problem: SizingProblem) -> SizingResult:
+    """Answer one sizing problem on a fresh rig."""
+    return size_on_rig(rig_for(problem.case()), problem)
+
+
+def size_run(rig, spec: RunSpec, columns: dict, *, problem: dict) -> dict:
+    """The worker's side of a sizing grid or table (the `RunSpec.evaluate` hook): size the
+    problem at the spec's point on the worker's rig; the SizingResult as flat columns."""
+    point = SizingProblem(**{**problem, "airspeed_m_s": spec.case.airspeed_m_s,
+                             "alpha_deg": spec.case.alpha_deg})
+    record = size_on_rig(rig, point).to_dict()
+    return {k: (math.nan if v is None else v) for k, v in record.items()
+            if k not in ("level", "criterion", "dynamics", "law", "flight_class", "category",
+                         "speed_range", "target_deg", "dt_s", "roll_axis", "plasma_lag_s",
+                         "achievable_delta_cz", "alpha_deg", "plasma_scaling", "wing")}
