@@ -19,6 +19,8 @@ import math
 
 from plasma_fcs.errors import InputError
 
+__all__ = ["BYTES_PER_STEP", "check_study", "HISTORY_ROW_BYTES", "MAX_RUN_STEPS", "MAX_STUDY_BYTES", "MAX_STUDY_STEPS", "METRICS_ROW_BYTES", "run_steps", "SPEC_BYTES"]
+
 MAX_RUN_STEPS = 4_000_000
 #: Memory of one step of a run: its history arrays, the DataFrame and the metrics' temporaries.
 BYTES_PER_STEP = 160

@@ -11,6 +11,8 @@ from __future__ import annotations
 
 import math
 
+__all__ = ["check_range", "EnvironmentFailure", "InputError", "JSBSimError", "PlasmaFcsError"]
+
 
 class PlasmaFcsError(Exception):
     """Base class of the package's exceptions."""

@@ -10,6 +10,8 @@ from __future__ import annotations
 import json
 import math
 
+__all__ = ["dumps", "finite", "NOT_FINITE"]
+
 NOT_FINITE = "not_finite"
 
 

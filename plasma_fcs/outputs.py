@@ -32,6 +32,8 @@ from types import TracebackType
 
 from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError
 
+__all__ = ["describe_path", "fsync_file", "fsync_folder", "os_error", "OutputFiles", "replace_atomically", "USER_ERRNOS"]
+
 #: Longest part of the final name kept in the temporary's name: the temporary adds a dot, eight
 #: random characters and ``.part`` (14 more), and must itself fit in NAME_MAX = 255.
 _TEMP_STEM_CHARS = 200

@@ -4,6 +4,8 @@ from __future__ import annotations
 
 import argparse
 
+__all__ = ["add_airspeed_flags", "add_wing_flag", "airspeed_from_flags", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_USAGE"]
+
 EXIT_OK = 0
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130

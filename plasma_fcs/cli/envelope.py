@@ -7,6 +7,8 @@ import math
 
 from plasma_fcs.cli.common import EXIT_OK, _float, _int
 
+__all__ = ["add_envelope_commands"]
+
 
 def _add_common(parser, dynamics_default: str) -> None:
     from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS

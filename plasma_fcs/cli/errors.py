@@ -22,6 +22,8 @@ from collections.abc import Callable
 from plasma_fcs.cli.common import EXIT_INTERRUPTED, EXIT_OK, EXIT_USAGE
 from plasma_fcs.errors import EnvironmentFailure, PlasmaFcsError
 
+__all__ = ["EXIT_ENVIRONMENT", "exit_unless_stuck", "flag_wording", "guarded", "install_stop_signals", "STOP_SIGNALS", "Stopped", "THREAD_EXIT_S"]
+
 EXIT_ENVIRONMENT = 1
 
 #: Keyword -> flag, for every command: identifiers, replaced wherever they appear.

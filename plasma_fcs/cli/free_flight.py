@@ -9,6 +9,8 @@ import math
 from plasma_fcs.cli.common import EXIT_OK, _float
 from plasma_fcs.errors import InputError
 
+__all__ = ["add_free_flight_commands", "check_uav"]
+
 
 def _add_airspeed(parser) -> None:
     from plasma_fcs.runs.free_flight import AIRSPEED_RANGE_M_S

@@ -7,6 +7,8 @@ import json
 from plasma_fcs.cli.common import EXIT_OK, _float, _int
 from plasma_fcs.errors import InputError
 
+__all__ = ["add_gust_command", "add_turbulence_flags", "turbulence_from_flags"]
+
 
 def _on_off(text: str) -> bool:
     if text not in ("on", "off"):

@@ -20,6 +20,8 @@ from plasma_fcs.cli.free_flight import add_free_flight_commands
 from plasma_fcs.cli.studies import add_scheduler_timeout, add_study_commands
 from plasma_fcs.errors import InputError
 
+__all__ = ["build_parser", "main"]
+
 
 def _add_simulate(sub) -> None:
     from plasma_fcs.runs.case import ALPHA_RANGE_DEG, DT_RANGE_S, TARGET_RANGE_DEG

@@ -5,6 +5,8 @@ from __future__ import annotations
 from plasma_fcs import json_out
 from plasma_fcs.cli.common import EXIT_OK, _float, _int, add_airspeed_flags, add_wing_flag, airspeed_from_flags
 
+__all__ = ["add_scheduler_timeout", "add_study_commands"]
+
 
 def _history_flag(parser) -> None:
     """--history-format: only on the studies that write a histories file."""

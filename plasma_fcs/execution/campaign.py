@@ -37,6 +37,8 @@ from plasma_fcs.outputs import describe_path, os_error, replace_atomically
 from plasma_fcs.execution.progress import Progress, study_label
 from plasma_fcs.execution.runner import RunSpec, execute_chunk
 
+__all__ = ["chunk_size_for", "CHUNKS", "CHUNKS_PER_STUDY", "Execution", "FORMAT_VERSION", "Interrupted", "MANIFEST", "MAX_CHUNK_RUNS", "POLL_S", "PR_SET_PDEATHSIG", "prepare_out_dir", "run_campaign", "WORKER_EXIT_S", "WorkerLost"]
+
 MANIFEST = "study.json"
 CHUNKS = "chunks"
 FORMAT_VERSION = 1

@@ -24,6 +24,8 @@ import time
 
 from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError
 
+__all__ = ["close", "ClusterFailure", "connect", "parse_address", "POLL_S", "run_on_cluster", "SCHEDULER_TIMEOUT_RANGE_S", "SCHEDULER_TIMEOUT_S", "WATCH_S"]
+
 #: Default time to reach a scheduler, to see its first worker and to hear from that worker, s.
 SCHEDULER_TIMEOUT_S = 10.0
 SCHEDULER_TIMEOUT_RANGE_S = (0.0, 3600.0)

@@ -10,6 +10,8 @@ from __future__ import annotations
 import sys
 import time
 
+__all__ = ["LINE_EVERY_FRACTION", "LINE_EVERY_S", "Progress", "study_label"]
+
 #: Off a terminal, a line at least this often, s ...
 LINE_EVERY_S = 10.0
 #: ... and at every this fraction of the runs.

@@ -21,6 +21,8 @@ from plasma_fcs.grading.metrics import StepMetrics, after_arrival, step_metrics_
 from plasma_fcs.runs.series import CommandSeries, tracking
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
 
+__all__ = ["execute", "execute_chunk", "HISTORY_COLUMNS", "METRIC_COLUMNS", "NOMINAL_RUN", "RunSpec"]
+
 #: History columns kept in study outputs (alpha_deg is in the run's metrics row).
 HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "roll_moment_Nm")
 METRIC_COLUMNS = tuple(StepMetrics.__dataclass_fields__)

@@ -35,6 +35,8 @@ from plasma_fcs.fdm.history import Trace
 from plasma_fcs.vehicles.resources import jsbsim_root
 from plasma_fcs.units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF
 
+__all__ = ["Law", "PLASMA_SCALINGS", "sim_time_grid"]
+
 
 
 #: A law as the door calls it: ``law(phi_rad, p_rad_s, target_rad) -> u`` (`plasma_fcs.laws`

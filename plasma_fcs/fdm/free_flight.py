@@ -21,6 +21,8 @@ from plasma_fcs.units import DEG_PER_RAD, M_PER_FT, mps_to_fps
 
 from plasma_fcs.fdm.door import _Door, _check_scaling
 
+__all__ = ["FreeFlight"]
+
 #: FGFDMExec::ResetToInitialConditions' mode flag: re-initialise the models, do not run_ic.
 _DONT_EXECUTE_RUN_IC = 2
 

@@ -9,6 +9,8 @@ import pandas as pd
 
 from plasma_fcs.units import DEG_PER_RAD
 
+__all__ = ["COLUMNS", "ESTIMATE_COLUMN", "history_columns", "history_frame", "Trace"]
+
 #: Columns of a history, in order.
 COLUMNS = ("time_s", "phi_deg", "p_deg_s", "alpha_deg", "target_deg", "u", "roll_moment_Nm")
 #: The adaptive law's extra column: the authority estimate it used at each step, rad/s^2.

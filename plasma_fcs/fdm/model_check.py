@@ -16,6 +16,8 @@ from functools import lru_cache
 
 from plasma_fcs.errors import JSBSimError
 
+__all__ = ["ensure_model_loads"]
+
 
 def ensure_model_loads() -> None:
     """Raise `JSBSimError` if loading the model would crash the process; otherwise return.

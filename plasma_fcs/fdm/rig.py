@@ -13,6 +13,8 @@ from plasma_fcs.units import NM_PER_LBFFT, mps_to_fps
 
 from plasma_fcs.fdm.door import _Door, _check_scaling
 
+__all__ = ["DAMPING_PROBE_RAD_S", "Rig"]
+
 #: Roll rate of the damping probe, rad/s: p y / U stays within 0.006 deg at the tips, inside
 #: one segment of the 1-deg tables on each side.
 DAMPING_PROBE_RAD_S = 1e-3

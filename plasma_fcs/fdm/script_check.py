@@ -20,6 +20,8 @@ from pathlib import Path
 from plasma_fcs.budget import MAX_RUN_STEPS
 from plasma_fcs.errors import EnvironmentFailure, InputError
 
+__all__ = ["check_output", "script_plan", "ScriptPlan"]
+
 #: Bytes read from the end of an output file to find its last record.
 _TAIL_BYTES = 4096
 #: A record's time may lag the end time by one output interval and one step, plus rounding.

@@ -13,6 +13,8 @@ from plasma_fcs.vehicles.resources import jsbsim_root
 
 from plasma_fcs.fdm.door import _CapturingLogger
 
+__all__ = ["run_script"]
+
 def run_script(script: Path, output_dir: Path, *, root: Path | None = None,
                verbose: bool = False) -> list[Path]:
     """Run a JSBSim ``<runscript>`` as the stock runner would, at the script's own dt.

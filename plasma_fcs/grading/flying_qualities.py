@@ -32,6 +32,8 @@ from plasma_fcs.grading import milspec
 from plasma_fcs.errors import InputError
 from plasma_fcs.grading.metrics import T63_FRACTION, first_crossing_time
 
+__all__ = ["Criterion", "decimate_log", "evaluate", "FIT_BLOCK_GROWTH", "FIT_LOG_TAU_TOL", "fit_rate_response", "held_segment", "MAX_FIT_SPAN_S", "paper_t63", "PAPER_T63_BOUND_S", "PAPER_T63_REFERENCE", "RateFit", "REQUIRED_COLUMNS", "roll_performance", "roll_rate_oscillation", "tau_r", "UNBOUNDED_TAU_FACTOR", "unwrapped_phi_deg", "validate_history"]
+
 REQUIRED_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "u")
 #: A fitted tau this many times longer than the held segment cannot be told from a ramp.
 UNBOUNDED_TAU_FACTOR = 20.0

@@ -25,6 +25,8 @@ import pandas as pd
 from plasma_fcs.errors import InputError
 from plasma_fcs.grading.flying_qualities import REQUIRED_COLUMNS
 
+__all__ = ["COMPRESSIONS", "MAX_COLUMNS", "MAX_HEADER_BYTES", "MAX_ROWS", "OPTIONAL_COLUMNS", "read_history", "REFUSED_SUFFIXES"]
+
 COMPRESSIONS = {".gz": gzip.open, ".bz2": bz2.open, ".xz": lzma.open}
 #: Suffixes pandas would decompress but the package does not (or not without extra modules).
 REFUSED_SUFFIXES = (".zst", ".zstd", ".zip", ".tar", ".tgz", ".tbz2", ".txz", ".lz4", ".z",

@@ -12,6 +12,8 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
+__all__ = ["after_arrival", "AFTER_ARRIVAL_DELAY_S", "ARRIVAL_BAND", "first_crossing_time", "minimum_time_damped_s", "minimum_time_s", "minimum_time_trajectory_rad", "PHASE_POINTS", "PLASMA_POWER_W", "response_change", "ResponseChange", "SETTLING_BAND", "step_metrics", "step_metrics_arrays", "StepMetrics", "T63_FRACTION"]
+
 #: The paper's figure of merit: fraction of the commanded change that defines t63.
 T63_FRACTION = 0.632
 #: Arrival band, as a fraction of the commanded change. A band, not the first crossing of the

@@ -17,6 +17,8 @@ from dataclasses import dataclass
 
 from plasma_fcs.errors import InputError
 
+__all__ = ["CATEGORIES", "check_class", "check_speed_range", "CLASSES", "dutch_roll", "dutch_roll_phi_beta_note", "equivalent_time_delay", "Requirement", "roll_mode_time_constant", "roll_performance", "roll_rate_oscillation", "roll_spiral_oscillation", "SPEED_RANGES", "spiral_stability"]
+
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
 CATEGORIES = ("A", "B", "C")
 SPEED_RANGES = {"III": ("L", "M", "H"), "IV": ("VL", "L", "M", "H")}

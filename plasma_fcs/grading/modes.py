@@ -19,6 +19,8 @@ from dataclasses import dataclass
 
 import numpy as np
 
+__all__ = ["classify", "dutch_roll_from_roots", "LATERAL_STATES", "LONGITUDINAL_STATES", "Modes", "Oscillation", "response_roots"]
+
 LONGITUDINAL_STATES = ("Vt", "Alpha", "Theta", "Q")
 LATERAL_STATES = ("Beta", "Phi", "P", "R")
 

@@ -24,6 +24,8 @@ import math
 from plasma_fcs.errors import check_range
 from plasma_fcs.laws.compensated import CompensatedLaw
 
+__all__ = ["adaptive_law", "AdaptiveLaw", "AUTHORITY_BOUNDS", "DAMPING_BOUNDS", "FORGETTING", "INITIAL_COVARIANCE", "MAX_COVARIANCE"]
+
 #: Forgetting factor lambda: a memory of dt / (1 - lambda) = 200 steps (0.2 s at 1 ms). The
 #: trade-off: a short memory follows the paper's 1 Hz disturbance but chases its 30 Hz one, a
 #: long one averages the 30 Hz one out but lags the 1 Hz one. Measured overshoot at 1 Hz / 30 Hz

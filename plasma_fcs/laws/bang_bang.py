@@ -17,6 +17,8 @@ from collections.abc import Callable
 
 from plasma_fcs.errors import check_range
 
+__all__ = ["bang", "damped_law", "damped_switching_function", "hold_law", "Law", "LAW_NAMES", "paper_law", "paper_switching_function"]
+
 Law = Callable[[float, float, float], float]
 
 LAW_NAMES = ("paper", "damped", "hold", "compensated", "adaptive")

@@ -8,6 +8,8 @@ from plasma_fcs.errors import InputError, check_range
 
 from plasma_fcs.laws.bang_bang import damped_switching_function
 
+__all__ = ["compensated_law", "CompensatedLaw", "LATTICE_REST_BAND_RAD", "NEAR_LAGS", "OBSERVER_GAIN", "QUANTUM_TOLERANCE", "REST_SIGMAS"]
+
 
 #: Acceptance of a candidate command, in units of the finest quantum a dt^2 of the predicted stop
 #: point: a candidate whose stop point passes the target by at most half a quantum is taken

@@ -12,6 +12,8 @@ from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
+__all__ = ["envelope_figure", "LEVEL_COLOURS", "LEVEL_NAMES", "NOT_EVALUATED_COLOUR", "sizing_figure", "TITLES"]
+
 #: Level 1, 2, 3, beyond Level 3: green to red (discrete, one colour a Level).
 LEVEL_COLOURS = ("#2ca02c", "#ffd92f", "#ff7f0e", "#d62728")
 LEVEL_NAMES = ("Level 1", "Level 2", "Level 3", "beyond Level 3")

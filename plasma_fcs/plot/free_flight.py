@@ -6,6 +6,8 @@ from __future__ import annotations
 import pandas as pd
 from matplotlib.figure import Figure
 
+__all__ = ["plot_trim_envelope"]
+
 
 def plot_trim_envelope(table: pd.DataFrame) -> Figure:
     """alpha, elevator and throttle of the trimmed points against airspeed (`trim_sweep` table)."""

@@ -10,6 +10,8 @@ from plasma_fcs.vehicles import model_data
 from plasma_fcs.grading.flying_qualities import unwrapped_phi_deg
 from plasma_fcs.plot.runs import PLASMA_COEFFICIENT
 
+__all__ = ["plot_dynamics", "plot_hold", "plot_model", "ZOOM_S"]
+
 #: The dynamics figure's zoom: the roll happens in the first seconds of the 40 s hold, s.
 ZOOM_S = 1.5
 

@@ -15,6 +15,8 @@ from matplotlib.figure import Figure
 
 from plasma_fcs.units import DEG_PER_RAD, RAD_PER_DEG
 
+__all__ = ["DPI", "PLASMA_COEFFICIENT", "plot_nominal", "save_png", "switching_curve_deg", "window_mean"]
+
 if TYPE_CHECKING:  # a type only: plotting must not pull in the simulator
     from plasma_fcs.runs.simulate import RunResult
 

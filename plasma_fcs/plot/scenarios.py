@@ -8,6 +8,8 @@ from matplotlib.figure import Figure
 
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 
+__all__ = ["plot_scenarios"]
+
 
 def plot_scenarios(table: pd.DataFrame) -> Figure:
     """Overshoot and switches per second after arrival, per scenario, one bar per law (a

@@ -15,6 +15,8 @@ from matplotlib.figure import Figure
 from plasma_fcs.grading.flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S
 from plasma_fcs.plot.runs import DPI, switching_curve_deg, window_mean  # noqa: F401 - DPI re-exported
 
+__all__ = ["CHATTER_REFERENCE_HZ", "MOMENT_WINDOW_S", "plot_disturbance", "plot_laws", "plot_montecarlo", "plot_series", "plot_sweep", "StudyResult"]
+
 #: A study's result as the figures read it (`plasma_fcs.studies.results.StudyResult`): its
 #: ``study``, ``metrics`` and ``histories`` (and the tables it derives). Figures never import the
 #: studies, which draw with them.

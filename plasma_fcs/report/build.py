@@ -39,6 +39,8 @@ from plasma_fcs.studies.results import json_records, run_study
 
 from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
 
+__all__ = ["build_report", "HOLDS_FILE"]
+
 
 def _studies(options: ReportOptions) -> dict:
     return {

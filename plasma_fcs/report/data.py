@@ -14,6 +14,8 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.studies.definitions import MonteCarloStudy
 from plasma_fcs.studies.results import StudyResult, run_study
 
+__all__ = ["OTHER_STUDY_FOLDERS", "ReportData", "ReportOptions", "TITLE"]
+
 
 TITLE = "plasma-fcs: plasma-actuator roll control of a NACA 0015 wing - flying-qualities report"
 

@@ -23,6 +23,8 @@ from plasma_fcs.report.render import Section
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, ASSUMED_BODY_FORCE_N_PER_M, MAX_MULTIPLIER, SizingProblem, size_run
 
+__all__ = ["build", "EnvelopePart", "REPORT_AIRSPEEDS_M_S", "REPORT_ALPHAS_DEG", "REPORT_HOLD_MARGIN", "REPORT_MIN_HOLD_S", "SIZING_ROWS", "sizing_table"]
+
 #: The report's coarse grid: three airspeeds across the issue's 8-30 m/s, alpha from attached
 #: flow through stall (16 deg) into autorotation (20 deg), physical dynamics. With the sizing
 #: table, about 11 s of CPU (benchmarks/envelope_report.py).

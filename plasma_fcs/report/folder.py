@@ -17,6 +17,8 @@ from plasma_fcs.execution.campaign import prepare_out_dir
 from plasma_fcs.errors import InputError
 from plasma_fcs.outputs import replace_atomically
 
+__all__ = ["claim_report_folder", "RECORD", "STUDIES"]
+
 RECORD = ".plasma-fcs-report.json"
 STUDIES = "studies"
 

@@ -26,6 +26,8 @@ from plasma_fcs.report.render import Section
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.runs.simulate import simulate_hold
 
+__all__ = ["AIRSPEED_M_S", "envelope_caption", "ENVELOPE_M_S", "free_flight_report", "FreeFlightReport"]
+
 #: The trim envelope's airspeeds, m/s.
 ENVELOPE_M_S = tuple(np.arange(10.0, 30.0 + 1e-9, 2.0))
 #: Airspeed of the modes and the held roll, m/s (the paper's).

@@ -15,6 +15,8 @@ from plasma_fcs.grading.metrics import response_change
 from plasma_fcs.report.render import Section
 from plasma_fcs.runs.simulate import simulate
 
+__all__ = ["FIGURE", "plot", "r4_with", "section", "study", "table"]
+
 FIGURE = "figures/scenarios.png"
 
 

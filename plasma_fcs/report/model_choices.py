@@ -24,6 +24,8 @@ from plasma_fcs.report.render import Section, to_markdown
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.runs.simulate import simulate_hold
 
+__all__ = ["airspeed_table", "ALPHA_DEG", "BANK_DEG", "held_roll", "main", "model_choices_section", "SPEEDS_M_S", "wing_table"]
+
 #: The airspeeds the issue asks about, m/s.
 SPEEDS_M_S = (10.0, 15.0, 20.0, 30.0)
 ALPHA_DEG = 12.0

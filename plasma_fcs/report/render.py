@@ -14,6 +14,8 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
+__all__ = ["anchor", "column_groups", "MAX_TABLE_COLUMNS", "MAX_TABLE_ROWS", "Section", "STYLE", "to_html", "to_markdown"]
+
 #: A table on the page has at most this many columns and rows (tests/test_report.py checks).
 MAX_TABLE_COLUMNS = 9
 MAX_TABLE_ROWS = 25

@@ -21,6 +21,8 @@ from plasma_fcs.plot.model import plot_dynamics, plot_hold, plot_model
 from plasma_fcs.report.render import Section
 from plasma_fcs.report.tables import NEAR_LIMIT_PCT, PHYSICAL_HOLD_S, SERIES_COMMANDS, _missing, milspec_pivot
 
+__all__ = ["about_section", "assumptions_section", "claims_section", "disturbance_section", "envelope", "files_section", "free_flight", "free_flight_gusts", "laws_section", "milspec_section", "model_choices", "model_section", "montecarlo_section", "nominal_section", "physical_section", "sampled_laws", "SECTION_BUILDERS", "SectionBuilder", "series_section", "summary_section", "sweep_section", "tau_section"]
+
 if TYPE_CHECKING:
     from plasma_fcs.report.data import ReportData
 

@@ -17,6 +17,8 @@ from plasma_fcs.report.render import _cell
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
 from plasma_fcs.runs.simulate import rig_for
 
+__all__ = ["claims_table", "CRITERIA", "HOLD_S", "LAG_FREE_HOLD_S", "milspec_pivot", "milspec_table", "NEAR_LIMIT_PCT", "PHYSICAL_HOLD_S", "SERIES_COMMANDS", "tau_cross_checks", "tracking_table"]
+
 if TYPE_CHECKING:
     from plasma_fcs.report.data import ReportOptions
     from plasma_fcs.studies.results import StudyResult

@@ -17,6 +17,8 @@ import numpy as np
 
 from plasma_fcs.errors import check_range
 
+__all__ = ["AMPLITUDE_RANGE", "Authority", "AuthorityModel", "FREQ_RANGE_HZ", "run_rng", "SCALE_RANGE", "SPREAD_RANGE"]
+
 #: Up to 1000 times nominal: actuator sizing (plasma_fcs.studies.sizing) searches multipliers far beyond
 #: today's actuators to find where a Level becomes reachable, or show that none does.
 SCALE_RANGE = (0.0, 1000.0)

@@ -16,6 +16,8 @@ from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.sensors import Sensors
 
+__all__ = ["AIRSPEED_RANGE_M_S", "ALPHA_RANGE_DEG", "Case", "CHORD_M", "DT_RANGE_S", "DURATION_RANGE_S", "DYNAMICS", "HOLD_BAND_RANGE_DEG", "LAG_CONVECTIVE_TIMES", "LAG_RANGE_S", "MAX_SINE_CYCLES_PER_STEP", "MIN_ABS_TARGET_DEG", "ROLL_AXES", "TARGET_RANGE_DEG"]
+
 #: Angle of attack: the plasma moment must be positive (it vanishes at 0 deg and changes sign
 #: below, where a law that assumes a = M / I_x > 0 is meaningless) and the tables end at +-180 deg;
 #: the paper's data reach 24 deg, the reconstruction is trusted to 30 deg.

@@ -27,6 +27,8 @@ from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.fdm.trim import TrimPoint
 from plasma_fcs.units import DEG_PER_RAD
 
+__all__ = ["AIRSPEED_RANGE_M_S", "DOUBLET_AMPLITUDE", "DOUBLET_HALF_S", "DUTCH_FIT_S", "fitted_lateral", "fitted_roll_tau_s", "FREE_FLIGHT_DT_S", "grade_free_flight", "grade_modes", "held_roll_history", "linear_modes", "modes_check", "ModesCheck", "ROLL_FIT_SAMPLE_S", "ROLL_FREE_FIT_S", "ROLL_HOLD_FIT_S", "ROLL_HOLD_S", "trim_sweep", "uav"]
+
 #: Trim airspeeds the model is built for, m/s: below 10 the wing's C_z table cannot carry the
 #: weight, above 40 the tables leave the tunnel data's speed range far behind.
 AIRSPEED_RANGE_M_S = (5.0, 40.0)

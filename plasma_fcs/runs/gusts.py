@@ -40,6 +40,8 @@ from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import NONE, Turbulence
 from plasma_fcs.units import RAD_PER_DEG
 
+__all__ = ["CONTROLS", "fly_gust", "GUST_HISTORY_COLUMNS", "gust_law", "gust_metrics", "GUST_TARGET_RANGE_DEG", "GustCase", "GustMetrics", "GustRun", "GustSpec", "HOLD_PEAK_DEG", "HOLD_RMS_DEG", "LEAD_IN_S", "roll_model", "RollModel", "vehicle_for", "WINDOW_RANGE_S"]
+
 #: The bank-hold criterion of the issue: peak and RMS bank error over the window, deg.
 HOLD_PEAK_DEG = 5.0
 HOLD_RMS_DEG = 2.0

@@ -32,6 +32,8 @@ from scipy.optimize import brentq
 from plasma_fcs.grading.metrics import minimum_time_damped_s
 from plasma_fcs.fdm.rig import Rig
 
+__all__ = ["BRAKE_TAU_LIMIT", "plant_minimum_time", "PlantMinimumTime", "SWITCH_XTOL_S"]
+
 #: Braking from the highest rate stops within this many roll time constants (the linear braking
 #: time is tau ln(2) at most); beyond it the plant does not stop (a stalled, autorotating wing).
 BRAKE_TAU_LIMIT = 20.0

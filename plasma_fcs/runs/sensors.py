@@ -20,6 +20,8 @@ from dataclasses import dataclass
 
 from plasma_fcs.errors import InputError, check_range
 
+__all__ = ["BITS_RANGE", "DELAY_RANGE_S", "NOISE_P_RANGE_DEG_S", "NOISE_PHI_RANGE_DEG", "P_SPAN_RAD_S", "parse_noise", "PHI_SPAN_RAD", "Sensors"]
+
 #: Noise: 0 to 10 deg on phi, 0 to 100 deg/s on p.
 NOISE_PHI_RANGE_DEG = (0.0, 10.0)
 NOISE_P_RANGE_DEG_S = (0.0, 100.0)

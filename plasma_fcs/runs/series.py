@@ -40,6 +40,8 @@ from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.grading.metrics import ARRIVAL_BAND, first_crossing_time
 from plasma_fcs.units import RAD_PER_DEG
 
+__all__ = ["CommandSeries", "minimum_time_from_state_s", "PAPER_DELAY_BOUND_S", "series_duration_s", "SERIES_SETTLE_MARGIN_S", "tracking"]
+
 #: The paper's bound on the tracking delay of a command series (R5), s.
 PAPER_DELAY_BOUND_S = 0.5
 

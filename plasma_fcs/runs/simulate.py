@@ -22,6 +22,8 @@ from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.fdm.door import sim_time_grid
 from plasma_fcs.runs.series import CommandSeries, series_duration_s, tracking
 
+__all__ = ["apply_authority", "default_duration_s", "fly_case", "fly_trace", "hold_trace", "law_for", "model_roll_time_constant_s", "nominal_authority_rad_s2", "physical_roll_time_constant_s", "rig_for", "run_duration_s", "run_rows", "RunResult", "SeriesResult", "SETTLE_MARGIN_S", "simulate", "simulate_hold", "simulate_series"]
+
 #: Default run length: 2 T* + this margin, s.
 SETTLE_MARGIN_S = 1.0
 

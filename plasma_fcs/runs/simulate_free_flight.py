@@ -18,6 +18,8 @@ from plasma_fcs.grading.metrics import minimum_time_damped_s, step_metrics
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.runs.simulate import RunResult, fly_trace
 
+__all__ = ["free_flight_case", "simulate_uav"]
+
 
 def free_flight_case(case: Case) -> Case:
     """The case as free flight flies it: physical dynamics, wind-axis roll."""

@@ -63,6 +63,8 @@ from dataclasses import dataclass
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.units import M_PER_FT
 
+__all__ = ["LEVELS", "LOW_ALTITUDE_CEILING_FT", "M_S_PER_KT", "MIN_HEIGHT_FT", "NONE", "parse_turbulence", "spec_sigmas", "SpecSigmas", "Turbulence", "turbulence_from_w20", "W20_RANGE_KT"]
+
 #: m/s per knot (exact: 1852 m / 3600 s).
 M_S_PER_KT = 1852.0 / 3600.0
 

@@ -17,6 +17,8 @@ from plasma_fcs.fdm.model_check import ensure_model_loads
 from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s, run_rows
 from plasma_fcs.studies.definitions import DisturbanceStudy, LawComparisonStudy, MonteCarloStudy, SeriesStudy, SweepStudy, _flow
 
+__all__ = ["check_study_budget"]
+
 
 @lru_cache(maxsize=4096)
 def _authority(case_key: tuple) -> float:

@@ -22,6 +22,8 @@ from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
+
+__all__ = ["DisturbanceStudy", "LawComparisonStudy", "MAX_RUNS", "MonteCarloStudy", "parameters", "parse_range", "run_sensors", "SeriesStudy", "SweepStudy"]
 MAX_RUNS = 10_000_000
 
 

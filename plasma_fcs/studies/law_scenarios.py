@@ -25,6 +25,8 @@ from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
 from plasma_fcs.studies.definitions import _check_count, _flow, run_sensors
 
+__all__ = ["NOISE", "result_table", "scenario_table", "ScenarioComparisonStudy", "SCENARIOS", "TABLE_COLUMNS", "true_minimum_time_s"]
+
 #: The scenarios, in table order.
 SCENARIOS = ("nominal", "MC +-20 %", "1 Hz +-20 %", "30 Hz +-20 %", "physical, lag",
              "sensor noise")

@@ -23,6 +23,8 @@ from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_tim
 from plasma_fcs.studies.definitions import parameters
 from plasma_fcs.studies.budget import check_study_budget
 
+__all__ = ["check_output_targets", "HISTORY_FORMATS", "json_records", "KIND_FILES", "run_study", "StudyResult", "summarize", "SUMMARY_METRICS", "write_outputs"]
+
 #: Metrics summarised over a Monte Carlo.
 SUMMARY_METRICS = ("t63_s", "arrival_time_s", "overshoot_pct", "switches", "plasma_energy_J")
 HISTORY_FORMATS = ("auto", "csv", "parquet")

@@ -47,6 +47,8 @@ from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
 
+__all__ = ["ACHIEVABLE_DELTA_CZ", "ASSUMED_BODY_FORCE_N_PER_M", "CMU_SATURATION_RATIO", "CRITERIA", "LEVELS", "MAX_MULTIPLIER", "MIN_MULTIPLIER", "MULTIPLIER_RTOL", "size_on_rig", "size_point", "size_run", "SizingProblem", "SizingResult", "STATUSES", "TAU_HOLD_S"]
+
 CRITERIA = ("roll_performance", "tau_R", "roll_rate_oscillation", "paper_t63")
 LEVELS = (1, 2, 3)
 #: Largest multiplier searched. At x100 the strips' lift increment at alpha = 12 deg would be

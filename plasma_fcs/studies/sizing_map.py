@@ -22,6 +22,8 @@ from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
 from plasma_fcs.studies.definitions import parse_range
 
+__all__ = ["run_sizing", "size", "SizingGrid", "SizingStudy"]
+
 @dataclass(frozen=True)
 class SizingGrid:
     """Sizing over a grid: ``table`` (one row per point) and ``figure()`` (the map)."""

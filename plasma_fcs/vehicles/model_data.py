@@ -10,6 +10,8 @@ import numpy as np
 
 from plasma_fcs.vehicles.resources import AIRCRAFT_OF_WING, aircraft_file
 
+__all__ = ["CALIBRATION", "CLP", "constant", "CZ_OFF", "CZ_ON", "STRIP_K", "table"]
+
 CZ_OFF = "aero/coefficient/Cz-off"
 CZ_ON = "aero/coefficient/Cz-on"
 CLP = "aero/coefficient/Clp-plasma"

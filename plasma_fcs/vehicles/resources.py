@@ -11,6 +11,8 @@ from pathlib import Path
 
 from plasma_fcs.errors import JSBSimError
 
+__all__ = ["aircraft_file", "AIRCRAFT_NAME", "AIRCRAFT_OF_WING", "jsbsim_root", "script_file", "script_names", "scripts_dir", "UAV_NAME", "UAV_TAILLESS_NAME", "WINGS"]
+
 AIRCRAFT_NAME = "plasma_wing"
 #: The aircraft of each reading of the tunnel data (`plasma_fcs.runs.case.WINGS`): the tunnel's AR-3
 #: coefficients as measured (the paper-faithful default), or converted to the AR-10 simulation
@@ -23,7 +25,8 @@ WINGS = tuple(AIRCRAFT_OF_WING)
 UAV_NAME = "plasma_uav"
 UAV_TAILLESS_NAME = "plasma_uav_tailless"
 
-_PACKAGE_DIR = Path(__file__).resolve().parent
+#: The package folder (this module sits in its vehicles/ subpackage).
+_PACKAGE_DIR = Path(__file__).resolve().parent.parent
 
 
 def jsbsim_root() -> Path:
