@@ -35,8 +35,9 @@ def write_history(path: Path, rows: int) -> None:
     time_s = np.arange(rows) * DT_S
     rate = GAIN_DEG_S * (1.0 - np.exp(-time_s / TAU_S))
     phi = GAIN_DEG_S * (time_s - TAU_S * (1.0 - np.exp(-time_s / TAU_S)))
-    pd.DataFrame({"time_s": time_s, "phi_deg": phi, "p_deg_s": rate,
-                  "u": np.ones(rows)}).to_csv(path, index=False)
+    pd.DataFrame({"time_s": time_s, "phi_deg": phi, "p_deg_s": rate, "u": np.ones(rows)}).to_csv(
+        path, index=False
+    )
 
 
 def timed(path: Path) -> tuple[float, float]:
@@ -59,8 +60,11 @@ def main() -> None:
             write_history(path, rows)
             read_s, evaluate_s = timed(path)
             totals[rows] = read_s + evaluate_s
-            print(f"read({rows:,}) = {read_s:.1f} s, evaluate({rows:,}) = {evaluate_s:.1f} s, "
-                  f"total({rows:,}) = {totals[rows]:.1f} s", flush=True)
+            print(
+                f"read({rows:,}) = {read_s:.1f} s, evaluate({rows:,}) = {evaluate_s:.1f} s, "
+                f"total({rows:,}) = {totals[rows]:.1f} s",
+                flush=True,
+            )
             path.unlink()
     small, large = args.rows // 10, args.rows
     print(f"linearity = total(N) / (10 total(N/10)) = {totals[large] / (10 * totals[small]):.2f}")

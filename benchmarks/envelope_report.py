@@ -26,15 +26,16 @@ import tempfile
 import time
 from pathlib import Path
 
-from plasma_fcs.report import envelope as report_envelope
 from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.report import envelope as report_envelope
 
 BUDGET_S = 30.0
 
 
 def _cpu_s() -> float:
-    own, children = (resource.getrusage(w) for w in (resource.RUSAGE_SELF,
-                                                     resource.RUSAGE_CHILDREN))
+    own, children = (
+        resource.getrusage(w) for w in (resource.RUSAGE_SELF, resource.RUSAGE_CHILDREN)
+    )
     return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
 
 
@@ -42,19 +43,22 @@ def timed_section(workers: int) -> tuple[float, float]:
     """(wall s, CPU s) of the report's envelope section."""
     with tempfile.TemporaryDirectory() as folder:
         t0, c0 = time.perf_counter(), _cpu_s()
-        report_envelope.build(Path(folder) / "envelope", "I", "A", None,
-                              Execution(workers=workers, progress=False))
+        report_envelope.build(
+            Path(folder) / "envelope", "I", "A", None, Execution(workers=workers, progress=False)
+        )
         return time.perf_counter() - t0, _cpu_s() - c0
 
 
 def timed_report(workers: int) -> float:
-    from plasma_fcs.report.data import ReportOptions
     from plasma_fcs.report.build import build_report
+    from plasma_fcs.report.data import ReportOptions
 
     with tempfile.TemporaryDirectory() as folder:
         t0 = time.perf_counter()
-        build_report(Path(folder) / "report",
-                     ReportOptions(execution=Execution(workers=workers, progress=False)))
+        build_report(
+            Path(folder) / "report",
+            ReportOptions(execution=Execution(workers=workers, progress=False)),
+        )
         return time.perf_counter() - t0
 
 

@@ -29,8 +29,11 @@ BUSY_LOOP = "while True:\n    pass\n"
 
 def timed_report(folder: Path, *extra: str) -> float:
     t0 = time.perf_counter()
-    subprocess.run([sys.executable, "-m", "plasma_fcs", "report", "--out", str(folder), "--json",
-                    *extra], check=True, capture_output=True)
+    subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "report", "--out", str(folder), "--json", *extra],
+        check=True,
+        capture_output=True,
+    )
     return time.perf_counter() - t0
 
 

@@ -32,8 +32,8 @@ from pathlib import Path
 import numpy as np
 
 from plasma_fcs.execution.campaign import Execution
-from plasma_fcs.laws.bang_bang import paper_law
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.laws.bang_bang import paper_law
 from plasma_fcs.studies.definitions import MonteCarloStudy
 from plasma_fcs.studies.results import run_study
 
@@ -63,13 +63,23 @@ def timed_gust_study(seeds: int, workers: int = 2) -> float:
     from plasma_fcs.runs.turbulence import parse_turbulence
 
     light = parse_turbulence("light")
-    specs = [GustSpec(index=k, case=GustCase(light, seed=k, control="compensated", window_s=60.0,
-                                             dt_s=0.001), label="hold 0")
-             for k in range(seeds)]
+    specs = [
+        GustSpec(
+            index=k,
+            case=GustCase(light, seed=k, control="compensated", window_s=60.0, dt_s=0.001),
+            label="hold 0",
+        )
+        for k in range(seeds)
+    ]
     with tempfile.TemporaryDirectory() as folder:
         t0 = time.perf_counter()
-        run_campaign(Path(folder) / "gusts", "gusts-benchmark", {"seeds": seeds}, specs,
-                     Execution(workers=workers, progress=False))
+        run_campaign(
+            Path(folder) / "gusts",
+            "gusts-benchmark",
+            {"seeds": seeds},
+            specs,
+            Execution(workers=workers, progress=False),
+        )
         return time.perf_counter() - t0
 
 
@@ -77,8 +87,13 @@ def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--runs", type=int, default=400)
     parser.add_argument("--repeats", type=int, default=3)
-    parser.add_argument("--gusts", type=int, default=None, metavar="SEEDS",
-                        help="time a gust study of this many seeds instead (issue 13)")
+    parser.add_argument(
+        "--gusts",
+        type=int,
+        default=None,
+        metavar="SEEDS",
+        help="time a gust study of this many seeds instead (issue 13)",
+    )
     args = parser.parse_args()
     if args.gusts is not None:
         wall = timed_gust_study(args.gusts)
@@ -91,8 +106,10 @@ def main() -> None:
         bare.append(timed_bare_runs(study))
         one.append(timed_study(study, 1))
         two.append(timed_study(study, 2))
-    print(f"Monte Carlo, {args.runs} runs: 1 worker {min(one):.2f} s, 2 workers {min(two):.2f} s, "
-          f"bare closed-loop runs {min(bare):.2f} s")
+    print(
+        f"Monte Carlo, {args.runs} runs: 1 worker {min(one):.2f} s, 2 workers {min(two):.2f} s, "
+        f"bare closed-loop runs {min(bare):.2f} s"
+    )
     print(f"speedup(2 workers / 1 worker) = {min(one) / min(two):.2f}")
     print(f"study_overhead = {100 * (min(one) / min(bare) - 1):.1f} %")
 

@@ -26,11 +26,11 @@ import time
 
 import numpy as np
 
-from plasma_fcs.laws.adaptive import adaptive_law
-from plasma_fcs.laws.compensated import compensated_law
-from plasma_fcs.laws.bang_bang import damped_law, hold_law, paper_law
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.laws.adaptive import adaptive_law
+from plasma_fcs.laws.bang_bang import damped_law, hold_law, paper_law
+from plasma_fcs.laws.compensated import compensated_law
 from plasma_fcs.runs.turbulence import parse_turbulence
 
 
@@ -39,10 +39,14 @@ def main() -> None:
     parser.add_argument("--steps", type=int, default=200_000)
     parser.add_argument("--repeats", type=int, default=7)
     parser.add_argument("--vehicle", choices=("rig", "uav"), default="rig")
-    parser.add_argument("--turbulence", default=None, metavar="LEVEL",
-                        help="uav only: fly both in MIL-F-8785C turbulence with the inner loops on "
-                             "(light, moderate, severe or W20 in kt), and also time bare stepping "
-                             "in still air")
+    parser.add_argument(
+        "--turbulence",
+        default=None,
+        metavar="LEVEL",
+        help="uav only: fly both in MIL-F-8785C turbulence with the inner loops on "
+        "(light, moderate, severe or W20 in kt), and also time bare stepping "
+        "in still air",
+    )
     args = parser.parse_args()
 
     calm_rig = None
@@ -59,9 +63,13 @@ def main() -> None:
         bare_rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001)
         loop_rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001)
     a = loop_rig.nominal_authority_rad_s2
-    laws = {"paper": paper_law(a), "hold": hold_law(a, math.radians(0.05)),
-            "damped": damped_law(a, 0.2), "compensated": compensated_law(a, 0.001),
-            "adaptive": adaptive_law(a, 0.001)}
+    laws = {
+        "paper": paper_law(a),
+        "hold": hold_law(a, math.radians(0.05)),
+        "damped": damped_law(a, 0.2),
+        "compensated": compensated_law(a, 0.001),
+        "adaptive": adaptive_law(a, 0.001),
+    }
     targets = np.full(args.steps + 1, math.radians(10.0))
     bare, calm, closed = [], [], {name: [] for name in laws}
     for _ in range(args.repeats):
@@ -85,11 +93,15 @@ def main() -> None:
         print(f"closed loop ({name} law, history): {rate:,.0f} steps/s ({1e6 / rate:.2f} us/step)")
         print(f"{args.vehicle} {name}: closed_loop/bare = {rate / bare_rate:.2f}")
         if calm:
-            print(f"{args.vehicle} {name} in turbulence: closed_loop/bare_still_air = "
-                  f"{rate * min(calm) / args.steps:.2f}")
+            print(
+                f"{args.vehicle} {name} in turbulence: closed_loop/bare_still_air = "
+                f"{rate * min(calm) / args.steps:.2f}"
+            )
     if calm:
-        print(f"turbulence and inner loops: bare/bare_still_air = "
-              f"{bare_rate * min(calm) / args.steps:.2f}")
+        print(
+            f"turbulence and inner loops: bare/bare_still_air = "
+            f"{bare_rate * min(calm) / args.steps:.2f}"
+        )
 
 
 if __name__ == "__main__":

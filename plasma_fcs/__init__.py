@@ -26,24 +26,60 @@ The flying-qualities envelope and actuator sizing return DataFrames (``.table``)
 >>> size(level=1, criterion="roll_performance").table           # doctest: +SKIP
 """
 
-from plasma_fcs.runs.authority import Authority, AuthorityModel
-from plasma_fcs.execution.campaign import Execution, Interrupted
-from plasma_fcs.runs.case import Case
 from plasma_fcs.errors import InputError, JSBSimError, PlasmaFcsError
+from plasma_fcs.execution.campaign import Execution, Interrupted
 from plasma_fcs.grading.flying_qualities import Criterion, evaluate
 from plasma_fcs.grading.metrics import StepMetrics, step_metrics
-from plasma_fcs.studies.envelope import envelope
+from plasma_fcs.runs.authority import Authority, AuthorityModel
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
-from plasma_fcs.runs.simulate import RunResult, SeriesResult, simulate, simulate_hold, simulate_series
-from plasma_fcs.studies.sizing_map import size
-from plasma_fcs.studies.definitions import DisturbanceStudy, LawComparisonStudy, MonteCarloStudy, SeriesStudy, SweepStudy
+from plasma_fcs.runs.simulate import (
+    RunResult,
+    SeriesResult,
+    simulate,
+    simulate_hold,
+    simulate_series,
+)
+from plasma_fcs.studies.definitions import (
+    DisturbanceStudy,
+    LawComparisonStudy,
+    MonteCarloStudy,
+    SeriesStudy,
+    SweepStudy,
+)
+from plasma_fcs.studies.envelope import envelope
 from plasma_fcs.studies.results import StudyResult, run_study, write_outputs
-
+from plasma_fcs.studies.sizing_map import size
 from plasma_fcs.version import VERSION as __version__
 
-__all__ = ["Authority", "AuthorityModel", "Case", "CommandSeries", "Criterion",
-           "DisturbanceStudy", "Execution", "InputError", "Interrupted", "JSBSimError",
-           "LawComparisonStudy", "MonteCarloStudy", "PlasmaFcsError", "RunResult",
-           "SeriesResult", "SeriesStudy", "StepMetrics", "StudyResult", "SweepStudy", "envelope",
-           "evaluate", "run_study", "simulate", "simulate_hold", "simulate_series", "size",
-           "step_metrics", "write_outputs", "__version__"]
+__all__ = [
+    "Authority",
+    "AuthorityModel",
+    "Case",
+    "CommandSeries",
+    "Criterion",
+    "DisturbanceStudy",
+    "Execution",
+    "InputError",
+    "Interrupted",
+    "JSBSimError",
+    "LawComparisonStudy",
+    "MonteCarloStudy",
+    "PlasmaFcsError",
+    "RunResult",
+    "SeriesResult",
+    "SeriesStudy",
+    "StepMetrics",
+    "StudyResult",
+    "SweepStudy",
+    "envelope",
+    "evaluate",
+    "run_study",
+    "simulate",
+    "simulate_hold",
+    "simulate_series",
+    "size",
+    "step_metrics",
+    "write_outputs",
+    "__version__",
+]

@@ -19,7 +19,17 @@ import math
 
 from plasma_fcs.errors import InputError
 
-__all__ = ["BYTES_PER_STEP", "check_study", "HISTORY_ROW_BYTES", "MAX_RUN_STEPS", "MAX_STUDY_BYTES", "MAX_STUDY_STEPS", "METRICS_ROW_BYTES", "run_steps", "SPEC_BYTES"]
+__all__ = [
+    "BYTES_PER_STEP",
+    "check_study",
+    "HISTORY_ROW_BYTES",
+    "MAX_RUN_STEPS",
+    "MAX_STUDY_BYTES",
+    "MAX_STUDY_STEPS",
+    "METRICS_ROW_BYTES",
+    "run_steps",
+    "SPEC_BYTES",
+]
 
 MAX_RUN_STEPS = 4_000_000
 #: Memory of one step of a run: its history arrays, the DataFrame and the metrics' temporaries.
@@ -53,12 +63,16 @@ def run_steps(duration_s: float, dt_s: float, *, advice: str | None = None) -> i
     """
     steps = duration_s / dt_s if dt_s > 0 else math.inf
     if not math.isfinite(steps) or steps > MAX_RUN_STEPS:
-        cost = (f"{steps:.3g} steps ({duration_s:.4g} s at dt_s = {dt_s:g} s, about "
-                f"{_gib(steps * BYTES_PER_STEP)} of memory)" if math.isfinite(steps) else
-                f"an unbounded number of steps ({duration_s:.4g} s at dt_s = {dt_s:g} s)")
-        raise InputError(f"the run would take {cost}, more than the {MAX_RUN_STEPS:,} steps a "
-                         f"run may take; raise dt_s"
-                         + (" or shorten duration_s" if advice is None else advice))
+        cost = (
+            f"{steps:.3g} steps ({duration_s:.4g} s at dt_s = {dt_s:g} s, about "
+            f"{_gib(steps * BYTES_PER_STEP)} of memory)"
+            if math.isfinite(steps)
+            else f"an unbounded number of steps ({duration_s:.4g} s at dt_s = {dt_s:g} s)"
+        )
+        raise InputError(
+            f"the run would take {cost}, more than the {MAX_RUN_STEPS:,} steps a "
+            f"run may take; raise dt_s" + (" or shorten duration_s" if advice is None else advice)
+        )
     return max(1, int(round(steps)))
 
 
@@ -78,10 +92,14 @@ def check_study(total_steps: float, n_runs: int, kept_rows: float, *, advice: st
     """
     memory = n_runs * (SPEC_BYTES + METRICS_ROW_BYTES) + kept_rows * HISTORY_ROW_BYTES
     if total_steps > MAX_STUDY_STEPS:
-        raise InputError(f"the study would fly {n_runs:,} runs and {total_steps:.3g} steps, more "
-                         f"than the {MAX_STUDY_STEPS:.0e} a study may take (about an hour on two "
-                         f"cores); {advice}")
+        raise InputError(
+            f"the study would fly {n_runs:,} runs and {total_steps:.3g} steps, more "
+            f"than the {MAX_STUDY_STEPS:.0e} a study may take (about an hour on two "
+            f"cores); {advice}"
+        )
     if memory > MAX_STUDY_BYTES:
-        raise InputError(f"the study would need about {_gib(memory)} of memory for its {n_runs:,} "
-                         f"runs and {kept_rows:.3g} kept history rows, more than the "
-                         f"{_gib(MAX_STUDY_BYTES)} a study may take; {advice}")
+        raise InputError(
+            f"the study would need about {_gib(memory)} of memory for its {n_runs:,} "
+            f"runs and {kept_rows:.3g} kept history rows, more than the "
+            f"{_gib(MAX_STUDY_BYTES)} a study may take; {advice}"
+        )

@@ -31,8 +31,15 @@ class EnvironmentFailure(PlasmaFcsError, RuntimeError):
     scheduler. Finished work is kept; the message says how to go on."""
 
 
-def check_range(name: str, value: float, low: float, high: float, *,
-                low_open: bool = False, high_open: bool = False) -> float:
+def check_range(
+    name: str,
+    value: float,
+    low: float,
+    high: float,
+    *,
+    low_open: bool = False,
+    high_open: bool = False,
+) -> float:
     """Return ``value`` as a float if it lies in the allowed range, else raise `InputError`.
 
     Parameters
@@ -56,8 +63,11 @@ def check_range(name: str, value: float, low: float, high: float, *,
         number = float(value)
     except (TypeError, ValueError):
         raise InputError(f"{name} must be a number in {interval}, got {value!r}") from None
-    ok = math.isfinite(number) and (number > low if low_open else number >= low) and (
-        number < high if high_open else number <= high)
+    ok = (
+        math.isfinite(number)
+        and (number > low if low_open else number >= low)
+        and (number < high if high_open else number <= high)
+    )
     if not ok:
         raise InputError(f"{name} must be in {interval}, got {value!r}")
     return number

@@ -35,12 +35,14 @@ def finite(value):
             out[NOT_FINITE] = reasons
         return out
     if isinstance(value, (list, tuple)):
-        return [None if isinstance(v, float) and not math.isfinite(v) else finite(v)
-                for v in value]
+        return [None if isinstance(v, float) and not math.isfinite(v) else finite(v) for v in value]
     if hasattr(value, "item") and not isinstance(value, (str, bytes)):  # numpy scalars
         try:
-            return finite({"_": value.item()})["_"] if isinstance(value.item(), float) \
+            return (
+                finite({"_": value.item()})["_"]
+                if isinstance(value.item(), float)
                 else value.item()
+            )
         except (TypeError, ValueError):
             return value
     return value

@@ -32,16 +32,36 @@ from types import TracebackType
 
 from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError
 
-__all__ = ["describe_path", "fsync_file", "fsync_folder", "os_error", "OutputFiles", "replace_atomically", "USER_ERRNOS"]
+__all__ = [
+    "describe_path",
+    "fsync_file",
+    "fsync_folder",
+    "os_error",
+    "OutputFiles",
+    "replace_atomically",
+    "USER_ERRNOS",
+]
 
 #: Longest part of the final name kept in the temporary's name: the temporary adds a dot, eight
 #: random characters and ``.part`` (14 more), and must itself fit in NAME_MAX = 255.
 _TEMP_STEM_CHARS = 200
 #: OS errors that a different path would avoid: the user's to fix (exit status 2). Every other
 #: OS error (a full disk, a file-size limit, an I/O error) is the environment's (exit status 1).
-USER_ERRNOS = frozenset({errno.EACCES, errno.EPERM, errno.ENOENT, errno.ENOTDIR, errno.EISDIR,
-                         errno.ENAMETOOLONG, errno.EROFS, errno.ELOOP, errno.EEXIST,
-                         errno.ENXIO, errno.EINVAL})
+USER_ERRNOS = frozenset(
+    {
+        errno.EACCES,
+        errno.EPERM,
+        errno.ENOENT,
+        errno.ENOTDIR,
+        errno.EISDIR,
+        errno.ENAMETOOLONG,
+        errno.EROFS,
+        errno.ELOOP,
+        errno.EEXIST,
+        errno.ENXIO,
+        errno.EINVAL,
+    }
+)
 _COPY_BYTES = 1 << 20
 #: Errors of a write that names no file: charged to the output written last.
 _WRITE_ERRNOS = frozenset({errno.ENOSPC, errno.EFBIG, errno.EDQUOT, errno.EIO})
@@ -65,8 +85,9 @@ def os_error(what: str, exc: OSError) -> PlasmaFcsError:
     reason = exc.strerror or str(exc) or type(exc).__name__
     kind = InputError if exc.errno in USER_ERRNOS else EnvironmentFailure
     name, _, path = what.rpartition(": ")
-    return kind(f"{name}: cannot write {path} ({reason})" if name else
-                f"cannot write {path} ({reason})")
+    return kind(
+        f"{name}: cannot write {path} ({reason})" if name else f"cannot write {path} ({reason})"
+    )
 
 
 def describe_path(name: str, path: Path) -> str:
@@ -140,9 +161,9 @@ class OutputFiles:
     """
 
     def __init__(self, targets: dict[str, Path | str | None]) -> None:
-        self._final: dict[str, Path] = {}   # where the content goes (a link's target, resolved)
-        self._shown: dict[str, Path] = {}   # the path as the user gave it
-        self._stream: set[str] = set()      # names whose target is a device or a FIFO
+        self._final: dict[str, Path] = {}  # where the content goes (a link's target, resolved)
+        self._shown: dict[str, Path] = {}  # the path as the user gave it
+        self._stream: set[str] = set()  # names whose target is a device or a FIFO
         self._temp: dict[str, Path] = {}
         seen: dict[str, str] = {}
         try:
@@ -155,14 +176,17 @@ class OutputFiles:
                 final, streaming = self._classify(name, shown)
                 key = os.path.realpath(final)
                 if key in seen and not (streaming and stat.S_ISCHR(os.stat(final).st_mode)):
-                    raise InputError(f"{seen[key]} and {name} name the same file "
-                                     f"{str(shown)!r}; give each its own")
+                    raise InputError(
+                        f"{seen[key]} and {name} name the same file "
+                        f"{str(shown)!r}; give each its own"
+                    )
                 seen[key] = name
                 self._shown[name], self._final[name] = shown, final
                 folder = None if streaming else final.parent
                 try:
                     handle, temp = tempfile.mkstemp(
-                        prefix=f".{final.name[:_TEMP_STEM_CHARS]}.", suffix=".part", dir=folder)
+                        prefix=f".{final.name[:_TEMP_STEM_CHARS]}.", suffix=".part", dir=folder
+                    )
                 except OSError as exc:
                     raise os_error(describe_path(name, shown), exc) from None
                 os.close(handle)
@@ -184,16 +208,19 @@ class OutputFiles:
             info = None
         except OSError as exc:
             if exc.errno == errno.ENAMETOOLONG:
-                raise InputError(f"{name}: the name {describe_path(str(shown), shown)} is too long "
-                                 f"for the file system ({exc.strerror})") from None
+                raise InputError(
+                    f"{name}: the name {describe_path(str(shown), shown)} is too long "
+                    f"for the file system ({exc.strerror})"
+                ) from None
             raise os_error(what, exc) from None
         if info is not None and stat.S_ISDIR(info.st_mode):
             raise InputError(f"{name} must be a file path, got the folder {str(shown)!r}")
         if info is not None and (stat.S_ISCHR(info.st_mode) or stat.S_ISFIFO(info.st_mode)):
             return shown, True
         if info is not None and not stat.S_ISREG(info.st_mode):
-            raise InputError(f"{name}: {str(shown)!r} is neither a file nor a device or FIFO "
-                             "that can be written")
+            raise InputError(
+                f"{name}: {str(shown)!r} is neither a file nor a device or FIFO that can be written"
+            )
         # a regular file, or nothing yet: the rename goes to the real file a link points to
         final = Path(os.path.realpath(shown)) if os.path.islink(shown) else shown
         folder = final.parent if str(final.parent) else Path(".")
@@ -204,8 +231,10 @@ class OutputFiles:
         if not folder_ok:
             raise InputError(f"{name}: folder {str(folder)!r} does not exist")
         if len(os.fsencode(final.name)) > 255:
-            raise InputError(f"{name}: the name {describe_path(str(shown), shown)} is too long "
-                             "for the file system (more than 255 bytes)")
+            raise InputError(
+                f"{name}: the name {describe_path(str(shown), shown)} is too long "
+                "for the file system (more than 255 bytes)"
+            )
         return final, False
 
     def temporary(self, name: str) -> Path:
@@ -237,7 +266,7 @@ class OutputFiles:
                 while block := source.read(_COPY_BYTES):
                     view = memoryview(block)
                     while view:
-                        view = view[os.write(fd, view):]
+                        view = view[os.write(fd, view) :]
         finally:
             os.close(fd)
 
@@ -271,8 +300,12 @@ class OutputFiles:
     def __enter__(self) -> OutputFiles:
         return self
 
-    def __exit__(self, exc_type: type[BaseException] | None, exc: BaseException | None,
-                 tb: TracebackType | None) -> None:
+    def __exit__(
+        self,
+        exc_type: type[BaseException] | None,
+        exc: BaseException | None,
+        tb: TracebackType | None,
+    ) -> None:
         try:
             if isinstance(exc, OSError) and self._temp:
                 name = self._failed_output(exc)

@@ -10,7 +10,16 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["DEG_PER_RAD", "KGM2_PER_SLUGFT2", "M_PER_FT", "mps_to_fps", "N_PER_LBF", "NM_PER_LBFFT", "PA_PER_PSF", "RAD_PER_DEG"]
+__all__ = [
+    "DEG_PER_RAD",
+    "KGM2_PER_SLUGFT2",
+    "M_PER_FT",
+    "mps_to_fps",
+    "N_PER_LBF",
+    "NM_PER_LBFFT",
+    "PA_PER_PSF",
+    "RAD_PER_DEG",
+]
 
 #: metres per foot (exact, international foot).
 M_PER_FT = 0.3048

@@ -6,8 +6,8 @@ import math
 
 import numpy as np
 import pytest
-
 from conftest import AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, xml_table, xml_value
+
 from plasma_fcs.fdm.rig import Rig
 
 # The tolerance on the two stated lift points.
@@ -23,8 +23,9 @@ def test_lift_at_12_deg_matches_the_paper():
     assert (on[i] - off[i]) / off[i] == pytest.approx(0.0356, abs=0.002)  # "+3.56 %"
 
 
-@pytest.mark.parametrize("name", ["aero/coefficient/Cz-off", "aero/coefficient/Cz-on",
-                                  "aero/coefficient/Clp-plasma"])
+@pytest.mark.parametrize(
+    "name", ["aero/coefficient/Cz-off", "aero/coefficient/Cz-on", "aero/coefficient/Clp-plasma"]
+)
 def test_tables_are_odd_and_cover_plus_minus_30_deg(name):
     alpha, value = xml_table(name)
     assert alpha.min() <= -30 and alpha.max() >= 30

@@ -16,15 +16,24 @@ import sys
 import numpy as np
 import pandas as pd
 import pytest
+from conftest import (
+    AREA_M2,
+    IXX_KG_M2,
+    QBAR_PA,
+    RHO_KG_M3,
+    SPAN_M,
+    SPEED_M_S,
+    clp_at,
+    xml_table,
+    xml_value,
+)
 
-from conftest import (AREA_M2, IXX_KG_M2, QBAR_PA, RHO_KG_M3, SPAN_M, SPEED_M_S, clp_at,
-                      xml_table, xml_value)
-from plasma_fcs.runs.case import Case
 from plasma_fcs.errors import InputError
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.simulate import simulate_hold
 from plasma_fcs.studies.definitions import LawComparisonStudy, MonteCarloStudy, SeriesStudy
-from plasma_fcs.runs.series import CommandSeries
 
 #: The issue's bound on the moment's change with airspeed in the linear range.
 MOMENT_REL = 0.01
@@ -64,8 +73,9 @@ def test_with_cmu_scaling_the_moment_is_the_same_at_10_15_and_30_m_s(alpha_deg):
 def test_constant_scaling_keeps_the_coefficient_and_the_moment_grows_as_qbar():
     base = held_moment_Nm(15.0, "constant")
     for u in (5.0, 10.0, 30.0, 40.0):
-        assert held_moment_Nm(u, "constant") == pytest.approx(base * (u / 15.0) ** 2,
-                                                              rel=ROUND_OFF_REL)
+        assert held_moment_Nm(u, "constant") == pytest.approx(
+            base * (u / 15.0) ** 2, rel=ROUND_OFF_REL
+        )
     # the two are one model at 15 m/s (to the round-off wobble of qbar while rolling, which the
     # C_mu-scaled moment qbar g = qbar_ref does not see)
     assert held_moment_Nm(15.0, "cmu") == pytest.approx(base, rel=ROUND_OFF_REL)
@@ -75,8 +85,9 @@ def test_the_increment_saturates_below_7_5_m_s():
     # g = 4 from 7.5 m/s down: the moment falls as qbar there, 4 (U / 15)^2 of the 15 m/s one
     at_15 = held_moment_Nm(15.0)
     for u in (5.0, 6.0, 7.5):
-        assert held_moment_Nm(u) == pytest.approx(SATURATION_RATIO * (u / 15.0) ** 2 * at_15,
-                                                  rel=ROUND_OFF_REL)
+        assert held_moment_Nm(u) == pytest.approx(
+            SATURATION_RATIO * (u / 15.0) ** 2 * at_15, rel=ROUND_OFF_REL
+        )
         assert held_moment_Nm(u) == pytest.approx(hand_moment_Nm(12.0, u, "cmu"), rel=DENSITY_REL)
 
 
@@ -89,8 +100,9 @@ def test_the_laws_nominal_authority_carries_the_scaling(airspeed_m_s, scaling):
     assert rig.nominal_authority_rad_s2 == pytest.approx(moment / IXX_KG_M2, rel=1e-7)
     expected_ratio = (SPEED_M_S / airspeed_m_s) ** 2
     assert rig.cmu_ratio == pytest.approx(expected_ratio, rel=ROUND_OFF_REL)
-    assert rig.increment_scale == (pytest.approx(expected_ratio, rel=ROUND_OFF_REL) if scaling == "cmu"
-                                   else 1.0)
+    assert rig.increment_scale == (
+        pytest.approx(expected_ratio, rel=ROUND_OFF_REL) if scaling == "cmu" else 1.0
+    )
 
 
 def strip_tau_s(alpha_deg: float, airspeed_m_s: float) -> float:
@@ -104,8 +116,12 @@ def strip_tau_s(alpha_deg: float, airspeed_m_s: float) -> float:
 
 @pytest.mark.parametrize("alpha_deg", [4.0, 12.0])
 def test_roll_time_constant_falls_as_one_over_airspeed(alpha_deg):
-    taus = {u: Rig(alpha_deg=alpha_deg, airspeed_m_s=u, dt_s=0.001,
-                   dynamics="physical").roll_time_constant_s() for u in (10.0, 15.0, 30.0)}
+    taus = {
+        u: Rig(
+            alpha_deg=alpha_deg, airspeed_m_s=u, dt_s=0.001, dynamics="physical"
+        ).roll_time_constant_s()
+        for u in (10.0, 15.0, 30.0)
+    }
     for u, tau in taus.items():
         assert tau * u == pytest.approx(taus[15.0] * 15.0, rel=TAU_REL), u
         assert tau == pytest.approx(strip_tau_s(alpha_deg, u), rel=TAU_REL), u
@@ -122,7 +138,9 @@ def hand_steady_rate_rad_s(alpha_deg: float, airspeed_m_s: float) -> float:
     qbar = 0.5 * RHO_KG_M3 * airspeed_m_s**2
     g = min(QBAR_PA / qbar, SATURATION_RATIO)
     calibration = xml_value("aero/plasma/calibration-factor")
-    bank = -qbar * 0.3 * calibration * g * increment_slope / airspeed_m_s * (1.125**3 - 0.375**3) / 3
+    bank = (
+        -qbar * 0.3 * calibration * g * increment_slope / airspeed_m_s * (1.125**3 - 0.375**3) / 3
+    )
     wing = -IXX_KG_M2 / strip_tau_s(alpha_deg, airspeed_m_s)
     return hand_moment_Nm(alpha_deg, airspeed_m_s, "cmu") / -(wing + bank)
 
@@ -135,23 +153,34 @@ def test_steady_roll_rate_under_full_plasma_is_moment_over_damping():
 
 
 def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 @pytest.mark.parametrize("scaling", ["cmu", "constant"])
 def test_simulate_flies_the_airspeed_and_scaling_it_is_given(tmp_path, scaling):
-    run = cli("simulate", "--airspeed", "30", "--plasma-scaling", scaling, "--out", "h.csv",
-              cwd=tmp_path)
+    run = cli(
+        "simulate", "--airspeed", "30", "--plasma-scaling", scaling, "--out", "h.csv", cwd=tmp_path
+    )
     assert run.returncode == 0, run.stderr
     history = pd.read_csv(tmp_path / "h.csv")
     moment = history["roll_moment_Nm"].abs().max()
     assert moment == pytest.approx(hand_moment_Nm(12.0, 30.0, scaling), rel=DENSITY_REL)
 
 
-@pytest.mark.parametrize("command", [["simulate", "--out", "h.csv"],
-                                     ["montecarlo", "--runs", "1", "--out", "mc"],
-                                     ["compare", "--targets", "10", "--alphas", "12", "--out", "c"]])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["simulate", "--out", "h.csv"],
+        ["montecarlo", "--runs", "1", "--out", "mc"],
+        ["compare", "--targets", "10", "--alphas", "12", "--out", "c"],
+    ],
+)
 @pytest.mark.parametrize("value", ["50", "4.9", "nan"])
 def test_bad_airspeed_is_one_line_naming_the_flag(tmp_path, command, value):
     run = cli(*command, "--airspeed", value, cwd=tmp_path)
@@ -162,11 +191,15 @@ def test_bad_airspeed_is_one_line_naming_the_flag(tmp_path, command, value):
 
 
 def test_every_study_gives_its_airspeed_and_scaling_to_every_run():
-    studies = [MonteCarloStudy(runs=2, airspeed_m_s=30.0, plasma_scaling="constant"),
-               LawComparisonStudy(targets_deg=(10.0,), alphas_deg=(), airspeed_m_s=30.0,
-                                  plasma_scaling="constant"),
-               SeriesStudy(CommandSeries((0.0, 3.0), (10.0, 0.0)), airspeed_m_s=30.0,
-                           plasma_scaling="constant")]
+    studies = [
+        MonteCarloStudy(runs=2, airspeed_m_s=30.0, plasma_scaling="constant"),
+        LawComparisonStudy(
+            targets_deg=(10.0,), alphas_deg=(), airspeed_m_s=30.0, plasma_scaling="constant"
+        ),
+        SeriesStudy(
+            CommandSeries((0.0, 3.0), (10.0, 0.0)), airspeed_m_s=30.0, plasma_scaling="constant"
+        ),
+    ]
     for study in studies:
         for spec in study.specs():
             assert (spec.case.airspeed_m_s, spec.case.plasma_scaling) == (30.0, "constant")

@@ -33,10 +33,19 @@ ALLOWED: dict[str, set[str]] = {
     "plot": {TOP, "vehicles", "laws", "grading", "runs"},
     "execution": {TOP, "vehicles", "fdm", "laws", "grading", "runs"},
     "studies": {TOP, "vehicles", "fdm", "laws", "grading", "runs", "plot", "execution"},
-    "report": {TOP, "vehicles", "fdm", "laws", "grading", "runs", "plot", "execution",
-               "studies"},
-    "cli": {TOP, "vehicles", "fdm", "laws", "grading", "runs", "plot", "execution", "studies",
-            "report"},
+    "report": {TOP, "vehicles", "fdm", "laws", "grading", "runs", "plot", "execution", "studies"},
+    "cli": {
+        TOP,
+        "vehicles",
+        "fdm",
+        "laws",
+        "grading",
+        "runs",
+        "plot",
+        "execution",
+        "studies",
+        "report",
+    },
 }
 EXEMPT = {"plasma_fcs", "plasma_fcs.__main__"}
 #: Longest module, lines: past this a module is two.
@@ -119,7 +128,7 @@ def test_no_import_circles():
         state[node] = 1
         for nxt in sorted(graph.get(node, ())):
             if state.get(nxt) == 1:
-                circles.append(" -> ".join(path[path.index(nxt):] + [nxt]))
+                circles.append(" -> ".join(path[path.index(nxt) :] + [nxt]))
             elif nxt not in state:
                 visit(nxt, path + [nxt])
         state[node] = 2
@@ -132,14 +141,21 @@ def test_no_import_circles():
 
 @pytest.mark.parametrize(("library", "home"), [("jsbsim", "fdm"), ("argparse", "cli")])
 def test_libraries_behind_their_door(library, home):
-    users = [m for m in MODULES if any(i == library or i.startswith(library + ".")
-                                       for i in _imports(m)) and _layer(m) != home]
+    users = [
+        m
+        for m in MODULES
+        if any(i == library or i.startswith(library + ".") for i in _imports(m))
+        and _layer(m) != home
+    ]
     assert users == []
 
 
 def test_nothing_imports_the_cli():
-    users = [m for m in MODULES if _layer(m) != "cli" and m not in EXEMPT
-             and any(_layer(t) == "cli" for t in _ours(m))]
+    users = [
+        m
+        for m in MODULES
+        if _layer(m) != "cli" and m not in EXEMPT and any(_layer(t) == "cli" for t in _ours(m))
+    ]
     assert users == []
 
 
@@ -156,30 +172,48 @@ def test_library_errors_speak_python_keywords():
         for node in ast.walk(ast.parse(path.read_text())):
             if isinstance(node, ast.Raise) and node.exc is not None:
                 for sub in ast.walk(node.exc):
-                    if isinstance(sub, ast.Constant) and isinstance(sub.value, str) \
-                            and FLAG.search(sub.value):
+                    if (
+                        isinstance(sub, ast.Constant)
+                        and isinstance(sub.value, str)
+                        and FLAG.search(sub.value)
+                    ):
                         wrong.append(f"{module}:{node.lineno}: {sub.value[:60]!r}")
     assert wrong == []
 
 
 def test_modules_are_small_and_the_top_is_short():
-    long = [f"{m} ({n})" for m, p in MODULES.items()
-            if (n := len(p.read_text().splitlines())) > MAX_LINES]
+    long = [
+        f"{m} ({n})"
+        for m, p in MODULES.items()
+        if (n := len(p.read_text().splitlines())) > MAX_LINES
+    ]
     top = [p.name for p in PACKAGE.glob("*.py")]
     assert long == [] and len(top) <= MAX_TOP_MODULES, (long, top)
 
 
 def test_every_public_module_declares_all():
-    missing = [m for m, p in MODULES.items()
-               if not m.rsplit(".", 1)[-1].startswith("_") and m not in EXEMPT
-               and p.name != "__init__.py"
-               and "__all__" not in {t.id for n in ast.parse(p.read_text()).body
-                                     if isinstance(n, ast.Assign) for t in n.targets
-                                     if isinstance(t, ast.Name)}]
+    missing = [
+        m
+        for m, p in MODULES.items()
+        if not m.rsplit(".", 1)[-1].startswith("_")
+        and m not in EXEMPT
+        and p.name != "__init__.py"
+        and "__all__"
+        not in {
+            t.id
+            for n in ast.parse(p.read_text()).body
+            if isinstance(n, ast.Assign)
+            for t in n.targets
+            if isinstance(t, ast.Name)
+        }
+    ]
     assert missing == []
 
 
 def test_every_subpackage_says_what_it_owns_and_may_import():
-    silent = [p.parent.name for p in PACKAGE.glob("*/__init__.py")
-              if "May import" not in (ast.get_docstring(ast.parse(p.read_text())) or "")]
+    silent = [
+        p.parent.name
+        for p in PACKAGE.glob("*/__init__.py")
+        if "May import" not in (ast.get_docstring(ast.parse(p.read_text())) or "")
+    ]
     assert silent == []

@@ -9,13 +9,26 @@ import sys
 import pandas as pd
 import pytest
 
-METRIC_KEYS = {"t63_s", "arrival_time_s", "overshoot_pct", "settling_time_s", "switches",
-               "plasma_on_s", "plasma_energy_J", "final_error_deg"}
+METRIC_KEYS = {
+    "t63_s",
+    "arrival_time_s",
+    "overshoot_pct",
+    "settling_time_s",
+    "switches",
+    "plasma_on_s",
+    "plasma_energy_J",
+    "final_error_deg",
+}
 
 
 def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=300)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
 
 
 def test_simulate_json_reproduces_r1_and_prints_nothing_else(tmp_path):
@@ -32,42 +45,62 @@ def test_simulate_json_reproduces_r1_and_prints_nothing_else(tmp_path):
 
 
 def test_simulate_writes_csv_and_plot(tmp_path):
-    run = cli("simulate", "--alpha", "20", "--target", "-30", "--out", "h.csv", "--plot", "h.png",
-              cwd=tmp_path)
+    run = cli(
+        "simulate",
+        "--alpha",
+        "20",
+        "--target",
+        "-30",
+        "--out",
+        "h.csv",
+        "--plot",
+        "h.png",
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr
     assert "arrival_time_s" in run.stdout
     history = pd.read_csv(tmp_path / "h.csv")
-    assert list(history.columns) == ["time_s", "phi_deg", "p_deg_s", "alpha_deg", "target_deg",
-                                     "u", "roll_moment_Nm"]
+    assert list(history.columns) == [
+        "time_s",
+        "phi_deg",
+        "p_deg_s",
+        "alpha_deg",
+        "target_deg",
+        "u",
+        "roll_moment_Nm",
+    ]
     assert history["phi_deg"].iloc[-1] == pytest.approx(-30.0, abs=0.1)
     assert (tmp_path / "h.png").read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert sorted(p.name for p in tmp_path.iterdir()) == ["h.csv", "h.png"]
 
 
-@pytest.mark.parametrize(("args", "names"), [
-    (["--alpha", "nan"], ["--alpha", "[1, 30]"]),
-    (["--alpha", "0.5"], ["--alpha", "[1, 30]"]),
-    (["--alpha", "45"], ["--alpha", "[1, 30]"]),
-    (["--alpha", "twelve"], ["--alpha"]),
-    (["--target", "120"], ["--target", "[-90, 90]"]),
-    (["--target", "0"], ["--target"]),
-    (["--target", "inf"], ["--target"]),
-    (["--dt", "0"], ["--dt", "(0, 0.05]"]),
-    (["--dt", "-0.001"], ["--dt", "(0, 0.05]"]),
-    (["--dt", "0.1"], ["--dt", "(0, 0.05]"]),
-    (["--duration", "0"], ["--duration", "(0, 3600]"]),
-    (["--duration", "-1"], ["--duration"]),
-    (["--out", "missing/dir/h.csv"], ["--out", "does not exist"]),
-    (["--out", "."], ["--out"]),
-    (["--plot", "figure.jpg"], ["--plot", ".png"]),
-    (["--authority-sine", "0.2:300"], ["sine frequency", "100 Hz"]),
-    (["--authority-sine", "0.2"], ["--authority-sine"]),
-    (["--authority-scale", "0"], ["--authority-scale"]),
-    (["--plasma-lag", "-0.1"], ["--plasma-lag", "[0, 1]"]),
-    (["--hold-band", "0"], ["--hold-band"]),
-    (["--dynamics", "real"], ["--dynamics"]),
-    (["--no-such-flag"], ["unrecognized"]),
-])
+@pytest.mark.parametrize(
+    ("args", "names"),
+    [
+        (["--alpha", "nan"], ["--alpha", "[1, 30]"]),
+        (["--alpha", "0.5"], ["--alpha", "[1, 30]"]),
+        (["--alpha", "45"], ["--alpha", "[1, 30]"]),
+        (["--alpha", "twelve"], ["--alpha"]),
+        (["--target", "120"], ["--target", "[-90, 90]"]),
+        (["--target", "0"], ["--target"]),
+        (["--target", "inf"], ["--target"]),
+        (["--dt", "0"], ["--dt", "(0, 0.05]"]),
+        (["--dt", "-0.001"], ["--dt", "(0, 0.05]"]),
+        (["--dt", "0.1"], ["--dt", "(0, 0.05]"]),
+        (["--duration", "0"], ["--duration", "(0, 3600]"]),
+        (["--duration", "-1"], ["--duration"]),
+        (["--out", "missing/dir/h.csv"], ["--out", "does not exist"]),
+        (["--out", "."], ["--out"]),
+        (["--plot", "figure.jpg"], ["--plot", ".png"]),
+        (["--authority-sine", "0.2:300"], ["sine frequency", "100 Hz"]),
+        (["--authority-sine", "0.2"], ["--authority-sine"]),
+        (["--authority-scale", "0"], ["--authority-scale"]),
+        (["--plasma-lag", "-0.1"], ["--plasma-lag", "[0, 1]"]),
+        (["--hold-band", "0"], ["--hold-band"]),
+        (["--dynamics", "real"], ["--dynamics"]),
+        (["--no-such-flag"], ["unrecognized"]),
+    ],
+)
 def test_bad_input_is_one_line_exit_2_and_leaves_nothing(tmp_path, args, names):
     out = [] if "--out" in args else ["--out", "h.csv"]  # a requested file must not appear
     run = cli("simulate", *out, *args, cwd=tmp_path)
@@ -99,8 +132,12 @@ def test_help_lists_simulate(tmp_path):
 
 
 def test_a_closed_pipe_is_not_a_traceback(tmp_path):
-    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", "simulate"], cwd=tmp_path,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "plasma_fcs", "simulate"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+    )
     process.stdout.close()  # the reader is gone before the first line (imports take ~0.5 s)
     stderr = process.stderr.read().decode()
     assert process.wait(timeout=300) == 0 and "Traceback" not in stderr
@@ -131,14 +168,21 @@ def test_every_flag_has_help_and_shows_its_default():
 
 def test_history_format_only_where_histories_are_written():
     _, commands = _all_parsers()
-    with_flag = {name for name, command in commands.items()
-                 if any("--history-format" in a.option_strings for a in command._actions)}
+    with_flag = {
+        name
+        for name, command in commands.items()
+        if any("--history-format" in a.option_strings for a in command._actions)
+    }
     assert with_flag == {"montecarlo", "disturbance", "series"}
 
 
 def test_version():
     import plasma_fcs
 
-    run = subprocess.run([sys.executable, "-m", "plasma_fcs", "--version"], capture_output=True,
-                         text=True, timeout=60)
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "--version"],
+        capture_output=True,
+        text=True,
+        timeout=60,
+    )
     assert run.returncode == 0 and run.stdout.strip() == f"plasma-fcs {plasma_fcs.__version__}"

@@ -15,11 +15,23 @@ import pytest
 import plasma_fcs
 
 README = Path(__file__).resolve().parent.parent / "README.md"
-MODULES = sorted(m.name for m in pkgutil.iter_modules(plasma_fcs.__path__, "plasma_fcs.")
-                 if m.name != "plasma_fcs.__main__")
+MODULES = sorted(
+    m.name
+    for m in pkgutil.iter_modules(plasma_fcs.__path__, "plasma_fcs.")
+    if m.name != "plasma_fcs.__main__"
+)
 #: Top-level names that are made, not called: results and errors (their makers have examples).
-MADE_NOT_CALLED = {"RunResult", "SeriesResult", "StudyResult", "StepMetrics", "Criterion",
-                   "InputError", "JSBSimError", "PlasmaFcsError", "Interrupted"}
+MADE_NOT_CALLED = {
+    "RunResult",
+    "SeriesResult",
+    "StudyResult",
+    "StepMetrics",
+    "Criterion",
+    "InputError",
+    "JSBSimError",
+    "PlasmaFcsError",
+    "Interrupted",
+}
 
 
 @pytest.mark.parametrize("name", ["plasma_fcs", *MODULES])
@@ -30,9 +42,13 @@ def test_docstring_examples_run(name):
 
 
 def test_every_top_level_name_has_an_example():
-    missing = [name for name in plasma_fcs.__all__
-               if name not in MADE_NOT_CALLED and not name.startswith("__")
-               and ">>>" not in (inspect.getdoc(getattr(plasma_fcs, name)) or "")]
+    missing = [
+        name
+        for name in plasma_fcs.__all__
+        if name not in MADE_NOT_CALLED
+        and not name.startswith("__")
+        and ">>>" not in (inspect.getdoc(getattr(plasma_fcs, name)) or "")
+    ]
     assert missing == []
 
 
@@ -58,11 +74,13 @@ def test_importing_the_plotting_modules_keeps_the_users_backend():
     import subprocess
     import sys
 
-    code = ("import matplotlib; matplotlib.use('svg'); "
-            "import plasma_fcs.plot.runs, plasma_fcs.plot.studies, plasma_fcs.report.build, "
-            "plasma_fcs.plot.model; import sys; "
-            "sys.exit(matplotlib.get_backend().lower() != 'svg' "
-            "or 'matplotlib.pyplot' in sys.modules)")
+    code = (
+        "import matplotlib; matplotlib.use('svg'); "
+        "import plasma_fcs.plot.runs, plasma_fcs.plot.studies, plasma_fcs.report.build, "
+        "plasma_fcs.plot.model; import sys; "
+        "sys.exit(matplotlib.get_backend().lower() != 'svg' "
+        "or 'matplotlib.pyplot' in sys.modules)"
+    )
     assert subprocess.run([sys.executable, "-c", code], timeout=120).returncode == 0
 
 
@@ -70,11 +88,12 @@ def test_plotting_functions_return_figures():
     from matplotlib.figure import Figure
 
     from plasma_fcs import Case, Execution, MonteCarloStudy, run_study, simulate
-    from plasma_fcs.plot.runs import plot_nominal
     from plasma_fcs.plot.model import plot_model
+    from plasma_fcs.plot.runs import plot_nominal
     from plasma_fcs.plot.studies import plot_montecarlo
 
     mc = run_study(MonteCarloStudy(runs=2), execution=Execution(workers=1, progress=False))
     for fig in (plot_nominal(simulate(Case())), plot_model(), plot_montecarlo(mc)):
-        assert isinstance(fig, Figure) and all(ax.get_title() for ax in fig.axes
-                                               if ax.get_label() != "<colorbar>")
+        assert isinstance(fig, Figure) and all(
+            ax.get_title() for ax in fig.axes if ax.get_label() != "<colorbar>"
+        )

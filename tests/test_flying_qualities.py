@@ -19,8 +19,9 @@ DT = 0.001
 def history(time, rate, phi=None, u=1.0, **extra):
     if phi is None:  # trapezoidal integral of the rate
         phi = np.concatenate(([0.0], np.cumsum((rate[1:] + rate[:-1]) / 2 * np.diff(time))))
-    return pd.DataFrame({"time_s": time, "phi_deg": phi, "p_deg_s": rate,
-                         "u": np.full(len(time), u), **extra})
+    return pd.DataFrame(
+        {"time_s": time, "phi_deg": phi, "p_deg_s": rate, "u": np.full(len(time), u), **extra}
+    )
 
 
 def first_order(tau, gain=60.0, duration=6.0):
@@ -113,7 +114,9 @@ def test_roll_performance_exactly_at_a_limit_complies_and_ii_c_uses_its_25_deg_r
 def test_left_and_right_commands_are_measured_in_their_own_direction():
     t = np.arange(0, 3, DT)
     right = history(t, -30.0 * t, -15.0 * t**2, u=-1.0)
-    assert by_name(fq.evaluate(right, "I", "A"))["roll_performance"].value == pytest.approx(2.0, abs=DT)
+    assert by_name(fq.evaluate(right, "I", "A"))["roll_performance"].value == pytest.approx(
+        2.0, abs=DT
+    )
 
 
 @pytest.mark.parametrize(("zeta", "level"), [(0.5, 1), (0.1, 2)])
@@ -134,12 +137,19 @@ def test_paper_t63_needs_a_target_and_uses_the_10_s_bound():
     assert plain.level is None and plain.reason.startswith("not evaluated")
     ramp = history(t, 10 * np.ones_like(t), 10 * t, target_deg=np.full(len(t), 20.0))
     result = by_name(fq.evaluate(ramp, "I", "A"))["paper_t63"]
-    assert result.value == pytest.approx(1.264) and result.level == 3  # 63.2 % of 20 deg at 10 deg/s
+    assert (
+        result.value == pytest.approx(1.264) and result.level == 3
+    )  # 63.2 % of 20 deg at 10 deg/s
 
 
 def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", "check", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=120)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "check", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
 
 
 def test_check_json_objects(tmp_path):
@@ -147,11 +157,24 @@ def test_check_json_objects(tmp_path):
     run = cli("--history", "h.csv", "--class", "I", "--category", "A", "--json", cwd=tmp_path)
     assert run.returncode == 0, run.stderr
     rows = json.loads(run.stdout)
-    assert [r["criterion"] for r in rows] == ["paper_t63", "tau_R", "roll_performance",
-                                              "roll_rate_oscillation"]
+    assert [r["criterion"] for r in rows] == [
+        "paper_t63",
+        "tau_R",
+        "roll_performance",
+        "roll_rate_oscillation",
+    ]
     for row in rows:
-        assert set(row) == {"criterion", "category", "value", "unit", "level", "beyond_level_3",
-                            "limits", "reference", "reason"}
+        assert set(row) == {
+            "criterion",
+            "category",
+            "value",
+            "unit",
+            "level",
+            "beyond_level_3",
+            "limits",
+            "reference",
+            "reason",
+        }
     assert rows[1]["level"] == 1 and rows[1]["value"] == pytest.approx(0.8, rel=1e-3)
     assert not any(row["beyond_level_3"] for row in rows)
     human = cli("--history", "h.csv", cwd=tmp_path)
@@ -170,20 +193,29 @@ def test_check_json_tells_beyond_level_3_from_not_evaluated_and_takes_every_cate
     assert by["A", "paper_t63"]["level"] is None and by["A", "paper_t63"]["beyond_level_3"] is False
 
 
-@pytest.mark.parametrize(("content", "args", "needle"), [
-    (None, [], "no such file"),
-    ("", [], "cannot read"),
-    ("time_s,phi_deg\n0,0\n1,1\n2,2\n", [], "lacks the column"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,x,1,1\n2,2,2,1\n", [], "non-numeric"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,,1,1\n2,2,2,1\n", [], "NaN"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n", [], "at least 3 rows"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n1,2,2,1\n", [], "increase"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n", ["--class", "V"], "--class"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n", ["--category", "D"],
-     "--category must be one of A, B, C, all"),
-    ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n", ["--class", "IV"],
-     "--speed-range, one of VL, L, M, H; none given"),
-])
+@pytest.mark.parametrize(
+    ("content", "args", "needle"),
+    [
+        (None, [], "no such file"),
+        ("", [], "cannot read"),
+        ("time_s,phi_deg\n0,0\n1,1\n2,2\n", [], "lacks the column"),
+        ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,x,1,1\n2,2,2,1\n", [], "non-numeric"),
+        ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,,1,1\n2,2,2,1\n", [], "NaN"),
+        ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n", [], "at least 3 rows"),
+        ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n1,2,2,1\n", [], "increase"),
+        ("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n", ["--class", "V"], "--class"),
+        (
+            "time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n",
+            ["--category", "D"],
+            "--category must be one of A, B, C, all",
+        ),
+        (
+            "time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n",
+            ["--class", "IV"],
+            "--speed-range, one of VL, L, M, H; none given",
+        ),
+    ],
+)
 def test_check_rejects_bad_csvs_with_one_line(tmp_path, content, args, needle):
     if content is not None:
         (tmp_path / "h.csv").write_text(content)

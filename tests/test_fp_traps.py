@@ -60,18 +60,32 @@ def trap_mask() -> int:
 
 
 def test_load_reset_scripts_and_both_dynamics_survive_floating_point_traps(tmp_path):
-    run = subprocess.run([sys.executable, "-c", CHILD.format(mask=trap_mask())], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=600)
+    run = subprocess.run(
+        [sys.executable, "-c", CHILD.format(mask=trap_mask())],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
     assert run.returncode == 0, f"exit {run.returncode} (-8: SIGFPE): {run.stderr[-2000:]}"
     assert run.stdout.strip() == "survived"
 
 
 def test_the_traps_are_really_on(tmp_path):
     """Without this the test above could pass with traps that never fire."""
-    child = CHILD.split("targets =")[0] + "print(np.float64(0.0) * 0.0 + libm.sqrt(ctypes.c_double(-1.0)))"
-    child = child.replace("libm = ctypes.CDLL(ctypes.util.find_library(\"m\"))",
-                          "libm = ctypes.CDLL(ctypes.util.find_library(\"m\"))\n"
-                          "libm.sqrt.restype = ctypes.c_double")
-    run = subprocess.run([sys.executable, "-c", child.format(mask=trap_mask())], cwd=tmp_path,
-                         capture_output=True, text=True, timeout=120)
+    child = (
+        CHILD.split("targets =")[0]
+        + "print(np.float64(0.0) * 0.0 + libm.sqrt(ctypes.c_double(-1.0)))"
+    )
+    child = child.replace(
+        'libm = ctypes.CDLL(ctypes.util.find_library("m"))',
+        'libm = ctypes.CDLL(ctypes.util.find_library("m"))\nlibm.sqrt.restype = ctypes.c_double',
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", child.format(mask=trap_mask())],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
     assert run.returncode == -8  # SIGFPE

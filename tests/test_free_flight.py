@@ -18,21 +18,28 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.runs import free_flight
-from plasma_fcs.grading import milspec
 from plasma_fcs.cli.main import main
 from plasma_fcs.errors import JSBSimError
-from plasma_fcs.grading.modes import classify, response_roots
-from plasma_fcs.vehicles.resources import script_file
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.fdm.scripts import run_script
+from plasma_fcs.grading import milspec
+from plasma_fcs.grading.modes import classify, response_roots
+from plasma_fcs.runs import free_flight
+from plasma_fcs.vehicles.resources import script_file
 
 REPO = Path(__file__).resolve().parents[1]
 DERIVATIVES = REPO / "tools" / "data" / "plasma_uav_derivatives.json"
-GENERATED = [f"aircraft/{name}/{path}" for name in ("plasma_uav", "plasma_uav_tailless")
-             for path in (f"{name}.xml", "Systems/wing_strips.xml", "Systems/uav_controls.xml",
-                          "uav_level_15.xml")]
+GENERATED = [
+    f"aircraft/{name}/{path}"
+    for name in ("plasma_uav", "plasma_uav_tailless")
+    for path in (
+        f"{name}.xml",
+        "Systems/wing_strips.xml",
+        "Systems/uav_controls.xml",
+        "uav_level_15.xml",
+    )
+]
 
 #: The issue's bound on the trim residuals, SI (m/s^2 and rad/s^2).
 TRIM_RESIDUAL_SI = 1e-3
@@ -60,8 +67,12 @@ def test_committed_uav_files_match_the_generator(tmp_path):
         pytest.skip("not a checkout: the generator is not shipped")
     shutil.copytree(REPO / "tools", tmp_path / "tools")
     shutil.copytree(REPO / "aircraft" / "plasma_wing", tmp_path / "aircraft" / "plasma_wing")
-    subprocess.run([sys.executable, str(tmp_path / "tools" / "build_uav.py")], check=True,
-                   capture_output=True, timeout=300)
+    subprocess.run(
+        [sys.executable, str(tmp_path / "tools" / "build_uav.py")],
+        check=True,
+        capture_output=True,
+        timeout=300,
+    )
     for name in GENERATED:
         assert (tmp_path / name).read_text() == (REPO / name).read_text(), name
 
@@ -73,8 +84,7 @@ def test_lateral_derivatives_of_the_two_codes_agree_or_are_explained():
         if row["relative_difference"] > VLM_AGREEMENT_REL:
             assert name in data["explained"], name
     # the explanations hold: C_l_beta's lift-dependent part vanishes at zero lift ...
-    assert data["checks"]["at_zero_lift"]["rows"]["Clb"]["relative_difference"] <= \
-        VLM_AGREEMENT_REL
+    assert data["checks"]["at_zero_lift"]["rows"]["Clb"]["relative_difference"] <= VLM_AGREEMENT_REL
     # ... and the fin's derivatives agree once the tailplane junction is taken away
     for name, bound in NO_HTAIL_AGREEMENT.items():
         if name in data["explained"]:
@@ -142,9 +152,13 @@ def test_trim_lift_balances_the_weight():
     alpha = math.radians(trim.alpha_deg)
     full, wing = data["avl"]["full"], data["avl"]["wing"]
     from plasma_fcs.vehicles import model_data
+
     table_alpha, cz = model_data.table("aero/coefficient/Cz-off")
-    lift = qs * (np.interp(trim.alpha_deg, table_alpha, cz) + (full["CLa"] - wing["CLa"]) * alpha
-                 + full["CLde"] * math.radians(trim.elevator_deg))
+    lift = qs * (
+        np.interp(trim.alpha_deg, table_alpha, cz)
+        + (full["CLa"] - wing["CLa"]) * alpha
+        + full["CLde"] * math.radians(trim.elevator_deg)
+    )
     thrust_lift = 0.0  # thrust along the body axis: its vertical part is T sin(alpha), small
     assert lift + thrust_lift == pytest.approx(weight * math.cos(0.0), rel=0.02)
 
@@ -187,8 +201,9 @@ def test_linear_lateral_roots_match_the_nonlinear_fits(airspeed, check_15):
     assert check.fitted_roll_tau_s == pytest.approx(lin.roll_tau_s, rel=LINEAR_NONLINEAR_REL)
     assert fit.zeta == pytest.approx(lin.dutch_roll.zeta, rel=LINEAR_NONLINEAR_REL)
     assert fit.omega_rad_s == pytest.approx(lin.dutch_roll.omega_rad_s, rel=LINEAR_NONLINEAR_REL)
-    assert check.fitted_spiral_root_1_s == pytest.approx(lin.spiral_root_1_s,
-                                                         rel=LINEAR_NONLINEAR_REL)
+    assert check.fitted_spiral_root_1_s == pytest.approx(
+        lin.spiral_root_1_s, rel=LINEAR_NONLINEAR_REL
+    )
 
 
 def test_modes_are_the_classical_set(check_15):
@@ -200,10 +215,10 @@ def test_modes_are_the_classical_set(check_15):
 
 def test_tailless_free_flight_roll_mode_tends_to_the_rig():
     check = free_flight.modes_check(15.0, tail=False)
-    rig = Rig(alpha_deg=check.trim.alpha_deg, airspeed_m_s=15.0, dt_s=0.001,
-              dynamics="physical")
-    assert check.linear.roll_tau_s == pytest.approx(rig.roll_time_constant_s(),
-                                                    rel=TAILLESS_RIG_REL)
+    rig = Rig(alpha_deg=check.trim.alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical")
+    assert check.linear.roll_tau_s == pytest.approx(
+        rig.roll_time_constant_s(), rel=TAILLESS_RIG_REL
+    )
 
 
 def test_classify_a_hand_built_lateral_matrix():
@@ -233,8 +248,9 @@ def test_prony_recovers_known_roots():
 def test_cli_modes_json(capsys):
     assert main(["modes", "--airspeed", "15", "--json"]) == 0
     doc = json.loads(capsys.readouterr().out)
-    assert doc["linear"]["roll_tau_s"] == pytest.approx(doc["nonlinear"]["roll_tau_s"],
-                                                        rel=LINEAR_NONLINEAR_REL)
+    assert doc["linear"]["roll_tau_s"] == pytest.approx(
+        doc["nonlinear"]["roll_tau_s"], rel=LINEAR_NONLINEAR_REL
+    )
     assert {g["category"] for g in doc["milspec"]} == {"A", "B", "C"}
 
 
@@ -275,8 +291,12 @@ def test_held_command_roll_in_free_flight_is_graded():
 @pytest.mark.freeflight
 def test_simulate_uav_history_columns(tmp_path, capsys):
     out = tmp_path / "ff.csv"
-    assert main(["simulate", "--vehicle", "uav", "--target", "5", "--duration", "3",
-                 "--out", str(out)]) == 0
+    assert (
+        main(
+            ["simulate", "--vehicle", "uav", "--target", "5", "--duration", "3", "--out", str(out)]
+        )
+        == 0
+    )
     frame = pd.read_csv(out)
     for column in ("theta_deg", "psi_deg", "beta_deg", "altitude_m", "airspeed_m_s"):
         assert column in frame.columns
@@ -290,8 +310,8 @@ def test_simulate_uav_history_columns(tmp_path, capsys):
 
 
 def test_rig_history_keeps_its_columns():
-    from plasma_fcs.runs.case import Case
     from plasma_fcs.fdm.history import COLUMNS
+    from plasma_fcs.runs.case import Case
     from plasma_fcs.runs.simulate import simulate
 
     assert list(simulate(Case(duration_s=0.1)).history.columns) == list(COLUMNS)
@@ -315,10 +335,18 @@ def test_stock_runner_runs_the_uav_script(tmp_path):
     runner = Path(sys.executable).with_name("jsbsim")
     if not runner.exists():
         pytest.skip("no jsbsim console script")
-    done = subprocess.run([str(runner), f"--root={REPO}",
-                           f"--script={REPO / 'scripts' / 'uav_bank_30deg.xml'}",
-                           "--simulation-rate=1000", f"--outputpath={tmp_path}"],
-                          capture_output=True, text=True, timeout=300)
+    done = subprocess.run(
+        [
+            str(runner),
+            f"--root={REPO}",
+            f"--script={REPO / 'scripts' / 'uav_bank_30deg.xml'}",
+            "--simulation-rate=1000",
+            f"--outputpath={tmp_path}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert done.returncode == 0
     assert "ERROR" not in done.stdout.upper() and "ERROR" not in done.stderr.upper()
     assert (tmp_path / "uav_bank_30deg.csv").stat().st_size > 0
@@ -349,8 +377,9 @@ def test_cli_check_grades_the_uav_for_every_category(capsys):
     assert main(["check", "--vehicle", "uav", "--category", "all", "--json"]) == 0
     rows = json.loads(capsys.readouterr().out)
     assert {r["category"] for r in rows} == {"A", "B", "C"}
-    assert {"tau_R", "spiral_time_to_double", "dutch_roll_zeta", "roll_performance"} <= \
-        {r["criterion"] for r in rows}
+    assert {"tau_R", "spiral_time_to_double", "dutch_roll_zeta", "roll_performance"} <= {
+        r["criterion"] for r in rows
+    }
     assert main(["check", "--vehicle", "uav", "--category", "D"]) == 2
     assert "--category must be one of A, B, C" in capsys.readouterr().err
     assert main(["check", "--vehicle", "uav", "--history", "x.csv"]) == 2

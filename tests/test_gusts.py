@@ -14,12 +14,12 @@ import pandas as pd
 import pytest
 
 from plasma_fcs.execution.campaign import Execution
-from plasma_fcs.runs.case import Case
-from plasma_fcs.studies.gusts import GustStudy, intensity_limit, run_gust_study
-from plasma_fcs.runs.gusts import GustCase, fly_gust, gust_metrics
 from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.gusts import GustCase, fly_gust, gust_metrics
 from plasma_fcs.runs.simulate_free_flight import simulate_uav
 from plasma_fcs.runs.turbulence import NONE, parse_turbulence
+from plasma_fcs.studies.gusts import GustStudy, intensity_limit, run_gust_study
 
 #: The issue's bound on JSBSim's gust statistics against the specification.
 GUST_SIGMA_RTOL = 0.20
@@ -49,10 +49,10 @@ def milspec_low_altitude(w20_kt: float, h_m: float, span_m: float) -> dict[str, 
     sigma_u = sigma_w / (0.177 + 0.000823 * h) ** 0.4
     length_w = h
     # sigma_p^2 = integral over Omega of sigma_w^2 / L_w 0.8 (pi L_w / 4b)^(1/3) / (1 + (4b Omega/pi)^2)
-    sigma_p = sigma_w * math.sqrt(0.8 / length_w * (math.pi * length_w / (4 * b)) ** (1 / 3)
-                                  * math.pi ** 2 / (8 * b))
-    return {"u_m_s": sigma_u * FT, "v_m_s": sigma_u * FT, "w_m_s": sigma_w * FT,
-            "p_rad_s": sigma_p}
+    sigma_p = sigma_w * math.sqrt(
+        0.8 / length_w * (math.pi * length_w / (4 * b)) ** (1 / 3) * math.pi**2 / (8 * b)
+    )
+    return {"u_m_s": sigma_u * FT, "v_m_s": sigma_u * FT, "w_m_s": sigma_w * FT, "p_rad_s": sigma_p}
 
 
 @pytest.fixture(scope="module")
@@ -106,8 +106,7 @@ REUSE_ATOL_RAD = 1e-11
 def test_turbulence_off_is_issue_12s_free_flight():
     from plasma_fcs.runs.simulate import fly_trace
 
-    case = Case(target_deg=10.0, dt_s=0.005, duration_s=3.0, law="compensated",
-                dynamics="physical")
+    case = Case(target_deg=10.0, dt_s=0.005, duration_s=3.0, law="compensated", dynamics="physical")
     reference = np.radians(simulate_uav(case).history["phi_deg"].to_numpy())
     # turbulence of 0 kt, and turbulence none, are issue 12's run bit for bit
     calm = simulate_uav(case, turbulence=parse_turbulence("0")).history
@@ -139,8 +138,7 @@ def test_light_turbulence_moves_the_bank_and_plasma_fights_it():
     light = parse_turbulence("light")
     calm = fly_gust(GustCase(NONE, control="none", window_s=5.0, lead_in_s=0.0))
     gusty = fly_gust(GustCase(light, seed=0, control="none", window_s=5.0, lead_in_s=0.0))
-    fought = fly_gust(GustCase(light, seed=0, control="compensated", window_s=5.0,
-                               lead_in_s=0.0))
+    fought = fly_gust(GustCase(light, seed=0, control="compensated", window_s=5.0, lead_in_s=0.0))
     assert calm.metrics.peak_error_deg < 0.01
     assert gusty.metrics.peak_error_deg > 1.0
     assert fought.metrics.duty > 0.5
@@ -161,9 +159,14 @@ def test_gust_metrics_by_hand():
 
 
 def test_intensity_limit_is_the_last_grid_value_held_in_a_row():
-    runs = pd.DataFrame({"label": ["limit"] * 6, "seed": [0, 0, 0, 1, 1, 1],
-                         "w20_kt": [1.0, 2.0, 4.0] * 2,
-                         "holds": [True, False, True, True, True, False]})
+    runs = pd.DataFrame(
+        {
+            "label": ["limit"] * 6,
+            "seed": [0, 0, 0, 1, 1, 1],
+            "w20_kt": [1.0, 2.0, 4.0] * 2,
+            "holds": [True, False, True, True, True, False],
+        }
+    )
     limit = intensity_limit(runs)
     assert limit["per_seed_kt"] == {0: 1.0, 1: 2.0}
     assert limit["median_kt"] == 1.5
@@ -171,8 +174,14 @@ def test_intensity_limit_is_the_last_grid_value_held_in_a_row():
 
 @pytest.mark.freeflight
 def test_gust_study_is_the_same_for_one_and_two_workers_and_on_dask(tmp_path):
-    study = GustStudy(levels=("light",), seeds=2, window_s=2.0, limit_grid_kt=(2.0, 30.0),
-                      dt_s=0.002, series="0:5")
+    study = GustStudy(
+        levels=("light",),
+        seeds=2,
+        window_s=2.0,
+        limit_grid_kt=(2.0, 30.0),
+        dt_s=0.002,
+        series="0:5",
+    )
     serial = run_gust_study(study, tmp_path / "one", Execution(workers=1, progress=False))
     parallel = run_gust_study(study, tmp_path / "two", Execution(workers=2, progress=False))
     pd.testing.assert_frame_equal(serial.runs, parallel.runs)
@@ -181,21 +190,31 @@ def test_gust_study_is_the_same_for_one_and_two_workers_and_on_dask(tmp_path):
     holds = serial.runs[serial.runs["label"] == "hold 0"]
     assert holds["rms_error_deg"].nunique() == len(holds)
     distributed = pytest.importorskip("distributed")
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
-        on_dask = run_gust_study(study, tmp_path / "dask",
-                                 Execution(scheduler=cluster.scheduler_address, progress=False))
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        on_dask = run_gust_study(
+            study, tmp_path / "dask", Execution(scheduler=cluster.scheduler_address, progress=False)
+        )
     pd.testing.assert_frame_equal(serial.runs, on_dask.runs)
     pd.testing.assert_frame_equal(serial.histories, on_dask.histories)
 
 
 def test_gusts_cli_rejects_bad_input_in_one_line(tmp_path):
     out = tmp_path / "o"
-    for flags, name in ((["--turbulence", "gale"], "--turbulence"), (["--seeds", "0"], "--seeds"),
-                        (["--coordination", "maybe"], "--coordination"),
-                        (["--bank", "80"], "--bank"), (["--limit-grid", "3,2"], "--limit-grid")):
-        done = subprocess.run([sys.executable, "-m", "plasma_fcs", "gusts", "--out", str(out),
-                               *flags], capture_output=True, text=True, timeout=120)
+    for flags, name in (
+        (["--turbulence", "gale"], "--turbulence"),
+        (["--seeds", "0"], "--seeds"),
+        (["--coordination", "maybe"], "--coordination"),
+        (["--bank", "80"], "--bank"),
+        (["--limit-grid", "3,2"], "--limit-grid"),
+    ):
+        done = subprocess.run(
+            [sys.executable, "-m", "plasma_fcs", "gusts", "--out", str(out), *flags],
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert done.returncode == 2, flags
         assert name in done.stderr and len(done.stderr.strip().splitlines()) == 1, done.stderr
         assert not out.exists()
@@ -210,8 +229,8 @@ SCRIPT_AIRSPEED_BAND_M_S = 3.0
 
 @pytest.mark.freeflight
 def test_stock_script_flies_the_xml_law_in_light_turbulence(tmp_path):
-    from plasma_fcs.vehicles.resources import script_file
     from plasma_fcs.fdm.scripts import run_script
+    from plasma_fcs.vehicles.resources import script_file
 
     frame = pd.read_csv(run_script(script_file("uav_gusts_light"), tmp_path)[0])
     assert frame["time_s"].iloc[-1] == pytest.approx(61.0)
@@ -224,10 +243,18 @@ def test_stock_script_flies_the_xml_law_in_light_turbulence(tmp_path):
     runner = Path(sys.executable).with_name("jsbsim")
     if runner.exists():  # and the stock runner flies it with no error
         repo = Path(__file__).resolve().parents[1]
-        done = subprocess.run([str(runner), f"--root={repo}",
-                               f"--script={repo / 'scripts' / 'uav_gusts_light.xml'}",
-                               "--simulation-rate=1000", f"--outputpath={tmp_path}"],
-                              capture_output=True, text=True, timeout=300)
+        done = subprocess.run(
+            [
+                str(runner),
+                f"--root={repo}",
+                f"--script={repo / 'scripts' / 'uav_gusts_light.xml'}",
+                "--simulation-rate=1000",
+                f"--outputpath={tmp_path}",
+            ],
+            capture_output=True,
+            text=True,
+            timeout=300,
+        )
         assert done.returncode == 0
         assert "ERROR" not in done.stdout.upper() and "ERROR" not in done.stderr.upper()
 
@@ -238,8 +265,7 @@ def test_report_section_answers_first_and_draws_its_figures(tmp_path):
     from plasma_fcs.report.gusts import gust_report
     from plasma_fcs.report.render import to_markdown
 
-    study = GustStudy(seeds=2, window_s=2.0, limit_grid_kt=(2.0, 30.0), dt_s=0.002,
-                      series="0:5")
+    study = GustStudy(seeds=2, window_s=2.0, limit_grid_kt=(2.0, 30.0), dt_s=0.002, series="0:5")
     content = gust_report(tmp_path / "work", Execution(workers=1, progress=False), study=study)
     first = content.section.blocks[0][1]
     assert first.startswith(("Yes:", "No:"))
@@ -259,7 +285,21 @@ COORDINATOR_BETA_CUT = 0.2
 
 @pytest.mark.freeflight
 def test_turn_coordinator_reduces_the_sideslip_of_a_bank():
-    runs = {on: fly_gust(GustCase(NONE, control="none", target_deg=20.0, window_s=20.0,
-                                  lead_in_s=0.0, dt_s=0.002, coordination=on))
-            for on in (True, False)}
-    assert runs[True].metrics.rms_beta_deg < (1 - COORDINATOR_BETA_CUT) * runs[False].metrics.rms_beta_deg
+    runs = {
+        on: fly_gust(
+            GustCase(
+                NONE,
+                control="none",
+                target_deg=20.0,
+                window_s=20.0,
+                lead_in_s=0.0,
+                dt_s=0.002,
+                coordination=on,
+            )
+        )
+        for on in (True, False)
+    }
+    assert (
+        runs[True].metrics.rms_beta_deg
+        < (1 - COORDINATOR_BETA_CUT) * runs[False].metrics.rms_beta_deg
+    )

@@ -28,8 +28,14 @@ HISTORY_HEADER = "time_s,phi_deg,p_deg_s,alpha_deg,target_deg,u,roll_moment_Nm"
 
 
 def cli(*args, cwd, timeout=300, **kwargs):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=timeout, **kwargs)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=timeout,
+        **kwargs,
+    )
 
 
 #: A study's progress line on stderr (plasma_fcs.execution.progress, off a terminal): not an error line.
@@ -56,6 +62,7 @@ def is_whole_history(text):
 
 
 # --- 1. --out never replaces devices, FIFOs or symlinks ------------------------------------
+
 
 def test_out_to_a_device_node_writes_into_it_and_leaves_it_a_device(tmp_path):
     try:
@@ -120,13 +127,15 @@ def test_a_256_character_name_is_one_line(tmp_path):
 
 
 def test_out_and_plot_naming_one_file_is_refused(tmp_path):
-    line = one_line_error(cli("simulate", "--out", "same.png", "--plot", "same.png",
-                              cwd=tmp_path), 2)
+    line = one_line_error(
+        cli("simulate", "--out", "same.png", "--plot", "same.png", cwd=tmp_path), 2
+    )
     assert "--out" in line and "--plot" in line and "same file" in line
     assert list(tmp_path.iterdir()) == []
 
 
 # --- 2. a dying worker stops the study with a clear error; --resume finishes it -------------
+
 
 def _children(pid):
     """PIDs of the child processes of ``pid`` (Linux /proc)."""
@@ -152,9 +161,13 @@ STUDY = ["montecarlo", "--runs", "200", "--seed", "3", "--history-stride", "0", 
 
 
 def test_a_killed_worker_stops_the_study_and_resume_finishes_it_identically(tmp_path):
-    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", *STUDY, "--out", "hang"],
-                               cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "plasma_fcs", *STUDY, "--out", "hang"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     _wait_for_chunks(tmp_path / "hang" / "chunks", 2, process)
     os.kill(_children(process.pid)[0], signal.SIGKILL)  # as the OOM killer would
     out, err = process.communicate(timeout=LOST_WORKER_LIMIT_S)
@@ -167,22 +180,28 @@ def test_a_killed_worker_stops_the_study_and_resume_finishes_it_identically(tmp_
     assert resumed.returncode == 0, resumed.stderr
     fresh = cli(*STUDY, "--out", "fresh", cwd=tmp_path)
     assert fresh.returncode == 0, fresh.stderr
-    assert (tmp_path / "hang" / "runs.csv").read_bytes() == \
-        (tmp_path / "fresh" / "runs.csv").read_bytes()
+    assert (tmp_path / "hang" / "runs.csv").read_bytes() == (
+        tmp_path / "fresh" / "runs.csv"
+    ).read_bytes()
 
 
 def test_killing_the_parent_ends_its_workers_without_tracebacks(tmp_path):
-    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", *STUDY, "--out", "orphan"],
-                               cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
+    process = subprocess.Popen(
+        [sys.executable, "-m", "plasma_fcs", *STUDY, "--out", "orphan"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     _wait_for_chunks(tmp_path / "orphan" / "chunks", 1, process)
     workers = _children(process.pid)
     assert workers
     process.kill()
     out, err = process.communicate(timeout=60)
     deadline = time.monotonic() + 30
-    while time.monotonic() < deadline and any(Path(f"/proc/{w}").exists() and
-                                              "Z" not in _state(w) for w in workers):
+    while time.monotonic() < deadline and any(
+        Path(f"/proc/{w}").exists() and "Z" not in _state(w) for w in workers
+    ):
         time.sleep(0.05)
     assert not any(Path(f"/proc/{w}").exists() and "Z" not in _state(w) for w in workers)
     assert "Traceback" not in err and "BrokenPipeError" not in err
@@ -217,13 +236,20 @@ def crashing_model(tmp_path):
     for part in ("aircraft", "engine"):
         shutil.copytree(jsbsim_root() / part, root / part)
     ic = root / "aircraft" / "plasma_wing" / "rig_wings_level.xml"
-    ic.write_text(ic.read_text().replace('<phi unit="DEG"> 0 </phi>', '<phi unit="DEG"> zero </phi>'))
+    ic.write_text(
+        ic.read_text().replace('<phi unit="DEG"> 0 </phi>', '<phi unit="DEG"> zero </phi>')
+    )
     runner = tmp_path / "runner.py"
     runner.write_text(BAD_MODEL_RUNNER)
     work = tmp_path / "work"
     work.mkdir()
-    return lambda *args: subprocess.run([sys.executable, str(runner), str(root), *args], cwd=work,
-                                        capture_output=True, text=True, timeout=120), work
+    return lambda *args: subprocess.run(
+        [sys.executable, str(runner), str(root), *args],
+        cwd=work,
+        capture_output=True,
+        text=True,
+        timeout=120,
+    ), work
 
 
 def test_a_model_that_crashes_jsbsim_fails_the_study_with_one_line(crashing_model):
@@ -242,6 +268,7 @@ def test_a_model_that_crashes_jsbsim_fails_simulate_with_one_line(crashing_model
 
 # --- 5. the cost of a run and of a study is checked before anything is allocated -----------
 
+
 def _limit_memory():
     """Cap the address space at 3 GiB: a command that tries to allocate tens of GB fails
     instead of swapping the shared machine (before the fix: MemoryError tracebacks, or hours)."""
@@ -250,32 +277,43 @@ def _limit_memory():
     resource.setrlimit(resource.RLIMIT_AS, (3 * 2**30, 3 * 2**30))
 
 
-@pytest.mark.parametrize(("args", "flag"), [
-    (["--dt", "1e-9"], "--dt"),
-    (["--dt", "2e-9"], "--dt"),
-    (["--dt", "1e-7"], "--dt"),
-    (["--dt", "5e-324"], "--dt"),
-    (["--authority-scale", "1e-12"], "--authority-scale"),
-    (["--authority-scale", "1e-14"], "--authority-scale"),
-    (["--authority-scale", "1e-300"], "--authority-scale"),
-])
+@pytest.mark.parametrize(
+    ("args", "flag"),
+    [
+        (["--dt", "1e-9"], "--dt"),
+        (["--dt", "2e-9"], "--dt"),
+        (["--dt", "1e-7"], "--dt"),
+        (["--dt", "5e-324"], "--dt"),
+        (["--authority-scale", "1e-12"], "--authority-scale"),
+        (["--authority-scale", "1e-14"], "--authority-scale"),
+        (["--authority-scale", "1e-300"], "--authority-scale"),
+    ],
+)
 def test_a_run_too_long_to_fly_is_refused_at_once(tmp_path, args, flag):
-    line = one_line_error(cli("simulate", "--out", "h.csv", *args, cwd=tmp_path, timeout=60,
-                              preexec_fn=_limit_memory), 2)
+    line = one_line_error(
+        cli(
+            "simulate", "--out", "h.csv", *args, cwd=tmp_path, timeout=60, preexec_fn=_limit_memory
+        ),
+        2,
+    )
     assert flag in line and "4,000,000 steps" in line
     assert list(tmp_path.iterdir()) == []
 
 
-@pytest.mark.parametrize("args", [
-    ["montecarlo", "--runs", "10000000"],
-    ["sweep", "--runs", "10000000"],
-    ["montecarlo", "--runs", "100", "--dt", "1e-7"],
-    ["montecarlo", "--runs", "300000", "--history-stride", "1"],
-    ["report", "--runs", "10000000"],
-])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["montecarlo", "--runs", "10000000"],
+        ["sweep", "--runs", "10000000"],
+        ["montecarlo", "--runs", "100", "--dt", "1e-7"],
+        ["montecarlo", "--runs", "300000", "--history-stride", "1"],
+        ["report", "--runs", "10000000"],
+    ],
+)
 def test_a_study_too_large_to_fly_is_refused_before_any_file(tmp_path, args):
-    line = one_line_error(cli(*args, "--out", "out", cwd=tmp_path, timeout=60,
-                              preexec_fn=_limit_memory), 2)
+    line = one_line_error(
+        cli(*args, "--out", "out", cwd=tmp_path, timeout=60, preexec_fn=_limit_memory), 2
+    )
     assert "--runs" in line or "--dt" in line
     assert list(tmp_path.iterdir()) == []  # no study.json, no chunks/
 
@@ -287,11 +325,13 @@ def test_dt_longer_than_duration_is_refused(tmp_path):
 
 # --- 3. a disk that fills or a file-size limit: no truncated CSV, exit 1 -------------------
 
+
 def _file_size_limit(n_bytes):
     def limit():
         import resource
 
         resource.setrlimit(resource.RLIMIT_FSIZE, (n_bytes, n_bytes))
+
     return limit
 
 
@@ -303,8 +343,10 @@ def small_tmpfs(tmp_path):
     def mount(size, name="fs"):
         folder = tmp_path / name
         folder.mkdir()
-        done = subprocess.run(["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs",
-                               str(folder)], capture_output=True)
+        done = subprocess.run(
+            ["mount", "-t", "tmpfs", "-o", f"size={size}", "tmpfs", str(folder)],
+            capture_output=True,
+        )
         if done.returncode != 0:
             pytest.skip(f"cannot mount a tmpfs here: {done.stderr.decode().strip()}")
         mounted.append(folder)
@@ -317,8 +359,9 @@ def small_tmpfs(tmp_path):
 
 def test_script_under_a_file_size_limit_fails_and_writes_nothing(tmp_path):
     (tmp_path / "fs").mkdir()
-    run = cli("script", "roll_10deg", "--out", "fs", cwd=tmp_path,
-              preexec_fn=_file_size_limit(100 * 1024))  # `ulimit -f 100`
+    run = cli(
+        "script", "roll_10deg", "--out", "fs", cwd=tmp_path, preexec_fn=_file_size_limit(100 * 1024)
+    )  # `ulimit -f 100`
     line = one_line_error(run, 1)  # before the fix: exit 0 and a CSV cut mid-line
     assert "roll_10deg.csv" in line and "File too large" in line
     assert list((tmp_path / "fs").iterdir()) == []
@@ -339,8 +382,8 @@ def test_script_output_that_is_a_folder_is_one_line(tmp_path):
 
 def test_a_script_that_would_never_end_is_refused(tmp_path):
     from plasma_fcs.errors import InputError
-    from plasma_fcs.vehicles.resources import script_file
     from plasma_fcs.fdm.scripts import run_script
+    from plasma_fcs.vehicles.resources import script_file
 
     text = script_file("roll_10deg").read_text()
     for bad in ('end="1e9" dt="0.001"', 'end="4.0" dt="-0.001"'):
@@ -353,6 +396,7 @@ def test_a_script_that_would_never_end_is_refused(tmp_path):
 
 # --- 4. report never deletes what it did not write -------------------------------------------
 
+
 def test_report_refuses_a_folder_it_did_not_write_and_force_keeps_the_users_studies(tmp_path):
     (tmp_path / "studies").mkdir()
     made = cli("montecarlo", "--runs", "4", "--out", "studies/mine", cwd=tmp_path)
@@ -364,8 +408,9 @@ def test_report_refuses_a_folder_it_did_not_write_and_force_keeps_the_users_stud
     assert "--out" in line and "--resume" in line and "--force" in line
     assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == before
 
-    forced = cli("report", "--runs", "2", "--out", ".", "--force", "--json", cwd=tmp_path,
-                 timeout=1800)
+    forced = cli(
+        "report", "--runs", "2", "--out", ".", "--force", "--json", cwd=tmp_path, timeout=1800
+    )
     assert forced.returncode == 0, forced.stderr
     assert (tmp_path / "studies" / "mine" / "NOTES.txt").read_text() == "x\n"  # before: deleted
     assert (tmp_path / "studies" / "mine" / "runs.csv").is_file()
@@ -373,14 +418,16 @@ def test_report_refuses_a_folder_it_did_not_write_and_force_keeps_the_users_stud
 
     again = cli("report", "--runs", "2", "--out", ".", cwd=tmp_path)
     assert "earlier report" in one_line_error(again, 2)
-    resumed = cli("report", "--runs", "2", "--out", ".", "--resume", "--json", cwd=tmp_path,
-                  timeout=1800)
+    resumed = cli(
+        "report", "--runs", "2", "--out", ".", "--resume", "--json", cwd=tmp_path, timeout=1800
+    )
     assert resumed.returncode == 0, resumed.stderr
     assert json.loads(resumed.stdout) == json.loads(forced.stdout)
     assert (tmp_path / "studies" / "mine" / "NOTES.txt").is_file()
 
 
 # --- 7. write failures: one line naming the file and the OS's reason --------------------------
+
 
 def test_simulate_under_a_file_size_limit_is_one_line_exit_1(tmp_path):
     run = cli("simulate", "--out", "h.csv", cwd=tmp_path, preexec_fn=_file_size_limit(100 * 1024))
@@ -396,12 +443,25 @@ def test_simulate_on_a_full_tmpfs_is_one_line_exit_1(small_tmpfs):
     assert list(fs.iterdir()) == []
 
 
-@pytest.mark.parametrize("args", [["simulate"], ["simulate", "--json"], ["script", "--list"],
-                                  ["montecarlo", "--runs", "4", "--out", "mc"]])
+@pytest.mark.parametrize(
+    "args",
+    [
+        ["simulate"],
+        ["simulate", "--json"],
+        ["script", "--list"],
+        ["montecarlo", "--runs", "4", "--out", "mc"],
+    ],
+)
 def test_stdout_on_dev_full_is_one_line_exit_1(tmp_path, args):
     with open("/dev/full", "w") as full:
-        run = subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=tmp_path,
-                             stdout=full, stderr=subprocess.PIPE, text=True, timeout=300)
+        run = subprocess.run(
+            [sys.executable, "-m", "plasma_fcs", *args],
+            cwd=tmp_path,
+            stdout=full,
+            stderr=subprocess.PIPE,
+            text=True,
+            timeout=300,
+        )
     run.stdout = ""
     line = one_line_error(run, 1)
     assert "standard output" in line and "No space left" in line
@@ -444,10 +504,15 @@ def test_resume_flies_a_corrupt_chunk_again_and_says_so(tmp_path, damage):
     reference = {n: (tmp_path / "mc" / n).read_bytes() for n in ("runs.csv", "histories.parquet")}
     chunk = tmp_path / "mc" / "chunks" / "chunk-000005.npz"
     data = chunk.read_bytes()
-    chunk.write_bytes({"truncated": data[:len(data) // 2], "empty": b"",
-                       "garbage": os.urandom(len(data))}[damage])
+    chunk.write_bytes(
+        {"truncated": data[: len(data) // 2], "empty": b"", "garbage": os.urandom(len(data))}[
+            damage
+        ]
+    )
     resumed = cli(*MC8, "--out", "mc", "--resume", cwd=tmp_path)
-    assert resumed.returncode == 0, resumed.stderr  # before the fix: a BadZipFile/EOFError traceback
+    assert resumed.returncode == 0, (
+        resumed.stderr
+    )  # before the fix: a BadZipFile/EOFError traceback
     assert "chunk-000005.npz is unreadable" in resumed.stderr and "again" in resumed.stderr
     assert "Traceback" not in resumed.stderr
     for name, content in reference.items():
@@ -456,11 +521,27 @@ def test_resume_flies_a_corrupt_chunk_again_and_says_so(tmp_path, damage):
 
 # --- 11. smaller things ----------------------------------------------------------------------
 
+
 @pytest.mark.parametrize("sig", ["SIGHUP", "SIGQUIT", "SIGUSR1", "SIGALRM"])
 def test_stop_signals_leave_no_part_files(tmp_path, sig):
-    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", "simulate", "--out", "x.csv",
-                                "--plot", "p.png", "--duration", "600"], cwd=tmp_path,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "plasma_fcs",
+            "simulate",
+            "--out",
+            "x.csv",
+            "--plot",
+            "p.png",
+            "--duration",
+            "600",
+        ],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     deadline = time.monotonic() + 120
     while not no_part_files(tmp_path) and time.monotonic() < deadline:
         time.sleep(0.01)  # the temporaries are reserved: the run is under way
@@ -475,7 +556,10 @@ def test_stop_signals_leave_no_part_files(tmp_path, sig):
 def test_resume_removes_part_files_of_a_killed_final_write(tmp_path):
     run = cli("montecarlo", "--runs", "4", "--out", "mc", cwd=tmp_path)
     assert run.returncode == 0, run.stderr
-    for stale in (tmp_path / "mc" / ".runs.csv.abcd1234.part", tmp_path / "mc" / ".summary.json.x.part"):
+    for stale in (
+        tmp_path / "mc" / ".runs.csv.abcd1234.part",
+        tmp_path / "mc" / ".summary.json.x.part",
+    ):
         stale.write_text("half")  # what a SIGKILL during the final write leaves
     again = cli("montecarlo", "--runs", "4", "--out", "mc", "--resume", cwd=tmp_path)
     assert again.returncode == 0, again.stderr
@@ -484,8 +568,13 @@ def test_resume_removes_part_files_of_a_killed_final_write(tmp_path):
 
 def test_a_second_resume_on_the_same_folder_is_refused(tmp_path):
     args = ["montecarlo", "--runs", "300", "--seed", "2", "--history-stride", "0", "--workers", "1"]
-    first = subprocess.Popen([sys.executable, "-m", "plasma_fcs", *args, "--out", "mc"],
-                             cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    first = subprocess.Popen(
+        [sys.executable, "-m", "plasma_fcs", *args, "--out", "mc"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     _wait_for_chunks(tmp_path / "mc" / "chunks", 1, first)
     second = cli(*args, "--out", "mc", "--resume", cwd=tmp_path)
     line = one_line_error(second, 2)
@@ -502,6 +591,7 @@ def test_study_out_empty_string_is_refused(tmp_path):
 
 # --- 9. check reads local, bounded histories, only the columns it needs -----------------------
 
+
 @pytest.fixture(scope="module")
 def history_csv(tmp_path_factory):
     folder = tmp_path_factory.mktemp("history")
@@ -510,8 +600,10 @@ def history_csv(tmp_path_factory):
     return folder / "h.csv"
 
 
-@pytest.mark.parametrize("url", ["s3://bucket/h.csv", "gs://bucket/h.csv", "gcs://bucket/h.csv",
-                                 "http://127.0.0.1:9/h.csv"])
+@pytest.mark.parametrize(
+    "url",
+    ["s3://bucket/h.csv", "gs://bucket/h.csv", "gcs://bucket/h.csv", "http://127.0.0.1:9/h.csv"],
+)
 def test_check_refuses_urls(tmp_path, url):
     line = one_line_error(cli("check", "--history", url, cwd=tmp_path), 2)
     assert "--history must be a local file" in line  # before the fix: ImportError tracebacks
@@ -551,8 +643,8 @@ def test_check_refuses_a_header_of_millions_of_columns(tmp_path):
 
 
 def test_read_history_caps_rows_and_reads_only_needed_columns(tmp_path, history_csv, monkeypatch):
-    from plasma_fcs.grading import history_file
     from plasma_fcs.errors import InputError
+    from plasma_fcs.grading import history_file
 
     frame = history_file.read_history(str(history_csv))
     assert list(frame.columns) == ["time_s", "phi_deg", "p_deg_s", "target_deg", "u"]
@@ -562,6 +654,7 @@ def test_read_history_caps_rows_and_reads_only_needed_columns(tmp_path, history_
 
 
 # --- 10. JSON output never crashes on a non-finite number -------------------------------------
+
 
 def test_simulate_target_too_close_to_zero_is_refused(tmp_path):
     line = one_line_error(cli("simulate", "--target", "1e-310", "--json", cwd=tmp_path), 2)
@@ -582,11 +675,15 @@ def test_check_json_on_crafted_data_gives_null_and_a_reason(tmp_path):
 def test_json_out_writes_null_and_the_reason():
     from plasma_fcs.json_out import dumps
 
-    assert json.loads(dumps({"x": float("-inf"), "y": [float("nan"), 1.0]})) == \
-        {"x": None, "y": [None, 1.0], "not_finite": {"x": "-inf"}}
+    assert json.loads(dumps({"x": float("-inf"), "y": [float("nan"), 1.0]})) == {
+        "x": None,
+        "y": [None, 1.0],
+        "not_finite": {"x": "-inf"},
+    }
 
 
 # --- 6. Dask failures are one line, never a hang (loopback only) -------------------------------
+
 
 def _free_port():
     import socket
@@ -617,20 +714,44 @@ def dask_processes():
 
     def scheduler():
         port = _free_port()
-        process = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_scheduler",
-                                    "--host", "127.0.0.1", "--port", str(port),
-                                    "--no-dashboard"], stdout=subprocess.DEVNULL,
-                                   stderr=subprocess.DEVNULL)
+        process = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "distributed.cli.dask_scheduler",
+                "--host",
+                "127.0.0.1",
+                "--port",
+                str(port),
+                "--no-dashboard",
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+        )
         started.append(process)
         _wait_for_port(port)
         return f"tcp://127.0.0.1:{port}", process
 
     def worker(address, env=None):
-        process = subprocess.Popen([sys.executable, "-m", "distributed.cli.dask_worker", address,
-                                    "--nworkers", "1", "--nthreads", "1", "--no-dashboard",
-                                    "--no-nanny", "--host", "127.0.0.1"],
-                                   stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
-                                   env={**os.environ, **(env or {})})
+        process = subprocess.Popen(
+            [
+                sys.executable,
+                "-m",
+                "distributed.cli.dask_worker",
+                address,
+                "--nworkers",
+                "1",
+                "--nthreads",
+                "1",
+                "--no-dashboard",
+                "--no-nanny",
+                "--host",
+                "127.0.0.1",
+            ],
+            stdout=subprocess.DEVNULL,
+            stderr=subprocess.DEVNULL,
+            env={**os.environ, **(env or {})},
+        )
         started.append(process)
         return process
 
@@ -652,12 +773,30 @@ def _workers_of(address, count, limit_s=120):
 SHORT_TIMEOUT = ["--scheduler-timeout", "3"]
 
 
-@pytest.mark.parametrize("address", ["", "bogus", "inproc://x", "http://127.0.0.1:8787",
-                                     "tcp://127.0.0.1:8786/extra", "tcp://127.0.0.1: 8786",
-                                     "tls://127.0.0.1:8786"])
+@pytest.mark.parametrize(
+    "address",
+    [
+        "",
+        "bogus",
+        "inproc://x",
+        "http://127.0.0.1:8787",
+        "tcp://127.0.0.1:8786/extra",
+        "tcp://127.0.0.1: 8786",
+        "tls://127.0.0.1:8786",
+    ],
+)
 def test_a_malformed_scheduler_address_is_one_line(tmp_path, address):
-    run = cli("montecarlo", "--runs", "4", "--out", "mc", "--scheduler", address, cwd=tmp_path,
-              timeout=120)
+    run = cli(
+        "montecarlo",
+        "--runs",
+        "4",
+        "--out",
+        "mc",
+        "--scheduler",
+        address,
+        cwd=tmp_path,
+        timeout=120,
+    )
     line = one_line_error(run, 2)  # before: a Client.__del__ traceback, or '' ran locally
     assert "--scheduler" in line
     assert list(tmp_path.iterdir()) == []
@@ -678,8 +817,18 @@ def test_a_port_that_is_not_a_scheduler_is_one_line_not_a_hang(tmp_path, server)
         port = listener.getsockname()[1]
         stop = listener.close
     try:
-        run = cli("montecarlo", "--runs", "4", "--out", "mc", "--scheduler",
-                  f"tcp://127.0.0.1:{port}", *SHORT_TIMEOUT, cwd=tmp_path, timeout=120)
+        run = cli(
+            "montecarlo",
+            "--runs",
+            "4",
+            "--out",
+            "mc",
+            "--scheduler",
+            f"tcp://127.0.0.1:{port}",
+            *SHORT_TIMEOUT,
+            cwd=tmp_path,
+            timeout=120,
+        )
     finally:
         stop()
     line = one_line_error(run, 2)
@@ -690,8 +839,18 @@ def test_a_port_that_is_not_a_scheduler_is_one_line_not_a_hang(tmp_path, server)
 def test_a_scheduler_without_workers_is_one_line(tmp_path, dask_processes):
     scheduler, _ = dask_processes
     address, _ = scheduler()
-    run = cli("montecarlo", "--runs", "4", "--out", "mc", "--scheduler", address,
-              *SHORT_TIMEOUT, cwd=tmp_path, timeout=120)
+    run = cli(
+        "montecarlo",
+        "--runs",
+        "4",
+        "--out",
+        "mc",
+        "--scheduler",
+        address,
+        *SHORT_TIMEOUT,
+        cwd=tmp_path,
+        timeout=120,
+    )
     line = one_line_error(run, 1)
     assert "has no workers after 3 s" in line and "--scheduler-timeout" in line
     assert list(tmp_path.iterdir()) == []
@@ -706,8 +865,18 @@ def test_a_worker_that_cannot_import_the_package_is_one_line(tmp_path, dask_proc
     worker(address, env={"PYTHONPATH": str(shadow.parent)})
     _workers_of(address, 1)
     (tmp_path / "work").mkdir()
-    run = cli("montecarlo", "--runs", "4", "--out", "mc", "--scheduler", address,
-              *SHORT_TIMEOUT, cwd=tmp_path / "work", timeout=120)
+    run = cli(
+        "montecarlo",
+        "--runs",
+        "4",
+        "--out",
+        "mc",
+        "--scheduler",
+        address,
+        *SHORT_TIMEOUT,
+        cwd=tmp_path / "work",
+        timeout=120,
+    )
     line = one_line_error(run, 1)  # before: a hang
     assert "cannot import plasma_fcs" in line
     assert list((tmp_path / "work").iterdir()) == []
@@ -719,9 +888,23 @@ def test_a_scheduler_dying_mid_study_is_one_line_and_resume_finishes_it(tmp_path
     worker(address)
     _workers_of(address, 1)
     study = ["montecarlo", "--runs", "300", "--seed", "8", "--history-stride", "0"]
-    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", *study, "--out", "mc",
-                                "--scheduler", address, *SHORT_TIMEOUT], cwd=tmp_path,
-                               stdout=subprocess.PIPE, stderr=subprocess.PIPE, text=True)
+    process = subprocess.Popen(
+        [
+            sys.executable,
+            "-m",
+            "plasma_fcs",
+            *study,
+            "--out",
+            "mc",
+            "--scheduler",
+            address,
+            *SHORT_TIMEOUT,
+        ],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     _wait_for_chunks(tmp_path / "mc" / "chunks", 2, process)
     scheduler_process.kill()
     out, err = process.communicate(timeout=120)
@@ -730,7 +913,10 @@ def test_a_scheduler_dying_mid_study_is_one_line_and_resume_finishes_it(tmp_path
     resumed = cli(*study, "--out", "mc", "--resume", "--workers", "2", cwd=tmp_path)
     assert resumed.returncode == 0, resumed.stderr
     fresh = cli(*study, "--out", "fresh", "--workers", "2", cwd=tmp_path)
-    assert (tmp_path / "mc" / "runs.csv").read_bytes() == (tmp_path / "fresh" / "runs.csv").read_bytes()
+    assert fresh.returncode == 0, fresh.stderr
+    assert (tmp_path / "mc" / "runs.csv").read_bytes() == (
+        tmp_path / "fresh" / "runs.csv"
+    ).read_bytes()
 
 
 def test_a_runs_csv_folder_is_reported_before_any_run_flies(tmp_path):
@@ -740,18 +926,34 @@ def test_a_runs_csv_folder_is_reported_before_any_run_flies(tmp_path):
     assert [p.name for p in (tmp_path / "mc").iterdir()] == ["runs.csv"]  # nothing flown
 
 
-@pytest.mark.parametrize(("args", "needles", "absent"), [
-    (["montecarlo", "--spread", "1.5"], ["--spread must"], None),
-    (["montecarlo", "--dt", "0.2"], ["--dt"], "dt_s"),
-    (["montecarlo", "--alpha", "45"], ["--alpha"], "alpha_deg"),
-    (["sweep", "--alphas", "0:10:2"], ["--alphas"], "alpha_deg"),
-    (["disturbance", "--freq", "200", "--dt", "0.001"], ["--freq", "--dt"], "dt_s"),
-    (["simulate", "--authority-sine", "0.2:300"], ["--authority-sine", "--dt"], "dt_s"),
-    (["check", "--history", "h.csv", "--speed-range", "H"], ["--speed-range"], None),
-    (["check", "--history", "h.csv", "--class", "III", "--category", "C", "--speed-range", "L"],
-     ["--speed-range"], None),
-    (["report", "--speed-range", "H"], ["--speed-range"], None),
-])
+@pytest.mark.parametrize(
+    ("args", "needles", "absent"),
+    [
+        (["montecarlo", "--spread", "1.5"], ["--spread must"], None),
+        (["montecarlo", "--dt", "0.2"], ["--dt"], "dt_s"),
+        (["montecarlo", "--alpha", "45"], ["--alpha"], "alpha_deg"),
+        (["sweep", "--alphas", "0:10:2"], ["--alphas"], "alpha_deg"),
+        (["disturbance", "--freq", "200", "--dt", "0.001"], ["--freq", "--dt"], "dt_s"),
+        (["simulate", "--authority-sine", "0.2:300"], ["--authority-sine", "--dt"], "dt_s"),
+        (["check", "--history", "h.csv", "--speed-range", "H"], ["--speed-range"], None),
+        (
+            [
+                "check",
+                "--history",
+                "h.csv",
+                "--class",
+                "III",
+                "--category",
+                "C",
+                "--speed-range",
+                "L",
+            ],
+            ["--speed-range"],
+            None,
+        ),
+        (["report", "--speed-range", "H"], ["--speed-range"], None),
+    ],
+)
 def test_errors_name_the_flag_not_the_field(tmp_path, args, needles, absent):
     (tmp_path / "h.csv").write_text("time_s,phi_deg,p_deg_s,u\n0,0,0,1\n1,1,1,1\n2,2,2,1\n")
     extra = ["--out", "out"] if args[0] not in ("simulate", "check") else []

@@ -11,17 +11,20 @@ from plasma_fcs.laws.bang_bang import paper_law, paper_switching_function
 A = 0.5
 
 
-@pytest.mark.parametrize(("phi", "p", "target", "expected", "why"), [
-    (0.0, 0.0, 1.0, 1.0, "s < 0: below the on-off line"),
-    (0.2, 0.3, 1.0, 1.0, "s < 0 while rolling towards the target"),
-    (2.0, 0.0, 1.0, -1.0, "s > 0: beyond the target"),
-    (0.5, 0.9, 1.0, -1.0, "s > 0: too fast, brake"),
-    (-2.0, 0.0, -1.0, 1.0, "s < 0: beyond a negative target"),
-    (0.0, -0.5, -1.0, -1.0, "s > 0: rolling towards a negative target, keep accelerating"),
-    (0.75, 0.5, 1.0, -1.0, "s = 0 with p > 0: on the decelerating arc"),
-    (1.25, -0.5, 1.0, 1.0, "s = 0 with p < 0: on the other arc"),
-    (1.0, 0.0, 1.0, 0.0, "s = 0 with p = 0: at the target at rest, both banks off"),
-])
+@pytest.mark.parametrize(
+    ("phi", "p", "target", "expected", "why"),
+    [
+        (0.0, 0.0, 1.0, 1.0, "s < 0: below the on-off line"),
+        (0.2, 0.3, 1.0, 1.0, "s < 0 while rolling towards the target"),
+        (2.0, 0.0, 1.0, -1.0, "s > 0: beyond the target"),
+        (0.5, 0.9, 1.0, -1.0, "s > 0: too fast, brake"),
+        (-2.0, 0.0, -1.0, 1.0, "s < 0: beyond a negative target"),
+        (0.0, -0.5, -1.0, -1.0, "s > 0: rolling towards a negative target, keep accelerating"),
+        (0.75, 0.5, 1.0, -1.0, "s = 0 with p > 0: on the decelerating arc"),
+        (1.25, -0.5, 1.0, 1.0, "s = 0 with p < 0: on the other arc"),
+        (1.0, 0.0, 1.0, 0.0, "s = 0 with p = 0: at the target at rest, both banks off"),
+    ],
+)
 def test_every_sign_case(phi, p, target, expected, why):
     assert paper_law(A)(phi, p, target) == expected, why
 

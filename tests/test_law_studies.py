@@ -13,20 +13,26 @@ import pytest
 
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.studies.law_scenarios import SCENARIOS, ScenarioComparisonStudy
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.studies.definitions import MonteCarloStudy
+from plasma_fcs.studies.law_scenarios import SCENARIOS, ScenarioComparisonStudy
 from plasma_fcs.studies.results import run_study
 
 
 def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=600)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
 
 
 def test_noisy_monte_carlo_is_the_same_serial_or_parallel(tmp_path):
-    study = MonteCarloStudy(runs=4, seed=3, law="compensated", history_stride=0,
-                            sensors=Sensors(0.05, 0.2))
+    study = MonteCarloStudy(
+        runs=4, seed=3, law="compensated", history_stride=0, sensors=Sensors(0.05, 0.2)
+    )
     serial = run_study(study, tmp_path / "serial", Execution(workers=1, progress=False)).metrics
     parallel = run_study(study, tmp_path / "parallel", Execution(workers=2, progress=False)).metrics
     pd.testing.assert_frame_equal(serial, parallel)
@@ -36,12 +42,27 @@ def test_noisy_monte_carlo_is_the_same_serial_or_parallel(tmp_path):
     assert set(serial["law"]) == {"compensated"}
 
 
-@pytest.mark.parametrize("command", [["montecarlo", "--runs", "2"], ["disturbance", "--freq", "1"],
-                                     ["series", "--commands", "0:10,2:-5"],
-                                     ["sweep", "--runs", "1", "--targets", "10", "--alphas", "12"]])
+@pytest.mark.parametrize(
+    "command",
+    [
+        ["montecarlo", "--runs", "2"],
+        ["disturbance", "--freq", "1"],
+        ["series", "--commands", "0:10,2:-5"],
+        ["sweep", "--runs", "1", "--targets", "10", "--alphas", "12"],
+    ],
+)
 def test_study_commands_take_the_law_and_sensor_flags(tmp_path, command):
-    run = cli(*command, "--law", "adaptive", "--sensor-noise", "0.05:0.2", "--out", "out",
-              "--json", cwd=tmp_path)
+    run = cli(
+        *command,
+        "--law",
+        "adaptive",
+        "--sensor-noise",
+        "0.05:0.2",
+        "--out",
+        "out",
+        "--json",
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr
     runs = pd.read_csv(tmp_path / "out" / "runs.csv")
     assert set(runs["law"]) == {"adaptive"}
@@ -49,9 +70,14 @@ def test_study_commands_take_the_law_and_sensor_flags(tmp_path, command):
     assert parameters["sensors"]["noise_p_deg_s"] == 0.2
 
 
-@pytest.mark.parametrize(("flags", "needle"), [(["--law", "bogus"], "--law"),
-                                               (["--sensor-noise", "1"], "--sensor-noise"),
-                                               (["--sensor-bits", "2"], "--sensor-bits")])
+@pytest.mark.parametrize(
+    ("flags", "needle"),
+    [
+        (["--law", "bogus"], "--law"),
+        (["--sensor-noise", "1"], "--sensor-noise"),
+        (["--sensor-bits", "2"], "--sensor-bits"),
+    ],
+)
 def test_study_commands_reject_bad_law_and_sensor_flags(tmp_path, flags, needle):
     run = cli("montecarlo", "--runs", "2", *flags, "--out", "out", cwd=tmp_path)
     assert run.returncode == 2 and needle in run.stderr
@@ -59,15 +85,32 @@ def test_study_commands_reject_bad_law_and_sensor_flags(tmp_path, flags, needle)
 
 
 def test_compare_scenarios_tabulates_every_law_on_every_case(tmp_path):
-    run = cli("compare", "--scenarios", "--runs", "3", "--workers", "2", "--out", "out", "--json",
-              cwd=tmp_path)
+    run = cli(
+        "compare",
+        "--scenarios",
+        "--runs",
+        "3",
+        "--workers",
+        "2",
+        "--out",
+        "out",
+        "--json",
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr
     table = pd.read_csv(tmp_path / "out" / "scenarios.csv")
     assert (tmp_path / "out" / "scenarios.png").stat().st_size > 0
     assert len(table) == len(LAW_NAMES) * len(SCENARIOS)
-    assert list(table.columns) == ["scenario", "law", "runs", "overshoot_pct",
-                                   "arrival_over_minimum", "switch_rate_after_arrival_hz",
-                                   "error_after_arrival_deg", "plasma_energy_J"]
+    assert list(table.columns) == [
+        "scenario",
+        "law",
+        "runs",
+        "overshoot_pct",
+        "arrival_over_minimum",
+        "switch_rate_after_arrival_hz",
+        "error_after_arrival_deg",
+        "plasma_energy_J",
+    ]
     rows = table.set_index(["scenario", "law"])
     assert rows.loc[("MC +-20 %", "paper"), "runs"] == 3
     # what the new laws buy, on the table itself

@@ -8,15 +8,26 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.grading.metrics import PLASMA_POWER_W, first_crossing_time, minimum_time_trajectory_rad, step_metrics
+from plasma_fcs.grading.metrics import (
+    PLASMA_POWER_W,
+    first_crossing_time,
+    minimum_time_trajectory_rad,
+    step_metrics,
+)
 
 DT = 0.01
 
 
 def history(phi_deg, u, target_deg=10.0):
     n = len(phi_deg)
-    return pd.DataFrame({"time_s": np.arange(n) * DT, "phi_deg": phi_deg,
-                         "target_deg": np.full(n, target_deg), "u": u})
+    return pd.DataFrame(
+        {
+            "time_s": np.arange(n) * DT,
+            "phi_deg": phi_deg,
+            "target_deg": np.full(n, target_deg),
+            "u": u,
+        }
+    )
 
 
 def test_ramp_then_hold():
@@ -59,8 +70,17 @@ def test_minimum_time_trajectory_is_the_double_integrator():
     t_star = 2 * math.sqrt(change / a)
     t = np.array([0.0, t_star / 4, t_star / 2, 3 * t_star / 4, t_star, 2 * t_star])
     phi = minimum_time_trajectory_rad(t, change, a)
-    np.testing.assert_allclose(phi, [0, a * (t_star / 4) ** 2 / 2, change / 2,
-                                     change - a * (t_star / 4) ** 2 / 2, change, change])
+    np.testing.assert_allclose(
+        phi,
+        [
+            0,
+            a * (t_star / 4) ** 2 / 2,
+            change / 2,
+            change - a * (t_star / 4) ** 2 / 2,
+            change,
+            change,
+        ],
+    )
     np.testing.assert_allclose(minimum_time_trajectory_rad(t, -change, a), -phi)
 
 
@@ -80,4 +100,5 @@ def test_damped_minimum_time_tends_to_the_double_integrator_without_rounding_los
 
     for tau in (1e3, 1e6, 1e9):  # ln(2 - exp(-x)) lost t1 - t2 to rounding here (2.83 at 1e9)
         assert minimum_time_damped_s(0.1, 0.1, tau) == pytest.approx(
-            minimum_time_s(0.1, 0.1), rel=1e-5)
+            minimum_time_s(0.1, 0.1), rel=1e-5
+        )

@@ -7,16 +7,24 @@ import math
 
 import numpy as np
 import pytest
+from conftest import (
+    AREA_M2,
+    IXX_KG_M2,
+    QBAR_PA,
+    SPAN_M,
+    SPEED_M_S,
+    hand_authority_rad_s2,
+    xml_table,
+    xml_value,
+)
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from conftest import (AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, SPEED_M_S, hand_authority_rad_s2,
-                      xml_table, xml_value)
-from plasma_fcs.grading import flying_qualities as fq
-from plasma_fcs.runs.case import Case
-from plasma_fcs.laws.bang_bang import damped_law, damped_switching_function, hold_law, paper_law
-from plasma_fcs.grading.metrics import after_arrival, minimum_time_damped_s, step_metrics
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.grading import flying_qualities as fq
+from plasma_fcs.grading.metrics import after_arrival, minimum_time_damped_s, step_metrics
+from plasma_fcs.laws.bang_bang import damped_law, damped_switching_function, hold_law, paper_law
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import simulate, simulate_hold
 
 #: The issue's tolerance on damping and time constant against strip theory.
@@ -35,14 +43,17 @@ def table_slope_per_rad(alpha_deg: float, name: str = "aero/coefficient/Cz-off")
 
 def strip_theory_damping_Nm_s(alpha_deg: float) -> float:
     """L_p = C_l_p qbar S b (b / 2U), with strip theory's C_l_p = -a / 6."""
-    return -table_slope_per_rad(alpha_deg) / 6 * QBAR_PA * AREA_M2 * SPAN_M * SPAN_M / (2 * SPEED_M_S)
+    return (
+        -table_slope_per_rad(alpha_deg) / 6 * QBAR_PA * AREA_M2 * SPAN_M * SPAN_M / (2 * SPEED_M_S)
+    )
 
 
 @pytest.mark.parametrize("alpha_deg", [4.0, 8.0, 12.0])
 def test_small_p_roll_damping_is_strip_theory(alpha_deg):
     rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical")
-    assert rig.roll_damping_Nm_s() == pytest.approx(strip_theory_damping_Nm_s(alpha_deg),
-                                                    rel=PHYSICS_REL)
+    assert rig.roll_damping_Nm_s() == pytest.approx(
+        strip_theory_damping_Nm_s(alpha_deg), rel=PHYSICS_REL
+    )
     assert Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001).roll_damping_Nm_s() == 0.0
 
 
@@ -64,8 +75,9 @@ def plasma_bank_damping_Nm_s(alpha_deg: float) -> float:
 def test_roll_time_constant_fit_and_linearisation_match_ix_over_lp(alpha_deg):
     plasma_off = IXX_KG_M2 / -strip_theory_damping_Nm_s(alpha_deg)
     # under the held command the bank's own increment adds damping: the step response's tau
-    plasma_on = IXX_KG_M2 / -(strip_theory_damping_Nm_s(alpha_deg)
-                              + plasma_bank_damping_Nm_s(alpha_deg))
+    plasma_on = IXX_KG_M2 / -(
+        strip_theory_damping_Nm_s(alpha_deg) + plasma_bank_damping_Nm_s(alpha_deg)
+    )
     case = Case(alpha_deg=alpha_deg, dynamics="physical", plasma_lag_s=0.0)
     tau, fit = fq.tau_r(simulate_hold(case, 1.0, 3.0), "I", "A")
     assert tau.value == pytest.approx(plasma_on, rel=PHYSICS_REL)
@@ -73,20 +85,25 @@ def test_roll_time_constant_fit_and_linearisation_match_ix_over_lp(alpha_deg):
     assert fit.r_squared > 0.999 and tau.level == 1  # well under Table VII's 1.0 s
     rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical")
     assert rig.linearised_roll_time_constant_s() == pytest.approx(plasma_off, rel=PHYSICS_REL)
-    assert Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0,
-               dt_s=0.001).linearised_roll_time_constant_s() == math.inf
+    assert (
+        Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001).linearised_roll_time_constant_s()
+        == math.inf
+    )
 
 
 def test_near_stall_the_damping_changes_and_past_it_the_roll_mode_diverges():
-    taus = {a: Rig(alpha_deg=a, airspeed_m_s=15.0, dt_s=0.001,
-                   dynamics="physical").roll_time_constant_s() for a in (12.0, 16.0, 20.0)}
+    taus = {
+        a: Rig(
+            alpha_deg=a, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical"
+        ).roll_time_constant_s()
+        for a in (12.0, 16.0, 20.0)
+    }
     assert taus[16.0] > 1.5 * taus[12.0]  # the lift slope falls off towards stall
     assert taus[20.0] < 0  # negative lift slope past stall: the wing autorotates
 
 
 def test_body_axis_roll_trades_alpha_into_beta():
-    rig = Rig(alpha_deg=6.0, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical",
-              roll_axis="body")
+    rig = Rig(alpha_deg=6.0, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical", roll_axis="body")
     trace = rig.hold(1.0, 1)
     assert rig.effective_alpha_deg() == pytest.approx(6.0, abs=1e-9)
     steps = 0
@@ -110,12 +127,19 @@ def test_plasma_lag_is_first_order():
 
 # --- the laws, without JSBSim --------------------------------------------------------------
 
+
 def test_damped_switching_curve_is_the_final_arcs():
     """Integrate backwards from the target at rest along both final arcs: sigma stays zero."""
     a, tau = 0.31, 0.2
     for u in (-1.0, 1.0):  # u = -1 brakes a positive rate into the target, u = +1 a negative one
-        solution = solve_ivp(lambda t, x: [x[1], -x[1] / tau + a * u], (0.0, -0.6), [0.0, 0.0],
-                             rtol=1e-11, atol=1e-13, dense_output=True)
+        solution = solve_ivp(
+            lambda t, x, u=u: [x[1], -x[1] / tau + a * u],
+            (0.0, -0.6),
+            [0.0, 0.0],
+            rtol=1e-11,
+            atol=1e-13,
+            dense_output=True,
+        )
         for t in np.linspace(-0.05, -0.6, 12):
             e, p = solution.sol(t)
             assert abs(damped_switching_function(e, p, a, tau)) < 1e-9
@@ -131,7 +155,8 @@ def test_damped_law_cases_and_limit():
     # tau -> infinity: the paper's switching function
     for e, p in [(-0.1, 0.2), (0.05, -0.1), (-0.02, 0.03)]:
         assert damped_switching_function(e, p, a, 1e7) == pytest.approx(
-            e + p * abs(p) / (2 * a), abs=1e-6)
+            e + p * abs(p) / (2 * a), abs=1e-6
+        )
     assert damped_law(a, math.inf)(0.1, 0.2, 0.0) == paper_law(a)(0.1, 0.2, 0.0)
 
 
@@ -148,38 +173,55 @@ def scipy_minimum_time_s(change: float, a: float, tau: float) -> float:
     def stop_rate(t1):
         def accelerate(t, x):
             return [x[1], -x[1] / tau + a]
+
         first = solve_ivp(accelerate, (0, t1), [0, 0], rtol=1e-11, atol=1e-13)
-        p1 = first.y[1, -1]
 
         def rate_zero(t, x):
             return x[1]
+
         rate_zero.terminal, rate_zero.direction = True, -1
-        second = solve_ivp(lambda t, x: [x[1], -x[1] / tau - a], (0, 100), first.y[:, -1],
-                           events=rate_zero, rtol=1e-11, atol=1e-13)
+        second = solve_ivp(
+            lambda t, x: [x[1], -x[1] / tau - a],
+            (0, 100),
+            first.y[:, -1],
+            events=rate_zero,
+            rtol=1e-11,
+            atol=1e-13,
+        )
         return second.y_events[0][0][0] - change, t1 + second.t_events[0][0]
 
     t1 = brentq(lambda t: stop_rate(t)[0], 1e-6, 100.0, xtol=1e-12)
     return stop_rate(t1)[1]
 
 
-@pytest.mark.parametrize(("change", "a", "tau"), [(0.1745, 0.31, 0.1975), (1.57, 0.15, 0.194),
-                                                  (0.05, 2.0, 0.4)])
+@pytest.mark.parametrize(
+    ("change", "a", "tau"), [(0.1745, 0.31, 0.1975), (1.57, 0.15, 0.194), (0.05, 2.0, 0.4)]
+)
 def test_damped_minimum_time_closed_form_against_scipy(change, a, tau):
     assert minimum_time_damped_s(change, a, tau) == pytest.approx(
-        scipy_minimum_time_s(change, a, tau), rel=1e-8)
+        scipy_minimum_time_s(change, a, tau), rel=1e-8
+    )
 
 
 # --- the laws on the physical dynamics ------------------------------------------------------
 
-@pytest.mark.parametrize(("alpha_deg", "target_deg"), [(4.0, 10.0), (12.0, 10.0), (12.0, 60.0),
-                                                       (8.0, -30.0)])
+
+@pytest.mark.parametrize(
+    ("alpha_deg", "target_deg"), [(4.0, 10.0), (12.0, 10.0), (12.0, 60.0), (8.0, -30.0)]
+)
 def test_damped_law_arrives_within_2_percent_of_the_true_minimum(alpha_deg, target_deg):
-    case = Case(alpha_deg=alpha_deg, target_deg=target_deg, dynamics="physical",
-                plasma_lag_s=0.0, law="damped")
+    case = Case(
+        alpha_deg=alpha_deg,
+        target_deg=target_deg,
+        dynamics="physical",
+        plasma_lag_s=0.0,
+        law="damped",
+    )
     result = simulate(case)
     rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical")
-    t_min = scipy_minimum_time_s(math.radians(abs(target_deg)), hand_authority_rad_s2(alpha_deg),
-                                 rig.roll_time_constant_s())
+    t_min = scipy_minimum_time_s(
+        math.radians(abs(target_deg)), hand_authority_rad_s2(alpha_deg), rig.roll_time_constant_s()
+    )
     assert 0.98 <= result.metrics.arrival_time_s / t_min <= 1.02
     assert result.metrics.overshoot_pct < 1.0
 
@@ -189,11 +231,20 @@ def test_hold_band_stops_the_chatter(target_deg):
     case = Case(target_deg=target_deg, dynamics="physical", plasma_lag_s=0.0, law="hold")
     history = simulate(case).history
     metrics = step_metrics(history)
-    rate, error = after_arrival(history["time_s"].to_numpy(), history["phi_deg"].to_numpy(),
-                                target_deg, history["u"].to_numpy(), metrics.arrival_time_s)
+    rate, error = after_arrival(
+        history["time_s"].to_numpy(),
+        history["phi_deg"].to_numpy(),
+        target_deg,
+        history["u"].to_numpy(),
+        metrics.arrival_time_s,
+    )
     assert rate <= 2.0 and error <= 0.1
     paper = simulate(Case(target_deg=target_deg, dynamics="physical", plasma_lag_s=0.0)).history
-    paper_rate, _ = after_arrival(paper["time_s"].to_numpy(), paper["phi_deg"].to_numpy(),
-                                  target_deg, paper["u"].to_numpy(),
-                                  step_metrics(paper).arrival_time_s)
+    paper_rate, _ = after_arrival(
+        paper["time_s"].to_numpy(),
+        paper["phi_deg"].to_numpy(),
+        target_deg,
+        paper["u"].to_numpy(),
+        step_metrics(paper).arrival_time_s,
+    )
     assert paper_rate > 20.0  # the paper's law chatters at the target

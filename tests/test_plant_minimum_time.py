@@ -7,10 +7,10 @@ import math
 
 import numpy as np
 import pytest
+from conftest import IXX_KG_M2, QBAR_PA, SPEED_M_S, hand_minimum_time_s, xml_table, xml_value
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from conftest import IXX_KG_M2, QBAR_PA, SPEED_M_S, hand_minimum_time_s, xml_table, xml_value
 from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
 
 #: The issue's bound: JSBSim's numerical minimum against scipy's integration of the same model.
@@ -47,21 +47,26 @@ class StripModel:
         alpha = self.alpha_deg + np.degrees(p * self.y / SPEED_M_S)
         lift = np.interp(alpha, self.breaks, self.off)
         bank = self.left_bank if u > 0 else self.right_bank
-        lift = lift + np.where(bank, self.calibration * np.interp(alpha, self.breaks,
-                                                                  self.increment), 0.0)
+        lift = lift + np.where(
+            bank, self.calibration * np.interp(alpha, self.breaks, self.increment), 0.0
+        )
         return -QBAR_PA * CHORD_M * STRIP_WIDTH_M * float(np.sum(self.y * lift))
 
     def stop(self, t1: float) -> tuple[float, float]:
         """(phi, t) where the rate is back at zero after switching from +1 to -1 at t1."""
+
         def rhs(u):
             return lambda t, x: [x[1], self.moment_Nm(x[1], u) / IXX_KG_M2]
+
         first = solve_ivp(rhs(1.0), (0.0, t1), [0.0, 0.0], rtol=1e-10, atol=1e-12)
 
         def rate_zero(t, x):
             return x[1]
+
         rate_zero.terminal, rate_zero.direction = True, -1
-        second = solve_ivp(rhs(-1.0), (t1, t1 + 10.0), first.y[:, -1], events=rate_zero,
-                           rtol=1e-10, atol=1e-12)
+        second = solve_ivp(
+            rhs(-1.0), (t1, t1 + 10.0), first.y[:, -1], events=rate_zero, rtol=1e-10, atol=1e-12
+        )
         return float(second.y_events[0][0][0]), float(second.t_events[0][0])
 
     def minimum_time_s(self, change_rad: float, t1_high: float) -> float:
@@ -90,8 +95,7 @@ def test_the_law_comparison_measures_arrival_against_the_plants_own_minimum(tmp_
     from plasma_fcs.studies.definitions import LawComparisonStudy
     from plasma_fcs.studies.results import run_study
 
-    study = LawComparisonStudy(targets_deg=(30.0,), alphas_deg=(), laws=("damped",),
-                               lags_s=(0.0,))
+    study = LawComparisonStudy(targets_deg=(30.0,), alphas_deg=(), laws=("damped",), lags_s=(0.0,))
     table = run_study(study, tmp_path / "laws", Execution(workers=1, progress=False)).law_table()
     (row,) = table.to_dict("records")
     plant = plant_minimum_time(math.radians(30.0), alpha_deg=12.0)
@@ -99,5 +103,6 @@ def test_the_law_comparison_measures_arrival_against_the_plants_own_minimum(tmp_
     assert row["minimum_time_linear_s"] == pytest.approx(plant.linear_time_s, rel=1e-12)
     assert row["arrival_over_minimum"] == row["arrival_time_s"] / plant.time_s
     # the plant needs longer than the linear model says: 1.8 % for 30 deg at 12 deg (the issue)
-    assert row["minimum_time_s"] / row["minimum_time_linear_s"] - 1 == pytest.approx(0.018,
-                                                                                     abs=0.002)
+    assert row["minimum_time_s"] / row["minimum_time_linear_s"] - 1 == pytest.approx(
+        0.018, abs=0.002
+    )

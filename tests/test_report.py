@@ -20,8 +20,13 @@ VOID = {"meta", "img", "br", "hr", "link", "input", "wbr"}
 @pytest.fixture(scope="module")
 def report(tmp_path_factory):
     folder = tmp_path_factory.mktemp("report")
-    run = subprocess.run([sys.executable, "-m", "plasma_fcs", "report", "--json"], cwd=folder,
-                         capture_output=True, text=True, timeout=1800)
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "report", "--json"],
+        cwd=folder,
+        capture_output=True,
+        text=True,
+        timeout=1800,
+    )
     assert run.returncode == 0, run.stderr
     return folder / "report", json.loads(run.stdout)
 
@@ -59,9 +64,19 @@ class _Page(HTMLParser):
 
 def test_report_writes_html_markdown_figures_and_tables(report):
     folder, summary = report
-    for name in ("index.html", "report.md", "claims.csv", "milspec.csv", "metrics.csv",
-                 "sweep.csv", "disturbance.csv", "tracking.csv", "envelope.csv", "sizing.csv",
-                 "scenarios.csv"):
+    for name in (
+        "index.html",
+        "report.md",
+        "claims.csv",
+        "milspec.csv",
+        "metrics.csv",
+        "sweep.csv",
+        "disturbance.csv",
+        "tracking.csv",
+        "envelope.csv",
+        "sizing.csv",
+        "scenarios.csv",
+    ):
         assert (folder / name).stat().st_size > 0, name
     page = _Page()
     page.feed((folder / "index.html").read_text())
@@ -74,9 +89,19 @@ def test_report_writes_html_markdown_figures_and_tables(report):
         assert (folder / src).read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
         assert f"]({src})" in markdown  # the same content in both
     text = " ".join(page.text)
-    for needle in ("R1", "R5", "tau_R", "paper_t63", "roll_performance", "Assumptions",
-                   "calibration factor", "ΔC_l,plasma", "Faster than T*",
-                   "Laws that reach the sampled limit", "Free flight in turbulence"):
+    for needle in (
+        "R1",
+        "R5",
+        "tau_R",
+        "paper_t63",
+        "roll_performance",
+        "Assumptions",
+        "calibration factor",
+        "ΔC_l,plasma",
+        "Faster than T*",
+        "Laws that reach the sampled limit",
+        "Free flight in turbulence",
+    ):
         assert needle in text and needle in markdown
 
 
@@ -109,14 +134,20 @@ def test_report_numbers(report):
     assert claims["R5"]["holds"] == "yes"
     table = summary["milspec"]
     assert len(table) == 24  # four criteria, Categories A, B, C, two dynamics
-    tau = {row["dynamics"]: row for row in table if row["criterion"] == "tau_R"
-           and row["category"] == "A"}
+    tau = {
+        row["dynamics"]: row
+        for row in table
+        if row["criterion"] == "tau_R" and row["category"] == "A"
+    }
     assert tau["paper"]["level"] == "beyond 3" and tau["paper"]["value"] is None
     assert "unbounded" in tau["paper"]["reason"]
     # the honest model has a roll mode (Level 1) but rolls far too slowly (beyond Level 3)
     assert tau["physical"]["level"] == "1" and 0.15 < tau["physical"]["value"] < 0.3
-    performance = {row["dynamics"]: row for row in table if row["criterion"] == "roll_performance"
-                   and row["category"] == "A"}
+    performance = {
+        row["dynamics"]: row
+        for row in table
+        if row["criterion"] == "roll_performance" and row["category"] == "A"
+    }
     assert performance["paper"]["level"] == "3" and performance["physical"]["level"] == "beyond 3"
 
 
@@ -127,12 +158,26 @@ def test_report_renders_in_headless_chromium(report):
     folder, _ = report
     shot = folder / "shot.png"
     with tempfile.TemporaryDirectory() as profile:
-        subprocess.run([chromium, "--headless", "--no-sandbox", "--disable-gpu", "--disable-quic",
-                        "--no-first-run", "--disable-background-networking",
-                        "--disable-component-update", "--disable-sync",
-                        f"--user-data-dir={profile}", "--window-size=1280,4000",
-                        f"--screenshot={shot}", (folder / "index.html").as_uri()],
-                       capture_output=True, timeout=120, check=True)
+        subprocess.run(
+            [
+                chromium,
+                "--headless",
+                "--no-sandbox",
+                "--disable-gpu",
+                "--disable-quic",
+                "--no-first-run",
+                "--disable-background-networking",
+                "--disable-component-update",
+                "--disable-sync",
+                f"--user-data-dir={profile}",
+                "--window-size=1280,4000",
+                f"--screenshot={shot}",
+                (folder / "index.html").as_uri(),
+            ],
+            capture_output=True,
+            timeout=120,
+            check=True,
+        )
     pixels = mpimg.imread(shot)[..., :3]
     assert pixels.std() > 0.05  # text, tables and figures, not a blank page
     dark = (pixels.mean(axis=2) < 0.5).mean()
@@ -140,10 +185,19 @@ def test_report_renders_in_headless_chromium(report):
 
 
 def test_report_rejects_bad_options(tmp_path):
-    for args, needle in ((["--class", "V"], "--class"), (["--category", "Z"], "--category"),
-                         (["--runs", "0"], "--runs"), (["--class", "IV"], "--speed-range")):
-        run = subprocess.run([sys.executable, "-m", "plasma_fcs", "report", "--out", "r", *args],
-                             cwd=tmp_path, capture_output=True, text=True, timeout=120)
+    for args, needle in (
+        (["--class", "V"], "--class"),
+        (["--category", "Z"], "--category"),
+        (["--runs", "0"], "--runs"),
+        (["--class", "IV"], "--speed-range"),
+    ):
+        run = subprocess.run(
+            [sys.executable, "-m", "plasma_fcs", "report", "--out", "r", *args],
+            cwd=tmp_path,
+            capture_output=True,
+            text=True,
+            timeout=120,
+        )
         assert run.returncode == 2 and needle in run.stderr
         assert len(run.stderr.strip().splitlines()) == 1
         assert list(tmp_path.iterdir()) == []

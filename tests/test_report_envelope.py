@@ -5,16 +5,17 @@ from __future__ import annotations
 
 import pytest
 
-from plasma_fcs.report import envelope as report_envelope
 from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.report import envelope as report_envelope
 from plasma_fcs.studies.sizing import SizingProblem, size_point
 
 
 @pytest.fixture(scope="module")
 def part(tmp_path_factory):
     folder = tmp_path_factory.mktemp("work")
-    return report_envelope.build(folder / "envelope", "I", "A", None,
-                                 Execution(workers=2, progress=False))
+    return report_envelope.build(
+        folder / "envelope", "I", "A", None, Execution(workers=2, progress=False)
+    )
 
 
 def test_sizing_table_rows_are_the_single_point_answers(part):
@@ -28,8 +29,11 @@ def test_sizing_table_rows_are_the_single_point_answers(part):
 
 def test_section_numbers_come_from_the_runs(part):
     table = part.tables["sizing"]
-    k1 = table[(table["criterion"] == "roll_performance") & (table["level"] == 1)
-               & (table["dynamics"] == "physical")]["multiplier"].iloc[0]
+    k1 = table[
+        (table["criterion"] == "roll_performance")
+        & (table["level"] == 1)
+        & (table["dynamics"] == "physical")
+    ]["multiplier"].iloc[0]
     text = " ".join(b[1] for b in part.section.blocks if b[0] == "p")
     assert f"x{k1:.3g} for Level 1" in text
     envelope = part.tables["envelope"]

@@ -23,14 +23,17 @@ def test_section_quotes_its_own_flown_numbers_and_they_hold_the_closed_forms():
     for value in (cmu.loc[10.0, "steady_rate_deg_s"], constant.loc[30.0, "steady_rate_deg_s"]):
         assert f"{value:.2f}" in text
     assert cmu.loc[30.0, "moment_Nm"] == pytest.approx(cmu.loc[10.0, "moment_Nm"], rel=MOMENT_REL)
-    assert constant.loc[30.0, "moment_Nm"] == pytest.approx(9 * constant.loc[10.0, "moment_Nm"],
-                                                            rel=MOMENT_REL)
-    assert 30 * cmu.loc[30.0, "tau_R_s"] == pytest.approx(10 * cmu.loc[10.0, "tau_R_s"],
-                                                          rel=TAU_REL)
+    assert constant.loc[30.0, "moment_Nm"] == pytest.approx(
+        9 * constant.loc[10.0, "moment_Nm"], rel=MOMENT_REL
+    )
+    assert 30 * cmu.loc[30.0, "tau_R_s"] == pytest.approx(
+        10 * cmu.loc[10.0, "tau_R_s"], rel=TAU_REL
+    )
     # the faster wing rolls more slowly under C_mu scaling, faster with a constant coefficient
     assert cmu.loc[30.0, "t_30deg_s"] > cmu.loc[10.0, "t_30deg_s"]
     assert constant.loc[30.0, "t_30deg_s"] < constant.loc[10.0, "t_30deg_s"]
     ar3, ar10 = wings.set_index("wing").loc["ar3"], wings.set_index("wing").loc["ar10"]
     assert ar10["moment_Nm"] == pytest.approx(ar3["moment_Nm"], rel=1e-4)  # both calibrated to R1
     assert ar3["tau_R_s"] / ar10["tau_R_s"] == pytest.approx(
-        ar10["lift_slope_per_rad"] / ar3["lift_slope_per_rad"], rel=TAU_REL)
+        ar10["lift_slope_per_rad"] / ar3["lift_slope_per_rad"], rel=TAU_REL
+    )

@@ -6,13 +6,13 @@ import math
 
 import numpy as np
 import pytest
-
 from conftest import clp_at, hand_authority_rad_s2, hand_minimum_time_s
-from plasma_fcs.grading.metrics import minimum_time_trajectory_rad, step_metrics
-from plasma_fcs.runs.case import Case
+
 from plasma_fcs.fdm.history import history_frame
-from plasma_fcs.laws.bang_bang import paper_law
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.grading.metrics import minimum_time_trajectory_rad, step_metrics
+from plasma_fcs.laws.bang_bang import paper_law
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import simulate
 
 #: The issue's bound on the open-loop double integrator over 2 s.
@@ -58,7 +58,8 @@ def test_roll_moment_is_the_tables_moment():
     rig = Rig(alpha_deg=20.0, airspeed_m_s=15.0, dt_s=0.001)
     trace = rig.hold(1.0, 10)
     assert trace.roll_moment_Nm[0] == pytest.approx(
-        clp_at(20.0) * 0.5 * 1.225 * 15.0**2 * 0.9 * 3.0, rel=DENSITY_REL)
+        clp_at(20.0) * 0.5 * 1.225 * 15.0**2 * 0.9 * 3.0, rel=DENSITY_REL
+    )
 
 
 # (alpha, target, dt): the Python loop acts one step late, which lengthens the first arc by
@@ -99,8 +100,15 @@ def test_r1_nominal_case():
     assert result.minimum_time_s == pytest.approx(1.5, abs=0.05)
     assert result.metrics.arrival_time_s == pytest.approx(1.5, abs=0.1)
     assert result.metrics.overshoot_pct <= 2.0
-    assert list(result.history.columns) == ["time_s", "phi_deg", "p_deg_s", "alpha_deg",
-                                            "target_deg", "u", "roll_moment_Nm"]
+    assert list(result.history.columns) == [
+        "time_s",
+        "phi_deg",
+        "p_deg_s",
+        "alpha_deg",
+        "target_deg",
+        "u",
+        "roll_moment_Nm",
+    ]
 
 
 def test_a_reused_rig_repeats_a_fresh_one_exactly():
@@ -119,6 +127,7 @@ def test_a_reused_rig_restarts_its_clock_lag_and_disturbance(dynamics):
     """Time-dependent parts (sinusoidal authority, plasma lag) restart at t = 0 on reuse."""
     from plasma_fcs.runs.authority import Authority
     from plasma_fcs.runs.simulate import fly_case, rig_for
+
     case = Case(dynamics=dynamics, plasma_lag_s=0.04, authority=Authority(1.0, 0.2, 3.3))
     reused = rig_for(case)
     first = fly_case(reused, case)

@@ -20,8 +20,11 @@ etree = pytest.importorskip("lxml.etree")
 REPO = Path(__file__).resolve().parents[1]
 SCHEMAS = REPO.parent / "shared" / "reference" / "jsbsim-schema"
 #: Schema of each root element.
-SCHEMA_OF_ROOT = {"fdm_config": "JSBSim.xsd", "system": "JSBSimSystem.xsd",
-                  "runscript": "JSBSimScript.xsd"}
+SCHEMA_OF_ROOT = {
+    "fdm_config": "JSBSim.xsd",
+    "system": "JSBSimSystem.xsd",
+    "runscript": "JSBSimScript.xsd",
+}
 
 
 def jsbsim_files() -> list[Path]:
@@ -42,8 +45,11 @@ def schema_errors(path: Path) -> list[str] | None:
         return None
     schema = etree.XMLSchema(etree.parse(str(SCHEMAS / name)))
     schema.validate(document)
-    return [f"{path.relative_to(REPO)}:{e.line}: {e.message}" for e in schema.error_log
-            if not is_allowed(e)]
+    return [
+        f"{path.relative_to(REPO)}:{e.line}: {e.message}"
+        for e in schema.error_log
+        if not is_allowed(e)
+    ]
 
 
 @pytest.mark.skipif(not SCHEMAS.is_dir(), reason="JSBSim's schemas are not beside this checkout")
@@ -69,5 +75,8 @@ def test_every_kind_of_file_is_checked_and_the_check_can_fail(tmp_path):
     document.write(str(moved))
     schema = etree.XMLSchema(etree.parse(str(SCHEMAS / "JSBSim.xsd")))
     assert not schema.validate(etree.parse(str(moved)))
-    assert any("'function': This element is not expected" in e.message
-               for e in schema.error_log if not is_allowed(e))
+    assert any(
+        "'function': This element is not expected" in e.message
+        for e in schema.error_log
+        if not is_allowed(e)
+    )

@@ -13,21 +13,20 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.runs.case import Case
-from plasma_fcs.laws.bang_bang import paper_law
-from plasma_fcs.grading.metrics import step_metrics
-from plasma_fcs.vehicles.resources import jsbsim_root, script_file, script_names
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.fdm.scripts import run_script
+from plasma_fcs.grading.metrics import step_metrics
+from plasma_fcs.laws.bang_bang import paper_law
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S, CommandSeries, tracking
 from plasma_fcs.runs.simulate import simulate, simulate_series
+from plasma_fcs.vehicles.resources import jsbsim_root, script_file, script_names
 
 REPO = Path(__file__).resolve().parents[1]
 SCRIPTS = ["roll_10deg", "roll_10deg_compensated", "roll_series", "roll_sine_1hz", "roll_sine_30hz"]
 #: The free-flight script (tests/test_free_flight.py flies it).
 FREE_FLIGHT_SCRIPTS = ["uav_bank_30deg", "uav_gusts_light"]  # tests/test_gusts.py flies the second
-COLUMNS = ["Time", "time_s", "phi_deg", "p_deg_s", "alpha_deg", "target_deg", "u",
-           "roll_moment_Nm"]
+COLUMNS = ["Time", "time_s", "phi_deg", "p_deg_s", "alpha_deg", "target_deg", "u", "roll_moment_Nm"]
 #: The XML law against the Python law, as README and bang_bang_law.xml state it: the same
 #: switches, and phi equal to 1e-12 rad (measured: a few 1e-16, the CSV's deg -> rad conversion
 #: and one-ulp differences of the moment; before the C_mu scaling and the scripts' exact
@@ -48,8 +47,9 @@ def script_end_s(name: str) -> float:
 def script_series(name: str) -> CommandSeries:
     """The command schedule written in a script: the initial target, then its events."""
     run = ET.parse(script_file(name)).getroot().find("run")
-    initial = next(float(p.get("value")) for p in run.findall("property")
-                   if p.text.strip() == "law/target-deg")
+    initial = next(
+        float(p.get("value")) for p in run.findall("property") if p.text.strip() == "law/target-deg"
+    )
     times, targets = [0.0], [initial]
     for event in run.findall("event"):
         condition = event.find("condition").text.split()
@@ -69,10 +69,18 @@ def test_stock_runner_flies_each_script_to_its_end(tmp_path, name, root):
     root_dir = REPO if root == "checkout" else jsbsim_root()
     if root == "checkout" and not (REPO / "scripts" / f"{name}.xml").is_file():
         pytest.skip("not running from a checkout")
-    run = subprocess.run([stock_jsbsim(), f"--root={root_dir}",
-                          f"--script={root_dir / 'scripts' / f'{name}.xml'}",
-                          "--simulation-rate=1000", f"--outputpath={tmp_path}"],
-                         capture_output=True, text=True, timeout=300)
+    run = subprocess.run(
+        [
+            stock_jsbsim(),
+            f"--root={root_dir}",
+            f"--script={root_dir / 'scripts' / f'{name}.xml'}",
+            "--simulation-rate=1000",
+            f"--outputpath={tmp_path}",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+    )
     assert run.returncode == 0, run.stderr
     assert "error" not in (run.stdout + run.stderr).lower()
     history = pd.read_csv(tmp_path / f"{name}.csv")
@@ -95,8 +103,10 @@ def _python_trace(name: str, amplitude: float = 0.0, freq_hz: float = 0.0):
     return rig.fly(paper_law(rig.nominal_authority_rad_s2), np.full(n + 1, math.radians(10.0)))
 
 
-@pytest.mark.parametrize(("name", "amplitude", "freq_hz"), [
-    ("roll_10deg", 0.0, 0.0), ("roll_sine_1hz", 0.2, 1.0), ("roll_sine_30hz", 0.2, 30.0)])
+@pytest.mark.parametrize(
+    ("name", "amplitude", "freq_hz"),
+    [("roll_10deg", 0.0, 0.0), ("roll_sine_1hz", 0.2, 1.0), ("roll_sine_30hz", 0.2, 30.0)],
+)
 def test_xml_law_equals_python_law(tmp_path, name, amplitude, freq_hz):
     (csv,) = run_script(script_file(name), tmp_path)
     xml = pd.read_csv(csv)
@@ -105,7 +115,7 @@ def test_xml_law_equals_python_law(tmp_path, name, amplitude, freq_hz):
     difference = np.abs(np.radians(xml["phi_deg"].to_numpy()[:rows]) - python.phi_rad[:rows])
     assert difference.max() < EQUIVALENCE_10DEG_RAD
     # the script records the actuator state, one row after the Python law's command
-    np.testing.assert_array_equal(xml["u"].to_numpy()[1:rows], python.u[:rows - 1])
+    np.testing.assert_array_equal(xml["u"].to_numpy()[1:rows], python.u[: rows - 1])
 
 
 def test_series_xml_law_equals_python_law_and_tracks_within_half_a_second(tmp_path):
@@ -115,12 +125,15 @@ def test_series_xml_law_equals_python_law_and_tracks_within_half_a_second(tmp_pa
     xml = pd.read_csv(csv)
     python = simulate_series(series, Case(duration_s=script_end_s("roll_series")))
     rows = min(len(xml), len(python.history))
-    difference = np.abs(np.radians(xml["phi_deg"].to_numpy()[:rows])
-                        - np.radians(python.history["phi_deg"].to_numpy()[:rows]))
+    difference = np.abs(
+        np.radians(xml["phi_deg"].to_numpy()[:rows])
+        - np.radians(python.history["phi_deg"].to_numpy()[:rows])
+    )
     assert difference.max() < EQUIVALENCE_SERIES_RAD
     # the same switches, at the same steps (the script records the state one row later)
-    np.testing.assert_array_equal(xml["u"].to_numpy()[1:rows],
-                                  python.history["u"].to_numpy()[:rows - 1])
+    np.testing.assert_array_equal(
+        xml["u"].to_numpy()[1:rows], python.history["u"].to_numpy()[: rows - 1]
+    )
 
     table = tracking(xml, series, python.authority_rad_s2)
     directions = np.sign(np.diff((0.0,) + series.targets_deg))
@@ -133,20 +146,35 @@ def test_series_xml_law_equals_python_law_and_tracks_within_half_a_second(tmp_pa
 
 
 def test_script_command_from_the_installed_package(tmp_path):
-    run = subprocess.run([sys.executable, "-m", "plasma_fcs", "script", "roll_10deg", "--out",
-                          str(tmp_path)], capture_output=True, text=True, timeout=300,
-                         cwd=tmp_path)
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "script", "roll_10deg", "--out", str(tmp_path)],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
     assert run.returncode == 0 and run.stderr == ""
     assert run.stdout.strip() == str(tmp_path / "roll_10deg.csv")
     assert sorted(p.name for p in tmp_path.iterdir()) == ["roll_10deg.csv"]
 
 
-@pytest.mark.parametrize(("args", "needle"), [
-    (["no_such_script"], "roll_10deg"), (["roll_10deg", "--out", "missing"], "--out"), ([], "NAME"),
-    (["roll_10deg", "--out", "/proc"], "--out")])
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["no_such_script"], "roll_10deg"),
+        (["roll_10deg", "--out", "missing"], "--out"),
+        ([], "NAME"),
+        (["roll_10deg", "--out", "/proc"], "--out"),
+    ],
+)
 def test_script_command_rejects_bad_input(tmp_path, args, needle):
-    run = subprocess.run([sys.executable, "-m", "plasma_fcs", "script", *args],
-                         capture_output=True, text=True, timeout=300, cwd=tmp_path)
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "script", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=tmp_path,
+    )
     assert run.returncode == 2 and needle in run.stderr
     assert len(run.stderr.strip().splitlines()) == 1
     assert list(tmp_path.iterdir()) == []

@@ -11,13 +11,12 @@ import sys
 
 import numpy as np
 import pytest
+from conftest import IXX_KG_M2, QBAR_PA, SPEED_M_S, hand_authority_rad_s2, xml_table, xml_value
 from scipy.integrate import solve_ivp
 from scipy.optimize import brentq
 
-from conftest import IXX_KG_M2, QBAR_PA, SPEED_M_S, hand_authority_rad_s2, xml_table, xml_value
-from plasma_fcs.studies import sizing
-from plasma_fcs.studies import sizing_map
 from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.studies import sizing, sizing_map
 from plasma_fcs.studies.sizing import SizingProblem, size_point
 from plasma_fcs.studies.sizing_map import size
 
@@ -32,8 +31,9 @@ BANK_RAD = math.radians(60.0)  # Class I Category A, Table IXa
 CHORD_M, STRIP_M = 0.3, 0.125
 
 
-@pytest.mark.parametrize(("alpha_deg", "level", "limit_s"), [(12.0, 1, 1.3), (12.0, 2, 1.7),
-                                                             (8.0, 1, 1.3)])
+@pytest.mark.parametrize(
+    ("alpha_deg", "level", "limit_s"), [(12.0, 1, 1.3), (12.0, 2, 1.7), (8.0, 1, 1.3)]
+)
 def test_paper_dynamics_sizing_is_the_double_integrators_closed_form(alpha_deg, level, limit_s):
     """phi = k a t^2 / 2 under a held command: time to the bank ~ 1/sqrt(k), so the multiplier
     that makes it T_L is k = 2 dphi / (a T_L^2), a from the XML's C_lp table by hand."""
@@ -76,21 +76,29 @@ def strip_theory_bank_at(t_end: float, k: float, alpha_deg: float, speed: float)
         phi, p, x = state
         local = alpha_deg + np.degrees(p * y / speed)
         cz = np.interp(local, alpha_tab, off) + np.where(
-            bank, calibration * k * max(x, 0.0) * (np.interp(local, alpha_tab, on)
-                                                   - np.interp(local, alpha_tab, off)), 0.0)
+            bank,
+            calibration
+            * k
+            * max(x, 0.0)
+            * (np.interp(local, alpha_tab, on) - np.interp(local, alpha_tab, off)),
+            0.0,
+        )
         moment = -qbar * CHORD_M * STRIP_M * float(np.sum(y * cz))
         return [p, moment / IXX_KG_M2, (1.0 - x) / lag]
 
-    solution = solve_ivp(rhs, (0.0, t_end), [0.0, 0.0, 0.0], rtol=1e-9, atol=1e-11,
-                         max_step=1e-3)
+    solution = solve_ivp(rhs, (0.0, t_end), [0.0, 0.0, 0.0], rtol=1e-9, atol=1e-11, max_step=1e-3)
     return float(solution.y[0, -1])
 
 
 @pytest.mark.parametrize(("alpha_deg", "level", "limit_s"), [(12.0, 3, 2.6), (8.0, 3, 2.6)])
 def test_physical_roll_performance_sizing_matches_a_scipy_integration(alpha_deg, level, limit_s):
     result = size_point(SizingProblem(level=level, alpha_deg=alpha_deg))
-    reference = brentq(lambda k: strip_theory_bank_at(limit_s, k, alpha_deg, 15.0) - BANK_RAD,
-                       1.0, 100.0, rtol=1e-6)
+    reference = brentq(
+        lambda k: strip_theory_bank_at(limit_s, k, alpha_deg, 15.0) - BANK_RAD,
+        1.0,
+        100.0,
+        rtol=1e-6,
+    )
     assert result.status == "sized"
     assert result.multiplier == pytest.approx(reference, rel=SCIPY_REL)
 
@@ -114,10 +122,12 @@ def test_physical_meaning_of_the_multiplier():
     _, on = xml_table("aero/coefficient/Cz-on")
     table_increment = float(np.interp(12.0, alpha, on - off))  # 0.025, the paper's 0.705 -> 0.73
     assert result.delta_cz_today == pytest.approx(calibration * table_increment, rel=TABLE_REL)
-    assert result.delta_cz_table_required == pytest.approx(result.multiplier * table_increment,
-                                                           rel=TABLE_REL)
-    assert result.cmu_today == pytest.approx(sizing.ASSUMED_BODY_FORCE_N_PER_M
-                                             / (QBAR_PA * CHORD_M), rel=1e-3)
+    assert result.delta_cz_table_required == pytest.approx(
+        result.multiplier * table_increment, rel=TABLE_REL
+    )
+    assert result.cmu_today == pytest.approx(
+        sizing.ASSUMED_BODY_FORCE_N_PER_M / (QBAR_PA * CHORD_M), rel=1e-3
+    )
     assert result.cmu_required == pytest.approx(result.multiplier * result.cmu_today)
 
 
@@ -128,22 +138,38 @@ def test_autorotation_is_not_sized():
 
 @pytest.mark.study
 def test_sizing_grid_serial_equals_parallel_and_draws_its_map(tmp_path):
-    serial = size(3, airspeed_m_s=(10.0, 20.0), alpha_deg=(2.0, 12.0), out_dir=tmp_path / "s",
-                  execution=Execution(workers=1, progress=False))
-    parallel = size(3, airspeed_m_s=(10.0, 20.0), alpha_deg=(2.0, 12.0), out_dir=tmp_path / "p",
-                    execution=Execution(workers=2, progress=False))
+    serial = size(
+        3,
+        airspeed_m_s=(10.0, 20.0),
+        alpha_deg=(2.0, 12.0),
+        out_dir=tmp_path / "s",
+        execution=Execution(workers=1, progress=False),
+    )
+    parallel = size(
+        3,
+        airspeed_m_s=(10.0, 20.0),
+        alpha_deg=(2.0, 12.0),
+        out_dir=tmp_path / "p",
+        execution=Execution(workers=2, progress=False),
+    )
     assert serial.table.equals(parallel.table)
     assert set(serial.table["status"]) <= set(sizing.STATUSES)
     single = size_point(SizingProblem(level=3, airspeed_m_s=20.0, alpha_deg=12.0))
-    row = serial.table[(serial.table["airspeed_m_s"] == 20.0)
-                       & (serial.table["alpha_deg"] == 12.0)].iloc[0]
+    row = serial.table[
+        (serial.table["airspeed_m_s"] == 20.0) & (serial.table["alpha_deg"] == 12.0)
+    ].iloc[0]
     assert row["multiplier"] == single.multiplier
     serial.figure().savefig(tmp_path / "map.png")
 
 
 def cli(*args, cwd):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=600)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=600,
+    )
 
 
 def test_size_command_single_point_json(tmp_path):
@@ -151,17 +177,21 @@ def test_size_command_single_point_json(tmp_path):
     assert run.returncode == 0, run.stderr
     answer = json.loads(run.stdout)
     assert answer["status"] == "sized" and answer["multiplier"] == pytest.approx(
-        2 * BANK_RAD / (hand_authority_rad_s2(12.0) * 1.3**2), rel=CLOSED_FORM_REL)
+        2 * BANK_RAD / (hand_authority_rad_s2(12.0) * 1.3**2), rel=CLOSED_FORM_REL
+    )
 
 
-@pytest.mark.parametrize(("args", "needle"), [
-    (["--level", "4"], "--level must be 1, 2 or 3"),
-    (["--criterion", "speed"], "--criterion must be one of"),
-    (["--criterion", "paper_t63", "--level", "1"], "only a Level 3 bound"),
-    (["--airspeed", "50"], "--airspeed must be in [5, 40]"),
-    (["--alphas", "2:4:1"], "--out is required"),
-    (["--achievable-delta-cz", "-1"], "--achievable-delta-cz must be a number > 0"),
-])
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["--level", "4"], "--level must be 1, 2 or 3"),
+        (["--criterion", "speed"], "--criterion must be one of"),
+        (["--criterion", "paper_t63", "--level", "1"], "only a Level 3 bound"),
+        (["--airspeed", "50"], "--airspeed must be in [5, 40]"),
+        (["--alphas", "2:4:1"], "--out is required"),
+        (["--achievable-delta-cz", "-1"], "--achievable-delta-cz must be a number > 0"),
+    ],
+)
 def test_bad_size_input_is_one_line_exit_2(tmp_path, args, needle):
     run = cli("size", *args, cwd=tmp_path)
     assert run.returncode == 2

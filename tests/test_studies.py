@@ -8,11 +8,17 @@ import numpy as np
 import pandas as pd
 import pytest
 
-from plasma_fcs.runs.authority import AuthorityModel
-from plasma_fcs.execution.campaign import Execution, chunk_size_for
 from plasma_fcs.errors import InputError
+from plasma_fcs.execution.campaign import Execution, chunk_size_for
+from plasma_fcs.runs.authority import AuthorityModel
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S, CommandSeries
-from plasma_fcs.studies.definitions import DisturbanceStudy, MonteCarloStudy, SeriesStudy, SweepStudy, parse_range
+from plasma_fcs.studies.definitions import (
+    DisturbanceStudy,
+    MonteCarloStudy,
+    SeriesStudy,
+    SweepStudy,
+    parse_range,
+)
 from plasma_fcs.studies.results import run_study, write_outputs
 
 SERIAL = Execution(workers=1, progress=False)
@@ -37,10 +43,12 @@ def test_same_seed_same_numbers_for_one_and_two_workers(tmp_path):
     parallel = run_study(study, tmp_path / "parallel", PARALLEL)
     pd.testing.assert_frame_equal(serial.metrics, parallel.metrics)
     pd.testing.assert_frame_equal(serial.histories, parallel.histories)
-    other_seed = run_study(MonteCarloStudy(runs=24, seed=4, history_stride=25),
-                           tmp_path / "other", PARALLEL)
-    assert not np.array_equal(other_seed.metrics["authority_scale"],
-                              serial.metrics["authority_scale"])
+    other_seed = run_study(
+        MonteCarloStudy(runs=24, seed=4, history_stride=25), tmp_path / "other", PARALLEL
+    )
+    assert not np.array_equal(
+        other_seed.metrics["authority_scale"], serial.metrics["authority_scale"]
+    )
 
 
 def test_r2_spread_makes_overshoot_and_arrival_vary(tmp_path):
@@ -58,8 +66,9 @@ def test_r2_spread_makes_overshoot_and_arrival_vary(tmp_path):
     assert weak.min() > strong.max()
 
 
-def ideal_max_dphi_pct(a: float, target: float, amplitude: float, freq_hz: float, dt: float,
-                       duration: float) -> float:
+def ideal_max_dphi_pct(
+    a: float, target: float, amplitude: float, freq_hz: float, dt: float, duration: float
+) -> float:
     """Max |phi_perturbed - phi_nominal| in % of the target for an ideal double integrator
     phi'' = a u (1 + A sin(2 pi f t)), integrated exactly over each step, flown by the paper's
     law sampled every dt with a one-sample delay (as the Python loop on JSBSim acts)."""
@@ -77,8 +86,11 @@ def ideal_max_dphi_pct(a: float, target: float, amplitude: float, freq_hz: float
             applied = u
             if amp:
                 dv = a * acting * (dt - amp / w * (math.cos(w * (t + dt)) - math.cos(w * t)))
-                dx = p * dt + a * acting * (dt * dt / 2 + amp / w * dt * math.cos(w * t)
-                                            - amp / w**2 * (math.sin(w * (t + dt)) - math.sin(w * t)))
+                dx = p * dt + a * acting * (
+                    dt * dt / 2
+                    + amp / w * dt * math.cos(w * t)
+                    - amp / w**2 * (math.sin(w * (t + dt)) - math.sin(w * t))
+                )
             else:
                 dv, dx = a * acting * dt, p * dt + 0.5 * a * acting * dt * dt
             phi, p = phi + dx, p + dv
@@ -153,36 +165,59 @@ def test_outputs_are_written_whole(tmp_path):
     result = run_study(MonteCarloStudy(runs=5, history_stride=20), tmp_path, SERIAL)
     summary = write_outputs(result, tmp_path, "csv")
     names = sorted(p.name for p in tmp_path.iterdir())
-    assert names == ["chunks", "histories.csv", "mc1.png", "runs.csv", "study.json",
-                     "summary.csv", "summary.json"]
+    assert names == [
+        "chunks",
+        "histories.csv",
+        "mc1.png",
+        "runs.csv",
+        "study.json",
+        "summary.csv",
+        "summary.json",
+    ]
     histories = pd.read_csv(tmp_path / "histories.csv")
     assert set(histories["index"]) == set(range(6))
-    assert set(summary["summary"]) == {"t63_s", "arrival_time_s", "overshoot_pct", "switches",
-                                       "plasma_energy_J"}
-    assert set(summary["summary"]["t63_s"]) == {"count", "mean", "std", "min", "max", "p5",
-                                                "p50", "p95"}
+    assert set(summary["summary"]) == {
+        "t63_s",
+        "arrival_time_s",
+        "overshoot_pct",
+        "switches",
+        "plasma_energy_J",
+    }
+    assert set(summary["summary"]["t63_s"]) == {
+        "count",
+        "mean",
+        "std",
+        "min",
+        "max",
+        "p5",
+        "p50",
+        "p95",
+    }
     write_outputs(result, tmp_path, "parquet")
     parquet = pd.read_parquet(tmp_path / "histories.parquet")
     pd.testing.assert_frame_equal(parquet, histories, check_dtype=False)
 
 
-@pytest.mark.parametrize(("make", "needle"), [
-    (lambda: MonteCarloStudy(runs=0), "--runs"),
-    (lambda: MonteCarloStudy(runs=-5), "--runs"),
-    (lambda: MonteCarloStudy(spread=1.0), "spread"),
-    (lambda: MonteCarloStudy(spread=-0.1), "spread"),
-    (lambda: MonteCarloStudy(seed=-1), "--seed"),
-    (lambda: DisturbanceStudy(freqs_hz=(0.0,)), "--freq"),
-    (lambda: DisturbanceStudy(amplitude=1.5), "--amplitude"),
-    (lambda: parse_range("10:5:1", "--targets"), "--targets"),
-    (lambda: parse_range("1:x:1", "--alphas"), "--alphas"),
-    (lambda: parse_range("1:10:0", "--alphas"), "STEP > 0"),
-    (lambda: SweepStudy(targets_deg=(100.0,)), "target_deg"),
-    (lambda: CommandSeries.parse("1:10,3:20"), "start at time 0"),
-    (lambda: CommandSeries.parse("0:10,3"), "TIME:TARGET"),
-    (lambda: CommandSeries.parse("0:10,3:10"), "change the target"),
-    (lambda: CommandSeries.parse("0:10,5:20,4:30"), "increasing"),
-])
+@pytest.mark.parametrize(
+    ("make", "needle"),
+    [
+        (lambda: MonteCarloStudy(runs=0), "--runs"),
+        (lambda: MonteCarloStudy(runs=-5), "--runs"),
+        (lambda: MonteCarloStudy(spread=1.0), "spread"),
+        (lambda: MonteCarloStudy(spread=-0.1), "spread"),
+        (lambda: MonteCarloStudy(seed=-1), "--seed"),
+        (lambda: DisturbanceStudy(freqs_hz=(0.0,)), "--freq"),
+        (lambda: DisturbanceStudy(amplitude=1.5), "--amplitude"),
+        (lambda: parse_range("10:5:1", "--targets"), "--targets"),
+        (lambda: parse_range("1:x:1", "--alphas"), "--alphas"),
+        (lambda: parse_range("1:10:0", "--alphas"), "STEP > 0"),
+        (lambda: SweepStudy(targets_deg=(100.0,)), "target_deg"),
+        (lambda: CommandSeries.parse("1:10,3:20"), "start at time 0"),
+        (lambda: CommandSeries.parse("0:10,3"), "TIME:TARGET"),
+        (lambda: CommandSeries.parse("0:10,3:10"), "change the target"),
+        (lambda: CommandSeries.parse("0:10,5:20,4:30"), "increasing"),
+    ],
+)
 def test_bad_study_inputs(make, needle):
     with pytest.raises(InputError, match=needle):
         make()

@@ -17,16 +17,28 @@ from plasma_fcs.studies.results import run_study
 
 
 def cli(*args, cwd, **kwargs):
-    return subprocess.run([sys.executable, "-m", "plasma_fcs", *args], cwd=cwd,
-                          capture_output=True, text=True, timeout=600, **kwargs)
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        cwd=cwd,
+        capture_output=True,
+        text=True,
+        timeout=600,
+        **kwargs,
+    )
 
 
-@pytest.mark.parametrize(("command", "files"), [
-    (["montecarlo", "--runs", "8"], {"mc1.png", "summary.csv", "histories.parquet"}),
-    (["sweep", "--runs", "3", "--targets", "10:20:10", "--alphas", "8:12:4"], {"mc2.png", "sweep.csv"}),
-    (["disturbance", "--freq", "1", "30"], {"disturbance.png", "disturbance.csv"}),
-    (["series", "--commands", "0:10,3:-20"], {"tvphi.png", "tracking.csv"}),
-])
+@pytest.mark.parametrize(
+    ("command", "files"),
+    [
+        (["montecarlo", "--runs", "8"], {"mc1.png", "summary.csv", "histories.parquet"}),
+        (
+            ["sweep", "--runs", "3", "--targets", "10:20:10", "--alphas", "8:12:4"],
+            {"mc2.png", "sweep.csv"},
+        ),
+        (["disturbance", "--freq", "1", "30"], {"disturbance.png", "disturbance.csv"}),
+        (["series", "--commands", "0:10,3:-20"], {"tvphi.png", "tracking.csv"}),
+    ],
+)
 def test_each_study_command_writes_its_figure_and_json(tmp_path, command, files):
     run = cli(*command, "--out", "out", "--json", cwd=tmp_path)
     assert run.returncode == 0, run.stderr
@@ -39,8 +51,18 @@ def test_each_study_command_writes_its_figure_and_json(tmp_path, command, files)
 
 
 def test_progress_off_a_terminal_is_labelled_lines_every_10_percent(tmp_path):
-    run = cli("montecarlo", "--runs", "99", "--history-stride", "0", "--workers", "1", "--out",
-              "mc", cwd=tmp_path)
+    run = cli(
+        "montecarlo",
+        "--runs",
+        "99",
+        "--history-stride",
+        "0",
+        "--workers",
+        "1",
+        "--out",
+        "mc",
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr
     lines = run.stderr.strip().splitlines()
     assert lines[0] == "montecarlo 100 runs (99 + 1 nominal): 0/100"
@@ -60,11 +82,14 @@ def _wait_for_chunks(folder, count, process, limit_s=120):
 
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
 def test_interrupt_keeps_finished_runs_and_resume_completes_them(tmp_path, sig):
-    args = ["montecarlo", "--runs", "300", "--seed", "5", "--history-stride", "0",
-            "--workers", "2"]
-    process = subprocess.Popen([sys.executable, "-m", "plasma_fcs", *args, "--out", "cut"],
-                               cwd=tmp_path, stdout=subprocess.PIPE, stderr=subprocess.PIPE,
-                               text=True)
+    args = ["montecarlo", "--runs", "300", "--seed", "5", "--history-stride", "0", "--workers", "2"]
+    process = subprocess.Popen(
+        [sys.executable, "-m", "plasma_fcs", *args, "--out", "cut"],
+        cwd=tmp_path,
+        stdout=subprocess.PIPE,
+        stderr=subprocess.PIPE,
+        text=True,
+    )
     _wait_for_chunks(tmp_path / "cut" / "chunks", 3, process)
     process.send_signal(sig)
     out, err = process.communicate(timeout=120)
@@ -75,32 +100,37 @@ def test_interrupt_keeps_finished_runs_and_resume_completes_them(tmp_path, sig):
         *progress, last = err.strip().splitlines()
         assert "--resume" in last and "Traceback" not in err
         # off a terminal, progress is a few labelled lines, the nominal run said to be counted
-        assert progress and all(line.startswith("montecarlo 301 runs (300 + 1 nominal): ")
-                                for line in progress)
+        assert progress and all(
+            line.startswith("montecarlo 301 runs (300 + 1 nominal): ") for line in progress
+        )
     assert not (tmp_path / "cut" / "runs.csv").exists()  # no half study presented as whole
     resumed = cli(*args, "--out", "cut", "--resume", cwd=tmp_path)
     assert resumed.returncode == 0, resumed.stderr
     whole = cli(*args, "--out", "whole", cwd=tmp_path)
     assert whole.returncode == 0, whole.stderr
-    pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "cut" / "runs.csv"),
-                                  pd.read_csv(tmp_path / "whole" / "runs.csv"))
+    pd.testing.assert_frame_equal(
+        pd.read_csv(tmp_path / "cut" / "runs.csv"), pd.read_csv(tmp_path / "whole" / "runs.csv")
+    )
 
 
-@pytest.mark.parametrize(("args", "needle"), [
-    (["montecarlo", "--runs", "0"], "--runs"),
-    (["montecarlo", "--runs", "-3"], "--runs"),
-    (["montecarlo", "--runs", "ten"], "--runs"),
-    (["montecarlo", "--spread", "1"], "spread"),
-    (["montecarlo", "--spread", "nan"], "spread"),
-    (["montecarlo", "--workers", "0"], "--workers"),
-    (["sweep", "--targets", "10:5:1"], "--targets"),
-    (["sweep", "--alphas", "4:24"], "--alphas"),
-    (["sweep", "--alphas", "0:10:2"], "each --alphas value"),  # the flag, not the field
-    (["series", "--commands", "0:10,x"], "--commands"),
-    (["series", "--commands", "2:10,5:20"], "--commands"),
-    (["disturbance", "--freq", "-1"], "--freq"),
-    (["montecarlo", "--scheduler", "tcp://127.0.0.1:9"], "--scheduler"),
-])
+@pytest.mark.parametrize(
+    ("args", "needle"),
+    [
+        (["montecarlo", "--runs", "0"], "--runs"),
+        (["montecarlo", "--runs", "-3"], "--runs"),
+        (["montecarlo", "--runs", "ten"], "--runs"),
+        (["montecarlo", "--spread", "1"], "spread"),
+        (["montecarlo", "--spread", "nan"], "spread"),
+        (["montecarlo", "--workers", "0"], "--workers"),
+        (["sweep", "--targets", "10:5:1"], "--targets"),
+        (["sweep", "--alphas", "4:24"], "--alphas"),
+        (["sweep", "--alphas", "0:10:2"], "each --alphas value"),  # the flag, not the field
+        (["series", "--commands", "0:10,x"], "--commands"),
+        (["series", "--commands", "2:10,5:20"], "--commands"),
+        (["disturbance", "--freq", "-1"], "--freq"),
+        (["montecarlo", "--scheduler", "tcp://127.0.0.1:9"], "--scheduler"),
+    ],
+)
 def test_bad_study_input_is_one_line_exit_2_and_creates_nothing(tmp_path, args, needle):
     run = cli(*args, "--out", "out", cwd=tmp_path)
     assert run.returncode == 2, run.stderr
@@ -113,25 +143,55 @@ def test_dask_cluster_gives_the_local_pool_numbers(tmp_path):
     distributed = pytest.importorskip("distributed")
     study = MonteCarloStudy(runs=16, seed=11, history_stride=40)
     local = run_study(study, tmp_path / "local", Execution(workers=2, progress=False))
-    with distributed.LocalCluster(n_workers=2, threads_per_worker=1, processes=True,
-                                  dashboard_address=None) as cluster:
-        on_dask = run_study(study, tmp_path / "dask",
-                            Execution(scheduler=cluster.scheduler_address, progress=False))
-        via_cli = cli("montecarlo", "--runs", "16", "--seed", "11", "--history-stride", "40",
-                      "--scheduler", cluster.scheduler_address, "--out", "cli", "--json",
-                      cwd=tmp_path)
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        on_dask = run_study(
+            study, tmp_path / "dask", Execution(scheduler=cluster.scheduler_address, progress=False)
+        )
+        via_cli = cli(
+            "montecarlo",
+            "--runs",
+            "16",
+            "--seed",
+            "11",
+            "--history-stride",
+            "40",
+            "--scheduler",
+            cluster.scheduler_address,
+            "--out",
+            "cli",
+            "--json",
+            cwd=tmp_path,
+        )
     pd.testing.assert_frame_equal(local.metrics, on_dask.metrics)
     pd.testing.assert_frame_equal(local.histories, on_dask.histories)
     assert via_cli.returncode == 0, via_cli.stderr
-    pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "cli" / "runs.csv"),
-                                  local.metrics.reset_index(drop=True), check_dtype=False)
+    pd.testing.assert_frame_equal(
+        pd.read_csv(tmp_path / "cli" / "runs.csv"),
+        local.metrics.reset_index(drop=True),
+        check_dtype=False,
+    )
 
 
 def test_weak_moments_are_flown_long_enough_and_summaries_survive(tmp_path):
     """spread 0.99 draws moments down to 1 % of nominal: runs are sized for the weaker moment,
     and a run that still never reaches 63 % is counted, not allowed to break the tables."""
-    run = cli("sweep", "--runs", "12", "--spread", "0.99", "--targets", "10", "--alphas", "12",
-              "--out", "out", "--json", cwd=tmp_path)
+    run = cli(
+        "sweep",
+        "--runs",
+        "12",
+        "--spread",
+        "0.99",
+        "--targets",
+        "10",
+        "--alphas",
+        "12",
+        "--out",
+        "out",
+        "--json",
+        cwd=tmp_path,
+    )
     assert run.returncode == 0, run.stderr
     (point,) = json.loads(run.stdout)["points"]
     assert point["runs"] == 12 and point["runs_not_reaching_63pct"] == 0

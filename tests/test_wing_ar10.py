@@ -9,12 +9,12 @@ import sys
 
 import numpy as np
 import pytest
-
 from conftest import AREA_M2, IXX_KG_M2, QBAR_PA, SPAN_M, SPEED_M_S
-from plasma_fcs.vehicles import model_data
-from plasma_fcs.runs.case import Case
+
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import simulate
+from plasma_fcs.vehicles import model_data
 
 #: The issue's bound on the AR-10 slope against Helmbold's.
 HELMBOLD_REL = 0.005
@@ -57,8 +57,9 @@ def test_the_plasma_increment_is_converted_by_the_same_factor():
     _, off10 = table("aero/coefficient/Cz-off", "ar10")
     _, on10 = table("aero/coefficient/Cz-on", "ar10")
     attached = (alpha > 0) & (alpha <= 10)
-    np.testing.assert_allclose((on10 - off10)[attached], factor * (on3 - off3)[attached],
-                               rtol=ATTACHED_REL)
+    np.testing.assert_allclose(
+        (on10 - off10)[attached], factor * (on3 - off3)[attached], rtol=ATTACHED_REL
+    )
 
 
 def test_the_ar10_table_is_recalibrated_to_r1():
@@ -74,26 +75,35 @@ def test_the_ar10_table_is_recalibrated_to_r1():
     k = (0.75 * 0.3) * 0.75 / (AREA_M2 * SPAN_M)
     clp_r1 = 4 * math.radians(10.0) * IXX_KG_M2 / 1.5**2 / (QBAR_PA * AREA_M2 * SPAN_M)
     assert model_data.constant("aero/plasma/calibration-factor", "ar10") == pytest.approx(
-        clp_r1 / (k * (on[i] - off[i])), rel=1e-4)  # tables and factor written to 6 decimals
+        clp_r1 / (k * (on[i] - off[i])), rel=1e-4
+    )  # tables and factor written to 6 decimals
 
 
 @pytest.mark.parametrize("alpha_deg", [4.0, 8.0])
 def test_ar10_roll_damping_is_strip_theory_with_helmbolds_slope(alpha_deg):
     damping = -helmbold(10.0) / 6 * QBAR_PA * AREA_M2 * SPAN_M**2 / (2 * SPEED_M_S)
-    rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical",
-              wing="ar10")
+    rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical", wing="ar10")
     assert rig.roll_damping_Nm_s() == pytest.approx(damping, rel=PHYSICS_REL)
     ar3 = Rig(alpha_deg=alpha_deg, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical")
     assert ar3.roll_time_constant_s() / rig.roll_time_constant_s() == pytest.approx(
-        helmbold(10.0) / helmbold(3.0), rel=PHYSICS_REL)
+        helmbold(10.0) / helmbold(3.0), rel=PHYSICS_REL
+    )
 
 
 def test_wing_reaches_the_case_and_the_command_line(tmp_path):
     result = simulate(Case(wing="ar10", dynamics="physical", plasma_lag_s=0.0))
     assert result.roll_time_constant_s == pytest.approx(
-        Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical",
-            wing="ar10").roll_time_constant_s(), rel=1e-12)
-    run = subprocess.run([sys.executable, "-m", "plasma_fcs", "simulate", "--wing", "ar7"],
-                         capture_output=True, text=True, timeout=120, cwd=tmp_path)
+        Rig(
+            alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001, dynamics="physical", wing="ar10"
+        ).roll_time_constant_s(),
+        rel=1e-12,
+    )
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "simulate", "--wing", "ar7"],
+        capture_output=True,
+        text=True,
+        timeout=120,
+        cwd=tmp_path,
+    )
     assert run.returncode == 2 and "--wing" in run.stderr
     assert len(run.stderr.strip().splitlines()) == 1

@@ -136,13 +136,15 @@ def fit(amp):
     slope = slope_for(centre_off)
 
     def gain_for(centre):
-        return bisect(lambda e: cz(ALPHA_FACT_DEG, slope * (1 + e), centre, amp) - CZ_ON_FACT,
-                      -0.5, 0.5)
+        return bisect(
+            lambda e: cz(ALPHA_FACT_DEG, slope * (1 + e), centre, amp) - CZ_ON_FACT, -0.5, 0.5
+        )
 
     stall_on = STALL_OFF_DEG + STALL_SHIFT_DEG
     centre_on = bisect(
         lambda c: argmax(lambda a: cz(a, slope * (1 + gain_for(c)), c, amp)) - stall_on,
-        centre_off, centre_off + 8.0,
+        centre_off,
+        centre_off + 8.0,
     )
     return centre_off, centre_on, slope, gain_for(centre_on)
 
@@ -201,36 +203,77 @@ def main(wing: str = "ar3") -> None:
 
     i20 = int(np.where(alpha == 20.0)[0][0])
     facts = dict(
-        amp=amp, centre_off=centre_off, centre_on=centre_on, slope=slope, gain=gain,
-        stall_on=STALL_OFF_DEG + STALL_SHIFT_DEG, dcz12=dcz12, clp_strip12=clp_strip12,
-        moment_strip12=clp_strip12 * QBAR_PA * AREA_M2 * SPAN_M, moment_r1=moment_r1,
-        clp_r1=clp_r1, calibration=calibration, gain_pct=100 * gain, a_ar3=helmbold(3.0), a_ar10=helmbold(10.0),
-        dcz_peak_deg=float(alpha[np.argmax(dcz)]), clp20=float(clp[i20]),
+        amp=amp,
+        centre_off=centre_off,
+        centre_on=centre_on,
+        slope=slope,
+        gain=gain,
+        stall_on=STALL_OFF_DEG + STALL_SHIFT_DEG,
+        dcz12=dcz12,
+        clp_strip12=clp_strip12,
+        moment_strip12=clp_strip12 * QBAR_PA * AREA_M2 * SPAN_M,
+        moment_r1=moment_r1,
+        clp_r1=clp_r1,
+        calibration=calibration,
+        gain_pct=100 * gain,
+        a_ar3=helmbold(3.0),
+        a_ar10=helmbold(10.0),
+        dcz_peak_deg=float(alpha[np.argmax(dcz)]),
+        clp20=float(clp[i20]),
         moment20=float(clp[i20]) * QBAR_PA * AREA_M2 * SPAN_M,
     )
     positive = (alpha >= 0) & (alpha <= 30)
-    facts.update(factor=factor, slope_wing=factor * slope,
-                 stall_off_wing=float(alpha[positive][np.argmax(cz_off[positive])]),
-                 stall_on_wing=float(alpha[positive][np.argmax(cz_on[positive])]),
-                 czmax_wing=float(cz_off[positive].max()), cz12_off=float(cz_off[i12]),
-                 cz12_on=float(cz_on[i12]))
+    facts.update(
+        factor=factor,
+        slope_wing=factor * slope,
+        stall_off_wing=float(alpha[positive][np.argmax(cz_off[positive])]),
+        stall_on_wing=float(alpha[positive][np.argmax(cz_on[positive])]),
+        czmax_wing=float(cz_off[positive].max()),
+        cz12_off=float(cz_off[i12]),
+        cz12_on=float(cz_on[i12]),
+    )
     out, physical = (OUT_AR10, PHYSICAL_AR10) if wing == "ar10" else (OUT, PHYSICAL)
     out.parent.mkdir(parents=True, exist_ok=True)
     physical.parent.mkdir(parents=True, exist_ok=True)
     systems = "../../plasma_wing/Systems/" if wing == "ar10" else ""
-    out.write_text(TEMPLATE.format(
-        aircraft=out.stem, systems=systems, aspect=aspect,
-        wing_note=(AR10_NOTE if wing == "ar10" else AR3_NOTE).format(**facts),
-        ixx=IXX, iyy=IYY, izz=IZZ, mass=MASS_KG, ixx_e=IXX / KGM2_PER_SLUGFT2,
-        nm_per_lbfft=KGM2_PER_SLUGFT2,
-        area_ft2=AREA_M2 / 0.3048**2, span_ft=SPAN_M / 0.3048, chord_ft=CHORD_M / 0.3048,
-        iyy_e=IYY / KGM2_PER_SLUGFT2, izz_e=IZZ / KGM2_PER_SLUGFT2, mass_e=MASS_KG / KG_PER_LBM, span=SPAN_M, chord=CHORD_M, area=AREA_M2,
-        strip_span=STRIP_SPAN_M, strip_inner=STRIP_INNER_M, strip_outer=STRIP_INNER_M + STRIP_SPAN_M,
-        strip_arm=STRIP_ARM_M, strip_area=STRIP_AREA_M2, strip_k=STRIP_K, width=STALL_WIDTH_DEG,
-        strip_fraction=STRIP_AREA_M2 / AREA_M2, qbar=QBAR_PA,
-        cz_off=table_1d(alpha, cz_off), cz_on=table_1d(alpha, cz_on), cd=table_1d(alpha, cd),
-        clp=table_1d(alpha, clp, "{:.7f}"), cmu_block=cmu_scaling_xml(), **facts,
-    ))
+    out.write_text(
+        TEMPLATE.format(
+            aircraft=out.stem,
+            systems=systems,
+            aspect=aspect,
+            wing_note=(AR10_NOTE if wing == "ar10" else AR3_NOTE).format(**facts),
+            ixx=IXX,
+            iyy=IYY,
+            izz=IZZ,
+            mass=MASS_KG,
+            ixx_e=IXX / KGM2_PER_SLUGFT2,
+            nm_per_lbfft=KGM2_PER_SLUGFT2,
+            area_ft2=AREA_M2 / 0.3048**2,
+            span_ft=SPAN_M / 0.3048,
+            chord_ft=CHORD_M / 0.3048,
+            iyy_e=IYY / KGM2_PER_SLUGFT2,
+            izz_e=IZZ / KGM2_PER_SLUGFT2,
+            mass_e=MASS_KG / KG_PER_LBM,
+            span=SPAN_M,
+            chord=CHORD_M,
+            area=AREA_M2,
+            strip_span=STRIP_SPAN_M,
+            strip_inner=STRIP_INNER_M,
+            strip_outer=STRIP_INNER_M + STRIP_SPAN_M,
+            strip_arm=STRIP_ARM_M,
+            strip_area=STRIP_AREA_M2,
+            strip_k=STRIP_K,
+            width=STALL_WIDTH_DEG,
+            strip_fraction=STRIP_AREA_M2 / AREA_M2,
+            qbar=QBAR_PA,
+            cz_off=table_1d(alpha, cz_off),
+            cz_on=table_1d(alpha, cz_on),
+            cd=table_1d(alpha, cd),
+            clp=table_1d(alpha, clp, "{:.7f}"),
+            cmu_block=cmu_scaling_xml(),
+            **facts,
+        )
+    )
     physical.write_text(physical_system(alpha, cz_off, dcz, calibration))
     lines = [f"wrote {out.relative_to(ROOT)} and {physical.relative_to(ROOT)}"]
     lines += [f"  {key:15s} {value:.6g}" for key, value in facts.items()]
@@ -241,8 +284,11 @@ def main(wing: str = "ar3") -> None:
 INCREMENT_SCALE = "aero/plasma/increment-scale"
 
 
-def cmu_scaling_xml(reference_speed_m_s: float = CMU_REFERENCE_SPEED_M_S,
-                    saturation_ratio: float = CMU_SATURATION_RATIO, indent: str = "    ") -> str:
+def cmu_scaling_xml(
+    reference_speed_m_s: float = CMU_REFERENCE_SPEED_M_S,
+    saturation_ratio: float = CMU_SATURATION_RATIO,
+    indent: str = "    ",
+) -> str:
     """The C_mu scaling of the plasma increment, as JSBSim ``<aerodynamics>`` children.
 
     Returns a ``<property>`` and three ``<function>`` elements, to be placed inside
@@ -275,9 +321,12 @@ def cmu_scaling_xml(reference_speed_m_s: float = CMU_REFERENCE_SPEED_M_S,
     True
     """
     ft = 0.3048
-    text = CMU_TEMPLATE.format(v_ref=reference_speed_m_s, v_ref_fps=reference_speed_m_s / ft,
-                               r_sat=saturation_ratio,
-                               v_sat=reference_speed_m_s / math.sqrt(saturation_ratio))
+    text = CMU_TEMPLATE.format(
+        v_ref=reference_speed_m_s,
+        v_ref_fps=reference_speed_m_s / ft,
+        r_sat=saturation_ratio,
+        v_sat=reference_speed_m_s / math.sqrt(saturation_ratio),
+    )
     return "\n".join(indent + line if line else line for line in text.splitlines())
 
 
@@ -360,15 +409,20 @@ def physical_system(alpha, cz_off, dcz, calibration) -> str:
       </function>
     </fcs_function>""")
         in_bank = STRIP_INNER_M - 1e-9 <= abs(y) <= STRIP_INNER_M + STRIP_SPAN_M + 1e-9
-        lift = [f"""            <table>
+        lift = [
+            f"""            <table>
               <independentVar lookup="row">{name}</independentVar>
               <tableData>
 {off_rows}
               </tableData>
-            </table>"""]
+            </table>"""
+        ]
         if in_bank:
-            state = ("<property>fcs/plasma-state</property>" if y < 0 else
-                     "<product><value>-1</value><property>fcs/plasma-state</property></product>")
+            state = (
+                "<property>fcs/plasma-state</property>"
+                if y < 0
+                else "<product><value>-1</value><property>fcs/plasma-state</property></product>"
+            )
             lift.append(f"""            <product>
               <value> {calibration:.6f} </value>
               <property>plasma/authority</property>
@@ -381,16 +435,28 @@ def physical_system(alpha, cz_off, dcz, calibration) -> str:
                 </tableData>
               </table>
             </product>""")
-        body = lift[0] if len(lift) == 1 else "          <sum>\n" + "\n".join(lift) + "\n          </sum>"
+        body = (
+            lift[0]
+            if len(lift) == 1
+            else "          <sum>\n" + "\n".join(lift) + "\n          </sum>"
+        )
         terms.append(f"""        <product>
           <value> {y / ft:.10f} </value>
 {body}
         </product>""")
     n_strips = len(strips)
     return PHYSICAL_TEMPLATE.format(
-        n=n_strips, width=STRIP_WIDTH_M, width_ft=STRIP_WIDTH_M / ft, chord_ft=CHORD_M / ft,
-        calibration=calibration, nm_per_lbfft=KGM2_PER_SLUGFT2, alpha_fns="\n".join(alpha_fns),
-        terms="\n".join(terms), inner=STRIP_INNER_M, outer=STRIP_INNER_M + STRIP_SPAN_M)
+        n=n_strips,
+        width=STRIP_WIDTH_M,
+        width_ft=STRIP_WIDTH_M / ft,
+        chord_ft=CHORD_M / ft,
+        calibration=calibration,
+        nm_per_lbfft=KGM2_PER_SLUGFT2,
+        alpha_fns="\n".join(alpha_fns),
+        terms="\n".join(terms),
+        inner=STRIP_INNER_M,
+        outer=STRIP_INNER_M + STRIP_SPAN_M,
+    )
 
 
 PHYSICAL_TEMPLATE = """<?xml version="1.0"?>

@@ -26,8 +26,6 @@ from __future__ import annotations
 import argparse
 import json
 import math
-import os
-import re
 import sys
 import tempfile
 import xml.etree.ElementTree as ET
@@ -63,8 +61,14 @@ AREA_M2 = SPAN_M * CHORD_M
 #: that is stable or only slowly divergent.
 DIHEDRAL_DEG = 4.0
 HTAIL = dict(x_le_m=1.05, span_m=0.80, chord_m=0.20, hinge_xc=0.65)  # elevator: aft 35 % chord
-VTAIL = dict(x_le_root_m=1.03, chord_root_m=0.22, x_le_tip_m=1.08, chord_tip_m=0.17,
-             height_m=0.35, hinge_xc=0.60)  # rudder: aft 40 % chord
+VTAIL = dict(
+    x_le_root_m=1.03,
+    chord_root_m=0.22,
+    x_le_tip_m=1.08,
+    chord_tip_m=0.17,
+    height_m=0.35,
+    hinge_xc=0.60,
+)  # rudder: aft 40 % chord
 #: Travel of the controls, rad: elevator +-20 deg, rudder +-25 deg.
 ELEVATOR_MAX_RAD = math.radians(20.0)
 RUDDER_MAX_RAD = math.radians(25.0)
@@ -108,22 +112,55 @@ def components() -> list[Component]:
     """
     wing_mass = 5.4
     z_wing = SPAN_M / 4 * math.tan(math.radians(DIHEDRAL_DEG))  # mean height of a dihedral panel
-    slab = Component("wing slab (the paper's, uniform)", wing_mass, CHORD_M / 2, z_wing,
-                     wing_mass * SPAN_M**2 / 12, wing_mass * CHORD_M**2 / 12,
-                     wing_mass * (SPAN_M**2 + CHORD_M**2) / 12)
+    slab = Component(
+        "wing slab (the paper's, uniform)",
+        wing_mass,
+        CHORD_M / 2,
+        z_wing,
+        wing_mass * SPAN_M**2 / 12,
+        wing_mass * CHORD_M**2 / 12,
+        wing_mass * (SPAN_M**2 + CHORD_M**2) / 12,
+    )
     boom_len, boom_x0 = 1.70, -0.45
-    boom = Component("carbon boom, 1.7 m", 0.18, boom_x0 + boom_len / 2, 0.0, 0.0,
-                     0.18 * boom_len**2 / 12, 0.18 * boom_len**2 / 12)
+    boom = Component(
+        "carbon boom, 1.7 m",
+        0.18,
+        boom_x0 + boom_len / 2,
+        0.0,
+        0.0,
+        0.18 * boom_len**2 / 12,
+        0.18 * boom_len**2 / 12,
+    )
     h_span = HTAIL["span_m"]
-    htail = Component("horizontal tail with elevator", 0.10, HTAIL["x_le_m"] + 0.4 * HTAIL["chord_m"],
-                      0.0, 0.10 * h_span**2 / 12, 0.0, 0.10 * h_span**2 / 12, tail=True)
-    vtail = Component("vertical tail with rudder", 0.06, VTAIL["x_le_root_m"] + 0.08,
-                      VTAIL["height_m"] * 0.45, 0.06 * VTAIL["height_m"]**2 / 12, 0.06 *
-                      VTAIL["height_m"]**2 / 12, 0.0, tail=True)
-    return [slab, boom, htail, vtail,
-            Component("motor and propeller (tractor)", 0.25, MOTOR_X_M, 0.0),
-            Component("battery, 4S 3300 mAh", 0.40, -0.25, 0.0),
-            Component("avionics and payload", 0.21, -0.15, 0.0)]
+    htail = Component(
+        "horizontal tail with elevator",
+        0.10,
+        HTAIL["x_le_m"] + 0.4 * HTAIL["chord_m"],
+        0.0,
+        0.10 * h_span**2 / 12,
+        0.0,
+        0.10 * h_span**2 / 12,
+        tail=True,
+    )
+    vtail = Component(
+        "vertical tail with rudder",
+        0.06,
+        VTAIL["x_le_root_m"] + 0.08,
+        VTAIL["height_m"] * 0.45,
+        0.06 * VTAIL["height_m"] ** 2 / 12,
+        0.06 * VTAIL["height_m"] ** 2 / 12,
+        0.0,
+        tail=True,
+    )
+    return [
+        slab,
+        boom,
+        htail,
+        vtail,
+        Component("motor and propeller (tractor)", 0.25, MOTOR_X_M, 0.0),
+        Component("battery, 4S 3300 mAh", 0.40, -0.25, 0.0),
+        Component("avionics and payload", 0.21, -0.15, 0.0),
+    ]
 
 
 def mass_properties(parts: list[Component]) -> dict:
@@ -135,8 +172,15 @@ def mass_properties(parts: list[Component]) -> dict:
     iyy = sum(p.iyy_own + p.mass_kg * ((p.x_m - x_cg) ** 2 + (p.z_m - z_cg) ** 2) for p in parts)
     izz = sum(p.izz_own + p.mass_kg * (p.x_m - x_cg) ** 2 for p in parts)
     ixz = sum(p.mass_kg * (p.x_m - x_cg) * (p.z_m - z_cg) for p in parts)
-    return dict(mass_kg=mass, x_cg_m=x_cg, z_cg_m=z_cg, ixx_kg_m2=ixx, iyy_kg_m2=iyy,
-                izz_kg_m2=izz, ixz_kg_m2=ixz)
+    return dict(
+        mass_kg=mass,
+        x_cg_m=x_cg,
+        z_cg_m=z_cg,
+        ixx_kg_m2=ixx,
+        iyy_kg_m2=iyy,
+        izz_kg_m2=izz,
+        ixz_kg_m2=ixz,
+    )
 
 
 # --- the rig's tables, read from the committed rig aircraft --------------------------------
@@ -147,12 +191,14 @@ def rig_tables() -> dict[str, np.ndarray]:
     for function in tree.iter("function"):
         data = function.find(".//tableData")
         if data is not None:
-            rows = np.array([[float(v) for v in line.split()]
-                             for line in data.text.strip().splitlines()])
+            rows = np.array(
+                [[float(v) for v in line.split()] for line in data.text.strip().splitlines()]
+            )
             tables[function.get("name")] = rows
     drag = tree.find(".//axis[@name='DRAG']//tableData")
-    tables["drag"] = np.array([[float(v) for v in line.split()]
-                               for line in drag.text.strip().splitlines()])
+    tables["drag"] = np.array(
+        [[float(v) for v in line.split()] for line in drag.text.strip().splitlines()]
+    )
     return tables
 
 
@@ -176,23 +222,53 @@ def _avl_geometry(x_cg: float, z_cg: float, config: str) -> str:
     """AVL input file of the configuration: "full", "wing" or "no_htail"."""
     z_tip = SPAN_M / 2 * math.tan(math.radians(DIHEDRAL_DEG))
     h, v = HTAIL, VTAIL
-    text = [f"plasma_uav {config}", "0.0", "0 0 0.0", f"{AREA_M2} {CHORD_M} {SPAN_M}",
-            f"{x_cg:.6f} 0.0 {z_cg:.6f}", "0.0",
-            "SURFACE", "Wing", "10 1.0 30 -2.0", "YDUPLICATE", "0.0",
-            "SECTION", f"0.0 0.0 0.0 {CHORD_M} 0.0", "NACA", "0015",
-            "SECTION", f"0.0 {SPAN_M / 2} {z_tip:.6f} {CHORD_M} 0.0", "NACA", "0015"]
+    text = [
+        f"plasma_uav {config}",
+        "0.0",
+        "0 0 0.0",
+        f"{AREA_M2} {CHORD_M} {SPAN_M}",
+        f"{x_cg:.6f} 0.0 {z_cg:.6f}",
+        "0.0",
+        "SURFACE",
+        "Wing",
+        "10 1.0 30 -2.0",
+        "YDUPLICATE",
+        "0.0",
+        "SECTION",
+        f"0.0 0.0 0.0 {CHORD_M} 0.0",
+        "NACA",
+        "0015",
+        "SECTION",
+        f"0.0 {SPAN_M / 2} {z_tip:.6f} {CHORD_M} 0.0",
+        "NACA",
+        "0015",
+    ]
     if config == "full":
         for y in (0.0, h["span_m"] / 2):
             if y == 0.0:
                 text += ["SURFACE", "Htail", "8 1.0 10 1.0", "YDUPLICATE", "0.0"]
-            text += ["SECTION", f"{h['x_le_m']} {y} 0.0 {h['chord_m']} 0.0", "NACA", "0012",
-                     "CONTROL", f"elevator 1.0 {h['hinge_xc']} 0.0 0.0 0.0 1.0"]
+            text += [
+                "SECTION",
+                f"{h['x_le_m']} {y} 0.0 {h['chord_m']} 0.0",
+                "NACA",
+                "0012",
+                "CONTROL",
+                f"elevator 1.0 {h['hinge_xc']} 0.0 0.0 0.0 1.0",
+            ]
     if config in ("full", "no_htail"):
         text += ["SURFACE", "Vtail", "8 1.0 8 1.0"]
-        for x, c, z in ((v["x_le_root_m"], v["chord_root_m"], 0.0),
-                        (v["x_le_tip_m"], v["chord_tip_m"], v["height_m"])):
-            text += ["SECTION", f"{x} 0.0 {z} {c} 0.0", "NACA", "0012",
-                     "CONTROL", f"rudder 1.0 {v['hinge_xc']} 0.0 0.0 0.0 1.0"]
+        for x, c, z in (
+            (v["x_le_root_m"], v["chord_root_m"], 0.0),
+            (v["x_le_tip_m"], v["chord_tip_m"], v["height_m"]),
+        ):
+            text += [
+                "SECTION",
+                f"{x} 0.0 {z} {c} 0.0",
+                "NACA",
+                "0012",
+                "CONTROL",
+                f"rudder 1.0 {v['hinge_xc']} 0.0 0.0 0.0 1.0",
+            ]
     return "\n".join(text) + "\n"
 
 
@@ -221,26 +297,38 @@ def avl_derivatives(alpha_deg: float, x_cg: float, z_cg: float, config: str) -> 
         controls = solver.get_case_coef_derivs() if config != "wing" else {}
     f = lambda x: float(x)  # noqa: E731 - AVL hands back 0-d arrays
     out = dict(
-        CL=f(total["CL"]), Cm=f(total["CM"]),
-        CLa=f(stab["CL"]["alpha"]), Cma=f(stab["CM"]["alpha"]),
-        CLq=f(stab["CL"]["pitch rate"]), Cmq=f(stab["CM"]["pitch rate"]),
-        CYb=f(stab["CY"]["beta"]), Clb=f(stab["CR SA"]["beta"]), Cnb=f(stab["CN SA"]["beta"]),
-        CYp=f(stab["CY"]["roll rate"]), Clp=f(stab["CR SA"]["roll rate"]),
+        CL=f(total["CL"]),
+        Cm=f(total["CM"]),
+        CLa=f(stab["CL"]["alpha"]),
+        Cma=f(stab["CM"]["alpha"]),
+        CLq=f(stab["CL"]["pitch rate"]),
+        Cmq=f(stab["CM"]["pitch rate"]),
+        CYb=f(stab["CY"]["beta"]),
+        Clb=f(stab["CR SA"]["beta"]),
+        Cnb=f(stab["CN SA"]["beta"]),
+        CYp=f(stab["CY"]["roll rate"]),
+        Clp=f(stab["CR SA"]["roll rate"]),
         Cnp=f(stab["CN SA"]["roll rate"]),
-        CYr=f(stab["CY"]["yaw rate"]), Clr=f(stab["CR SA"]["yaw rate"]),
-        Cnr=f(stab["CN SA"]["yaw rate"]))
+        CYr=f(stab["CY"]["yaw rate"]),
+        Clr=f(stab["CR SA"]["yaw rate"]),
+        Cnr=f(stab["CN SA"]["yaw rate"]),
+    )
     per_rad = 180.0 / math.pi
     alpha = math.radians(alpha_deg)
     if "elevator" in controls.get("CL", {}):
-        out.update(CLde=per_rad * f(controls["CL"]["elevator"]),
-                   Cmde=per_rad * f(controls["CM"]["elevator"]))
+        out.update(
+            CLde=per_rad * f(controls["CL"]["elevator"]),
+            Cmde=per_rad * f(controls["CM"]["elevator"]),
+        )
     if "rudder" in controls.get("CY", {}):
         # AVL's body-axis control moments, rotated into stability axes; AVL's positive rudder
         # (right-hand rotation about the upward hinge) is trailing edge right: sign flipped.
         l_b, n_b = f(controls["CR"]["rudder"]), f(controls["CN"]["rudder"])
-        out.update(CYdr=-per_rad * f(controls["CY"]["rudder"]),
-                   Cldr=-per_rad * (l_b * math.cos(alpha) + n_b * math.sin(alpha)),
-                   Cndr=-per_rad * (n_b * math.cos(alpha) - l_b * math.sin(alpha)))
+        out.update(
+            CYdr=-per_rad * f(controls["CY"]["rudder"]),
+            Cldr=-per_rad * (l_b * math.cos(alpha) + n_b * math.sin(alpha)),
+            Cndr=-per_rad * (n_b * math.cos(alpha) - l_b * math.sin(alpha)),
+        )
     return out
 
 
@@ -276,10 +364,17 @@ def _body_to_stability(d: dict, alpha_deg: float) -> dict:
     rates = t @ np.array([[d["Clp"], d["Clr"]], [d["Cnp"], d["Cnr"]]]) @ t.T
     beta = t @ np.array([d["Clb"], d["Cnb"]])
     side_rates = np.array([d["CYp"], d["CYr"]]) @ t.T
-    return dict(CYb=d["CYb"], Clb=float(beta[0]), Cnb=float(beta[1]),
-                CYp=float(side_rates[0]), CYr=float(side_rates[1]),
-                Clp=float(rates[0, 0]), Clr=float(rates[0, 1]),
-                Cnp=float(rates[1, 0]), Cnr=float(rates[1, 1]))
+    return dict(
+        CYb=d["CYb"],
+        Clb=float(beta[0]),
+        Cnb=float(beta[1]),
+        CYp=float(side_rates[0]),
+        CYr=float(side_rates[1]),
+        Clp=float(rates[0, 0]),
+        Clr=float(rates[0, 1]),
+        Cnp=float(rates[1, 0]),
+        Cnr=float(rates[1, 1]),
+    )
 
 
 def asb_derivatives(alpha_deg: float, x_cg: float, z_cg: float, config: str) -> dict:
@@ -289,27 +384,56 @@ def asb_derivatives(alpha_deg: float, x_cg: float, z_cg: float, config: str) -> 
     naca15, naca12 = asb.Airfoil("naca0015"), asb.Airfoil("naca0012")
     z_tip = SPAN_M / 2 * math.tan(math.radians(DIHEDRAL_DEG))
     h, v = HTAIL, VTAIL
-    wings = [asb.Wing(name="wing", symmetric=True, xsecs=[
-        asb.WingXSec(xyz_le=[0, 0, 0], chord=CHORD_M, airfoil=naca15),
-        asb.WingXSec(xyz_le=[0, SPAN_M / 2, z_tip], chord=CHORD_M, airfoil=naca15)])]
+    wings = [
+        asb.Wing(
+            name="wing",
+            symmetric=True,
+            xsecs=[
+                asb.WingXSec(xyz_le=[0, 0, 0], chord=CHORD_M, airfoil=naca15),
+                asb.WingXSec(xyz_le=[0, SPAN_M / 2, z_tip], chord=CHORD_M, airfoil=naca15),
+            ],
+        )
+    ]
     if config == "full":
-        wings.append(asb.Wing(name="htail", symmetric=True, xsecs=[
-            asb.WingXSec(xyz_le=[h["x_le_m"], 0, 0], chord=h["chord_m"], airfoil=naca12),
-            asb.WingXSec(xyz_le=[h["x_le_m"], h["span_m"] / 2, 0], chord=h["chord_m"],
-                         airfoil=naca12)]))
+        wings.append(
+            asb.Wing(
+                name="htail",
+                symmetric=True,
+                xsecs=[
+                    asb.WingXSec(xyz_le=[h["x_le_m"], 0, 0], chord=h["chord_m"], airfoil=naca12),
+                    asb.WingXSec(
+                        xyz_le=[h["x_le_m"], h["span_m"] / 2, 0], chord=h["chord_m"], airfoil=naca12
+                    ),
+                ],
+            )
+        )
     if config in ("full", "no_htail"):
-        wings.append(asb.Wing(name="vtail", symmetric=False, xsecs=[
-            asb.WingXSec(xyz_le=[v["x_le_root_m"], 0, 0], chord=v["chord_root_m"], airfoil=naca12),
-            asb.WingXSec(xyz_le=[v["x_le_tip_m"], 0, v["height_m"]], chord=v["chord_tip_m"],
-                         airfoil=naca12)]))
-    plane = asb.Airplane(wings=wings, xyz_ref=[x_cg, 0, z_cg], s_ref=AREA_M2, c_ref=CHORD_M,
-                         b_ref=SPAN_M)
+        wings.append(
+            asb.Wing(
+                name="vtail",
+                symmetric=False,
+                xsecs=[
+                    asb.WingXSec(
+                        xyz_le=[v["x_le_root_m"], 0, 0], chord=v["chord_root_m"], airfoil=naca12
+                    ),
+                    asb.WingXSec(
+                        xyz_le=[v["x_le_tip_m"], 0, v["height_m"]],
+                        chord=v["chord_tip_m"],
+                        airfoil=naca12,
+                    ),
+                ],
+            )
+        )
+    plane = asb.Airplane(
+        wings=wings, xyz_ref=[x_cg, 0, z_cg], s_ref=AREA_M2, c_ref=CHORD_M, b_ref=SPAN_M
+    )
     op = asb.OperatingPoint(velocity=DESIGN_SPEED_M_S, alpha=alpha_deg, beta=0.0)
-    run = asb.VortexLatticeMethod(plane, op, spanwise_resolution=12, chordwise_resolution=8,
-                                  verbose=False).run_with_stability_derivatives(alpha=False,
-                                                                               q=False)
-    body = {k: float(run[k]) for k in ("CYb", "Clb", "Cnb", "CYp", "Clp", "Cnp", "CYr", "Clr",
-                                       "Cnr")}
+    run = asb.VortexLatticeMethod(
+        plane, op, spanwise_resolution=12, chordwise_resolution=8, verbose=False
+    ).run_with_stability_derivatives(alpha=False, q=False)
+    body = {
+        k: float(run[k]) for k in ("CYb", "Clb", "Cnb", "CYp", "Clp", "Cnp", "CYr", "Clr", "Cnr")
+    }
     return _body_to_stability(body, alpha_deg)
 
 
@@ -323,14 +447,16 @@ EXPLANATIONS = {
         "and C_n_p gain the lift-proportional parts of an unswept wing in sideslip and in roll "
         "(C_l_beta grows from -0.07 at C_L = 0 to -0.10 at the level-flight C_L); AeroSandbox's VLM "
         "keeps its horseshoes along the geometry x-axis and its lift-dependent terms are "
-        "smaller. At C_L = 0 (alpha = 0) the two agree (see at_zero_lift)."),
+        "smaller. At C_L = 0 (alpha = 0) the two agree (see at_zero_lift)."
+    ),
     "tail junction": (
         "The vertical tail's root sits on the horizontal tail's plane. AeroSandbox's lattice makes "
         "the horizontal tail an end plate that raises the fin's lift slope by about 35 %, AVL's by "
         "about 5 % (the textbook end-plate gain for a fin on a tailplane at its root is 5-15 %, "
         "DATCOM 5.3.1.1). Without the horizontal tail the two codes agree within 5 % on C_Y_beta and "
         "C_n_beta and within 16 % on C_n_r (see no_htail): the difference is the junction, and "
-        "AVL's value is the one used."),
+        "AVL's value is the one used."
+    ),
 }
 
 
@@ -351,14 +477,21 @@ def run_vlm() -> dict:
     avl = {c: avl_derivatives(alpha_v, x_cg, z_cg, c) for c in ("full", "wing")}
     asb_full = asb_derivatives(alpha_v, x_cg, z_cg, "full")
     checks = {}
-    for name, config, alpha in (("design", "full", alpha_v), ("at_zero_lift", "full", 0.0),
-                                ("no_htail", "no_htail", 0.0)):
+    for name, config, alpha in (
+        ("design", "full", alpha_v),
+        ("at_zero_lift", "full", 0.0),
+        ("no_htail", "no_htail", 0.0),
+    ):
         a = avl_derivatives(alpha, x_cg, z_cg, config) if name != "design" else avl["full"]
         b = asb_derivatives(alpha, x_cg, z_cg, config) if name != "design" else asb_full
-        checks[name] = {"alpha_deg": alpha, "configuration": config,
-                        "rows": {k: {"avl": a[k], "aerosandbox": b[k],
-                                     "relative_difference": _relative(a[k], b[k])}
-                                 for k in LATERAL}}
+        checks[name] = {
+            "alpha_deg": alpha,
+            "configuration": config,
+            "rows": {
+                k: {"avl": a[k], "aerosandbox": b[k], "relative_difference": _relative(a[k], b[k])}
+                for k in LATERAL
+            },
+        }
     explained = {}
     for k, row in checks["design"]["rows"].items():
         if row["relative_difference"] > AGREEMENT:
@@ -369,23 +502,37 @@ def run_vlm() -> dict:
             "avl": f"AVL 3.x through pyavl-wrapper {md.version('pyavl-wrapper')}",
             "aerosandbox": f"AeroSandbox {md.version('aerosandbox')} VortexLatticeMethod",
             "axes": "stability axes; rates non-dimensional (p b/2V, q c/2V, r b/2V); per rad",
-            "reference": {"S_m2": AREA_M2, "b_m": SPAN_M, "c_m": CHORD_M,
-                          "moment_reference": "the CG below"},
-            "speed_m_s": DESIGN_SPEED_M_S, "rho_kg_m3": RHO_KG_M3,
+            "reference": {
+                "S_m2": AREA_M2,
+                "b_m": SPAN_M,
+                "c_m": CHORD_M,
+                "moment_reference": "the CG below",
+            },
+            "speed_m_s": DESIGN_SPEED_M_S,
+            "rho_kg_m3": RHO_KG_M3,
             "design_alpha_deg": alpha_d,
             "design_alpha_from": "the rig's C_z table carrying the weight at 15 m/s (the trim's "
-                                 "starting guess)",
+            "starting guess)",
             "design_cl": cl,
             "vlm_alpha_deg": alpha_v,
             "vlm_alpha_from": "AVL's angle of attack of the full configuration at design_cl, "
-                              "elevator neutral: every derivative is evaluated there",
+            "elevator neutral: every derivative is evaluated there",
         },
-        "geometry": {"span_m": SPAN_M, "chord_m": CHORD_M, "dihedral_deg": DIHEDRAL_DEG,
-                     "htail": HTAIL, "vtail": VTAIL},
-        "mass": mass, "components": [asdict(p) for p in parts],
+        "geometry": {
+            "span_m": SPAN_M,
+            "chord_m": CHORD_M,
+            "dihedral_deg": DIHEDRAL_DEG,
+            "htail": HTAIL,
+            "vtail": VTAIL,
+        },
+        "mass": mass,
+        "components": [asdict(p) for p in parts],
         "avl": avl,
-        "cross_check": {"agreement": AGREEMENT, "checks": checks,
-                        "explained": {k: EXPLANATIONS[v] for k, v in explained.items()}},
+        "cross_check": {
+            "agreement": AGREEMENT,
+            "checks": checks,
+            "explained": {k: EXPLANATIONS[v] for k, v in explained.items()},
+        },
     }
 
 
@@ -410,19 +557,24 @@ def strips_system(variant: str) -> str:
         ("velocities/v-fps", "velocities/v-aero-fps"),
         ("velocities/w-fps", "velocities/w-aero-fps"),
         ('<channel name="physical roll" execute="rig/dynamics">', '<channel name="physical roll">'),
-        ("  The channel runs only when rig/dynamics is non-zero, so the paper dynamics pay nothing "
-         "for it.", "  FREE FLIGHT (tools/build_uav.py): the rig's file with its inputs re-pointed - "
-         "alpha is\n  aero/alpha-deg, p is the stability-axis roll rate relative to the air "
-         "(uav/ps-aero-rad_sec,\n  so turbulence acts on it) and U the airspeed; the channel "
-         "always runs."),
+        (
+            "  The channel runs only when rig/dynamics is non-zero, so the paper dynamics pay nothing "
+            "for it.",
+            "  FREE FLIGHT (tools/build_uav.py): the rig's file with its inputs re-pointed - "
+            "alpha is\n  aero/alpha-deg, p is the stability-axis roll rate relative to the air "
+            "(uav/ps-aero-rad_sec,\n  so turbulence acts on it) and U the airspeed; the channel "
+            "always runs.",
+        ),
     ]
     for old, new in replacements:
         if old not in text:
             raise SystemExit(f"build_uav: the rig's strip system no longer contains {old!r}")
         text = text.replace(old, new)
-    return text.replace("GENERATED by tools/build_aircraft.py",
-                        f"GENERATED by tools/build_uav.py ({variant}) from the rig's file, itself "
-                        "generated by tools/build_aircraft.py")
+    return text.replace(
+        "GENERATED by tools/build_aircraft.py",
+        f"GENERATED by tools/build_uav.py ({variant}) from the rig's file, itself "
+        "generated by tools/build_aircraft.py",
+    )
 
 
 def _fmt(x: float) -> str:
@@ -451,46 +603,80 @@ def build_xml(data: dict, tail: str = "full") -> dict[str, str]:
     cross = "\n".join(
         f"        {k:4s} AVL {r['avl']:+.4f}  AeroSandbox {r['aerosandbox']:+.4f}  "
         f"({100 * r['relative_difference']:.0f} %{', explained below' if k in explained else ''})"
-        for k, r in rows.items())
+        for k, r in rows.items()
+    )
     notes = "\n".join(f"      * {k}: {v}" for k, v in explained.items())
     notes = "\n".join(_wrap(notes, 96, "        "))
     comp_lines = "\n".join(
         f"         {c['name']:34s} {c['mass_kg']:5.2f} kg at x = {c['x_m']:+.3f} m, z = "
-        f"{c['z_m']:+.3f} m" for c in data["components"])
+        f"{c['z_m']:+.3f} m"
+        for c in data["components"]
+    )
     fields = dict(
-        name=name, tail=tail, alpha_d=alpha_d, dihedral=DIHEDRAL_DEG, alpha_v=alpha_v,
+        name=name,
+        tail=tail,
+        alpha_d=alpha_d,
+        dihedral=DIHEDRAL_DEG,
+        alpha_v=alpha_v,
         design_cl=data["provenance"]["design_cl"],
-        area_ft2=AREA_M2 / FT**2, span_ft=SPAN_M / FT, chord_ft=CHORD_M / FT,
+        area_ft2=AREA_M2 / FT**2,
+        span_ft=SPAN_M / FT,
+        chord_ft=CHORD_M / FT,
         htail_area=HTAIL["span_m"] * HTAIL["chord_m"],
         htail_arm=HTAIL["x_le_m"] + HTAIL["chord_m"] / 4 - x_cg,
         vtail_area=VTAIL["height_m"] * (VTAIL["chord_root_m"] + VTAIL["chord_tip_m"]) / 2,
         vtail_arm=VTAIL["x_le_root_m"] + VTAIL["chord_root_m"] / 4 - x_cg,
-        x_cg=x_cg, z_cg=z_cg, motor_x=MOTOR_X_M, x_cg_pc=100 * x_cg / CHORD_M,
-        a_CLa_wing=_fmt(avl_wing["CLa"]), a_Clp_wing=_fmt(avl_wing["Clp"]),
-        ixx=mass["ixx_kg_m2"], iyy=mass["iyy_kg_m2"], izz=mass["izz_kg_m2"],
-        ixz=mass["ixz_kg_m2"], mass=mass["mass_kg"],
-        ixx_e=mass["ixx_kg_m2"] / KGM2_PER_SLUGFT2, iyy_e=mass["iyy_kg_m2"] / KGM2_PER_SLUGFT2,
-        izz_e=mass["izz_kg_m2"] / KGM2_PER_SLUGFT2, mass_e=mass["mass_kg"] / KG_PER_LBM,
-        components=comp_lines, thrust_lbf=STATIC_THRUST_N / N_PER_LBF, thrust_n=STATIC_THRUST_N,
-        pitch_speed=PITCH_SPEED_M_S, pitch_speed_fps=PITCH_SPEED_M_S / FT,
+        x_cg=x_cg,
+        z_cg=z_cg,
+        motor_x=MOTOR_X_M,
+        x_cg_pc=100 * x_cg / CHORD_M,
+        a_CLa_wing=_fmt(avl_wing["CLa"]),
+        a_Clp_wing=_fmt(avl_wing["Clp"]),
+        ixx=mass["ixx_kg_m2"],
+        iyy=mass["iyy_kg_m2"],
+        izz=mass["izz_kg_m2"],
+        ixz=mass["ixz_kg_m2"],
+        mass=mass["mass_kg"],
+        ixx_e=mass["ixx_kg_m2"] / KGM2_PER_SLUGFT2,
+        iyy_e=mass["iyy_kg_m2"] / KGM2_PER_SLUGFT2,
+        izz_e=mass["izz_kg_m2"] / KGM2_PER_SLUGFT2,
+        mass_e=mass["mass_kg"] / KG_PER_LBM,
+        components=comp_lines,
+        thrust_lbf=STATIC_THRUST_N / N_PER_LBF,
+        thrust_n=STATIC_THRUST_N,
+        pitch_speed=PITCH_SPEED_M_S,
+        pitch_speed_fps=PITCH_SPEED_M_S / FT,
         cz_off=_table_rows(tables["aero/coefficient/Cz-off"], "            ", "{:.6f}"),
         cz_on=_table_rows(tables["aero/coefficient/Cz-on"], "            ", "{:.6f}"),
         cd=_table_rows(tables["drag"], "            ", "{:.6f}"),
         clp=_table_rows(tables["aero/coefficient/Clp-plasma"], "            ", "{:.7f}"),
-        strip_fraction=strip_fraction, calibration=calibration, parasite=PARASITE_CD,
-        tail_cla=_fmt(tail_cla), tail_clp=_fmt(tail_clp), cm0=_fmt(cm0),
-        nm_per_lbfft=f"{NM_PER_LBFFT:.17g}", cross=cross, notes=notes,
-        cmu_block=cmu_scaling_xml(indent="    "), increment_scale=INCREMENT_SCALE,
-        elevator_max=ELEVATOR_MAX_RAD, rudder_max=RUDDER_MAX_RAD,
-        pyavl=data["provenance"]["avl"], asb=data["provenance"]["aerosandbox"],
-        lat_source="the full configuration" if tail == "full" else
-        "the WING ALONE (the tail's lateral-directional contribution removed, build option tail = none)",
-        **{f"a_{k}": v for k, v in d.items()}, **{f"l_{k}": v for k, v in d_lat.items()},
+        strip_fraction=strip_fraction,
+        calibration=calibration,
+        parasite=PARASITE_CD,
+        tail_cla=_fmt(tail_cla),
+        tail_clp=_fmt(tail_clp),
+        cm0=_fmt(cm0),
+        nm_per_lbfft=f"{NM_PER_LBFFT:.17g}",
+        cross=cross,
+        notes=notes,
+        cmu_block=cmu_scaling_xml(indent="    "),
+        increment_scale=INCREMENT_SCALE,
+        elevator_max=ELEVATOR_MAX_RAD,
+        rudder_max=RUDDER_MAX_RAD,
+        pyavl=data["provenance"]["avl"],
+        asb=data["provenance"]["aerosandbox"],
+        lat_source="the full configuration"
+        if tail == "full"
+        else "the WING ALONE (the tail's lateral-directional contribution removed, build option tail = none)",
+        **{f"a_{k}": v for k, v in d.items()},
+        **{f"l_{k}": v for k, v in d_lat.items()},
     )
-    files = {f"aircraft/{name}/{name}.xml": UAV_TEMPLATE.format(**fields),
-             f"aircraft/{name}/Systems/wing_strips.xml": strips_system(tail),
-             f"aircraft/{name}/Systems/uav_controls.xml": CONTROLS_TEMPLATE.format(**fields),
-             f"aircraft/{name}/uav_level_15.xml": IC_TEMPLATE.format(**fields)}
+    files = {
+        f"aircraft/{name}/{name}.xml": UAV_TEMPLATE.format(**fields),
+        f"aircraft/{name}/Systems/wing_strips.xml": strips_system(tail),
+        f"aircraft/{name}/Systems/uav_controls.xml": CONTROLS_TEMPLATE.format(**fields),
+        f"aircraft/{name}/uav_level_15.xml": IC_TEMPLATE.format(**fields),
+    }
     return files
 
 
@@ -498,7 +684,7 @@ def _wrap(text: str, width: int, indent: str) -> list[str]:
     out = []
     for paragraph in text.split("\n"):
         line = ""
-        lead = paragraph[:len(paragraph) - len(paragraph.lstrip())]
+        lead = paragraph[: len(paragraph) - len(paragraph.lstrip())]
         for word in paragraph.split():
             if len(lead + line + " " + word) > width:
                 out.append(lead + line.strip())
@@ -511,16 +697,23 @@ def _wrap(text: str, width: int, indent: str) -> list[str]:
 
 def main(argv: list[str] | None = None) -> None:
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
-    parser.add_argument("--vlm", action="store_true",
-                        help="rerun AVL and AeroSandbox and rewrite the derivatives JSON first")
-    parser.add_argument("--tail", choices=("full", "none", "both"), default="both",
-                        help="which aircraft to write (default both)")
+    parser.add_argument(
+        "--vlm",
+        action="store_true",
+        help="rerun AVL and AeroSandbox and rewrite the derivatives JSON first",
+    )
+    parser.add_argument(
+        "--tail",
+        choices=("full", "none", "both"),
+        default="both",
+        help="which aircraft to write (default both)",
+    )
     args = parser.parse_args(argv)
     if args.vlm:
         DERIVATIVES_JSON.write_text(json.dumps(run_vlm(), indent=2) + "\n")
         print(f"wrote {DERIVATIVES_JSON.relative_to(ROOT)}")
     data = json.loads(DERIVATIVES_JSON.read_text())
-    for tail in (("full", "none") if args.tail == "both" else (args.tail,)):
+    for tail in ("full", "none") if args.tail == "both" else (args.tail,):
         for rel, text in build_xml(data, tail).items():
             path = ROOT / rel
             path.parent.mkdir(parents=True, exist_ok=True)

@@ -4,7 +4,14 @@ from __future__ import annotations
 
 import argparse
 
-__all__ = ["add_airspeed_flags", "add_wing_flag", "airspeed_from_flags", "EXIT_INTERRUPTED", "EXIT_OK", "EXIT_USAGE"]
+__all__ = [
+    "add_airspeed_flags",
+    "add_wing_flag",
+    "airspeed_from_flags",
+    "EXIT_INTERRUPTED",
+    "EXIT_OK",
+    "EXIT_USAGE",
+]
 
 EXIT_OK = 0
 EXIT_USAGE = 2
@@ -16,11 +23,17 @@ class _DefaultsFormatter(argparse.HelpFormatter):
 
     def _get_help_string(self, action):
         text = action.help or ""
-        if ("default" in text or action.default in (None, False, argparse.SUPPRESS)
-                or not action.option_strings):
+        if (
+            "default" in text
+            or action.default in (None, False, argparse.SUPPRESS)
+            or not action.option_strings
+        ):
             return text
-        default = (" ".join(str(v) for v in action.default)
-                   if isinstance(action.default, (list, tuple)) else action.default)
+        default = (
+            " ".join(str(v) for v in action.default)
+            if isinstance(action.default, (list, tuple))
+            else action.default
+        )
         return f"{text} (default: {default})"
 
 
@@ -56,30 +69,41 @@ def add_airspeed_flags(parser) -> None:
     from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S, PLASMA_SCALINGS
 
     low, high = AIRSPEED_RANGE_M_S
-    parser.add_argument("--airspeed", type=_float, default=15.0, metavar="M_S",
-                        help=f"freestream speed, m/s, in [{low:g}, {high:g}] (default 15, the "
-                             "paper's)")
-    parser.add_argument("--plasma-scaling", default="cmu", choices=PLASMA_SCALINGS,
-                        help="plasma authority against airspeed: cmu scales the increment with "
-                             "the actuator's momentum coefficient (moment about constant, "
-                             "default); constant keeps the 15 m/s coefficient (moment ~ U^2)")
+    parser.add_argument(
+        "--airspeed",
+        type=_float,
+        default=15.0,
+        metavar="M_S",
+        help=f"freestream speed, m/s, in [{low:g}, {high:g}] (default 15, the paper's)",
+    )
+    parser.add_argument(
+        "--plasma-scaling",
+        default="cmu",
+        choices=PLASMA_SCALINGS,
+        help="plasma authority against airspeed: cmu scales the increment with "
+        "the actuator's momentum coefficient (moment about constant, "
+        "default); constant keeps the 15 m/s coefficient (moment ~ U^2)",
+    )
 
 
 def add_wing_flag(parser) -> None:
     """--wing: which reading of the tunnel data the aircraft uses."""
     from plasma_fcs.runs.case import WINGS
 
-    parser.add_argument("--wing", default="ar3", choices=WINGS,
-                        help="ar3: the AR-3 tunnel model's coefficients as measured, the paper's "
-                             "reading (default); ar10: converted to the AR-10 simulation wing by "
-                             "Helmbold's slope (5.16 /rad, roll damping 1.5 times stronger)")
+    parser.add_argument(
+        "--wing",
+        default="ar3",
+        choices=WINGS,
+        help="ar3: the AR-3 tunnel model's coefficients as measured, the paper's "
+        "reading (default); ar10: converted to the AR-10 simulation wing by "
+        "Helmbold's slope (5.16 /rad, roll damping 1.5 times stronger)",
+    )
 
 
 def airspeed_from_flags(args) -> float:
     """The --airspeed value, checked with the flag's name in the error."""
-    from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S
     from plasma_fcs.errors import check_range
+    from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S
 
     check_range("--airspeed", args.airspeed, *AIRSPEED_RANGE_M_S)
     return float(args.airspeed)
-

@@ -11,34 +11,74 @@ __all__ = ["add_envelope_commands"]
 
 
 def _add_common(parser, dynamics_default: str) -> None:
-    from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS
     from plasma_fcs.cli.common import add_wing_flag
     from plasma_fcs.laws.bang_bang import LAW_NAMES
+    from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS
 
     add_wing_flag(parser)
-    parser.add_argument("--plasma-scaling", default="cmu", choices=PLASMA_SCALINGS,
-                        help="plasma authority against airspeed: cmu scales the increment with "
-                             "the actuator's momentum coefficient (moment about constant, "
-                             "default); constant keeps the 15 m/s coefficient (moment ~ U^2)")
-    parser.add_argument("--dynamics", default=dynamics_default, choices=DYNAMICS,
-                        help=f"paper (no roll damping) or physical (strip theory with roll "
-                             f"damping); default {dynamics_default}")
-    parser.add_argument("--law", default="paper", choices=LAW_NAMES,
-                        help="closed-loop law (t63): paper, damped or hold (default paper)")
-    parser.add_argument("--class", dest="flight_class", default="I", metavar="CLASS",
-                        help="MIL-F-8785C airplane Class (default I)")
-    parser.add_argument("--category", default="A", metavar="CAT",
-                        help="Flight Phase Category, A, B or C (default A)")
-    parser.add_argument("--speed-range", default=None, metavar="RANGE",
-                        help="Class III (L, M, H) or IV (VL, L, M, H) speed range")
-    parser.add_argument("--workers", type=_int, default=None, metavar="N",
-                        help="worker processes (default: all cores)")
-    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                        help="run on an existing Dask distributed scheduler")
-    parser.add_argument("--resume", action="store_true",
-                        help="continue the study in --out, flying only the missing points")
-    parser.add_argument("--json", action="store_true",
-                        help="print the summary as one JSON object (and no progress line)")
+    parser.add_argument(
+        "--plasma-scaling",
+        default="cmu",
+        choices=PLASMA_SCALINGS,
+        help="plasma authority against airspeed: cmu scales the increment with "
+        "the actuator's momentum coefficient (moment about constant, "
+        "default); constant keeps the 15 m/s coefficient (moment ~ U^2)",
+    )
+    parser.add_argument(
+        "--dynamics",
+        default=dynamics_default,
+        choices=DYNAMICS,
+        help=f"paper (no roll damping) or physical (strip theory with roll "
+        f"damping); default {dynamics_default}",
+    )
+    parser.add_argument(
+        "--law",
+        default="paper",
+        choices=LAW_NAMES,
+        help="closed-loop law (t63): paper, damped or hold (default paper)",
+    )
+    parser.add_argument(
+        "--class",
+        dest="flight_class",
+        default="I",
+        metavar="CLASS",
+        help="MIL-F-8785C airplane Class (default I)",
+    )
+    parser.add_argument(
+        "--category",
+        default="A",
+        metavar="CAT",
+        help="Flight Phase Category, A, B or C (default A)",
+    )
+    parser.add_argument(
+        "--speed-range",
+        default=None,
+        metavar="RANGE",
+        help="Class III (L, M, H) or IV (VL, L, M, H) speed range",
+    )
+    parser.add_argument(
+        "--workers",
+        type=_int,
+        default=None,
+        metavar="N",
+        help="worker processes (default: all cores)",
+    )
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="run on an existing Dask distributed scheduler",
+    )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the study in --out, flying only the missing points",
+    )
+    parser.add_argument(
+        "--json",
+        action="store_true",
+        help="print the summary as one JSON object (and no progress line)",
+    )
 
 
 def add_envelope_commands(sub) -> None:
@@ -46,80 +86,147 @@ def add_envelope_commands(sub) -> None:
     from plasma_fcs.studies.envelope import DEFAULT_AIRSPEEDS, DEFAULT_ALPHAS, DEFAULT_HOLD_S
 
     env = sub.add_parser(
-        "envelope", help="MIL-F-8785C roll Levels over an airspeed x alpha grid",
+        "envelope",
+        help="MIL-F-8785C roll Levels over an airspeed x alpha grid",
         description="Fly the held full command and the closed loop at every point of an "
-                    "airspeed x alpha grid and grade tau_R, roll performance, roll-rate "
-                    "oscillation and the paper's t63; write OUT/envelope.csv, OUT/envelope.png "
-                    "(a Level map per criterion and the combined worst Level, the stall boundary "
-                    "drawn) and OUT/summary.json. Stall is flagged, autorotation not graded.")
+        "airspeed x alpha grid and grade tau_R, roll performance, roll-rate "
+        "oscillation and the paper's t63; write OUT/envelope.csv, OUT/envelope.png "
+        "(a Level map per criterion and the combined worst Level, the stall boundary "
+        "drawn) and OUT/summary.json. Stall is flagged, autorotation not graded.",
+    )
     env.add_argument("--out", required=True, metavar="DIR", help="output folder")
-    env.add_argument("--airspeeds", default=DEFAULT_AIRSPEEDS, metavar="START:STOP:STEP",
-                     help=f"airspeeds, m/s, in [5, 40] (default {DEFAULT_AIRSPEEDS})")
-    env.add_argument("--alphas", default=DEFAULT_ALPHAS, metavar="START:STOP:STEP",
-                     help=f"angles of attack, deg, in [1, 30] (default {DEFAULT_ALPHAS})")
-    env.add_argument("--target", type=_float, default=10.0, metavar="DEG",
-                     help="closed-loop command for t63, deg (default 10)")
-    env.add_argument("--hold", type=_float, default=DEFAULT_HOLD_S, metavar="S",
-                     help=f"held-command length, s, in [0.5, 120] (default {DEFAULT_HOLD_S:g})")
+    env.add_argument(
+        "--airspeeds",
+        default=DEFAULT_AIRSPEEDS,
+        metavar="START:STOP:STEP",
+        help=f"airspeeds, m/s, in [5, 40] (default {DEFAULT_AIRSPEEDS})",
+    )
+    env.add_argument(
+        "--alphas",
+        default=DEFAULT_ALPHAS,
+        metavar="START:STOP:STEP",
+        help=f"angles of attack, deg, in [1, 30] (default {DEFAULT_ALPHAS})",
+    )
+    env.add_argument(
+        "--target",
+        type=_float,
+        default=10.0,
+        metavar="DEG",
+        help="closed-loop command for t63, deg (default 10)",
+    )
+    env.add_argument(
+        "--hold",
+        type=_float,
+        default=DEFAULT_HOLD_S,
+        metavar="S",
+        help=f"held-command length, s, in [0.5, 120] (default {DEFAULT_HOLD_S:g})",
+    )
     env.add_argument("--dt", type=_float, default=0.001, metavar="S", help="JSBSim step, s")
     _add_common(env, "paper")
     env.set_defaults(handler=_envelope)
 
     size = sub.add_parser(
-        "size", help="how much more plasma authority a Level needs",
+        "size",
+        help="how much more plasma authority a Level needs",
         description="Find the smallest multiplier on today's plasma authority at which the "
-                    "criterion reaches the Level, by a bracketing root finder on the flown JSBSim "
-                    "response; report the lift increment dC_z and momentum coefficient C_mu it "
-                    "means, or why no multiplier reaches it. With --airspeeds/--alphas, a map "
-                    "over the grid (OUT/sizing.csv, OUT/sizing.png).")
+        "criterion reaches the Level, by a bracketing root finder on the flown JSBSim "
+        "response; report the lift increment dC_z and momentum coefficient C_mu it "
+        "means, or why no multiplier reaches it. With --airspeeds/--alphas, a map "
+        "over the grid (OUT/sizing.csv, OUT/sizing.png).",
+    )
     size.add_argument("--level", type=_int, default=1, metavar="N", help="1, 2 or 3 (default 1)")
-    size.add_argument("--criterion", default="roll_performance",
-                      help="roll_performance (default), tau_R, roll_rate_oscillation or "
-                           "paper_t63 (Level 3 only)")
-    size.add_argument("--airspeed", type=_float, default=15.0, metavar="M_S",
-                      help="airspeed of a single point, m/s (default 15)")
-    size.add_argument("--alpha", type=_float, default=12.0, metavar="DEG",
-                      help="angle of attack of a single point, deg (default 12)")
-    size.add_argument("--airspeeds", default=None, metavar="START:STOP:STEP",
-                      help="a grid of airspeeds, m/s (with --out)")
-    size.add_argument("--alphas", default=None, metavar="START:STOP:STEP",
-                      help="a grid of angles of attack, deg (with --out)")
-    size.add_argument("--achievable-delta-cz", type=_float, default=None, metavar="DCZ",
-                      help="strip lift increment taken as achievable by DBD actuators "
-                           "(default 0.1, see plasma_fcs.studies.sizing)")
-    size.add_argument("--out", default=None, metavar="DIR",
-                      help="output folder of a grid (required with --airspeeds/--alphas)")
+    size.add_argument(
+        "--criterion",
+        default="roll_performance",
+        help="roll_performance (default), tau_R, roll_rate_oscillation or paper_t63 (Level 3 only)",
+    )
+    size.add_argument(
+        "--airspeed",
+        type=_float,
+        default=15.0,
+        metavar="M_S",
+        help="airspeed of a single point, m/s (default 15)",
+    )
+    size.add_argument(
+        "--alpha",
+        type=_float,
+        default=12.0,
+        metavar="DEG",
+        help="angle of attack of a single point, deg (default 12)",
+    )
+    size.add_argument(
+        "--airspeeds",
+        default=None,
+        metavar="START:STOP:STEP",
+        help="a grid of airspeeds, m/s (with --out)",
+    )
+    size.add_argument(
+        "--alphas",
+        default=None,
+        metavar="START:STOP:STEP",
+        help="a grid of angles of attack, deg (with --out)",
+    )
+    size.add_argument(
+        "--achievable-delta-cz",
+        type=_float,
+        default=None,
+        metavar="DCZ",
+        help="strip lift increment taken as achievable by DBD actuators "
+        "(default 0.1, see plasma_fcs.studies.sizing)",
+    )
+    size.add_argument(
+        "--out",
+        default=None,
+        metavar="DIR",
+        help="output folder of a grid (required with --airspeeds/--alphas)",
+    )
     _add_common(size, "physical")
     size.set_defaults(handler=_size)
 
 
 def _execution(args):
     from plasma_fcs.execution.campaign import Execution
-    return Execution(workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-                     progress=False if args.json else None)
+
+    return Execution(
+        workers=args.workers,
+        scheduler=args.scheduler,
+        resume=args.resume,
+        progress=False if args.json else None,
+    )
 
 
 def _envelope(args) -> int:
-    from plasma_fcs.studies.envelope import EnvelopeStudy, run_envelope, write_envelope
     from plasma_fcs.studies.definitions import parse_range
+    from plasma_fcs.studies.envelope import EnvelopeStudy, run_envelope, write_envelope
 
-    study = EnvelopeStudy(airspeeds_m_s=parse_range(args.airspeeds, "--airspeeds"),
-                          alphas_deg=parse_range(args.alphas, "--alphas"),
-                          dynamics=args.dynamics, law=args.law, flight_class=args.flight_class,
-                          category=args.category, speed_range=args.speed_range,
-                          target_deg=args.target, hold_s=args.hold, dt_s=args.dt,
-                          plasma_scaling=args.plasma_scaling, wing=args.wing)
+    study = EnvelopeStudy(
+        airspeeds_m_s=parse_range(args.airspeeds, "--airspeeds"),
+        alphas_deg=parse_range(args.alphas, "--alphas"),
+        dynamics=args.dynamics,
+        law=args.law,
+        flight_class=args.flight_class,
+        category=args.category,
+        speed_range=args.speed_range,
+        target_deg=args.target,
+        hold_s=args.hold,
+        dt_s=args.dt,
+        plasma_scaling=args.plasma_scaling,
+        wing=args.wing,
+    )
     result = run_envelope(study, args.out, _execution(args))
     summary = write_envelope(result, args.out)
     if args.json:
         print(json.dumps(summary, allow_nan=False))
         return EXIT_OK
-    print(f"envelope: {summary['points']} points, {study.dynamics} dynamics, {study.law} law, "
-          f"Class {study.flight_class} Category {study.category}; stall at "
-          f"{result.stall_alpha_deg:g} deg (plasma on {result.stall_alpha_plasma_deg:g} deg)")
+    print(
+        f"envelope: {summary['points']} points, {study.dynamics} dynamics, {study.law} law, "
+        f"Class {study.flight_class} Category {study.category}; stall at "
+        f"{result.stall_alpha_deg:g} deg (plasma on {result.stall_alpha_plasma_deg:g} deg)"
+    )
     for name, counts in summary["levels"].items():
-        shown = ", ".join(f"Level {k}: {v}" if k[0].isdigit() else f"{k}: {v}"
-                          for k, v in counts.items())
+        shown = ", ".join(
+            f"Level {k}: {v}" if k[0].isdigit() else f"{k}: {v}" for k, v in counts.items()
+        )
         print(f"  {name:22s} {shown}")
     combined = ", ".join(f"{k}: {v}" for k, v in summary["combined_levels"].items() if v)
     print(f"  {'combined (worst)':22s} {combined}")
@@ -129,18 +236,27 @@ def _envelope(args) -> int:
 
 def _size(args) -> int:
     from plasma_fcs.errors import InputError
+    from plasma_fcs.studies.definitions import parse_range
     from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point
     from plasma_fcs.studies.sizing_map import SizingStudy, run_sizing
-    from plasma_fcs.studies.definitions import parse_range
 
-    achievable = (ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None
-                  else args.achievable_delta_cz)
-    problem = SizingProblem(level=args.level, criterion=args.criterion,
-                            airspeed_m_s=args.airspeed, alpha_deg=args.alpha,
-                            dynamics=args.dynamics, law=args.law, flight_class=args.flight_class,
-                            category=args.category, speed_range=args.speed_range,
-                            achievable_delta_cz=achievable, plasma_scaling=args.plasma_scaling,
-                            wing=args.wing)
+    achievable = (
+        ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None else args.achievable_delta_cz
+    )
+    problem = SizingProblem(
+        level=args.level,
+        criterion=args.criterion,
+        airspeed_m_s=args.airspeed,
+        alpha_deg=args.alpha,
+        dynamics=args.dynamics,
+        law=args.law,
+        flight_class=args.flight_class,
+        category=args.category,
+        speed_range=args.speed_range,
+        achievable_delta_cz=achievable,
+        plasma_scaling=args.plasma_scaling,
+        wing=args.wing,
+    )
     if args.airspeeds is None and args.alphas is None:
         result = size_point(problem).to_dict()
         if args.json:
@@ -150,22 +266,31 @@ def _size(args) -> int:
         k = result["multiplier"]
         if k is not None:
             print(f"  multiplier          {k:.4g} (status: {result['status']})")
-            print(f"  strip lift increment dC_z: today {result['delta_cz_today']:.4f}, required "
-                  f"{result['delta_cz_required']:.4f} (tunnel-data terms "
-                  f"{result['delta_cz_table_required']:.4f})")
-            print(f"  momentum coefficient C_mu: today {100 * result['cmu_today']:.3f} % "
-                  f"(assumed body force), required {100 * result['cmu_required']:.3f} % "
-                  f"({result['cmu_ratio_required']:.3g} x the 15 m/s data's; "
-                  + ("within" if result["within_cmu_saturation"] else "BEYOND")
-                  + " the model's C_mu saturation)")
-            print(f"  achievable (dC_z = {achievable:g}): x{result['achievable_multiplier']:.3g};"
-                  f" required / achievable = {result['multiplier_over_achievable']:.3g}")
+            print(
+                f"  strip lift increment dC_z: today {result['delta_cz_today']:.4f}, required "
+                f"{result['delta_cz_required']:.4f} (tunnel-data terms "
+                f"{result['delta_cz_table_required']:.4f})"
+            )
+            print(
+                f"  momentum coefficient C_mu: today {100 * result['cmu_today']:.3f} % "
+                f"(assumed body force), required {100 * result['cmu_required']:.3f} % "
+                f"({result['cmu_ratio_required']:.3g} x the 15 m/s data's; "
+                + ("within" if result["within_cmu_saturation"] else "BEYOND")
+                + " the model's C_mu saturation)"
+            )
+            print(
+                f"  achievable (dC_z = {achievable:g}): x{result['achievable_multiplier']:.3g};"
+                f" required / achievable = {result['multiplier_over_achievable']:.3g}"
+            )
         print(f"  {result['flights']} JSBSim flights")
         return EXIT_OK
     if args.out is None:
         raise InputError("--out is required with --airspeeds / --alphas (the map's folder)")
-    speeds = (parse_range(args.airspeeds, "--airspeeds") if args.airspeeds is not None
-              else (args.airspeed,))
+    speeds = (
+        parse_range(args.airspeeds, "--airspeeds")
+        if args.airspeeds is not None
+        else (args.airspeed,)
+    )
     alphas = parse_range(args.alphas, "--alphas") if args.alphas is not None else (args.alpha,)
     study = SizingStudy(problem, speeds, alphas)
     grid = run_sizing(study, args.out, _execution(args))
@@ -176,26 +301,39 @@ def _size(args) -> int:
 
     out = Path(args.out)
     targets = {n: out / n for n in ("sizing.csv", "sizing.png", "summary.json")}
-    counts = {s: int((grid.table["status"] == s).sum()) for s in ("already met", "sized",
-                                                                  "unreachable")}
-    summary = {"kind": "sizing", "level": problem.level, "criterion": problem.criterion,
-               "dynamics": problem.dynamics, "achievable_delta_cz": achievable,
-               "points": len(grid.table), "status": counts, "rows": json_records(grid.table)}
+    counts = {
+        s: int((grid.table["status"] == s).sum()) for s in ("already met", "sized", "unreachable")
+    }
+    summary = {
+        "kind": "sizing",
+        "level": problem.level,
+        "criterion": problem.criterion,
+        "dynamics": problem.dynamics,
+        "achievable_delta_cz": achievable,
+        "points": len(grid.table),
+        "status": counts,
+        "rows": json_records(grid.table),
+    }
     with OutputFiles(targets) as files:
         grid.table.to_csv(files.temporary("sizing.csv"), index=False)
         grid.figure().savefig(files.temporary("sizing.png"), format="png", dpi=110)
-        files.temporary("summary.json").write_text(json.dumps(summary, indent=2,
-                                                              allow_nan=False) + "\n")
+        files.temporary("summary.json").write_text(
+            json.dumps(summary, indent=2, allow_nan=False) + "\n"
+        )
         files.commit()
     if args.json:
         print(json.dumps(summary, allow_nan=False))
         return EXIT_OK
-    print(f"Level {problem.level} {problem.criterion}, {problem.dynamics} dynamics, "
-          f"{len(grid.table)} points: " + ", ".join(f"{k}: {v}" for k, v in counts.items()))
+    print(
+        f"Level {problem.level} {problem.criterion}, {problem.dynamics} dynamics, "
+        f"{len(grid.table)} points: " + ", ".join(f"{k}: {v}" for k, v in counts.items())
+    )
     for _, row in grid.table.iterrows():
         k = row["multiplier"]
         shown = "-" if not math.isfinite(k) else f"x{k:.3g}"
-        print(f"  {row['airspeed_m_s']:5g} m/s {row['alpha_deg']:5g} deg  {row['status']:12s} "
-              f"{shown:>9s}")
+        print(
+            f"  {row['airspeed_m_s']:5g} m/s {row['alpha_deg']:5g} deg  {row['status']:12s} "
+            f"{shown:>9s}"
+        )
     print(f"written to {args.out}/sizing.csv, sizing.png, summary.json")
     return EXIT_OK

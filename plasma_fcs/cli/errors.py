@@ -22,37 +22,78 @@ from collections.abc import Callable
 from plasma_fcs.cli.common import EXIT_INTERRUPTED, EXIT_OK, EXIT_USAGE
 from plasma_fcs.errors import EnvironmentFailure, PlasmaFcsError
 
-__all__ = ["EXIT_ENVIRONMENT", "exit_unless_stuck", "flag_wording", "guarded", "install_stop_signals", "STOP_SIGNALS", "Stopped", "THREAD_EXIT_S"]
+__all__ = [
+    "EXIT_ENVIRONMENT",
+    "exit_unless_stuck",
+    "flag_wording",
+    "guarded",
+    "install_stop_signals",
+    "STOP_SIGNALS",
+    "Stopped",
+    "THREAD_EXIT_S",
+]
 
 EXIT_ENVIRONMENT = 1
 
 #: Keyword -> flag, for every command: identifiers, replaced wherever they appear.
-_COMMON = {"alpha_deg": "--alpha", "target_deg": "--target", "dt_s": "--dt",
-           "duration_s": "--duration", "plasma_lag_s": "--plasma-lag",
-           "hold_band_deg": "--hold-band", "history_stride": "--history-stride",
-           "targets_deg": "--targets", "alphas_deg": "--alphas", "freqs_hz": "--freq",
-           "freq_hz": "--freq", "speed_range": "--speed-range", "flight_class": "--class",
-           "scheduler_timeout_s": "--scheduler-timeout", "airspeed_m_s": "--airspeed",
-           "plasma_scaling": "--plasma-scaling",
-           # the Python API's wording of a study folder (plasma_fcs.execution.campaign)
-           "resume=True": "--resume", "force=True": "--force", "out_dir": "--out"}
+_COMMON = {
+    "alpha_deg": "--alpha",
+    "target_deg": "--target",
+    "dt_s": "--dt",
+    "duration_s": "--duration",
+    "plasma_lag_s": "--plasma-lag",
+    "hold_band_deg": "--hold-band",
+    "history_stride": "--history-stride",
+    "targets_deg": "--targets",
+    "alphas_deg": "--alphas",
+    "freqs_hz": "--freq",
+    "freq_hz": "--freq",
+    "speed_range": "--speed-range",
+    "flight_class": "--class",
+    "scheduler_timeout_s": "--scheduler-timeout",
+    "airspeed_m_s": "--airspeed",
+    "plasma_scaling": "--plasma-scaling",
+    # the Python API's wording of a study folder (plasma_fcs.execution.campaign)
+    "resume=True": "--resume",
+    "force=True": "--force",
+    "out_dir": "--out",
+}
 #: Keywords that are also plain words ("20 runs are saved"): replaced only as the subject of a
 #: complaint ("spread must be ...").
-_WORDS = {"runs": "--runs", "seed": "--seed", "spread": "--spread", "amplitude": "--amplitude",
-          "category": "--category", "workers": "--workers", "scheduler": "--scheduler",
-          "wing": "--wing"}
+_WORDS = {
+    "runs": "--runs",
+    "seed": "--seed",
+    "spread": "--spread",
+    "amplitude": "--amplitude",
+    "category": "--category",
+    "workers": "--workers",
+    "scheduler": "--scheduler",
+    "wing": "--wing",
+}
 #: Per command: where the same quantity has another flag.
 _BY_COMMAND = {
-    "simulate": {"the authority scale": "--authority-scale", "authority scale": "--authority-scale", "sine amplitude": "--authority-sine AMP",
-                 "sine frequency (Hz)": "--authority-sine HZ",
-                 "authority sine frequency": "--authority-sine frequency",
-                 "sine_freq_hz": "--authority-sine HZ"},
-    "disturbance": {"authority sine frequency": "--freq", "sine_freq_hz": "--freq",
-                    "sine frequency (Hz)": "--freq", "sine amplitude": "--amplitude"},
+    "simulate": {
+        "the authority scale": "--authority-scale",
+        "authority scale": "--authority-scale",
+        "sine amplitude": "--authority-sine AMP",
+        "sine frequency (Hz)": "--authority-sine HZ",
+        "authority sine frequency": "--authority-sine frequency",
+        "sine_freq_hz": "--authority-sine HZ",
+    },
+    "disturbance": {
+        "authority sine frequency": "--freq",
+        "sine_freq_hz": "--freq",
+        "sine frequency (Hz)": "--freq",
+        "sine amplitude": "--amplitude",
+    },
     "sweep": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "compare": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
-    "series": {"authority sine frequency": "--freq", "sine_freq_hz": "--freq",
-               "sine frequency (Hz)": "--freq", "sine amplitude": "--amplitude"},
+    "series": {
+        "authority sine frequency": "--freq",
+        "sine_freq_hz": "--freq",
+        "sine frequency (Hz)": "--freq",
+        "sine amplitude": "--amplitude",
+    },
 }
 
 
@@ -87,9 +128,11 @@ def _quiet_stdout() -> None:
 
 
 #: Signals that end a command as Ctrl-C does: temporaries removed, finished runs kept.
-STOP_SIGNALS = tuple(getattr(signal, name) for name in
-                     ("SIGTERM", "SIGHUP", "SIGQUIT", "SIGUSR1", "SIGUSR2", "SIGALRM")
-                     if hasattr(signal, name))
+STOP_SIGNALS = tuple(
+    getattr(signal, name)
+    for name in ("SIGTERM", "SIGHUP", "SIGQUIT", "SIGUSR1", "SIGUSR2", "SIGALRM")
+    if hasattr(signal, name)
+)
 
 
 class Stopped(KeyboardInterrupt):
@@ -126,8 +169,9 @@ def exit_unless_stuck(status: int) -> int:
     import threading
 
     deadline = time.monotonic() + THREAD_EXIT_S
-    others = [t for t in threading.enumerate()
-              if t is not threading.current_thread() and not t.daemon]
+    others = [
+        t for t in threading.enumerate() if t is not threading.current_thread() and not t.daemon
+    ]
     for thread in others:
         thread.join(max(0.0, deadline - time.monotonic()))
     if any(t.is_alive() for t in others):

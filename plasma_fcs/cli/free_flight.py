@@ -16,8 +16,13 @@ def _add_airspeed(parser) -> None:
     from plasma_fcs.runs.free_flight import AIRSPEED_RANGE_M_S
 
     low, high = AIRSPEED_RANGE_M_S
-    parser.add_argument("--airspeed", type=_float, default=15.0, metavar="M_S",
-                        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default 15)")
+    parser.add_argument(
+        "--airspeed",
+        type=_float,
+        default=15.0,
+        metavar="M_S",
+        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default 15)",
+    )
 
 
 def _airspeed(value: float, flag: str = "--airspeed") -> float:
@@ -32,7 +37,9 @@ def _sweep_speeds(text: str) -> list[float]:
     try:
         low, high, step = (float(x) for x in parts)
     except ValueError:
-        raise InputError(f"--sweep must be LOW:HIGH:STEP in m/s, e.g. 10:30:2; got {text!r}") from None
+        raise InputError(
+            f"--sweep must be LOW:HIGH:STEP in m/s, e.g. 10:30:2; got {text!r}"
+        ) from None
     if not (step > 0 and high >= low):
         raise InputError(f"--sweep must have STEP > 0 and HIGH >= LOW, got {text!r}")
     speeds = [low + i * step for i in range(int(math.floor((high - low) / step + 1e-9)) + 1)]
@@ -44,24 +51,36 @@ def _sweep_speeds(text: str) -> list[float]:
 def add_free_flight_commands(sub) -> None:
     """Register ``trim`` and ``modes`` on the CLI's subparsers."""
     trim = sub.add_parser(
-        "trim", help="trim the plasma UAV in level flight with JSBSim's FGTrim",
+        "trim",
+        help="trim the plasma UAV in level flight with JSBSim's FGTrim",
         description="Trim the plasma UAV (aircraft/plasma_uav) in level flight at an airspeed "
-                    "with JSBSim's own trim (longitudinal: alpha, pitch trim, throttle), and "
-                    "print alpha, theta, elevator, throttle and the residual accelerations.")
+        "with JSBSim's own trim (longitudinal: alpha, pitch trim, throttle), and "
+        "print alpha, theta, elevator, throttle and the residual accelerations.",
+    )
     _add_airspeed(trim)
-    trim.add_argument("--sweep", default=None, metavar="LOW:HIGH:STEP",
-                      help="trim at every airspeed of the range, m/s; a table (and --plot)")
-    trim.add_argument("--plot", default=None, metavar="FILE.png",
-                      help="with --sweep: write the trim envelope figure")
+    trim.add_argument(
+        "--sweep",
+        default=None,
+        metavar="LOW:HIGH:STEP",
+        help="trim at every airspeed of the range, m/s; a table (and --plot)",
+    )
+    trim.add_argument(
+        "--plot",
+        default=None,
+        metavar="FILE.png",
+        help="with --sweep: write the trim envelope figure",
+    )
     trim.add_argument("--json", action="store_true", help="print the result as JSON")
     trim.add_argument("--verbose", action="store_true", help="show JSBSim's own console output")
     trim.set_defaults(handler=_trim)
     modes = sub.add_parser(
-        "modes", help="the plasma UAV's modes from JSBSim's linearisation, cross-checked",
+        "modes",
+        help="the plasma UAV's modes from JSBSim's linearisation, cross-checked",
         description="Trim the UAV, linearise it with JSBSim's FGLinearization, and report roll "
-                    "subsidence, spiral, Dutch roll, short period and phugoid, with the "
-                    "nonlinear cross-checks (roll: a held-and-released plasma command; Dutch "
-                    "roll: a rudder doublet) and the MIL-F-8785C Levels, Class I.")
+        "subsidence, spiral, Dutch roll, short period and phugoid, with the "
+        "nonlinear cross-checks (roll: a held-and-released plasma command; Dutch "
+        "roll: a rudder doublet) and the MIL-F-8785C Levels, Class I.",
+    )
     _add_airspeed(modes)
     modes.add_argument("--json", action="store_true", help="print the result as JSON")
     modes.add_argument("--verbose", action="store_true", help="show JSBSim's own console output")
@@ -81,11 +100,13 @@ def _trim(args: argparse.Namespace) -> int:
             print(json.dumps(point.to_dict(), allow_nan=False))
             return EXIT_OK
         print(f"plasma UAV trimmed in level flight at {point.airspeed_m_s:.3f} m/s (FGTrim):")
-        print(f"  alpha     {point.alpha_deg:9.4f} deg\n  theta     {point.theta_deg:9.4f} deg\n"
-              f"  elevator  {point.elevator_deg:9.4f} deg (+ trailing edge down)\n"
-              f"  throttle  {point.throttle:9.4f}\n"
-              f"  residuals u-dot {point.udot_m_s2:.2e} m/s^2, w-dot {point.wdot_m_s2:.2e} m/s^2, "
-              f"q-dot {point.qdot_rad_s2:.2e} rad/s^2")
+        print(
+            f"  alpha     {point.alpha_deg:9.4f} deg\n  theta     {point.theta_deg:9.4f} deg\n"
+            f"  elevator  {point.elevator_deg:9.4f} deg (+ trailing edge down)\n"
+            f"  throttle  {point.throttle:9.4f}\n"
+            f"  residuals u-dot {point.udot_m_s2:.2e} m/s^2, w-dot {point.wdot_m_s2:.2e} m/s^2, "
+            f"q-dot {point.qdot_rad_s2:.2e} rad/s^2"
+        )
         return EXIT_OK
     from plasma_fcs.outputs import OutputFiles
 
@@ -95,82 +116,116 @@ def _trim(args: argparse.Namespace) -> int:
         if args.plot:
             from plasma_fcs.plot.free_flight import plot_trim_envelope
             from plasma_fcs.plot.runs import save_png
+
             save_png(plot_trim_envelope(table), files.temporary("--plot"))
         files.commit()
     if args.json:
         print(table.to_json(orient="records"))
         return EXIT_OK
-    print(f"{'V m/s':>6s} {'alpha deg':>10s} {'elev deg':>9s} {'throttle':>9s} "
-          f"{'|u-dot|':>9s} {'|w-dot|':>9s} {'|q-dot|':>9s}")
+    print(
+        f"{'V m/s':>6s} {'alpha deg':>10s} {'elev deg':>9s} {'throttle':>9s} "
+        f"{'|u-dot|':>9s} {'|w-dot|':>9s} {'|q-dot|':>9s}"
+    )
     for row in table.to_dict("records"):
         if row["trimmed"]:
-            print(f"{row['airspeed_m_s']:6.1f} {row['alpha_deg']:10.3f} {row['elevator_deg']:9.3f} "
-                  f"{row['throttle']:9.3f} {abs(row['udot_m_s2']):9.1e} "
-                  f"{abs(row['wdot_m_s2']):9.1e} {abs(row['qdot_rad_s2']):9.1e}")
+            print(
+                f"{row['airspeed_m_s']:6.1f} {row['alpha_deg']:10.3f} {row['elevator_deg']:9.3f} "
+                f"{row['throttle']:9.3f} {abs(row['udot_m_s2']):9.1e} "
+                f"{abs(row['wdot_m_s2']):9.1e} {abs(row['qdot_rad_s2']):9.1e}"
+            )
         else:
             print(f"{row['airspeed_m_s']:6.1f}  no trim: {row['reason']}")
     return EXIT_OK
 
 
 def _modes(args: argparse.Namespace) -> int:
-    from plasma_fcs.runs.free_flight import grade_modes, modes_check
     from plasma_fcs.grading.milspec import CATEGORIES
+    from plasma_fcs.runs.free_flight import grade_modes, modes_check
 
     check = modes_check(_airspeed(args.airspeed), verbose=args.verbose)
-    grades = [dict(c.to_dict(), category=cat, level=c.level_label)
-              for cat in CATEGORIES for c in grade_modes(check.linear, "I", cat)]
+    grades = [
+        dict(c.to_dict(), category=cat, level=c.level_label)
+        for cat in CATEGORIES
+        for c in grade_modes(check.linear, "I", cat)
+    ]
     if args.json:
         print(json.dumps(dict(check.to_dict(), milspec=grades), allow_nan=False))
         return EXIT_OK
     lin, t = check.linear, check.trim
     dr, fit = lin.dutch_roll, check.fitted_dutch_roll
-    print(f"plasma UAV at {t.airspeed_m_s:.2f} m/s, alpha {t.alpha_deg:.3f} deg "
-          "(FGLinearization at the FGTrim state; nonlinear fits in brackets)")
+    print(
+        f"plasma UAV at {t.airspeed_m_s:.2f} m/s, alpha {t.alpha_deg:.3f} deg "
+        "(FGLinearization at the FGTrim state; nonlinear fits in brackets)"
+    )
     print(f"  roll subsidence  tau_R = {lin.roll_tau_s:.4f} s  [{check.fitted_roll_tau_s:.4f} s]")
     fitted_t2 = math.log(2) / abs(check.fitted_spiral_root_1_s)
     if math.isfinite(lin.spiral_time_to_double_s):
-        print(f"  spiral           divergent, time to double {lin.spiral_time_to_double_s:.2f} s "
-              f"[{fitted_t2:.2f} s]")
+        print(
+            f"  spiral           divergent, time to double {lin.spiral_time_to_double_s:.2f} s "
+            f"[{fitted_t2:.2f} s]"
+        )
     else:
-        print(f"  spiral           convergent, time to half {lin.spiral_time_to_half_s:.2f} s "
-              f"[{fitted_t2:.2f} s]")
+        print(
+            f"  spiral           convergent, time to half {lin.spiral_time_to_half_s:.2f} s "
+            f"[{fitted_t2:.2f} s]"
+        )
     if dr is not None:
-        print(f"  Dutch roll       zeta_d = {dr.zeta:.4f} [{fit.zeta:.4f}], omega_nd = "
-              f"{dr.omega_rad_s:.4f} [{fit.omega_rad_s:.4f}] rad/s, zeta_d omega_nd = "
-              f"{dr.zeta_omega_rad_s:.4f} [{fit.zeta_omega_rad_s:.4f}] rad/s")
+        print(
+            f"  Dutch roll       zeta_d = {dr.zeta:.4f} [{fit.zeta:.4f}], omega_nd = "
+            f"{dr.omega_rad_s:.4f} [{fit.omega_rad_s:.4f}] rad/s, zeta_d omega_nd = "
+            f"{dr.zeta_omega_rad_s:.4f} [{fit.zeta_omega_rad_s:.4f}] rad/s"
+        )
     for name, osc in (("short period", lin.short_period), ("phugoid", lin.phugoid)):
         if osc is not None:
             print(f"  {name:16s} zeta = {osc.zeta:.4f}, omega_n = {osc.omega_rad_s:.4f} rad/s")
     print("MIL-F-8785C, Class I:")
     for g in grades:
         value = "n/a" if g["value"] is None else f"{g['value']:.4g} {g['unit']}"
-        print(f"  Cat {g['category']} {g['criterion']:24s} {value:>14s}  Level {g['level']:8s} "
-              f"{g['reference']}")
+        print(
+            f"  Cat {g['category']} {g['criterion']:24s} {value:>14s}  Level {g['level']:8s} "
+            f"{g['reference']}"
+        )
     return EXIT_OK
 
 
 def check_uav(args: argparse.Namespace) -> int:
     """``plasma-fcs check --vehicle uav``: the UAV's lateral-directional grading, one Category or
     all of them."""
-    from plasma_fcs.runs.free_flight import grade_free_flight, uav
     from plasma_fcs.grading.milspec import CATEGORIES, check_class
+    from plasma_fcs.runs.free_flight import grade_free_flight, uav
 
     categories = CATEGORIES if args.category == "all" else (args.category,)
     for category in categories:
         check_class(args.flight_class, category)
     table = grade_free_flight(uav(_airspeed(args.airspeed)), args.flight_class, categories)
     if args.json:
-        print(json.dumps([{k: (None if isinstance(v, float) and math.isnan(v) else v)
-                           for k, v in row.items()} for row in table.to_dict("records")],
-                         allow_nan=False))
+        print(
+            json.dumps(
+                [
+                    {
+                        k: (None if isinstance(v, float) and math.isnan(v) else v)
+                        for k, v in row.items()
+                    }
+                    for row in table.to_dict("records")
+                ],
+                allow_nan=False,
+            )
+        )
         return EXIT_OK
-    print(f"MIL-F-8785C lateral-directional criteria, Class {args.flight_class}, Category "
-          f"{', '.join(categories)}: the plasma UAV in free flight at {args.airspeed:g} m/s")
+    print(
+        f"MIL-F-8785C lateral-directional criteria, Class {args.flight_class}, Category "
+        f"{', '.join(categories)}: the plasma UAV in free flight at {args.airspeed:g} m/s"
+    )
     for row in table.to_dict("records"):
-        value = ("n/a" if row["value"] is None or (isinstance(row["value"], float)
-                                                   and math.isnan(row["value"]))
-                 else f"{row['value']:.4g} {row['unit']}".strip())
-        print(f"  Cat {row['category']} {row['criterion']:24s} {value:>12s}  Level "
-              f"{row['level']:8s} {row['reference']}")
+        value = (
+            "n/a"
+            if row["value"] is None
+            or (isinstance(row["value"], float) and math.isnan(row["value"]))
+            else f"{row['value']:.4g} {row['unit']}".strip()
+        )
+        print(
+            f"  Cat {row['category']} {row['criterion']:24s} {value:>12s}  Level "
+            f"{row['level']:8s} {row['reference']}"
+        )
         print(f"  {'':30s} {row['reason']}")
     return EXIT_OK

@@ -18,15 +18,27 @@ def _on_off(text: str) -> bool:
 
 def add_turbulence_flags(parser) -> None:
     """--turbulence, --turbulence-seed and --coordination (free flight only)."""
-    parser.add_argument("--turbulence", default="none", metavar="LEVEL",
-                        help="free flight only: MIL-F-8785C turbulence, none (default), light, "
-                             "moderate, severe (wind at 20 ft 15, 30, 45 kt) or the wind speed at "
-                             "20 ft in kt, in [0, 90]; turns on the pitch and airspeed holds")
-    parser.add_argument("--turbulence-seed", type=_int, default=0, metavar="N",
-                        help="gust field, in [0, 2147483646] (default 0)")
-    parser.add_argument("--coordination", default="on", metavar="on|off",
-                        help="rudder turn coordinator with the turbulence's inner loops "
-                             "(default on)")
+    parser.add_argument(
+        "--turbulence",
+        default="none",
+        metavar="LEVEL",
+        help="free flight only: MIL-F-8785C turbulence, none (default), light, "
+        "moderate, severe (wind at 20 ft 15, 30, 45 kt) or the wind speed at "
+        "20 ft in kt, in [0, 90]; turns on the pitch and airspeed holds",
+    )
+    parser.add_argument(
+        "--turbulence-seed",
+        type=_int,
+        default=0,
+        metavar="N",
+        help="gust field, in [0, 2147483646] (default 0)",
+    )
+    parser.add_argument(
+        "--coordination",
+        default="on",
+        metavar="on|off",
+        help="rudder turn coordinator with the turbulence's inner loops (default on)",
+    )
 
 
 def turbulence_from_flags(args) -> dict:
@@ -36,58 +48,119 @@ def turbulence_from_flags(args) -> dict:
 
     turbulence = parse_turbulence(args.turbulence)
     coordination = _on_off(args.coordination)
-    check_range("--turbulence-seed", args.turbulence_seed, 0, 2 ** 31 - 2)
+    check_range("--turbulence-seed", args.turbulence_seed, 0, 2**31 - 2)
     if turbulence.active and getattr(args, "vehicle", "uav") != "uav":
-        raise InputError("--turbulence applies to --vehicle uav only (the rig's freestream is "
-                         "steady)")
-    return {"turbulence": turbulence, "seed": int(args.turbulence_seed),
-            "coordination": coordination}
+        raise InputError(
+            "--turbulence applies to --vehicle uav only (the rig's freestream is steady)"
+        )
+    return {
+        "turbulence": turbulence,
+        "seed": int(args.turbulence_seed),
+        "coordination": coordination,
+    }
 
 
 def add_gust_command(sub) -> None:
-    from plasma_fcs.studies.gusts import FREE_FLIGHT_SERIES, LIMIT_GRID_KT
     from plasma_fcs.runs.gusts import CONTROLS
+    from plasma_fcs.studies.gusts import FREE_FLIGHT_SERIES, LIMIT_GRID_KT
 
     parser = sub.add_parser(
-        "gusts", help="bank holds of the plasma UAV in MIL-F-8785C turbulence, Monte Carlo over "
-                      "seeds",
+        "gusts",
+        help="bank holds of the plasma UAV in MIL-F-8785C turbulence, Monte Carlo over seeds",
         description="Wings-level and bank holds of the plasma UAV in JSBSim's MIL-F-8785C "
-                    "turbulence, plasma against no roll control, the largest intensity at which "
-                    "plasma alone holds the bank (|error| <= 5 deg, RMS <= 2 deg for the window), "
-                    "and a command series in gusts; parallel, seeded, resumable.")
-    parser.add_argument("--out", required=True, metavar="DIR",
-                        help="output folder (created if missing; its parent must exist)")
-    parser.add_argument("--turbulence", default="light,moderate,severe", metavar="LEVELS",
-                        help="intensities of the holds, comma-separated: light, moderate, severe "
-                             "or W20 in kt (default light,moderate,severe)")
-    parser.add_argument("--law", default="compensated", choices=CONTROLS[:-1],
-                        help="the plasma law (default compensated); no roll control is flown "
-                             "beside it")
-    parser.add_argument("--bank", type=_float, default=20.0, metavar="DEG",
-                        help="bank angle of the bank hold, deg, in [-45, 45] (default 20)")
-    parser.add_argument("--seeds", type=_int, default=10, metavar="N",
-                        help="gust fields per point (default 10)")
-    parser.add_argument("--seed", type=_int, default=0, metavar="K",
-                        help="first gust field (default 0)")
-    parser.add_argument("--limit-grid", default=",".join(f"{w:g}" for w in LIMIT_GRID_KT),
-                        metavar="KT,KT,...", help="wind speeds at 20 ft of the limit search, kt")
-    parser.add_argument("--series", default=FREE_FLIGHT_SERIES, metavar="T:DEG,...",
-                        help=f"command series flown in gusts (default {FREE_FLIGHT_SERIES})")
-    parser.add_argument("--series-turbulence", default="light", metavar="LEVEL",
-                        help="intensity of the series (default light)")
-    parser.add_argument("--window", type=_float, default=60.0, metavar="S",
-                        help="evaluation window after a 10 s lead-in, s (default 60)")
-    parser.add_argument("--coordination", default="on", metavar="on|off",
-                        help="rudder turn coordinator (default on)")
+        "turbulence, plasma against no roll control, the largest intensity at which "
+        "plasma alone holds the bank (|error| <= 5 deg, RMS <= 2 deg for the window), "
+        "and a command series in gusts; parallel, seeded, resumable.",
+    )
+    parser.add_argument(
+        "--out",
+        required=True,
+        metavar="DIR",
+        help="output folder (created if missing; its parent must exist)",
+    )
+    parser.add_argument(
+        "--turbulence",
+        default="light,moderate,severe",
+        metavar="LEVELS",
+        help="intensities of the holds, comma-separated: light, moderate, severe "
+        "or W20 in kt (default light,moderate,severe)",
+    )
+    parser.add_argument(
+        "--law",
+        default="compensated",
+        choices=CONTROLS[:-1],
+        help="the plasma law (default compensated); no roll control is flown beside it",
+    )
+    parser.add_argument(
+        "--bank",
+        type=_float,
+        default=20.0,
+        metavar="DEG",
+        help="bank angle of the bank hold, deg, in [-45, 45] (default 20)",
+    )
+    parser.add_argument(
+        "--seeds", type=_int, default=10, metavar="N", help="gust fields per point (default 10)"
+    )
+    parser.add_argument(
+        "--seed", type=_int, default=0, metavar="K", help="first gust field (default 0)"
+    )
+    parser.add_argument(
+        "--limit-grid",
+        default=",".join(f"{w:g}" for w in LIMIT_GRID_KT),
+        metavar="KT,KT,...",
+        help="wind speeds at 20 ft of the limit search, kt",
+    )
+    parser.add_argument(
+        "--series",
+        default=FREE_FLIGHT_SERIES,
+        metavar="T:DEG,...",
+        help=f"command series flown in gusts (default {FREE_FLIGHT_SERIES})",
+    )
+    parser.add_argument(
+        "--series-turbulence",
+        default="light",
+        metavar="LEVEL",
+        help="intensity of the series (default light)",
+    )
+    parser.add_argument(
+        "--window",
+        type=_float,
+        default=60.0,
+        metavar="S",
+        help="evaluation window after a 10 s lead-in, s (default 60)",
+    )
+    parser.add_argument(
+        "--coordination",
+        default="on",
+        metavar="on|off",
+        help="rudder turn coordinator (default on)",
+    )
     parser.add_argument("--dt", type=_float, default=0.001, metavar="S", help="JSBSim step, s")
-    parser.add_argument("--airspeed", type=_float, default=15.0, metavar="M_S",
-                        help="trim airspeed, m/s (default 15)")
-    parser.add_argument("--workers", type=_int, default=None, metavar="N",
-                        help="worker processes (default: all cores)")
-    parser.add_argument("--scheduler", default=None, metavar="ADDRESS",
-                        help="run on an existing Dask distributed scheduler")
-    parser.add_argument("--resume", action="store_true",
-                        help="continue the study in --out, flying only the missing runs")
+    parser.add_argument(
+        "--airspeed",
+        type=_float,
+        default=15.0,
+        metavar="M_S",
+        help="trim airspeed, m/s (default 15)",
+    )
+    parser.add_argument(
+        "--workers",
+        type=_int,
+        default=None,
+        metavar="N",
+        help="worker processes (default: all cores)",
+    )
+    parser.add_argument(
+        "--scheduler",
+        default=None,
+        metavar="ADDRESS",
+        help="run on an existing Dask distributed scheduler",
+    )
+    parser.add_argument(
+        "--resume",
+        action="store_true",
+        help="continue the study in --out, flying only the missing runs",
+    )
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(handler=_gusts)
 
@@ -96,8 +169,9 @@ def _grid(text: str) -> tuple[float, ...]:
     try:
         return tuple(float(x) for x in str(text).split(","))
     except ValueError:
-        raise InputError(f"--limit-grid must be wind speeds in kt separated by commas, got "
-                         f"{text!r}") from None
+        raise InputError(
+            f"--limit-grid must be wind speeds in kt separated by commas, got {text!r}"
+        ) from None
 
 
 def _gusts(args) -> int:
@@ -106,20 +180,37 @@ def _gusts(args) -> int:
 
     levels = tuple(x.strip() for x in str(args.turbulence).split(",") if x.strip())
     try:
-        study = GustStudy(levels=levels, bank_deg=args.bank, law=args.law, seeds=args.seeds,
-                          seed=args.seed, limit_grid_kt=_grid(args.limit_grid),
-                          series=args.series, series_level=args.series_turbulence,
-                          window_s=args.window, dt_s=args.dt, airspeed_m_s=args.airspeed,
-                          coordination=_on_off(args.coordination))
+        study = GustStudy(
+            levels=levels,
+            bank_deg=args.bank,
+            law=args.law,
+            seeds=args.seeds,
+            seed=args.seed,
+            limit_grid_kt=_grid(args.limit_grid),
+            series=args.series,
+            series_level=args.series_turbulence,
+            window_s=args.window,
+            dt_s=args.dt,
+            airspeed_m_s=args.airspeed,
+            coordination=_on_off(args.coordination),
+        )
     except InputError as exc:
         message = str(exc)
-        for field, flag in (("target_deg", "--bank"), ("window_s", "--window"),
-                            ("dt_s", "--dt"), ("airspeed_m_s", "--airspeed"),
-                            ("w20_kt", "--limit-grid")):
+        for field, flag in (
+            ("target_deg", "--bank"),
+            ("window_s", "--window"),
+            ("dt_s", "--dt"),
+            ("airspeed_m_s", "--airspeed"),
+            ("w20_kt", "--limit-grid"),
+        ):
             message = message.replace(field, flag)
         raise InputError(message) from None
-    execution = Execution(workers=args.workers, scheduler=args.scheduler, resume=args.resume,
-                          progress=False if args.json else None)
+    execution = Execution(
+        workers=args.workers,
+        scheduler=args.scheduler,
+        resume=args.resume,
+        progress=False if args.json else None,
+    )
     result = run_gust_study(study, args.out, execution)
     summary = write_gust_outputs(result, args.out)
     if args.json:
@@ -127,11 +218,13 @@ def _gusts(args) -> int:
     else:
         print(summary["verdict"])
         for row in summary["holds"]:
-            print(f"  {row['turbulence']:>9s} bank {row['target_deg']:>4g} deg "
-                  f"{row['control']:>11s}: RMS error {row['rms_error_median_deg']:.2f} deg "
-                  f"(p10-p90 {row['rms_error_p10_deg']:.2f}-{row['rms_error_p90_deg']:.2f}), "
-                  f"peak {row['peak_error_median_deg']:.2f} deg, duty {row['duty_mean']:.2f}, "
-                  f"{row['plasma_energy_mean_J']:.0f} J, {row['switches_per_s_mean']:.1f} "
-                  f"switches/s, {100 * row['hold_fraction']:.0f} % hold")
+            print(
+                f"  {row['turbulence']:>9s} bank {row['target_deg']:>4g} deg "
+                f"{row['control']:>11s}: RMS error {row['rms_error_median_deg']:.2f} deg "
+                f"(p10-p90 {row['rms_error_p10_deg']:.2f}-{row['rms_error_p90_deg']:.2f}), "
+                f"peak {row['peak_error_median_deg']:.2f} deg, duty {row['duty_mean']:.2f}, "
+                f"{row['plasma_energy_mean_J']:.0f} J, {row['switches_per_s_mean']:.1f} "
+                f"switches/s, {100 * row['hold_fraction']:.0f} % hold"
+            )
         print(f"written to {args.out}")
     return EXIT_OK

@@ -30,14 +30,29 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.execution import cluster
 from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError, check_range
-from plasma_fcs.fdm.model_check import ensure_model_loads
-from plasma_fcs.outputs import describe_path, os_error, replace_atomically
+from plasma_fcs.execution import cluster
 from plasma_fcs.execution.progress import Progress, study_label
 from plasma_fcs.execution.runner import RunSpec, execute_chunk
+from plasma_fcs.fdm.model_check import ensure_model_loads
+from plasma_fcs.outputs import describe_path, os_error, replace_atomically
 
-__all__ = ["chunk_size_for", "CHUNKS", "CHUNKS_PER_STUDY", "Execution", "FORMAT_VERSION", "Interrupted", "MANIFEST", "MAX_CHUNK_RUNS", "POLL_S", "PR_SET_PDEATHSIG", "prepare_out_dir", "run_campaign", "WORKER_EXIT_S", "WorkerLost"]
+__all__ = [
+    "chunk_size_for",
+    "CHUNKS",
+    "CHUNKS_PER_STUDY",
+    "Execution",
+    "FORMAT_VERSION",
+    "Interrupted",
+    "MANIFEST",
+    "MAX_CHUNK_RUNS",
+    "POLL_S",
+    "PR_SET_PDEATHSIG",
+    "prepare_out_dir",
+    "run_campaign",
+    "WORKER_EXIT_S",
+    "WorkerLost",
+]
 
 MANIFEST = "study.json"
 CHUNKS = "chunks"
@@ -88,14 +103,21 @@ class Execution:
     scheduler_timeout_s: float = cluster.SCHEDULER_TIMEOUT_S
 
     def __post_init__(self) -> None:
-        if self.workers is not None and (isinstance(self.workers, bool) or not isinstance(
-                self.workers, int) or self.workers < 1):
+        if self.workers is not None and (
+            isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 1
+        ):
             raise InputError(f"workers must be an integer >= 1 or None, got {self.workers!r}")
         if self.resume and self.force:
-            raise InputError("resume=True and force=True exclude each other: continue the study "
-                             "in the folder, or replace it")
-        check_range("scheduler_timeout_s", self.scheduler_timeout_s,
-                    *cluster.SCHEDULER_TIMEOUT_RANGE_S, low_open=True)
+            raise InputError(
+                "resume=True and force=True exclude each other: continue the study "
+                "in the folder, or replace it"
+            )
+        check_range(
+            "scheduler_timeout_s",
+            self.scheduler_timeout_s,
+            *cluster.SCHEDULER_TIMEOUT_RANGE_S,
+            low_open=True,
+        )
         if self.scheduler is not None:
             cluster.parse_address(self.scheduler)  # a malformed address fails at once
 
@@ -107,8 +129,10 @@ class Interrupted(PlasmaFcsError):
         if out_dir is None:
             text = f"interrupted after {done} of {total} runs (kept in memory only: none saved)"
         else:
-            text = (f"interrupted: {done} of {total} runs are saved in {out_dir}; "
-                    "run it again with resume=True to finish")
+            text = (
+                f"interrupted: {done} of {total} runs are saved in {out_dir}; "
+                "run it again with resume=True to finish"
+            )
         super().__init__(text)
         self.out_dir, self.done, self.total = out_dir, done, total
 
@@ -137,8 +161,13 @@ def prepare_out_dir(out_dir: Path, name: str = "--out") -> Path:
     return out_dir
 
 
-def run_campaign(out_dir: Path | None, kind: str, parameters: dict, specs: Sequence[RunSpec],
-                 execution: Execution) -> dict[str, pd.DataFrame]:
+def run_campaign(
+    out_dir: Path | None,
+    kind: str,
+    parameters: dict,
+    specs: Sequence[RunSpec],
+    execution: Execution,
+) -> dict[str, pd.DataFrame]:
     """Fly every spec (or the missing ones, on resume) and return the assembled tables.
 
     Parameters
@@ -180,14 +209,19 @@ def run_campaign(out_dir: Path | None, kind: str, parameters: dict, specs: Seque
 
 def _run(out_dir, kind, parameters, specs, execution, client) -> dict[str, pd.DataFrame]:
     chunk_size = chunk_size_for(len(specs))
-    chunks = [list(specs[i:i + chunk_size]) for i in range(0, len(specs), chunk_size)]
+    chunks = [list(specs[i : i + chunk_size]) for i in range(0, len(specs), chunk_size)]
     if out_dir is None:
         if execution.resume:
             raise InputError("resume=True needs out_dir: the folder of the study to continue")
         return _fly(None, kind, specs, chunks, execution, client)
     out_dir = prepare_out_dir(out_dir, "out_dir")
-    manifest = {"kind": kind, "parameters": parameters, "runs": len(specs),
-                "chunk_size": chunk_size, "format_version": FORMAT_VERSION}
+    manifest = {
+        "kind": kind,
+        "parameters": parameters,
+        "runs": len(specs),
+        "chunk_size": chunk_size,
+        "format_version": FORMAT_VERSION,
+    }
     manifest = json.loads(json.dumps(manifest))  # the form it takes on disk
     _check_manifest(out_dir, manifest, execution.resume, execution.force)
     with _study_lock(out_dir):  # one flight per study folder at a time
@@ -215,8 +249,11 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
         paths = [chunk_dir / f"chunk-{i:06d}.npz" for i in range(len(chunks))]
         for i, path in enumerate(paths):
             if path.exists() and (problem := _chunk_problem(path, len(chunks[i]))):
-                print(f"plasma-fcs: {CHUNKS}/{path.name} is unreadable ({problem}); flying its "
-                      f"{len(chunks[i])} runs again", file=sys.stderr)
+                print(
+                    f"plasma-fcs: {CHUNKS}/{path.name} is unreadable ({problem}); flying its "
+                    f"{len(chunks[i])} runs again",
+                    file=sys.stderr,
+                )
                 path.unlink()
         pending = [i for i, path in enumerate(paths) if not path.exists()]
 
@@ -231,8 +268,12 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
 
     done_runs = len(specs) - sum(len(chunks[i]) for i in pending)
     nominal = sum(1 for spec in specs if spec.label == "nominal")
-    progress = Progress(len(specs), done_runs, enabled=execution.progress,
-                        label=study_label(kind, len(specs), nominal))
+    progress = Progress(
+        len(specs),
+        done_runs,
+        enabled=execution.progress,
+        label=study_label(kind, len(specs), nominal),
+    )
 
     def finished(i: int, tables: dict) -> None:
         store(i, tables)
@@ -242,8 +283,9 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
     signal.signal(signal.SIGTERM, _raise_interrupt)
     try:
         if client is not None:
-            cluster.run_on_cluster(client, pending, chunks, finished, execute_chunk,
-                                   execution.scheduler_timeout_s)
+            cluster.run_on_cluster(
+                client, pending, chunks, finished, execute_chunk, execution.scheduler_timeout_s
+            )
         else:
             _run_local(execution.workers or os.cpu_count() or 1, pending, chunks, finished)
     except KeyboardInterrupt:
@@ -252,8 +294,10 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
     except EnvironmentFailure as exc:
         progress.close()
         where = "kept nowhere (no out_dir)" if out_dir is None else f"saved in {out_dir}"
-        raise type(exc)(f"{exc}; {saved()} of {len(specs)} runs are {where}; once the cause is "
-                        "fixed, run the same command with --resume to finish") from None
+        raise type(exc)(
+            f"{exc}; {saved()} of {len(specs)} runs are {where}; once the cause is "
+            "fixed, run the same command with --resume to finish"
+        ) from None
     finally:
         signal.signal(signal.SIGTERM, previous)
     progress.close()
@@ -273,8 +317,10 @@ def _study_lock(out_dir: Path):
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
-            raise InputError(f"--out {str(out_dir)!r} is in use by another plasma-fcs run of "
-                             "this study; wait for it to end (or stop it) and run again") from None
+            raise InputError(
+                f"--out {str(out_dir)!r} is in use by another plasma-fcs run of "
+                "this study; wait for it to end (or stop it) and run again"
+            ) from None
         yield
 
 
@@ -308,16 +354,21 @@ def _check_manifest(out_dir: Path, manifest: dict, resume: bool, force: bool = F
         except (OSError, ValueError):
             existing = None
         if not resume:
-            raise InputError(f"out_dir {str(out_dir)!r} already holds a study; pass resume=True "
-                             "to continue it, force=True to replace it, or choose another folder")
+            raise InputError(
+                f"out_dir {str(out_dir)!r} already holds a study; pass resume=True "
+                "to continue it, force=True to replace it, or choose another folder"
+            )
         if existing != manifest:
-            raise InputError(f"resume=True: {str(out_dir)!r} holds a different study "
-                             f"({(existing or {}).get('kind', 'unreadable')}, other parameters); "
-                             "pass force=True to replace it, or choose another folder")
+            raise InputError(
+                f"resume=True: {str(out_dir)!r} holds a different study "
+                f"({(existing or {}).get('kind', 'unreadable')}, other parameters); "
+                "pass force=True to replace it, or choose another folder"
+            )
         return
     if (out_dir / CHUNKS).exists() and not force:
-        raise InputError(f"out_dir {str(out_dir)!r} holds study chunks but no {MANIFEST}; "
-                         "choose another folder")
+        raise InputError(
+            f"out_dir {str(out_dir)!r} holds study chunks but no {MANIFEST}; choose another folder"
+        )
     if force:
         shutil.rmtree(out_dir / CHUNKS, ignore_errors=True)
     replace_atomically(path, json.dumps(manifest, indent=2) + "\n")
@@ -325,8 +376,14 @@ def _check_manifest(out_dir: Path, manifest: dict, resume: bool, force: bool = F
 
 def _write_chunk(path: Path, tables: dict[str, dict[str, np.ndarray]]) -> None:
     buffer = io.BytesIO()
-    np.savez(buffer, **{f"{table}.{name}": values for table, columns in tables.items()
-                        for name, values in columns.items()})
+    np.savez(
+        buffer,
+        **{
+            f"{table}.{name}": values
+            for table, columns in tables.items()
+            for name, values in columns.items()
+        },
+    )
     replace_atomically(path, buffer.getvalue())
 
 
@@ -345,8 +402,10 @@ def _assemble(parts_in_order: list[dict[str, dict[str, np.ndarray]]]) -> dict[st
         for table, columns in chunk.items():
             for name, values in columns.items():
                 parts.setdefault(table, {}).setdefault(name, []).append(values)
-    return {table: pd.DataFrame({name: np.concatenate(chunks) for name, chunks in columns.items()})
-            for table, columns in parts.items()}
+    return {
+        table: pd.DataFrame({name: np.concatenate(chunks) for name, chunks in columns.items()})
+        for table, columns in parts.items()
+    }
 
 
 def _worker_init() -> None:
@@ -359,6 +418,7 @@ def _worker_init() -> None:
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
     _die_with_parent()
     from plasma_fcs.execution import runner
+
     runner._thread_rig.cache_clear()  # a forked worker builds its own rigs
 
 
@@ -368,6 +428,7 @@ def _die_with_parent() -> None:
     parent = os.getppid()
     try:
         import ctypes
+
         libc = ctypes.CDLL(None, use_errno=True)
         libc.prctl(PR_SET_PDEATHSIG, signal.SIGKILL)
     except (OSError, AttributeError):
@@ -389,8 +450,12 @@ class WorkerLost(EnvironmentFailure):
     """A local worker process died (the OOM killer, a segfault, a JSBSim abort)."""
 
 
-def _run_local(workers: int, pending: list[int], chunks: list[list[RunSpec]],
-               finished: Callable[[int, dict], None]) -> None:
+def _run_local(
+    workers: int,
+    pending: list[int],
+    chunks: list[list[RunSpec]],
+    finished: Callable[[int, dict], None],
+) -> None:
     if workers == 1 or len(pending) <= 1:
         for i in pending:
             finished(i, execute_chunk(chunks[i]))
@@ -399,8 +464,9 @@ def _run_local(workers: int, pending: list[int], chunks: list[list[RunSpec]],
     context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
     # ProcessPoolExecutor, not multiprocessing.Pool: a Pool never notices a dead worker and
     # waits forever; the executor breaks (BrokenProcessPool) and we stop with a clear error.
-    executor = ProcessPoolExecutor(min(workers, len(pending)), mp_context=context,
-                                   initializer=_worker_init)
+    executor = ProcessPoolExecutor(
+        min(workers, len(pending)), mp_context=context, initializer=_worker_init
+    )
     futures = {}
     in_flight: set = set()
     try:
@@ -414,8 +480,7 @@ def _run_local(workers: int, pending: list[int], chunks: list[list[RunSpec]],
                 error = future.exception()
                 if isinstance(error, BrokenProcessPool):
                     flying = sorted(in_flight, key=futures.get) or [future]
-                    raise WorkerLost(_lost_message(processes, [chunks[futures[f]]
-                                                               for f in flying]))
+                    raise WorkerLost(_lost_message(processes, [chunks[futures[f]] for f in flying]))
                 if error is not None:
                     raise error
                 in_flight.discard(future)
@@ -448,7 +513,11 @@ def _lost_message(processes, flying: list[list[RunSpec]]) -> str:
             how = f" (signal {-codes[0]})"
     elif codes:
         how = f" (exit status {codes[0]})"
-    runs = ", ".join(f"{c[0].index}-{c[-1].index}" if len(c) > 1 else f"{c[0].index}"
-                     for c in flying) or "unknown"
-    return (f"a worker process died{how}, e.g. out of memory or a crash in JSBSim, while "
-            f"flying the runs {runs}")
+    runs = (
+        ", ".join(f"{c[0].index}-{c[-1].index}" if len(c) > 1 else f"{c[0].index}" for c in flying)
+        or "unknown"
+    )
+    return (
+        f"a worker process died{how}, e.g. out of memory or a crash in JSBSim, while "
+        f"flying the runs {runs}"
+    )

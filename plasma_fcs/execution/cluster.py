@@ -24,7 +24,17 @@ import time
 
 from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError
 
-__all__ = ["close", "ClusterFailure", "connect", "parse_address", "POLL_S", "run_on_cluster", "SCHEDULER_TIMEOUT_RANGE_S", "SCHEDULER_TIMEOUT_S", "WATCH_S"]
+__all__ = [
+    "close",
+    "ClusterFailure",
+    "connect",
+    "parse_address",
+    "POLL_S",
+    "run_on_cluster",
+    "SCHEDULER_TIMEOUT_RANGE_S",
+    "SCHEDULER_TIMEOUT_S",
+    "WATCH_S",
+]
 
 #: Default time to reach a scheduler, to see its first worker and to hear from that worker, s.
 SCHEDULER_TIMEOUT_S = 10.0
@@ -32,10 +42,14 @@ SCHEDULER_TIMEOUT_RANGE_S = (0.0, 3600.0)
 #: How often the study loop looks for finished chunks, and asks the cluster about its workers, s.
 POLL_S = 0.05
 WATCH_S = 1.0
-_ADDRESS = re.compile(r"^(?:tcp://)?(?P<host>\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):(?P<port>\d{1,5})$")
+_ADDRESS = re.compile(
+    r"^(?:tcp://)?(?P<host>\[[0-9A-Fa-f:.]+\]|[A-Za-z0-9_.-]+):(?P<port>\d{1,5})$"
+)
 _FORM = "tcp://HOST:PORT, e.g. tcp://127.0.0.1:8786"
 #: What the probe of a worker runs there: the package's import and one model load.
-_PROBE = "from plasma_fcs.runs.simulate import nominal_authority_rad_s2\nnominal_authority_rad_s2(12.0)"
+_PROBE = (
+    "from plasma_fcs.runs.simulate import nominal_authority_rad_s2\nnominal_authority_rad_s2(12.0)"
+)
 
 
 class ClusterFailure(EnvironmentFailure):
@@ -52,8 +66,10 @@ def parse_address(address: str) -> tuple[str, str, int]:
     """
     text = str(address)
     if text.startswith("tls://"):
-        raise InputError(f"--scheduler: tls:// needs a TLS security configuration, which "
-                         f"plasma-fcs does not take; give {_FORM}")
+        raise InputError(
+            f"--scheduler: tls:// needs a TLS security configuration, which "
+            f"plasma-fcs does not take; give {_FORM}"
+        )
     match = _ADDRESS.match(text)
     if not match or not 1 <= int(match["port"]) <= 65535:
         raise InputError(f"--scheduler must be {_FORM}, got {text!r}")
@@ -69,14 +85,17 @@ def _probe_socket(host: str, port: int, timeout_s: float, address: str) -> None:
             sock.settimeout(max(0.01, deadline - time.monotonic()))
             try:
                 first = sock.recv(1)
-            except socket.timeout:
-                raise InputError(f"--scheduler: {address!r} accepts connections but does not "
-                                 f"answer like a Dask scheduler within {timeout_s:g} s (a "
-                                 "dashboard or HTTP port?); give the scheduler's own port"
-                                 ) from None
+            except TimeoutError:
+                raise InputError(
+                    f"--scheduler: {address!r} accepts connections but does not "
+                    f"answer like a Dask scheduler within {timeout_s:g} s (a "
+                    "dashboard or HTTP port?); give the scheduler's own port"
+                ) from None
             if not first:
-                raise InputError(f"--scheduler: {address!r} closed the connection at once; it is "
-                                 "not a Dask scheduler")
+                raise InputError(
+                    f"--scheduler: {address!r} closed the connection at once; it is "
+                    "not a Dask scheduler"
+                )
     except OSError as exc:
         reason = exc.strerror or str(exc) or type(exc).__name__
         raise InputError(f"--scheduler: cannot reach {address!r} ({reason})") from None
@@ -96,8 +115,9 @@ def connect(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S):
     try:
         from distributed import Client
     except ImportError:
-        raise InputError("--scheduler needs dask.distributed: pip install 'plasma-fcs[cluster]'"
-                         ) from None
+        raise InputError(
+            "--scheduler needs dask.distributed: pip install 'plasma-fcs[cluster]'"
+        ) from None
     url, host, port = parse_address(address)
     _probe_socket(host, port, timeout_s, address)
     _quiet_logs()
@@ -110,21 +130,28 @@ def connect(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S):
         try:
             client.wait_for_workers(1, timeout=timeout_s)
         except Exception:  # noqa: BLE001 - TimeoutError, and whatever a dying scheduler gives
-            raise EnvironmentFailure(f"--scheduler: {address!r} has no workers after "
-                                     f"{timeout_s:g} s; start one (dask worker {url}) or raise "
-                                     "--scheduler-timeout") from None
+            raise EnvironmentFailure(
+                f"--scheduler: {address!r} has no workers after "
+                f"{timeout_s:g} s; start one (dask worker {url}) or raise "
+                "--scheduler-timeout"
+            ) from None
         try:
             client.submit(exec, _PROBE, {}, pure=False).result(timeout=timeout_s)
         except PlasmaFcsError as exc:
-            raise type(exc)(f"--scheduler: a worker of {address!r} cannot load the model: "
-                            f"{exc}") from None
+            raise type(exc)(
+                f"--scheduler: a worker of {address!r} cannot load the model: {exc}"
+            ) from None
         except ImportError as exc:
-            raise EnvironmentFailure(f"--scheduler: a worker of {address!r} cannot import "
-                                     f"plasma_fcs ({_reason(exc)}); install plasma-fcs where "
-                                     "the workers run") from None
+            raise EnvironmentFailure(
+                f"--scheduler: a worker of {address!r} cannot import "
+                f"plasma_fcs ({_reason(exc)}); install plasma-fcs where "
+                "the workers run"
+            ) from None
         except Exception as exc:  # noqa: BLE001
-            raise EnvironmentFailure(f"--scheduler: a worker of {address!r} did not fly a test "
-                                     f"run within {timeout_s:g} s ({_reason(exc)})") from None
+            raise EnvironmentFailure(
+                f"--scheduler: a worker of {address!r} did not fly a test "
+                f"run within {timeout_s:g} s ({_reason(exc)})"
+            ) from None
     except BaseException:
         close(client)
         raise
@@ -143,8 +170,14 @@ def close(client) -> None:
 
 #: Dask's loggers that report a lost scheduler or worker themselves, with tracebacks; while a
 #: study runs, the failure is ours to report, in one line.
-_DASK_LOGGERS = ("distributed", "distributed.client", "distributed.core", "distributed.comm",
-                 "distributed.utils", "distributed.batched")
+_DASK_LOGGERS = (
+    "distributed",
+    "distributed.client",
+    "distributed.core",
+    "distributed.comm",
+    "distributed.utils",
+    "distributed.batched",
+)
 _SAVED_LEVELS: dict[str, int] = {}
 
 
@@ -170,8 +203,9 @@ def _reason(exc: BaseException) -> str:
     return f"{type(exc).__name__}: {text}" if text else type(exc).__name__
 
 
-def run_on_cluster(client, pending, chunks, finished, execute,
-                   timeout_s: float = SCHEDULER_TIMEOUT_S) -> None:
+def run_on_cluster(
+    client, pending, chunks, finished, execute, timeout_s: float = SCHEDULER_TIMEOUT_S
+) -> None:
     """Fly the pending chunks on the cluster; any Dask failure becomes a `ClusterFailure`.
 
     The cluster is asked about its workers every `WATCH_S` while nothing completes: a scheduler
@@ -186,8 +220,9 @@ def run_on_cluster(client, pending, chunks, finished, execute,
     futures = {}
     try:
         for i in pending:
-            futures[client.submit(execute, chunks[i], pure=False,
-                                  key=f"plasma-fcs-{token}-chunk-{i}")] = i
+            futures[
+                client.submit(execute, chunks[i], pure=False, key=f"plasma-fcs-{token}-chunk-{i}")
+            ] = i
         completed = as_completed(list(futures), loop=client.loop)
         alone_since, last_watch = None, time.monotonic()
         while not completed.is_empty():

@@ -63,8 +63,15 @@ class Progress:
     demo 4 runs: 4/4, done in 0 s
     """
 
-    def __init__(self, total: int, done: int = 0, *, enabled: bool | None = None,
-                 label: str = "runs", stream=None) -> None:
+    def __init__(
+        self,
+        total: int,
+        done: int = 0,
+        *,
+        enabled: bool | None = None,
+        label: str = "runs",
+        stream=None,
+    ) -> None:
         self.total, self.done, self.label = total, done, label
         self.stream = sys.stderr if stream is None else stream
         self.enabled = True if enabled is None else bool(enabled)
@@ -80,8 +87,15 @@ class Progress:
         if interactive:
             from tqdm import tqdm
 
-            self._bar = tqdm(total=total, initial=done, desc=label, unit="run",
-                             file=self.stream, dynamic_ncols=True, leave=True)
+            self._bar = tqdm(
+                total=total,
+                initial=done,
+                desc=label,
+                unit="run",
+                file=self.stream,
+                dynamic_ncols=True,
+                leave=True,
+            )
         else:
             resumed = f" ({done} already on disk)" if done else ""
             self._line(f"{self.done}/{self.total}{resumed}")
@@ -96,8 +110,11 @@ class Progress:
             return
         now = time.monotonic()
         step = max(1, int(LINE_EVERY_FRACTION * self.total))
-        if (self.done >= self.total or self.done - self._last_line_done >= step
-                or now - self._last_line_t >= LINE_EVERY_S):
+        if (
+            self.done >= self.total
+            or self.done - self._last_line_done >= step
+            or now - self._last_line_t >= LINE_EVERY_S
+        ):
             self._last_line_t, self._last_line_done = now, self.done
             elapsed = now - self._start
             fresh = self.done - self._resumed

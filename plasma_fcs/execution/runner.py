@@ -15,13 +15,20 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.runs.case import Case
 from plasma_fcs.fdm.history import history_columns
 from plasma_fcs.grading.metrics import StepMetrics, after_arrival, step_metrics_arrays
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries, tracking
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
 
-__all__ = ["execute", "execute_chunk", "HISTORY_COLUMNS", "METRIC_COLUMNS", "NOMINAL_RUN", "RunSpec"]
+__all__ = [
+    "execute",
+    "execute_chunk",
+    "HISTORY_COLUMNS",
+    "METRIC_COLUMNS",
+    "NOMINAL_RUN",
+    "RunSpec",
+]
 
 #: History columns kept in study outputs (alpha_deg is in the run's metrics row).
 HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "roll_moment_Nm")
@@ -71,20 +78,55 @@ class RunSpec:
     evaluate: Callable | None = None
 
 
-def _rig(alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str, roll_axis: str,
-         lag_s: float, plasma_scaling: str = "cmu", wing: str = "ar3"):
+def _rig(
+    alpha_deg: float,
+    airspeed_m_s: float,
+    dt_s: float,
+    dynamics: str,
+    roll_axis: str,
+    lag_s: float,
+    plasma_scaling: str = "cmu",
+    wing: str = "ar3",
+):
     # One cache per thread: a Dask worker may run several tasks at once in threads, and a JSBSim
     # FDM (and its logger) must not be shared between them.
-    return _thread_rig(threading.get_ident(), alpha_deg, airspeed_m_s, dt_s, dynamics, roll_axis,
-                       lag_s, plasma_scaling, wing)
+    return _thread_rig(
+        threading.get_ident(),
+        alpha_deg,
+        airspeed_m_s,
+        dt_s,
+        dynamics,
+        roll_axis,
+        lag_s,
+        plasma_scaling,
+        wing,
+    )
 
 
 @lru_cache(maxsize=16)
-def _thread_rig(thread: int, alpha_deg: float, airspeed_m_s: float, dt_s: float, dynamics: str,
-                roll_axis: str, lag_s: float, plasma_scaling: str, wing: str):
-    return rig_for(Case(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s,
-                        dynamics=dynamics, roll_axis=roll_axis, plasma_lag_s=lag_s,
-                        plasma_scaling=plasma_scaling, wing=wing))
+def _thread_rig(
+    thread: int,
+    alpha_deg: float,
+    airspeed_m_s: float,
+    dt_s: float,
+    dynamics: str,
+    roll_axis: str,
+    lag_s: float,
+    plasma_scaling: str,
+    wing: str,
+):
+    return rig_for(
+        Case(
+            alpha_deg=alpha_deg,
+            airspeed_m_s=airspeed_m_s,
+            dt_s=dt_s,
+            dynamics=dynamics,
+            roll_axis=roll_axis,
+            plasma_lag_s=lag_s,
+            plasma_scaling=plasma_scaling,
+            wing=wing,
+        )
+    )
 
 
 def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
@@ -94,27 +136,49 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
     few per cent (benchmarks/scaling.py).
     """
     case = spec.case
-    rig = _rig(case.alpha_deg, case.airspeed_m_s, case.dt_s, case.dynamics, case.roll_axis,
-               case.lag_s, case.plasma_scaling, case.wing)
+    rig = _rig(
+        case.alpha_deg,
+        case.airspeed_m_s,
+        case.dt_s,
+        case.dynamics,
+        case.roll_axis,
+        case.lag_s,
+        case.plasma_scaling,
+        case.wing,
+    )
     if spec.hold_command is not None:
         trace = hold_trace(rig, case, spec.hold_command, case.duration_s)
     else:
         trace = fly_trace(rig, case, spec.series)
     columns = history_columns(trace)
-    row = {"index": spec.index, "label": spec.label, "run": spec.run, "alpha_deg": case.alpha_deg,
-           "target_deg": float(columns["target_deg"][0]), "law": case.law,
-           "dynamics": case.dynamics, "plasma_lag_s": case.lag_s,
-           "airspeed_m_s": case.airspeed_m_s, "plasma_scaling": case.plasma_scaling,
-           "wing": case.wing,
-           "authority_scale": case.authority.scale,
-           "sine_amplitude": case.authority.sine_amplitude,
-           "sine_freq_hz": case.authority.sine_freq_hz}
+    row = {
+        "index": spec.index,
+        "label": spec.label,
+        "run": spec.run,
+        "alpha_deg": case.alpha_deg,
+        "target_deg": float(columns["target_deg"][0]),
+        "law": case.law,
+        "dynamics": case.dynamics,
+        "plasma_lag_s": case.lag_s,
+        "airspeed_m_s": case.airspeed_m_s,
+        "plasma_scaling": case.plasma_scaling,
+        "wing": case.wing,
+        "authority_scale": case.authority.scale,
+        "sine_amplitude": case.authority.sine_amplitude,
+        "sine_freq_hz": case.authority.sine_freq_hz,
+    }
     if spec.series is None and spec.hold_command is None:
-        metrics = step_metrics_arrays(columns["time_s"], columns["phi_deg"], row["target_deg"],
-                                      columns["u"])
+        metrics = step_metrics_arrays(
+            columns["time_s"], columns["phi_deg"], row["target_deg"], columns["u"]
+        )
         row.update(asdict(metrics))
-        rate, error = after_arrival(columns["time_s"], columns["phi_deg"], row["target_deg"],
-                                    columns["u"], metrics.arrival_time_s)
+        rate, error = after_arrival(
+            columns["time_s"],
+            columns["phi_deg"],
+            row["target_deg"],
+            columns["u"],
+            metrics.arrival_time_s,
+        )
     else:
         row.update({name: np.nan for name in METRIC_COLUMNS})
         rate, error = np.nan, np.nan
@@ -123,12 +187,14 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
         row.update(spec.evaluate(rig, spec, columns))
     tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
     if spec.history_stride > 0:
-        kept = {c: columns[c][::spec.history_stride] for c in HISTORY_COLUMNS}
+        kept = {c: columns[c][:: spec.history_stride] for c in HISTORY_COLUMNS}
         tables["history"] = {"index": np.full(len(kept["time_s"]), spec.index), **kept}
     if spec.series is not None:
         table = tracking(pd.DataFrame(columns), spec.series, rig.nominal_authority_rad_s2)
-        tables["tracking"] = {"index": np.full(len(table), spec.index),
-                              **{c: table[c].to_numpy() for c in table.columns}}
+        tables["tracking"] = {
+            "index": np.full(len(table), spec.index),
+            **{c: table[c].to_numpy() for c in table.columns},
+        }
     return tables
 
 
@@ -142,5 +208,7 @@ def execute_chunk(specs: list[RunSpec]) -> dict[str, dict[str, np.ndarray]]:
             target = merged.setdefault(table, {})
             for name, values in columns.items():
                 target.setdefault(name, []).append(values)
-    return {table: {name: np.concatenate(parts) for name, parts in columns.items()}
-            for table, columns in merged.items()}
+    return {
+        table: {name: np.concatenate(parts) for name, parts in columns.items()}
+        for table, columns in merged.items()
+    }

@@ -29,14 +29,13 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from plasma_fcs.vehicles import properties as props
 from plasma_fcs.errors import InputError, JSBSimError
 from plasma_fcs.fdm.history import Trace
-from plasma_fcs.vehicles.resources import jsbsim_root
 from plasma_fcs.units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF
+from plasma_fcs.vehicles import properties as props
+from plasma_fcs.vehicles.resources import jsbsim_root
 
 __all__ = ["Law", "PLASMA_SCALINGS", "sim_time_grid"]
-
 
 
 #: A law as the door calls it: ``law(phi_rad, p_rad_s, target_rad) -> u`` (`plasma_fcs.laws`
@@ -46,6 +45,7 @@ Law = Callable[[float, float, float], float]
 #: Plasma authority against airspeed: the increment scaled with the actuator's momentum
 #: coefficient C_mu ~ 1/qbar ("cmu"), or the 15 m/s coefficient at every speed ("constant").
 PLASMA_SCALINGS = ("cmu", "constant")
+
 
 class _CapturingLogger(jsbsim.FGLogger):
     """Collects JSBSim's log records; echoes them to stderr only when verbose."""
@@ -98,8 +98,9 @@ def sim_time_grid(n_rows: int, dt_s: float) -> np.ndarray:
 
 def _check_scaling(plasma_scaling: str) -> None:
     if plasma_scaling not in PLASMA_SCALINGS:
-        raise InputError(f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, got "
-                         f"{plasma_scaling!r}")
+        raise InputError(
+            f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, got {plasma_scaling!r}"
+        )
 
 
 class _Door:
@@ -117,8 +118,16 @@ class _Door:
     #: Whether the law reads the sensors (`Rig.set_sensors`; the UAV has none).
     _sensing = False
 
-    def _open(self, *, aircraft: str, ic_file: str, catalogue: Sequence[props.Property],
-              dt_s: float, root: Path | None, verbose: bool) -> None:
+    def _open(
+        self,
+        *,
+        aircraft: str,
+        ic_file: str,
+        catalogue: Sequence[props.Property],
+        dt_s: float,
+        root: Path | None,
+        verbose: bool,
+    ) -> None:
         self._logger = _CapturingLogger(verbose)
         jsbsim.set_logger(self._logger)
         if not verbose:
@@ -144,8 +153,9 @@ class _Door:
         try:
             self._fdm.load_ic(ic_file, True)
         except (jsbsim.BaseError, FileNotFoundError) as exc:
-            raise JSBSimError(f"JSBSim could not load the initial condition {ic_file!r}: "
-                              f"{exc}") from None
+            raise JSBSimError(
+                f"JSBSim could not load the initial condition {ic_file!r}: {exc}"
+            ) from None
         self._raise_logged_errors("loading the initial condition")
         self._fdm.set_dt(dt_s)
 
@@ -171,7 +181,6 @@ class _Door:
         """JSBSim WARN records received so far."""
         return list(self._logger.warnings)
 
-
     # --- model constants ------------------------------------------------------------------
     @property
     def ixx_kg_m2(self) -> float:
@@ -182,8 +191,14 @@ class _Door:
     def nominal_moment_Nm(self) -> float:
         """Plasma roll moment with the left bank on at nominal authority, N m (C_lp q S b g,
         g the C_mu scaling of the increment)."""
-        return (self._get(props.CLP) * self._get(props.QBAR) * self._get(props.WING_AREA)
-                * self._get(props.WING_SPAN) * self._get(props.INCREMENT_SCALE) * NM_PER_LBFFT)
+        return (
+            self._get(props.CLP)
+            * self._get(props.QBAR)
+            * self._get(props.WING_AREA)
+            * self._get(props.WING_SPAN)
+            * self._get(props.INCREMENT_SCALE)
+            * NM_PER_LBFFT
+        )
 
     @property
     def increment_scale(self) -> float:
@@ -226,15 +241,22 @@ class _Door:
         return self._get(props.WING_AREA) * M_PER_FT**2
 
     # --- running --------------------------------------------------------------------------
-    def set_authority(self, scale: float = 1.0, sine_amplitude: float = 0.0,
-                      sine_freq_hz: float = 0.0) -> None:
+    def set_authority(
+        self, scale: float = 1.0, sine_amplitude: float = 0.0, sine_freq_hz: float = 0.0
+    ) -> None:
         """Set the true plasma authority: scale * (1 + amplitude sin(2 pi f t))."""
         self._set(props.AUTHORITY_SCALE, scale)
         self._set(props.SINE_AMPLITUDE, sine_amplitude)
         self._set(props.SINE_FREQ, sine_freq_hz)
 
-    def set_sensors(self, noise_phi_rad: float = 0.0, noise_p_rad_s: float = 0.0, bits: int = 0,
-                    delay_steps: int = 0, seed: int = 0) -> None:
+    def set_sensors(
+        self,
+        noise_phi_rad: float = 0.0,
+        noise_p_rad_s: float = 0.0,
+        bits: int = 0,
+        delay_steps: int = 0,
+        seed: int = 0,
+    ) -> None:
         """What the laws read (Systems/sensors.xml): Gaussian noise of these standard deviations,
         ``bits`` of quantisation (0: none), a delay of whole steps; JSBSim's generator is
         re-seeded with ``seed`` at every start. All zero: the true state, as before."""
@@ -300,9 +322,14 @@ class _Door:
             phi.append(self._get(props.PHI))
             p.append(self._get(props.P))
         self._raise_logged_errors("running")
-        return Trace(time_s=np.array(time), phi_rad=np.array(phi),
-                     p_rad_s=np.array(p), target_rad=np.zeros(n_steps),
-                     u=np.full(n_steps, float(command)), roll_moment_Nm=np.full(n_steps, np.nan))
+        return Trace(
+            time_s=np.array(time),
+            phi_rad=np.array(phi),
+            p_rad_s=np.array(p),
+            target_rad=np.zeros(n_steps),
+            u=np.full(n_steps, float(command)),
+            roll_moment_Nm=np.full(n_steps, np.nan),
+        )
 
     def fly(self, law: Law, targets_rad: Sequence[float]) -> Trace:
         """Fly the law from rest, one law evaluation per JSBSim step.
@@ -328,7 +355,9 @@ class _Door:
         if self._sensing:
             return self._fly_sensed(law, targets)
         reset = getattr(law, "reset", None)
-        if reset is not None:  # a law with memory (plasma_fcs.laws.compensated.CompensatedLaw) starts afresh
+        if (
+            reset is not None
+        ):  # a law with memory (plasma_fcs.laws.compensated.CompensatedLaw) starts afresh
             reset()
             law = getattr(law, "fast_call", None) or law  # its hot-loop form, when it has one
         self.start(law(0.0, 0.0, float(targets[0])))
@@ -344,8 +373,10 @@ class _Door:
         target_in = memoryview(targets)
         # the vehicle's further recorded properties (none on the rig: an empty inner loop)
         extra = np.empty((len(self._recorded), n_rows))
-        recorders = tuple((self._nodes[prop].get_double_value, memoryview(extra[i]))
-                          for i, (prop, _, _) in enumerate(self._recorded))
+        recorders = tuple(
+            (self._nodes[prop].get_double_value, memoryview(extra[i]))
+            for i, (prop, _, _) in enumerate(self._recorded)
+        )
         last = n_rows - 1
         for k in range(last):
             ph = get_phi()
@@ -368,11 +399,18 @@ class _Door:
         estimates = getattr(law, "estimates", None)  # the adaptive law's, one per call
         if estimates is not None:
             estimates = np.array(estimates[-n_rows:], dtype=float)  # not the call before run_ic
-        return Trace(time_s=sim_time_grid(n_rows, self.dt_s), phi_rad=phi, p_rad_s=p,
-                     target_rad=targets, u=command, roll_moment_Nm=moment * NM_PER_LBFFT,
-                     extra={column: extra[i] * factor
-                            for i, (_, column, factor) in enumerate(self._recorded)},
-                     authority_estimate_rad_s2=estimates)
+        return Trace(
+            time_s=sim_time_grid(n_rows, self.dt_s),
+            phi_rad=phi,
+            p_rad_s=p,
+            target_rad=targets,
+            u=command,
+            roll_moment_Nm=moment * NM_PER_LBFFT,
+            extra={
+                column: extra[i] * factor for i, (_, column, factor) in enumerate(self._recorded)
+            },
+            authority_estimate_rad_s2=estimates,
+        )
 
     def state_space(self) -> tuple[np.ndarray, list[str]]:
         """JSBSim's linearisation (FGLinearization) at the start state: A and the state names.
@@ -394,6 +432,7 @@ class _Door:
             self._fdm.set_dt(self.dt_s)
             self.start(0.0)
         return system, names
+
     def _fly_sensed(self, law: Law, targets: np.ndarray) -> Trace:
         """`fly` with the law reading the sensors (noise, quantisation, delay) instead of the
         true state; the trace keeps both."""
@@ -430,10 +469,17 @@ class _Door:
         estimates = getattr(law, "estimates", None)
         if estimates is not None:
             estimates = np.array(estimates[-n_rows:], dtype=float)
-        return Trace(time_s=sim_time_grid(n_rows, self.dt_s), phi_rad=phi, p_rad_s=p,
-                     target_rad=targets, u=command, roll_moment_Nm=moment * NM_PER_LBFFT,
-                     authority_estimate_rad_s2=estimates, phi_sensed_rad=phi_s,
-                     p_sensed_rad_s=p_s)
+        return Trace(
+            time_s=sim_time_grid(n_rows, self.dt_s),
+            phi_rad=phi,
+            p_rad_s=p,
+            target_rad=targets,
+            u=command,
+            roll_moment_Nm=moment * NM_PER_LBFFT,
+            authority_estimate_rad_s2=estimates,
+            phi_sensed_rad=phi_s,
+            p_sensed_rad_s=p_s,
+        )
 
     def step_bare(self, n_steps: int) -> None:
         """Step the model ``n_steps`` times with nothing in the loop (for benchmarks)."""

@@ -11,15 +11,14 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from plasma_fcs.vehicles import properties as props
 from plasma_fcs.errors import InputError, JSBSimError
+from plasma_fcs.fdm.door import _check_scaling, _Door
 from plasma_fcs.fdm.history import Trace
-from plasma_fcs.grading.modes import classify
-from plasma_fcs.vehicles.resources import UAV_NAME, UAV_TAILLESS_NAME
 from plasma_fcs.fdm.trim import TrimPoint
+from plasma_fcs.grading.modes import classify
 from plasma_fcs.units import DEG_PER_RAD, M_PER_FT, mps_to_fps
-
-from plasma_fcs.fdm.door import _Door, _check_scaling
+from plasma_fcs.vehicles import properties as props
+from plasma_fcs.vehicles.resources import UAV_NAME, UAV_TAILLESS_NAME
 
 __all__ = ["FreeFlight"]
 
@@ -27,8 +26,14 @@ __all__ = ["FreeFlight"]
 _DONT_EXECUTE_RUN_IC = 2
 
 #: The UAV's properties the door sets (construction, set_authority) that a system declares.
-_DOOR_SETTINGS = (props.PLASMA_LAG, props.CMU_SCALING, props.LAW_ENABLED, props.AUTHORITY_SCALE,
-                  props.SINE_AMPLITUDE, props.SINE_FREQ)
+_DOOR_SETTINGS = (
+    props.PLASMA_LAG,
+    props.CMU_SCALING,
+    props.LAW_ENABLED,
+    props.AUTHORITY_SCALE,
+    props.SINE_AMPLITUDE,
+    props.SINE_FREQ,
+)
 
 #: FGTrim's longitudinal axes: the acceleration each control nulls.
 _TRIM_AXES = {"udot": "throttle", "wdot": "angle of attack", "qdot": "pitch trim (elevator)"}
@@ -75,18 +80,38 @@ class FreeFlight(_Door):
     8.1
     """
 
-    _recorded = ((props.THETA, "theta_deg", DEG_PER_RAD), (props.PSI, "psi_deg", DEG_PER_RAD),
-                 (props.BETA, "beta_deg", DEG_PER_RAD), (props.ALPHA, "alpha_deg", DEG_PER_RAD),
-                 (props.ALTITUDE, "altitude_m", 1.0), (props.AIRSPEED, "airspeed_m_s", M_PER_FT))
+    _recorded = (
+        (props.THETA, "theta_deg", DEG_PER_RAD),
+        (props.PSI, "psi_deg", DEG_PER_RAD),
+        (props.BETA, "beta_deg", DEG_PER_RAD),
+        (props.ALPHA, "alpha_deg", DEG_PER_RAD),
+        (props.ALTITUDE, "altitude_m", 1.0),
+        (props.AIRSPEED, "airspeed_m_s", M_PER_FT),
+    )
 
-    def __init__(self, *, airspeed_m_s: float = 15.0, dt_s: float = 0.005, tail: bool = True,
-                 plasma_lag_s: float = 0.0, plasma_scaling: str = "cmu", altitude_m: float = 100.0,
-                 root: Path | None = None, verbose: bool = False) -> None:
+    def __init__(
+        self,
+        *,
+        airspeed_m_s: float = 15.0,
+        dt_s: float = 0.005,
+        tail: bool = True,
+        plasma_lag_s: float = 0.0,
+        plasma_scaling: str = "cmu",
+        altitude_m: float = 100.0,
+        root: Path | None = None,
+        verbose: bool = False,
+    ) -> None:
         _check_scaling(plasma_scaling)
         self.airspeed_m_s = float(airspeed_m_s)
         self.altitude_m = float(altitude_m)
-        self._open(aircraft=UAV_NAME if tail else UAV_TAILLESS_NAME, ic_file=props.UAV_IC_FILE,
-                   catalogue=props.UAV_ALL, dt_s=dt_s, root=root, verbose=verbose)
+        self._open(
+            aircraft=UAV_NAME if tail else UAV_TAILLESS_NAME,
+            ic_file=props.UAV_IC_FILE,
+            catalogue=props.UAV_ALL,
+            dt_s=dt_s,
+            root=root,
+            verbose=verbose,
+        )
         self._set(props.IC_VT, mps_to_fps(airspeed_m_s))
         self._set(props.IC_H, altitude_m / M_PER_FT)
         self._set(props.PLASMA_LAG, plasma_lag_s)
@@ -106,14 +131,23 @@ class FreeFlight(_Door):
         try:
             self._fdm["simulation/do_simple_trim"] = 0  # FGTrim, longitudinal
         except jsbsim.TrimFailureError:
-            failed = [" ".join(line.split()) for text in self._logger.recent
-                      for line in text.splitlines() if "Failed" in line or "trimmable" in line]
+            failed = [
+                " ".join(line.split())
+                for text in self._logger.recent
+                for line in text.splitlines()
+                if "Failed" in line or "trimmable" in line
+            ]
             detail = "; ".join(dict.fromkeys(failed)) or "FGTrim gave no detail"
-            controls = [f"{state} by the {control}" for state, control in _TRIM_AXES.items()
-                        if state in detail]
+            controls = [
+                f"{state} by the {control}"
+                for state, control in _TRIM_AXES.items()
+                if state in detail
+            ]
             what = ", ".join(controls) if controls else "the longitudinal accelerations"
-            raise JSBSimError(f"trim at {self.airspeed_m_s:g} m/s did not converge: could not "
-                              f"null {what} (FGTrim: {detail})") from None
+            raise JSBSimError(
+                f"trim at {self.airspeed_m_s:g} m/s did not converge: could not "
+                f"null {what} (FGTrim: {detail})"
+            ) from None
         point = TrimPoint(
             airspeed_m_s=self._get(props.AIRSPEED) * M_PER_FT,
             alpha_deg=self._get(props.ALPHA) * DEG_PER_RAD,
@@ -123,7 +157,8 @@ class FreeFlight(_Door):
             throttle=self._get(props.THROTTLE_CMD),
             udot_m_s2=self._get(props.UDOT) * M_PER_FT,
             wdot_m_s2=self._get(props.WDOT) * M_PER_FT,
-            qdot_rad_s2=self._get(props.QDOT))
+            qdot_rad_s2=self._get(props.QDOT),
+        )
         return point
 
     #: Turbulence (wind speed at 20 ft in ft/s, severity index, seed) and the inner loops
@@ -203,15 +238,24 @@ class FreeFlight(_Door):
         integrator set to none: the height, airspeed and attitude the model sees stay the trim's),
         for the gust statistics. Returns u (north), v (east), w (down), m/s, and the body roll
         gust p, rad/s, one row per step after run_ic."""
-        names = ("simulation/integrator/rate/rotational", "simulation/integrator/rate/translational",
-                 "simulation/integrator/position/rotational",
-                 "simulation/integrator/position/translational")
+        names = (
+            "simulation/integrator/rate/rotational",
+            "simulation/integrator/rate/translational",
+            "simulation/integrator/position/rotational",
+            "simulation/integrator/position/translational",
+        )
         saved = [self._fdm[name] for name in names]
-        columns = {"u_m_s": (props.TURB_NORTH, M_PER_FT), "v_m_s": (props.TURB_EAST, M_PER_FT),
-                   "w_m_s": (props.TURB_DOWN, M_PER_FT), "p_rad_s": (props.TURB_P, 1.0)}
+        columns = {
+            "u_m_s": (props.TURB_NORTH, M_PER_FT),
+            "v_m_s": (props.TURB_EAST, M_PER_FT),
+            "w_m_s": (props.TURB_DOWN, M_PER_FT),
+            "p_rad_s": (props.TURB_P, 1.0),
+        }
         out = {name: np.empty(n_steps) for name in columns}
-        getters = [(out[name], self._nodes[prop].get_double_value, factor)
-                   for name, (prop, factor) in columns.items()]
+        getters = [
+            (out[name], self._nodes[prop].get_double_value, factor)
+            for name, (prop, factor) in columns.items()
+        ]
         try:
             self.start(0.0)  # first: re-initialising the models restores the integrators
             for name in names:
@@ -227,19 +271,30 @@ class FreeFlight(_Door):
         self._raise_logged_errors("recording gusts")
         return out
 
-    def set_sensors(self, noise_phi_rad: float = 0.0, noise_p_rad_s: float = 0.0, bits: int = 0,
-                    delay_steps: int = 0, seed: int = 0) -> None:
+    def set_sensors(
+        self,
+        noise_phi_rad: float = 0.0,
+        noise_p_rad_s: float = 0.0,
+        bits: int = 0,
+        delay_steps: int = 0,
+        seed: int = 0,
+    ) -> None:
         """The UAV's laws read the true state: its model carries no sensor system (the rig's
         Systems/sensors.xml reads the rig's properties); any sensor setting is refused."""
         if noise_phi_rad or noise_p_rad_s or bits or delay_steps:
-            raise InputError("--sensor-noise, --sensor-delay and --sensor-bits apply to the rig "
-                             "only (--vehicle rig)")
+            raise InputError(
+                "--sensor-noise, --sensor-delay and --sensor-bits apply to the rig "
+                "only (--vehicle rig)"
+            )
 
     def residuals(self) -> tuple[float, float, float]:
         """u-dot, w-dot (m/s^2) and q-dot (rad/s^2) of the state `start` puts the UAV in."""
         self.start(0.0)
-        return (self._get(props.UDOT) * M_PER_FT, self._get(props.WDOT) * M_PER_FT,
-                self._get(props.QDOT))
+        return (
+            self._get(props.UDOT) * M_PER_FT,
+            self._get(props.WDOT) * M_PER_FT,
+            self._get(props.QDOT),
+        )
 
     def roll_time_constant_s(self) -> float:
         """Roll-subsidence time constant of JSBSim's linearisation at trim, s (the damped law's
@@ -266,6 +321,12 @@ class FreeFlight(_Door):
 
         trace = self.fly(schedule, np.zeros(len(plasma)))
         extra = dict(trace.extra, rudder=rudder.copy())
-        return Trace(time_s=trace.time_s, phi_rad=trace.phi_rad, p_rad_s=trace.p_rad_s,
-                     target_rad=trace.target_rad, u=trace.u, roll_moment_Nm=trace.roll_moment_Nm,
-                     extra=extra)
+        return Trace(
+            time_s=trace.time_s,
+            phi_rad=trace.phi_rad,
+            p_rad_s=trace.p_rad_s,
+            target_rad=trace.target_rad,
+            u=trace.u,
+            roll_moment_Nm=trace.roll_moment_Nm,
+            extra=extra,
+        )

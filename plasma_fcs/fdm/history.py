@@ -46,10 +46,14 @@ def history_columns(trace: Trace) -> dict[str, np.ndarray]:
     """The trace as unit-named arrays (deg, deg/s, N m): every history column but alpha_deg
     (then phi_sensed_deg, p_sensed_deg_s when the run has sensors, and `ESTIMATE_COLUMN` when
     the law estimates the authority)."""
-    columns = {"time_s": trace.time_s, "phi_deg": trace.phi_rad * DEG_PER_RAD,
-               "p_deg_s": trace.p_rad_s * DEG_PER_RAD,
-               "target_deg": trace.target_rad * DEG_PER_RAD, "u": trace.u,
-               "roll_moment_Nm": trace.roll_moment_Nm}
+    columns = {
+        "time_s": trace.time_s,
+        "phi_deg": trace.phi_rad * DEG_PER_RAD,
+        "p_deg_s": trace.p_rad_s * DEG_PER_RAD,
+        "target_deg": trace.target_rad * DEG_PER_RAD,
+        "u": trace.u,
+        "roll_moment_Nm": trace.roll_moment_Nm,
+    }
     if trace.phi_sensed_rad is not None:
         columns["phi_sensed_deg"] = trace.phi_sensed_rad * DEG_PER_RAD
         columns["p_sensed_deg_s"] = trace.p_sensed_rad_s * DEG_PER_RAD

@@ -4,20 +4,18 @@ from __future__ import annotations
 
 from pathlib import Path
 
-
-from plasma_fcs.vehicles import properties as props
-from plasma_fcs.vehicles.resources import WINGS
 from plasma_fcs.errors import InputError
-from plasma_fcs.vehicles.resources import AIRCRAFT_NAME, AIRCRAFT_OF_WING
+from plasma_fcs.fdm.door import _check_scaling, _Door
 from plasma_fcs.units import NM_PER_LBFFT, mps_to_fps
-
-from plasma_fcs.fdm.door import _Door, _check_scaling
+from plasma_fcs.vehicles import properties as props
+from plasma_fcs.vehicles.resources import AIRCRAFT_NAME, AIRCRAFT_OF_WING, WINGS
 
 __all__ = ["DAMPING_PROBE_RAD_S", "Rig"]
 
 #: Roll rate of the damping probe, rad/s: p y / U stays within 0.006 deg at the tips, inside
 #: one segment of the 1-deg tables on each side.
 DAMPING_PROBE_RAD_S = 1e-3
+
 
 class Rig(_Door):
     """The plasma wing on its roll rig, in one JSBSim FDM.
@@ -53,22 +51,42 @@ class Rig(_Door):
         If the model does not load or JSBSim logs an error.
     """
 
-    def __init__(self, *, alpha_deg: float, airspeed_m_s: float, dt_s: float,
-                 dynamics: str = "paper", roll_axis: str = "wind", plasma_lag_s: float = 0.0,
-                 plasma_scaling: str = "cmu", wing: str = "ar3", root: Path | None = None,
-                 verbose: bool = False) -> None:
+    def __init__(
+        self,
+        *,
+        alpha_deg: float,
+        airspeed_m_s: float,
+        dt_s: float,
+        dynamics: str = "paper",
+        roll_axis: str = "wind",
+        plasma_lag_s: float = 0.0,
+        plasma_scaling: str = "cmu",
+        wing: str = "ar3",
+        root: Path | None = None,
+        verbose: bool = False,
+    ) -> None:
         if dynamics not in ("paper", "physical") or roll_axis not in ("wind", "body"):
-            raise InputError(f"dynamics must be paper or physical and roll_axis wind or body, got "
-                             f"{dynamics!r} and {roll_axis!r}")
+            raise InputError(
+                f"dynamics must be paper or physical and roll_axis wind or body, got "
+                f"{dynamics!r} and {roll_axis!r}"
+            )
         if wing not in WINGS:
             raise InputError(f"wing must be one of {', '.join(WINGS)}, got {wing!r}")
         _check_scaling(plasma_scaling)
         self._damping: float | None = None
         aircraft = AIRCRAFT_OF_WING[wing]
         # every aircraft flies the initial condition of plasma_wing (the AR-10 one has no copy)
-        ic_file = props.IC_FILE if aircraft == AIRCRAFT_NAME else f"../{AIRCRAFT_NAME}/{props.IC_FILE}"
-        self._open(aircraft=aircraft, ic_file=ic_file, catalogue=props.ALL, dt_s=dt_s, root=root,
-                   verbose=verbose)
+        ic_file = (
+            props.IC_FILE if aircraft == AIRCRAFT_NAME else f"../{AIRCRAFT_NAME}/{props.IC_FILE}"
+        )
+        self._open(
+            aircraft=aircraft,
+            ic_file=ic_file,
+            catalogue=props.ALL,
+            dt_s=dt_s,
+            root=root,
+            verbose=verbose,
+        )
         self._set(props.RIG_ALPHA, alpha_deg)
         self._set(props.IC_VT, mps_to_fps(airspeed_m_s))
         self._set(props.DYNAMICS, {"paper": 0.0, "physical": 1.0}[dynamics])

@@ -59,13 +59,17 @@ def script_plan(script: Path) -> ScriptPlan:
     if run is None:
         raise InputError(f"the script {str(script)!r} has no <run> element")
     try:
-        start, end, dt = (float(run.get(key, default)) for key, default in
-                          (("start", "0"), ("end", "nan"), ("dt", "nan")))
+        start, end, dt = (
+            float(run.get(key, default))
+            for key, default in (("start", "0"), ("end", "nan"), ("dt", "nan"))
+        )
     except ValueError:
         raise InputError(f"the script {str(script)!r} has a non-numeric start, end or dt") from None
     if not (math.isfinite(start) and math.isfinite(end) and math.isfinite(dt)) or dt <= 0:
-        raise InputError(f"the script {str(script)!r} needs a finite start and end and a dt > 0, "
-                         f"got start={start:g}, end={end:g}, dt={dt:g}")
+        raise InputError(
+            f"the script {str(script)!r} needs a finite start and end and a dt > 0, "
+            f"got start={start:g}, end={end:g}, dt={dt:g}"
+        )
     outputs = []
     for element in root.iter("output"):
         name = element.get("name")
@@ -73,9 +77,11 @@ def script_plan(script: Path) -> ScriptPlan:
             outputs.append((name, float(element.get("rate", "1"))))
     plan = ScriptPlan(start, end, dt, tuple(outputs))
     if plan.steps > MAX_RUN_STEPS:
-        raise InputError(f"the script {str(script)!r} would take {plan.steps:.3g} steps "
-                         f"({end - start:g} s at dt = {dt:g} s), more than the "
-                         f"{MAX_RUN_STEPS:,} a run may take")
+        raise InputError(
+            f"the script {str(script)!r} would take {plan.steps:.3g} steps "
+            f"({end - start:g} s at dt = {dt:g} s), more than the "
+            f"{MAX_RUN_STEPS:,} a run may take"
+        )
     return plan
 
 
@@ -100,9 +106,11 @@ def check_output(path: Path, end_time_s: float, rate_hz: float, dt_s: float) -> 
     interval = 1.0 / rate_hz if rate_hz > 0 else 0.0
     if complete and last_time >= end_time_s - interval - dt_s - _TIME_SLACK:
         return
-    raise EnvironmentFailure(f"JSBSim could not write all of {path.name!r}: it stops after "
-                             f"{size:,} bytes, {_where(last_time)} of a run to t = "
-                             f"{end_time_s:g} s ({_cause(path, size)}); nothing was written")
+    raise EnvironmentFailure(
+        f"JSBSim could not write all of {path.name!r}: it stops after "
+        f"{size:,} bytes, {_where(last_time)} of a run to t = "
+        f"{end_time_s:g} s ({_cause(path, size)}); nothing was written"
+    )
 
 
 def _where(last_time: float) -> str:

@@ -9,14 +9,15 @@ from pathlib import Path
 import jsbsim
 
 from plasma_fcs.errors import InputError, JSBSimError
-from plasma_fcs.vehicles.resources import jsbsim_root
-
 from plasma_fcs.fdm.door import _CapturingLogger
+from plasma_fcs.vehicles.resources import jsbsim_root
 
 __all__ = ["run_script"]
 
-def run_script(script: Path, output_dir: Path, *, root: Path | None = None,
-               verbose: bool = False) -> list[Path]:
+
+def run_script(
+    script: Path, output_dir: Path, *, root: Path | None = None, verbose: bool = False
+) -> list[Path]:
     """Run a JSBSim ``<runscript>`` as the stock runner would, at the script's own dt.
 
     The script's ``<output>`` files are written into a temporary folder inside ``output_dir``
@@ -44,8 +45,8 @@ def run_script(script: Path, output_dir: Path, *, root: Path | None = None,
     JSBSimError
         If JSBSim fails to load or run the script, or logs an error.
     """
-    from plasma_fcs.outputs import OutputFiles
     from plasma_fcs.fdm.script_check import check_output, script_plan
+    from plasma_fcs.outputs import OutputFiles
 
     plan = script_plan(script)  # a script that would never end is refused before it starts
     logger = _CapturingLogger(verbose)
@@ -60,26 +61,31 @@ def run_script(script: Path, output_dir: Path, *, root: Path | None = None,
         try:
             staging_dir = tempfile.TemporaryDirectory(prefix=".plasma-fcs-", dir=output_dir)
         except OSError as exc:
-            raise InputError(f"--out: cannot write to {str(output_dir)!r} ({exc.strerror})"
-                             ) from None
+            raise InputError(
+                f"--out: cannot write to {str(output_dir)!r} ({exc.strerror})"
+            ) from None
         with staging_dir as staging:
             fdm = jsbsim.FGFDMExec(str(root if root is not None else jsbsim_root()))
             fdm.set_output_path(staging)
             try:
                 if not fdm.load_script(str(Path(script).resolve())):
-                    raise JSBSimError(f"JSBSim could not load the script {str(script)!r}: "
-                                      + "; ".join(logger.errors))
+                    raise JSBSimError(
+                        f"JSBSim could not load the script {str(script)!r}: "
+                        + "; ".join(logger.errors)
+                    )
                 if not fdm.run_ic():
-                    raise JSBSimError("JSBSim failed to initialise the script: "
-                                      + "; ".join(logger.errors))
+                    raise JSBSimError(
+                        "JSBSim failed to initialise the script: " + "; ".join(logger.errors)
+                    )
                 while fdm.run():
                     pass
                 end_time = fdm.get_sim_time()
             except jsbsim.BaseError as exc:
                 raise JSBSimError(f"JSBSim failed on the script {str(script)!r}: {exc}") from None
             if logger.errors:
-                raise JSBSimError(f"JSBSim reported an error in {str(script)!r}: "
-                                  + "; ".join(logger.errors))
+                raise JSBSimError(
+                    f"JSBSim reported an error in {str(script)!r}: " + "; ".join(logger.errors)
+                )
             del fdm  # closes the output files
             produced = sorted(Path(staging).iterdir())
             for path in produced:  # JSBSim ignores write errors: check before anything moves

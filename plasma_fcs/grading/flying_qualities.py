@@ -28,11 +28,31 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.grading import milspec
 from plasma_fcs.errors import InputError
+from plasma_fcs.grading import milspec
 from plasma_fcs.grading.metrics import T63_FRACTION, first_crossing_time
 
-__all__ = ["Criterion", "decimate_log", "evaluate", "FIT_BLOCK_GROWTH", "FIT_LOG_TAU_TOL", "fit_rate_response", "held_segment", "MAX_FIT_SPAN_S", "paper_t63", "PAPER_T63_BOUND_S", "PAPER_T63_REFERENCE", "RateFit", "REQUIRED_COLUMNS", "roll_performance", "roll_rate_oscillation", "tau_r", "UNBOUNDED_TAU_FACTOR", "unwrapped_phi_deg", "validate_history"]
+__all__ = [
+    "Criterion",
+    "decimate_log",
+    "evaluate",
+    "FIT_BLOCK_GROWTH",
+    "FIT_LOG_TAU_TOL",
+    "fit_rate_response",
+    "held_segment",
+    "MAX_FIT_SPAN_S",
+    "paper_t63",
+    "PAPER_T63_BOUND_S",
+    "PAPER_T63_REFERENCE",
+    "RateFit",
+    "REQUIRED_COLUMNS",
+    "roll_performance",
+    "roll_rate_oscillation",
+    "tau_r",
+    "UNBOUNDED_TAU_FACTOR",
+    "unwrapped_phi_deg",
+    "validate_history",
+]
 
 REQUIRED_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "u")
 #: A fitted tau this many times longer than the held segment cannot be told from a ramp.
@@ -45,8 +65,10 @@ FIT_LOG_TAU_TOL = 1e-7
 #: MIL-F-8785C Table VII, Level 3 roll-mode time constant, s: the bound the paper compares its
 #: t63 with (its own figure of merit, not the spec's tau_R).
 PAPER_T63_BOUND_S = 10.0
-PAPER_T63_REFERENCE = ("the paper's figure of merit, compared as the paper does with "
-                       "MIL-F-8785C 3.3.1.2, Table VII (p. 23), Level 3: 10 s")
+PAPER_T63_REFERENCE = (
+    "the paper's figure of merit, compared as the paper does with "
+    "MIL-F-8785C 3.3.1.2, Table VII (p. 23), Level 3: 10 s"
+)
 
 
 @dataclass(frozen=True)
@@ -117,8 +139,10 @@ def validate_history(frame: pd.DataFrame, source: str = "history") -> pd.DataFra
     """
     missing = [c for c in REQUIRED_COLUMNS if c not in frame.columns]
     if missing:
-        raise InputError(f"{source} lacks the column(s) {', '.join(missing)}; it needs "
-                         f"{', '.join(REQUIRED_COLUMNS)}")
+        raise InputError(
+            f"{source} lacks the column(s) {', '.join(missing)}; it needs "
+            f"{', '.join(REQUIRED_COLUMNS)}"
+        )
     columns = list(REQUIRED_COLUMNS) + (["target_deg"] if "target_deg" in frame.columns else [])
     try:
         data = frame[columns].astype(float)
@@ -153,8 +177,9 @@ def held_segment(history: pd.DataFrame) -> tuple[int, int] | None:
     return start, min(end + 1, len(u))
 
 
-def decimate_log(time_s: np.ndarray, values: np.ndarray,
-                 growth: float | None = None) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+def decimate_log(
+    time_s: np.ndarray, values: np.ndarray, growth: float | None = None
+) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
     """Block means of a record in blocks that widen with time: (time, value, weight).
 
     Samples are kept one by one while a block of ``growth`` times the elapsed time would be
@@ -180,8 +205,7 @@ def decimate_log(time_s: np.ndarray, values: np.ndarray,
     late = t > fine_until
     ids = np.arange(len(t))
     first_late = int(np.count_nonzero(~late))
-    ids[late] = first_late + np.floor(np.log(t[late] / fine_until) / math.log1p(growth)
-                                      ).astype(int)
+    ids[late] = first_late + np.floor(np.log(t[late] / fine_until) / math.log1p(growth)).astype(int)
     starts = np.flatnonzero(np.diff(ids, prepend=-1))
     weight = np.diff(np.append(starts, len(t))).astype(float)
     return np.add.reduceat(t, starts) / weight, np.add.reduceat(y, starts) / weight, weight
@@ -230,18 +254,23 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
     low, high = math.log(step), math.log(tau_max)
 
     def best_tau(delay: float) -> tuple[float, float]:
-        found = minimize_scalar(lambda x: sse(math.exp(x), delay)[0], method="bounded",
-                                bounds=(low, high),
-                                options={"xatol": FIT_LOG_TAU_TOL})
+        found = minimize_scalar(
+            lambda x: sse(math.exp(x), delay)[0],
+            method="bounded",
+            bounds=(low, high),
+            options={"xatol": FIT_LOG_TAU_TOL},
+        )
         return float(found.fun), math.exp(float(found.x))
 
     delays = np.linspace(0.0, min(0.25 * span, 0.5), 26)
     best = int(np.argmin([best_tau(d)[0] for d in delays]))
     width = float(delays[1] - delays[0])
-    found = minimize_scalar(lambda d: best_tau(d)[0], method="bounded",
-                            bounds=(max(0.0, float(delays[best]) - width),
-                                    float(delays[best]) + width),
-                            options={"xatol": step / 100})
+    found = minimize_scalar(
+        lambda d: best_tau(d)[0],
+        method="bounded",
+        bounds=(max(0.0, float(delays[best]) - width), float(delays[best]) + width),
+        options={"xatol": step / 100},
+    )
     delay = float(found.x)
     if best_tau(delay)[0] > best_tau(float(delays[best]))[0]:  # Brent's end points are open
         delay = float(delays[best])
@@ -251,14 +280,19 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
     gain = float(np.sum(basis * y)) / max(float(np.sum(basis * basis)), 1e-300)
     err = float(np.sum((y - gain * basis) ** 2))
     unbounded = tau > UNBOUNDED_TAU_FACTOR * span
-    return RateFit(tau_s=math.inf if unbounded else tau, delay_s=delay,
-                   gain_deg_s=math.inf if unbounded else gain, r_squared=1 - err / total,
-                   unbounded=unbounded)
+    return RateFit(
+        tau_s=math.inf if unbounded else tau,
+        delay_s=delay,
+        gain_deg_s=math.inf if unbounded else gain,
+        r_squared=1 - err / total,
+        unbounded=unbounded,
+    )
 
 
 def _limits(requirement: milspec.Requirement) -> dict:
-    limits = {f"level_{i}": v for i, v in enumerate(requirement.limits, start=1)
-              if math.isfinite(v)}
+    limits = {
+        f"level_{i}": v for i, v in enumerate(requirement.limits, start=1) if math.isfinite(v)
+    }
     limits["sense"] = "no greater than" if requirement.sense == "max" else "at least"
     if requirement.bank_change_deg is not None:
         limits["bank_change_deg"] = requirement.bank_change_deg
@@ -269,31 +303,58 @@ def paper_t63(history: pd.DataFrame) -> Criterion:
     """The paper's t63 of a closed-loop history with a target_deg column."""
     limits = {"level_3": PAPER_T63_BOUND_S, "sense": "no greater than"}
     if "target_deg" not in history.columns:
-        return Criterion("paper_t63", None, "s", None, limits, PAPER_T63_REFERENCE,
-                         "not evaluated: the history has no target_deg column")
+        return Criterion(
+            "paper_t63",
+            None,
+            "s",
+            None,
+            limits,
+            PAPER_T63_REFERENCE,
+            "not evaluated: the history has no target_deg column",
+        )
     phi = history["phi_deg"].to_numpy()
     change = float(history["target_deg"].iloc[0]) - phi[0]
     if change == 0:
-        return Criterion("paper_t63", None, "s", None, limits, PAPER_T63_REFERENCE,
-                         "not evaluated: the target equals the initial bank angle")
-    t63 = first_crossing_time(history["time_s"].to_numpy() - history["time_s"].iloc[0],
-                              (phi - phi[0]) / change, T63_FRACTION)
+        return Criterion(
+            "paper_t63",
+            None,
+            "s",
+            None,
+            limits,
+            PAPER_T63_REFERENCE,
+            "not evaluated: the target equals the initial bank angle",
+        )
+    t63 = first_crossing_time(
+        history["time_s"].to_numpy() - history["time_s"].iloc[0],
+        (phi - phi[0]) / change,
+        T63_FRACTION,
+    )
     if math.isnan(t63):
         duration = float(history["time_s"].iloc[-1] - history["time_s"].iloc[0])
         if duration < PAPER_T63_BOUND_S:
-            reason = (f"not evaluated: 63.2 % of the commanded change is not reached within the "
-                      f"{duration:.3g} s record, shorter than the 10 s bound")
+            reason = (
+                f"not evaluated: 63.2 % of the commanded change is not reached within the "
+                f"{duration:.3g} s record, shorter than the 10 s bound"
+            )
         else:
             reason = "63.2 % of the commanded change not reached within 10 s: beyond Level 3"
         return Criterion("paper_t63", None, "s", None, limits, PAPER_T63_REFERENCE, reason)
     level = 3 if t63 <= PAPER_T63_BOUND_S else None
-    return Criterion("paper_t63", t63, "s", level, limits, PAPER_T63_REFERENCE,
-                     "closed-loop bank angle to 63.2 % of the commanded change; the paper's figure,"
-                     " not tau_R, so only its 10 s Level 3 comparison is made")
+    return Criterion(
+        "paper_t63",
+        t63,
+        "s",
+        level,
+        limits,
+        PAPER_T63_REFERENCE,
+        "closed-loop bank angle to 63.2 % of the commanded change; the paper's figure,"
+        " not tau_R, so only its 10 s Level 3 comparison is made",
+    )
 
 
-def tau_r(history: pd.DataFrame, flight_class: str, category: str,
-          fit: RateFit | None = None) -> tuple[Criterion, RateFit | None]:
+def tau_r(
+    history: pd.DataFrame, flight_class: str, category: str, fit: RateFit | None = None
+) -> tuple[Criterion, RateFit | None]:
     """MIL-F-8785C tau_R from a first-order fit to the held-command roll rate.
 
     ``fit``, when given, is the fit of this history's held segment from an earlier call (the fit
@@ -302,57 +363,115 @@ def tau_r(history: pd.DataFrame, flight_class: str, category: str,
     limits, ref = _limits(requirement), requirement.reference
     segment = held_segment(history)
     if segment is None:
-        return Criterion("tau_R", None, "s", None, limits, ref,
-                         "not evaluated: the command u is never non-zero"), None
+        return Criterion(
+            "tau_R", None, "s", None, limits, ref, "not evaluated: the command u is never non-zero"
+        ), None
     start, end = segment
     if end - start < 5:
-        return Criterion("tau_R", None, "s", None, limits, ref,
-                         "not evaluated: the held command lasts fewer than 5 samples"), None
+        return Criterion(
+            "tau_R",
+            None,
+            "s",
+            None,
+            limits,
+            ref,
+            "not evaluated: the held command lasts fewer than 5 samples",
+        ), None
     time = history["time_s"].to_numpy()[start:end]
     direction = math.copysign(1.0, history["u"].iloc[start])
     if fit is None:
         fit = fit_rate_response(time, direction * history["p_deg_s"].to_numpy()[start:end])
     held = time[-1] - time[0]
     if fit.unbounded:
-        return Criterion("tau_R", None, "s", None, limits, ref,
-                         f"unbounded: over the {held:.3g} s of held command the roll rate grows "
-                         "without levelling off (no roll damping), so the roll mode has no finite "
-                         "first-order time constant; beyond Level 3"), fit
-    return Criterion("tau_R", fit.tau_s, "s", requirement.level(fit.tau_s), limits, ref,
-                     f"least-squares fit of K(1 - exp(-(t - t_d)/tau)) to the roll rate over "
-                     f"{held:.3g} s of held command: K = {fit.gain_deg_s:.4g} deg/s, "
-                     f"t_d = {fit.delay_s:.3g} s, R^2 = {fit.r_squared:.6f}"), fit
+        return Criterion(
+            "tau_R",
+            None,
+            "s",
+            None,
+            limits,
+            ref,
+            f"unbounded: over the {held:.3g} s of held command the roll rate grows "
+            "without levelling off (no roll damping), so the roll mode has no finite "
+            "first-order time constant; beyond Level 3",
+        ), fit
+    return Criterion(
+        "tau_R",
+        fit.tau_s,
+        "s",
+        requirement.level(fit.tau_s),
+        limits,
+        ref,
+        f"least-squares fit of K(1 - exp(-(t - t_d)/tau)) to the roll rate over "
+        f"{held:.3g} s of held command: K = {fit.gain_deg_s:.4g} deg/s, "
+        f"t_d = {fit.delay_s:.3g} s, R^2 = {fit.r_squared:.6f}",
+    ), fit
 
 
-def roll_performance(history: pd.DataFrame, flight_class: str, category: str,
-                     speed_range: str | None = None) -> Criterion:
+def roll_performance(
+    history: pd.DataFrame, flight_class: str, category: str, speed_range: str | None = None
+) -> Criterion:
     """Time to the table's bank-angle change under the held full command."""
     requirement = milspec.roll_performance(flight_class, category, speed_range)
     limits, ref = _limits(requirement), requirement.reference
     bank = requirement.bank_change_deg
     segment = held_segment(history)
     if segment is None:
-        return Criterion("roll_performance", None, "s", None, limits, ref,
-                         "not evaluated: the command u is never non-zero")
+        return Criterion(
+            "roll_performance",
+            None,
+            "s",
+            None,
+            limits,
+            ref,
+            "not evaluated: the command u is never non-zero",
+        )
     start, end = segment
     u0 = float(history["u"].iloc[start])
     if abs(u0) != 1.0:
-        return Criterion("roll_performance", None, "s", None, limits, ref,
-                         f"not evaluated: the held command is {u0:g}, not a full command (+-1)")
+        return Criterion(
+            "roll_performance",
+            None,
+            "s",
+            None,
+            limits,
+            ref,
+            f"not evaluated: the held command is {u0:g}, not a full command (+-1)",
+        )
     time = history["time_s"].to_numpy()[start:end] - history["time_s"].iloc[start]
     phi = unwrapped_phi_deg(history)[start:end]
     reached = first_crossing_time(time, math.copysign(1.0, u0) * (phi - phi[0]), bank)
     if math.isnan(reached):
         if time[-1] > requirement.limits[2]:
-            return Criterion("roll_performance", None, "s", None, limits, ref,
-                             f"{bank:g} deg not reached in {time[-1]:.3g} s of held full command "
-                             f"(Level 3 allows {requirement.limits[2]:g} s): beyond Level 3")
-        return Criterion("roll_performance", None, "s", None, limits, ref,
-                         f"not evaluated: the held command ends after {time[-1]:.3g} s, before "
-                         f"{bank:g} deg and before the Level 3 time")
-    return Criterion("roll_performance", reached, "s", requirement.level(reached), limits, ref,
-                     f"time to a {bank:g} deg bank change from the start of the held "
-                     f"{'left-bank (+)' if u0 > 0 else 'right-bank (-)'} command")
+            return Criterion(
+                "roll_performance",
+                None,
+                "s",
+                None,
+                limits,
+                ref,
+                f"{bank:g} deg not reached in {time[-1]:.3g} s of held full command "
+                f"(Level 3 allows {requirement.limits[2]:g} s): beyond Level 3",
+            )
+        return Criterion(
+            "roll_performance",
+            None,
+            "s",
+            None,
+            limits,
+            ref,
+            f"not evaluated: the held command ends after {time[-1]:.3g} s, before "
+            f"{bank:g} deg and before the Level 3 time",
+        )
+    return Criterion(
+        "roll_performance",
+        reached,
+        "s",
+        requirement.level(reached),
+        limits,
+        ref,
+        f"time to a {bank:g} deg bank change from the start of the held "
+        f"{'left-bank (+)' if u0 > 0 else 'right-bank (-)'} command",
+    )
 
 
 def roll_rate_oscillation(history: pd.DataFrame, category: str) -> Criterion:
@@ -361,37 +480,79 @@ def roll_rate_oscillation(history: pd.DataFrame, category: str) -> Criterion:
     limits, ref = _limits(requirement), requirement.reference
     segment = held_segment(history)
     if segment is None:
-        return Criterion("roll_rate_oscillation", None, "-", None, limits, ref,
-                         "not evaluated: the command u is never non-zero")
+        return Criterion(
+            "roll_rate_oscillation",
+            None,
+            "-",
+            None,
+            limits,
+            ref,
+            "not evaluated: the command u is never non-zero",
+        )
     start, end = segment
     direction = math.copysign(1.0, history["u"].iloc[start])
     rate = direction * history["p_deg_s"].to_numpy()[start:end]
     phi = unwrapped_phi_deg(history)[start:end]
     phi = direction * (phi - phi[0])
     if phi[-1] < 0:
-        return Criterion("roll_rate_oscillation", None, "-", None, limits, ref,
-                         "the bank angle changes against the commanded direction: beyond Level 3")
+        return Criterion(
+            "roll_rate_oscillation",
+            None,
+            "-",
+            None,
+            limits,
+            ref,
+            "the bank angle changes against the commanded direction: beyond Level 3",
+        )
     interior = np.flatnonzero((rate[1:-1] > rate[:-2]) & (rate[1:-1] >= rate[2:])) + 1
     if interior.size == 0:
-        return Criterion("roll_rate_oscillation", None, "-", 1, limits, ref,
-                         "the roll rate has no peak under the held command: no oscillation")
+        return Criterion(
+            "roll_rate_oscillation",
+            None,
+            "-",
+            1,
+            limits,
+            ref,
+            "the roll rate has no peak under the held command: no oscillation",
+        )
     peak = int(interior[0])
     if rate[peak] <= 0:
-        return Criterion("roll_rate_oscillation", None, "-", None, limits, ref,
-                         "not evaluated: the roll rate's first peak is not in the commanded "
-                         "direction")
+        return Criterion(
+            "roll_rate_oscillation",
+            None,
+            "-",
+            None,
+            limits,
+            ref,
+            "not evaluated: the roll rate's first peak is not in the commanded direction",
+        )
     after = rate[peak:]
     minima = np.flatnonzero((after[1:-1] < after[:-2]) & (after[1:-1] <= after[2:])) + 1
     if minima.size == 0:
-        return Criterion("roll_rate_oscillation", None, "-", 1, limits, ref,
-                         "the roll rate peaks but has no minimum after it within the record")
+        return Criterion(
+            "roll_rate_oscillation",
+            None,
+            "-",
+            1,
+            limits,
+            ref,
+            "the roll rate peaks but has no minimum after it within the record",
+        )
     ratio = float(after[int(minima[0])] / rate[peak])
-    return Criterion("roll_rate_oscillation", ratio, "-", requirement.level(ratio), limits, ref,
-                     "roll rate at the first minimum after the first peak over the first-peak rate")
+    return Criterion(
+        "roll_rate_oscillation",
+        ratio,
+        "-",
+        requirement.level(ratio),
+        limits,
+        ref,
+        "roll rate at the first minimum after the first peak over the first-peak rate",
+    )
 
 
-def evaluate(history: pd.DataFrame, flight_class: str, category: str,
-             speed_range: str | None = None) -> list[Criterion]:
+def evaluate(
+    history: pd.DataFrame, flight_class: str, category: str, speed_range: str | None = None
+) -> list[Criterion]:
     """All four criteria for one history, Class and Category.
 
     Parameters
@@ -422,6 +583,9 @@ def evaluate(history: pd.DataFrame, flight_class: str, category: str,
     """
     milspec.check_class(flight_class, category)
     history = validate_history(history)
-    return [paper_t63(history), tau_r(history, flight_class, category)[0],
-            roll_performance(history, flight_class, category, speed_range),
-            roll_rate_oscillation(history, category)]
+    return [
+        paper_t63(history),
+        tau_r(history, flight_class, category)[0],
+        roll_performance(history, flight_class, category, speed_range),
+        roll_rate_oscillation(history, category),
+    ]

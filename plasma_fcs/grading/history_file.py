@@ -25,26 +25,56 @@ import pandas as pd
 from plasma_fcs.errors import InputError
 from plasma_fcs.grading.flying_qualities import REQUIRED_COLUMNS
 
-__all__ = ["COMPRESSIONS", "MAX_COLUMNS", "MAX_HEADER_BYTES", "MAX_ROWS", "OPTIONAL_COLUMNS", "read_history", "REFUSED_SUFFIXES"]
+__all__ = [
+    "COMPRESSIONS",
+    "MAX_COLUMNS",
+    "MAX_HEADER_BYTES",
+    "MAX_ROWS",
+    "OPTIONAL_COLUMNS",
+    "read_history",
+    "REFUSED_SUFFIXES",
+]
 
 COMPRESSIONS = {".gz": gzip.open, ".bz2": bz2.open, ".xz": lzma.open}
 #: Suffixes pandas would decompress but the package does not (or not without extra modules).
-REFUSED_SUFFIXES = (".zst", ".zstd", ".zip", ".tar", ".tgz", ".tbz2", ".txz", ".lz4", ".z",
-                    ".lzma", ".br", ".snappy", ".7z")
+REFUSED_SUFFIXES = (
+    ".zst",
+    ".zstd",
+    ".zip",
+    ".tar",
+    ".tgz",
+    ".tbz2",
+    ".txz",
+    ".lz4",
+    ".z",
+    ".lzma",
+    ".br",
+    ".snappy",
+    ".7z",
+)
 MAX_HEADER_BYTES = 1 << 20
 MAX_COLUMNS = 1000
 MAX_ROWS = 20_000_000
 OPTIONAL_COLUMNS = ("target_deg",)
 _URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*://")
-_READ_ERRORS = (OSError, EOFError, lzma.LZMAError, zlib.error, UnicodeDecodeError, ValueError,
-                csv.Error)
+_READ_ERRORS = (
+    OSError,
+    EOFError,
+    lzma.LZMAError,
+    zlib.error,
+    UnicodeDecodeError,
+    ValueError,
+    csv.Error,
+)
 
 
 def _opener(path: Path, name: str):
     suffix = path.suffix.lower()
     if suffix in REFUSED_SUFFIXES:
-        raise InputError(f"{name}: {suffix} files are not read; give a plain CSV or one "
-                         f"compressed as {', '.join(COMPRESSIONS)}")
+        raise InputError(
+            f"{name}: {suffix} files are not read; give a plain CSV or one "
+            f"compressed as {', '.join(COMPRESSIONS)}"
+        )
     return COMPRESSIONS.get(suffix, open)
 
 
@@ -62,8 +92,11 @@ def read_history(source: str, name: str = "--history") -> pd.DataFrame:
         raise InputError(f"{name} must be a local file, got the URL {text!r}")
     path = Path(text)
     if not path.is_file():
-        raise InputError(f"{name}: no such file {text!r}" if not path.exists() else
-                         f"{name}: {text!r} is not a regular file")
+        raise InputError(
+            f"{name}: no such file {text!r}"
+            if not path.exists()
+            else f"{name}: {text!r} is not a regular file"
+        )
     opener = _opener(path, name)
     try:
         with opener(path, "rb") as handle:
@@ -71,21 +104,31 @@ def read_history(source: str, name: str = "--history") -> pd.DataFrame:
             if not head.strip():
                 raise InputError(f"{name}: cannot read {text!r} as CSV (it is empty)")
             if len(head) > MAX_HEADER_BYTES:
-                raise InputError(f"{name}: the header of {text!r} is longer than "
-                                 f"{MAX_HEADER_BYTES:,} bytes; at most {MAX_COLUMNS} columns")
+                raise InputError(
+                    f"{name}: the header of {text!r} is longer than "
+                    f"{MAX_HEADER_BYTES:,} bytes; at most {MAX_COLUMNS} columns"
+                )
             header = next(csv.reader([head.decode("utf-8-sig")]), [])
             if len(header) > MAX_COLUMNS:
-                raise InputError(f"{name}: {text!r} has {len(header):,} columns, more than the "
-                                 f"{MAX_COLUMNS} read")
+                raise InputError(
+                    f"{name}: {text!r} has {len(header):,} columns, more than the "
+                    f"{MAX_COLUMNS} read"
+                )
             columns = [c.strip() for c in header]
             missing = [c for c in REQUIRED_COLUMNS if c not in columns]
             if missing:
-                raise InputError(f"{name} lacks the column(s) {', '.join(missing)}; it needs "
-                                 f"{', '.join(REQUIRED_COLUMNS)}")
+                raise InputError(
+                    f"{name} lacks the column(s) {', '.join(missing)}; it needs "
+                    f"{', '.join(REQUIRED_COLUMNS)}"
+                )
             wanted = [c for c in (*REQUIRED_COLUMNS, *OPTIONAL_COLUMNS) if c in columns]
             handle.seek(0)
-            frame = pd.read_csv(handle, usecols=lambda c: c.strip() in wanted, nrows=MAX_ROWS + 1,
-                                skipinitialspace=True)
+            frame = pd.read_csv(
+                handle,
+                usecols=lambda c: c.strip() in wanted,
+                nrows=MAX_ROWS + 1,
+                skipinitialspace=True,
+            )
     except InputError:
         raise
     except _READ_ERRORS as exc:
@@ -93,6 +136,8 @@ def read_history(source: str, name: str = "--history") -> pd.DataFrame:
         raise InputError(f"{name}: cannot read {text!r} as CSV ({reason})") from None
     frame.columns = [c.strip() for c in frame.columns]
     if len(frame) > MAX_ROWS:
-        raise InputError(f"{name}: {text!r} has more than {MAX_ROWS:,} rows, the most that is "
-                         "read; give a shorter or resampled history")
+        raise InputError(
+            f"{name}: {text!r} has more than {MAX_ROWS:,} rows, the most that is "
+            "read; give a shorter or resampled history"
+        )
     return frame

@@ -12,7 +12,24 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
-__all__ = ["after_arrival", "AFTER_ARRIVAL_DELAY_S", "ARRIVAL_BAND", "first_crossing_time", "minimum_time_damped_s", "minimum_time_s", "minimum_time_trajectory_rad", "PHASE_POINTS", "PLASMA_POWER_W", "response_change", "ResponseChange", "SETTLING_BAND", "step_metrics", "step_metrics_arrays", "StepMetrics", "T63_FRACTION"]
+__all__ = [
+    "after_arrival",
+    "AFTER_ARRIVAL_DELAY_S",
+    "ARRIVAL_BAND",
+    "first_crossing_time",
+    "minimum_time_damped_s",
+    "minimum_time_s",
+    "minimum_time_trajectory_rad",
+    "PHASE_POINTS",
+    "PLASMA_POWER_W",
+    "response_change",
+    "ResponseChange",
+    "SETTLING_BAND",
+    "step_metrics",
+    "step_metrics_arrays",
+    "StepMetrics",
+    "T63_FRACTION",
+]
 
 #: The paper's figure of merit: fraction of the commanded change that defines t63.
 T63_FRACTION = 0.632
@@ -62,8 +79,10 @@ class StepMetrics:
 
     def to_dict(self) -> dict[str, float | int | None]:
         """The metrics as a JSON-ready dict, NaN as None."""
-        return {k: (None if isinstance(v, float) and math.isnan(v) else v)
-                for k, v in asdict(self).items()}
+        return {
+            k: (None if isinstance(v, float) and math.isnan(v) else v)
+            for k, v in asdict(self).items()
+        }
 
 
 def first_crossing_time(time_s: np.ndarray, values: np.ndarray, level: float) -> float:
@@ -108,12 +127,17 @@ def step_metrics(history: pd.DataFrame) -> StepMetrics:
     >>> step_metrics(ramp).overshoot_pct
     0.0
     """
-    return step_metrics_arrays(history["time_s"].to_numpy(), history["phi_deg"].to_numpy(),
-                               float(history["target_deg"].iloc[0]), history["u"].to_numpy())
+    return step_metrics_arrays(
+        history["time_s"].to_numpy(),
+        history["phi_deg"].to_numpy(),
+        float(history["target_deg"].iloc[0]),
+        history["u"].to_numpy(),
+    )
 
 
-def step_metrics_arrays(time: np.ndarray, phi_deg: np.ndarray, target_deg: float,
-                        u: np.ndarray) -> StepMetrics:
+def step_metrics_arrays(
+    time: np.ndarray, phi_deg: np.ndarray, target_deg: float, u: np.ndarray
+) -> StepMetrics:
     """`step_metrics` on plain arrays (s, deg, deg, -): what the study workers call."""
     ratio = _progress(phi_deg, target_deg)
     out_of_band = np.flatnonzero(np.abs(ratio - 1.0) > SETTLING_BAND)
@@ -175,8 +199,9 @@ def minimum_time_damped_s(change_rad: float, authority_rad_s2: float, tau_s: flo
     return t1 + second(t1)
 
 
-def minimum_time_trajectory_rad(time_s: np.ndarray, change_rad: float,
-                                authority_rad_s2: float) -> np.ndarray:
+def minimum_time_trajectory_rad(
+    time_s: np.ndarray, change_rad: float, authority_rad_s2: float
+) -> np.ndarray:
     """The analytic rest-to-rest minimum-time bank angle phi*(t) of the double integrator, rad.
 
     Accelerate at a to the midpoint, decelerate at -a, arrive at T* and stay.
@@ -218,8 +243,12 @@ class ResponseChange:
 
 def _phase_points(history: pd.DataFrame, change_deg: float, peak_deg_s: float) -> np.ndarray:
     step = max(1, len(history) // PHASE_POINTS)
-    return np.column_stack([history["phi_deg"].to_numpy()[::step] / change_deg,
-                            history["p_deg_s"].to_numpy()[::step] / peak_deg_s])
+    return np.column_stack(
+        [
+            history["phi_deg"].to_numpy()[::step] / change_deg,
+            history["p_deg_s"].to_numpy()[::step] / peak_deg_s,
+        ]
+    )
 
 
 def _directed_distance(a: np.ndarray, b: np.ndarray) -> float:
@@ -258,8 +287,9 @@ def response_change(nominal: pd.DataFrame, perturbed: pd.DataFrame) -> ResponseC
 AFTER_ARRIVAL_DELAY_S = 0.5
 
 
-def after_arrival(time: np.ndarray, phi_deg: np.ndarray, target_deg: float, u: np.ndarray,
-                  arrival_time_s: float) -> tuple[float, float]:
+def after_arrival(
+    time: np.ndarray, phi_deg: np.ndarray, target_deg: float, u: np.ndarray, arrival_time_s: float
+) -> tuple[float, float]:
     """(switches per second, max |phi - phi_T| in deg) from 0.5 s after arrival to the end.
 
     NaN for both when the roll never arrives or the record ends before that window opens.

@@ -17,7 +17,22 @@ from dataclasses import dataclass
 
 from plasma_fcs.errors import InputError
 
-__all__ = ["CATEGORIES", "check_class", "check_speed_range", "CLASSES", "dutch_roll", "dutch_roll_phi_beta_note", "equivalent_time_delay", "Requirement", "roll_mode_time_constant", "roll_performance", "roll_rate_oscillation", "roll_spiral_oscillation", "SPEED_RANGES", "spiral_stability"]
+__all__ = [
+    "CATEGORIES",
+    "check_class",
+    "check_speed_range",
+    "CLASSES",
+    "dutch_roll",
+    "dutch_roll_phi_beta_note",
+    "equivalent_time_delay",
+    "Requirement",
+    "roll_mode_time_constant",
+    "roll_performance",
+    "roll_rate_oscillation",
+    "roll_spiral_oscillation",
+    "SPEED_RANGES",
+    "spiral_stability",
+]
 
 CLASSES = ("I", "II-L", "II-C", "III", "IV")
 CATEGORIES = ("A", "B", "C")
@@ -83,10 +98,16 @@ _IXF = "MIL-F-8785C 3.3.4.2, Table IXf (p. 30)"
 # Table IXa: Class -> Category -> (bank change deg, (L1, L2, L3) s)
 _TABLE_IXA = {
     "I": {"A": (60.0, (1.3, 1.7, 2.6)), "B": (60.0, (1.7, 2.5, 3.4)), "C": (30.0, (1.3, 1.8, 2.6))},
-    "II-L": {"A": (45.0, (1.4, 1.9, 2.8)), "B": (45.0, (1.9, 2.8, 3.8)),
-             "C": (30.0, (1.8, 2.5, 3.6))},
-    "II-C": {"A": (45.0, (1.4, 1.9, 2.8)), "B": (45.0, (1.9, 2.8, 3.8)),
-             "C": (25.0, (1.0, 1.5, 2.0))},
+    "II-L": {
+        "A": (45.0, (1.4, 1.9, 2.8)),
+        "B": (45.0, (1.9, 2.8, 3.8)),
+        "C": (30.0, (1.8, 2.5, 3.6)),
+    },
+    "II-C": {
+        "A": (45.0, (1.4, 1.9, 2.8)),
+        "B": (45.0, (1.9, 2.8, 3.8)),
+        "C": (25.0, (1.0, 1.5, 2.0)),
+    },
 }
 # Table IXf, Class III, time to 30 deg: Category -> speed range -> (L1, L2, L3) s
 _TABLE_IXF = {
@@ -96,10 +117,18 @@ _TABLE_IXF = {
 }
 # Table IXb, Class IV: Category -> speed range -> (bank change deg, (L1, L2, L3) s)
 _TABLE_IXB = {
-    "A": {"VL": (30.0, (1.1, 1.6, 2.6)), "L": (30.0, (1.1, 1.5, 2.0)),
-          "M": (90.0, (1.3, 1.7, 2.6)), "H": (50.0, (1.1, 1.3, 2.6))},
-    "B": {"VL": (90.0, (2.0, 2.8, 3.7)), "L": (90.0, (1.7, 2.5, 3.4)),
-          "M": (90.0, (1.7, 2.5, 3.4)), "H": (90.0, (1.7, 2.5, 3.4))},
+    "A": {
+        "VL": (30.0, (1.1, 1.6, 2.6)),
+        "L": (30.0, (1.1, 1.5, 2.0)),
+        "M": (90.0, (1.3, 1.7, 2.6)),
+        "H": (50.0, (1.1, 1.3, 2.6)),
+    },
+    "B": {
+        "VL": (90.0, (2.0, 2.8, 3.7)),
+        "L": (90.0, (1.7, 2.5, 3.4)),
+        "M": (90.0, (1.7, 2.5, 3.4)),
+        "H": (90.0, (1.7, 2.5, 3.4)),
+    },
     "C": {None: (30.0, (1.1, 1.3, 2.0))},
 }
 
@@ -118,17 +147,22 @@ def check_speed_range(flight_class: str, categories, speed_range: str | None) ->
         return
     used = flight_class in SPEED_RANGES and any(c in ("A", "B") for c in categories)
     if not used:
-        raise InputError(f"--speed-range applies only to Class III and IV in Categories A and "
-                         f"B; Class {flight_class} Category {', '.join(categories)} takes none, "
-                         f"got {speed_range!r}")
+        raise InputError(
+            f"--speed-range applies only to Class III and IV in Categories A and "
+            f"B; Class {flight_class} Category {', '.join(categories)} takes none, "
+            f"got {speed_range!r}"
+        )
     allowed = SPEED_RANGES[flight_class]
     if speed_range not in allowed:
-        raise InputError(f"--speed-range for Class {flight_class} must be one of "
-                         f"{', '.join(allowed)}; got {speed_range!r}")
+        raise InputError(
+            f"--speed-range for Class {flight_class} must be one of "
+            f"{', '.join(allowed)}; got {speed_range!r}"
+        )
 
 
-def roll_performance(flight_class: str, category: str, speed_range: str | None = None
-                     ) -> Requirement:
+def roll_performance(
+    flight_class: str, category: str, speed_range: str | None = None
+) -> Requirement:
     """Time to reach the bank-angle change of Tables IXa, IXb (Class IV) or IXf (Class III).
 
     Class III and IV need a speed range in Categories A and B (III: L, M, H; IV: VL, L, M, H).
@@ -146,8 +180,10 @@ def roll_performance(flight_class: str, category: str, speed_range: str | None =
         allowed = SPEED_RANGES[flight_class]
         if speed_range not in allowed:
             got = "none given" if speed_range is None else f"got {speed_range!r}"
-            raise InputError(f"Class {flight_class} Category {category} needs --speed-range, one "
-                             f"of {', '.join(allowed)}; {got}")
+            raise InputError(
+                f"Class {flight_class} Category {category} needs --speed-range, one "
+                f"of {', '.join(allowed)}; {got}"
+            )
         key = speed_range
     if flight_class == "III":
         return Requirement(rows[key], "s", "max", reference, 30.0)
@@ -196,7 +232,9 @@ def equivalent_time_delay() -> Requirement:
 #: A secondary reproduction on heli-air.net ("minimum Dutch roll frequency and damping", citing
 #: the USAF specification of 1980) agrees on Levels 1 and 2 but reads 0.02 for Level 3's zeta_d,
 #: probably MIL-F-8785B's value. A check against the page image is still owed.
-_TABLE_VI = "MIL-F-8785C 3.3.1.1, Table VI (p. 22; checked against two transcriptions, not the page)"
+_TABLE_VI = (
+    "MIL-F-8785C 3.3.1.1, Table VI (p. 22; checked against two transcriptions, not the page)"
+)
 #: Category -> Classes with the higher Level 1 frequency (1.0 rad/s; others 0.4 rad/s).
 _VI_FAST = {"A": ("I", "IV"), "B": (), "C": ("I", "II-C", "IV")}
 
@@ -218,15 +256,18 @@ def dutch_roll(flight_class: str, category: str) -> tuple[Requirement, Requireme
     if category == "C" and not fast:  # Classes II-L and III
         l1_zw = 0.10
     l1_omega = 1.0 if fast else 0.4
-    return (Requirement((l1_zeta, 0.02, 0.0), "-", "min", _TABLE_VI),
-            Requirement((l1_zw, 0.05, float("-inf")), "rad/s", "min", _TABLE_VI),
-            Requirement((l1_omega, 0.4, 0.4), "rad/s", "min", _TABLE_VI))
+    return (
+        Requirement((l1_zeta, 0.02, 0.0), "-", "min", _TABLE_VI),
+        Requirement((l1_zw, 0.05, float("-inf")), "rad/s", "min", _TABLE_VI),
+        Requirement((l1_omega, 0.4, 0.4), "rad/s", "min", _TABLE_VI),
+    )
 
 
 #: Why the |phi/beta| correction of Table VI is not applied, for the report.
 dutch_roll_phi_beta_note = (
     "Table VI raises the minimum zeta_d omega_nd when omega_nd^2 |phi/beta|_d exceeds 20 rad^2/s^2; "
-    "the UAV's Dutch roll is not checked for it here")
+    "the UAV's Dutch roll is not checked for it here"
+)
 
 
 # --- 3.3.1.4: coupled roll-spiral oscillation ----------------------------------------------

@@ -19,7 +19,15 @@ from dataclasses import dataclass
 
 import numpy as np
 
-__all__ = ["classify", "dutch_roll_from_roots", "LATERAL_STATES", "LONGITUDINAL_STATES", "Modes", "Oscillation", "response_roots"]
+__all__ = [
+    "classify",
+    "dutch_roll_from_roots",
+    "LATERAL_STATES",
+    "LONGITUDINAL_STATES",
+    "Modes",
+    "Oscillation",
+    "response_roots",
+]
 
 LONGITUDINAL_STATES = ("Vt", "Alpha", "Theta", "Q")
 LATERAL_STATES = ("Beta", "Phi", "P", "R")
@@ -37,7 +45,7 @@ class Oscillation:
         return self.zeta * self.omega_rad_s
 
     @classmethod
-    def from_root(cls, root: complex) -> "Oscillation":
+    def from_root(cls, root: complex) -> Oscillation:
         omega = abs(root)
         return cls(zeta=-root.real / omega, omega_rad_s=omega)
 
@@ -79,16 +87,28 @@ class Modes:
 
     def to_dict(self) -> dict:
         def osc(o):
-            return None if o is None else {"zeta": o.zeta, "omega_rad_s": o.omega_rad_s,
-                                           "zeta_omega_rad_s": o.zeta_omega_rad_s}
+            return (
+                None
+                if o is None
+                else {
+                    "zeta": o.zeta,
+                    "omega_rad_s": o.omega_rad_s,
+                    "zeta_omega_rad_s": o.zeta_omega_rad_s,
+                }
+            )
+
         finite = lambda x: x if math.isfinite(x) else None  # noqa: E731 - JSON has no inf
-        return {"roll_tau_s": self.roll_tau_s, "spiral_root_1_s": self.spiral_root_1_s,
-                "spiral_time_to_double_s": finite(self.spiral_time_to_double_s),
-                "spiral_time_to_half_s": finite(self.spiral_time_to_half_s),
-                "dutch_roll": osc(self.dutch_roll), "short_period": osc(self.short_period),
-                "phugoid": osc(self.phugoid),
-                "lateral_roots": [[r.real, r.imag] for r in self.lateral_roots],
-                "longitudinal_roots": [[r.real, r.imag] for r in self.longitudinal_roots]}
+        return {
+            "roll_tau_s": self.roll_tau_s,
+            "spiral_root_1_s": self.spiral_root_1_s,
+            "spiral_time_to_double_s": finite(self.spiral_time_to_double_s),
+            "spiral_time_to_half_s": finite(self.spiral_time_to_half_s),
+            "dutch_roll": osc(self.dutch_roll),
+            "short_period": osc(self.short_period),
+            "phugoid": osc(self.phugoid),
+            "lateral_roots": [[r.real, r.imag] for r in self.lateral_roots],
+            "longitudinal_roots": [[r.real, r.imag] for r in self.longitudinal_roots],
+        }
 
 
 def _block(system: np.ndarray, names: list[str], states: tuple[str, ...]) -> np.ndarray:
@@ -125,12 +145,15 @@ def classify(system: np.ndarray, names: list[str]) -> Modes:
     long_pairs = sorted((r for r in longitudinal if r.imag > tol), key=lambda r: -abs(r))
     short = Oscillation.from_root(long_pairs[0]) if len(long_pairs) == 2 else None
     phugoid = Oscillation.from_root(long_pairs[-1]) if long_pairs else None
-    return Modes(roll_tau_s=-1.0 / roll, spiral_root_1_s=spiral,
-                 dutch_roll=Oscillation.from_root(pairs[0]) if pairs else None,
-                 short_period=short, phugoid=phugoid,
-                 lateral_roots=tuple(complex(r) for r in sorted(lateral, key=lambda r: r.real)),
-                 longitudinal_roots=tuple(complex(r) for r in sorted(longitudinal,
-                                                                     key=lambda r: r.real)))
+    return Modes(
+        roll_tau_s=-1.0 / roll,
+        spiral_root_1_s=spiral,
+        dutch_roll=Oscillation.from_root(pairs[0]) if pairs else None,
+        short_period=short,
+        phugoid=phugoid,
+        lateral_roots=tuple(complex(r) for r in sorted(lateral, key=lambda r: r.real)),
+        longitudinal_roots=tuple(complex(r) for r in sorted(longitudinal, key=lambda r: r.real)),
+    )
 
 
 def response_roots(time_s: np.ndarray, signals: np.ndarray, order: int) -> np.ndarray:
@@ -167,7 +190,7 @@ def response_roots(time_s: np.ndarray, signals: np.ndarray, order: int) -> np.nd
     for s in y:
         n = len(s)
         for k in range(n - order):
-            rows.append(s[k:k + order])
+            rows.append(s[k : k + order])
             rhs.append(s[k + order])
     coeffs, *_ = np.linalg.lstsq(np.array(rows), np.array(rhs), rcond=None)
     z = np.roots(np.concatenate(([1.0], -coeffs[::-1])))

@@ -24,7 +24,15 @@ import math
 from plasma_fcs.errors import check_range
 from plasma_fcs.laws.compensated import CompensatedLaw
 
-__all__ = ["adaptive_law", "AdaptiveLaw", "AUTHORITY_BOUNDS", "DAMPING_BOUNDS", "FORGETTING", "INITIAL_COVARIANCE", "MAX_COVARIANCE"]
+__all__ = [
+    "adaptive_law",
+    "AdaptiveLaw",
+    "AUTHORITY_BOUNDS",
+    "DAMPING_BOUNDS",
+    "FORGETTING",
+    "INITIAL_COVARIANCE",
+    "MAX_COVARIANCE",
+]
 
 #: Forgetting factor lambda: a memory of dt / (1 - lambda) = 200 steps (0.2 s at 1 ms). The
 #: trade-off: a short memory follows the paper's 1 Hz disturbance but chases its 30 Hz one, a
@@ -51,9 +59,17 @@ class AdaptiveLaw(CompensatedLaw):
     Built by `adaptive_law`. ``estimates`` holds the authority estimate each call used, rad/s^2.
     """
 
-    def __init__(self, authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
-                 lag_s: float = 0.0, forgetting: float = FORGETTING, rest_band_rad: float = 0.0,
-                 rest_rate_rad_s: float = 0.0, noisy: bool = False) -> None:
+    def __init__(
+        self,
+        authority_rad_s2: float,
+        dt_s: float,
+        tau_s: float = math.inf,
+        lag_s: float = 0.0,
+        forgetting: float = FORGETTING,
+        rest_band_rad: float = 0.0,
+        rest_rate_rad_s: float = 0.0,
+        noisy: bool = False,
+    ) -> None:
         check_range("forgetting", forgetting, 0.0, 1.0, low_open=True)
         self.noisy = bool(noisy)
         self.nominal_authority_rad_s2 = float(authority_rad_s2)
@@ -126,11 +142,6 @@ class AdaptiveLaw(CompensatedLaw):
         self._c1, self._c2 = self.lag_s * ratio, self.lag_s * self.lag_s * ratio
         self._apply_authority(self.authority_rad_s2)  # the bands depend on tau
 
-    @property
-    def damping_estimate_s(self) -> float:
-        """The current estimate of the roll-mode time constant, s (inf on the paper dynamics)."""
-        return self.tau_s
-
     def __call__(self, phi_rad: float, p_rad_s: float, target_rad: float) -> float:
         if self._u is not None and not self.noisy:
             if self._p_last is not None:
@@ -143,9 +154,16 @@ class AdaptiveLaw(CompensatedLaw):
         return u
 
 
-def adaptive_law(authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
-                 lag_s: float = 0.0, forgetting: float = FORGETTING, rest_band_rad: float = 0.0,
-                 rest_rate_rad_s: float = 0.0, noisy: bool = False) -> AdaptiveLaw:
+def adaptive_law(
+    authority_rad_s2: float,
+    dt_s: float,
+    tau_s: float = math.inf,
+    lag_s: float = 0.0,
+    forgetting: float = FORGETTING,
+    rest_band_rad: float = 0.0,
+    rest_rate_rad_s: float = 0.0,
+    noisy: bool = False,
+) -> AdaptiveLaw:
     """The compensated law with a recursive least-squares estimate of the authority and damping.
 
     Parameters
@@ -173,5 +191,6 @@ def adaptive_law(authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
     >>> law.reset(); law(0.0, 0.0, 0.1745)
     1.0
     """
-    return AdaptiveLaw(authority_rad_s2, dt_s, tau_s, lag_s, forgetting, rest_band_rad,
-                       rest_rate_rad_s, noisy)
+    return AdaptiveLaw(
+        authority_rad_s2, dt_s, tau_s, lag_s, forgetting, rest_band_rad, rest_rate_rad_s, noisy
+    )

@@ -17,7 +17,16 @@ from collections.abc import Callable
 
 from plasma_fcs.errors import check_range
 
-__all__ = ["bang", "damped_law", "damped_switching_function", "hold_law", "Law", "LAW_NAMES", "paper_law", "paper_switching_function"]
+__all__ = [
+    "bang",
+    "damped_law",
+    "damped_switching_function",
+    "hold_law",
+    "Law",
+    "LAW_NAMES",
+    "paper_law",
+    "paper_switching_function",
+]
 
 Law = Callable[[float, float, float], float]
 
@@ -83,8 +92,9 @@ def paper_law(authority_rad_s2: float) -> Law:
     >>> law(0.0, 0.0, 0.1745), law(0.2, 0.0, 0.1745)
     (1.0, -1.0)
     """
-    check_range("authority_rad_s2", authority_rad_s2, 0.0, float("inf"), low_open=True,
-                high_open=True)
+    check_range(
+        "authority_rad_s2", authority_rad_s2, 0.0, float("inf"), low_open=True, high_open=True
+    )
     half_inverse = 0.5 / authority_rad_s2
 
     def law(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
@@ -104,8 +114,9 @@ def paper_law(authority_rad_s2: float) -> Law:
     return law
 
 
-def damped_switching_function(error_rad: float, p_rad_s: float, authority_rad_s2: float,
-                              tau_s: float) -> float:
+def damped_switching_function(
+    error_rad: float, p_rad_s: float, authority_rad_s2: float, tau_s: float
+) -> float:
     """Switching function of the time-optimal law for phi'' = -phi'/tau + a u, |u| <= 1, rad.
 
     sigma = e + tau p - a tau^2 sgn(p) ln(1 + |p| / (a tau)): the final arcs into the target at

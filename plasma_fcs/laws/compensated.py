@@ -5,10 +5,17 @@ from __future__ import annotations
 import math
 
 from plasma_fcs.errors import InputError, check_range
-
 from plasma_fcs.laws.bang_bang import damped_switching_function
 
-__all__ = ["compensated_law", "CompensatedLaw", "LATTICE_REST_BAND_RAD", "NEAR_LAGS", "OBSERVER_GAIN", "QUANTUM_TOLERANCE", "REST_SIGMAS"]
+__all__ = [
+    "compensated_law",
+    "CompensatedLaw",
+    "LATTICE_REST_BAND_RAD",
+    "NEAR_LAGS",
+    "OBSERVER_GAIN",
+    "QUANTUM_TOLERANCE",
+    "REST_SIGMAS",
+]
 
 
 #: Acceptance of a candidate command, in units of the finest quantum a dt^2 of the predicted stop
@@ -38,9 +45,15 @@ class CompensatedLaw:
     rig does), then once per step as ``law(phi_rad, p_rad_s, target_rad) -> u``.
     """
 
-    def __init__(self, authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
-                 lag_s: float = 0.0, rest_band_rad: float = 0.0,
-                 rest_rate_rad_s: float = 0.0) -> None:
+    def __init__(
+        self,
+        authority_rad_s2: float,
+        dt_s: float,
+        tau_s: float = math.inf,
+        lag_s: float = 0.0,
+        rest_band_rad: float = 0.0,
+        rest_rate_rad_s: float = 0.0,
+    ) -> None:
         check_range("dt_s", dt_s, 0.0, 0.05, low_open=True)
         if not (tau_s == math.inf or (math.isfinite(tau_s) and tau_s > 0.0)):
             raise InputError(f"tau_s must be in (0, inf], got {tau_s!r}")
@@ -66,8 +79,9 @@ class CompensatedLaw:
 
     def set_authority(self, authority_rad_s2: float) -> None:
         """Change the roll acceleration a = M / I_x the law assumes, rad/s^2 (> 0)."""
-        check_range("authority_rad_s2", authority_rad_s2, 0.0, math.inf, low_open=True,
-                    high_open=True)
+        check_range(
+            "authority_rad_s2", authority_rad_s2, 0.0, math.inf, low_open=True, high_open=True
+        )
         self._apply_authority(float(authority_rad_s2))
 
     def _apply_authority(self, a: float) -> None:
@@ -79,13 +93,15 @@ class CompensatedLaw:
         self._lattice_band_units = max(LATTICE_REST_BAND_RAD, self._tol) * self._inv_adt2
         # a single full step from rest moves the damped roll's rest point by a dt tau: half of it
         # is the finest correction, the band inside which the law rests (damped roll only)
-        self._band = max(self.rest_band_rad,
-                         0.5 * a * dt * self.tau_s if self.tau_s != math.inf else 0.0)
+        self._band = max(
+            self.rest_band_rad, 0.5 * a * dt * self.tau_s if self.tau_s != math.inf else 0.0
+        )
         # small corrections (damped roll): rest points within the displacement of a full command
         # held for NEAR_LAGS lag times (or steps, without a lag)
         # the plain lattice law: no observer, no delay, no noise band (the hot loop's fast path)
-        self._fast = (self._lattice and not self._gain and not self._delay
-                      and self.rest_rate_rad_s == 0.0)
+        self._fast = (
+            self._lattice and not self._gain and not self._delay and self.rest_rate_rad_s == 0.0
+        )
         self._near_rate = NEAR_LAGS * a * max(self.lag_s, dt)
         self._near = self._near_rate * self.tau_s if self.tau_s != math.inf else 0.0
 
@@ -103,13 +119,9 @@ class CompensatedLaw:
         self._phi_hat: float | None = None
         self._p_hat = self._p_hat_prev = 0.0
 
-    @property
-    def plasma_state(self) -> float:
-        """The law's model of the plasma state acting over the coming step."""
-        return self._x
-
-    def enable_observer(self, noise_phi_rad: float, noise_p_rad_s: float,
-                        gain: float = OBSERVER_GAIN) -> None:
+    def enable_observer(
+        self, noise_phi_rad: float, noise_p_rad_s: float, gain: float = OBSERVER_GAIN
+    ) -> None:
         """Read the sensors through an observer: the law's own model of the roll (its commands,
         the AB2 attitude, the lag) predicts each sample, and the sensed values correct it with a
         fixed ``gain``. The rest band becomes REST_SIGMAS standard deviations of the bank-angle
@@ -178,8 +190,11 @@ class CompensatedLaw:
                 p1 += dt * (a * self._x_ago(steps) - p1 * inv_tau)
         self._p_prev = p_rad_s
         error = psi1 - target_rad
-        if self.rest_rate_rad_s > 0.0 and -self.rest_band_rad <= error <= self.rest_band_rad and (
-                self._resting or -self.rest_rate_rad_s <= p1 <= self.rest_rate_rad_s):
+        if (
+            self.rest_rate_rad_s > 0.0
+            and -self.rest_band_rad <= error <= self.rest_band_rad
+            and (self._resting or -self.rest_rate_rad_s <= p1 <= self.rest_rate_rad_s)
+        ):
             # inside the noise-sized rest band; once resting, only the error can end the rest
             # (hysteresis: the rate estimate's own noise does not)
             u = 0.0
@@ -295,7 +310,10 @@ class CompensatedLaw:
             coast = error + tau * p_coast
             if -self._band <= coast <= self._band and -a * dt <= p_coast <= a * dt:
                 return 0.0
-            if -self._near <= coast <= self._near and -self._near_rate <= p_coast <= self._near_rate:
+            if (
+                -self._near <= coast <= self._near
+                and -self._near_rate <= p_coast <= self._near_rate
+            ):
                 # a small correction: full steps while coasting afterwards still stops short of
                 # the target by more than the band, then coast (the damping brings it to rest);
                 # no braking arc, whose lag tail the brake model above cannot end near rest
@@ -325,9 +343,14 @@ class CompensatedLaw:
         return 0.0 if abs(stops[1]) < abs(stops[2]) else -ua
 
 
-def compensated_law(authority_rad_s2: float, dt_s: float, tau_s: float = math.inf,
-                    lag_s: float = 0.0, rest_band_rad: float = 0.0,
-                    rest_rate_rad_s: float = 0.0) -> CompensatedLaw:
+def compensated_law(
+    authority_rad_s2: float,
+    dt_s: float,
+    tau_s: float = math.inf,
+    lag_s: float = 0.0,
+    rest_band_rad: float = 0.0,
+    rest_rate_rad_s: float = 0.0,
+) -> CompensatedLaw:
     """The time-optimal bang-bang law for the roll as JSBSim samples it (beyond the paper).
 
     Derivation. In the rig's Python loop the law reads the state x_k = (phi_k, p_k) after frame k

@@ -12,15 +12,26 @@ from matplotlib.colors import BoundaryNorm, ListedColormap
 from matplotlib.figure import Figure
 from matplotlib.patches import Patch
 
-__all__ = ["envelope_figure", "LEVEL_COLOURS", "LEVEL_NAMES", "NOT_EVALUATED_COLOUR", "sizing_figure", "TITLES"]
+__all__ = [
+    "envelope_figure",
+    "LEVEL_COLOURS",
+    "LEVEL_NAMES",
+    "NOT_EVALUATED_COLOUR",
+    "sizing_figure",
+    "TITLES",
+]
 
 #: Level 1, 2, 3, beyond Level 3: green to red (discrete, one colour a Level).
 LEVEL_COLOURS = ("#2ca02c", "#ffd92f", "#ff7f0e", "#d62728")
 LEVEL_NAMES = ("Level 1", "Level 2", "Level 3", "beyond Level 3")
 NOT_EVALUATED_COLOUR = "#bdbdbd"
-TITLES = {"tau_R": "tau_R (Table VII)", "roll_performance": "roll performance (Table IXa)",
-          "roll_rate_oscillation": "roll-rate oscillation (3.3.2.2)",
-          "paper_t63": "paper's t63 (10 s, Level 3 only)", "combined": "combined (worst Level)"}
+TITLES = {
+    "tau_R": "tau_R (Table VII)",
+    "roll_performance": "roll performance (Table IXa)",
+    "roll_rate_oscillation": "roll-rate oscillation (3.3.2.2)",
+    "paper_t63": "paper's t63 (10 s, Level 3 only)",
+    "combined": "combined (worst Level)",
+}
 
 
 def _edges(values: np.ndarray) -> np.ndarray:
@@ -29,15 +40,23 @@ def _edges(values: np.ndarray) -> np.ndarray:
     if values.size == 1:
         return np.array([values[0] - 0.5, values[0] + 0.5])
     mids = 0.5 * (values[1:] + values[:-1])
-    return np.concatenate(([values[0] - (mids[0] - values[0])], mids,
-                           [values[-1] + (values[-1] - mids[-1])]))
+    return np.concatenate(
+        ([values[0] - (mids[0] - values[0])], mids, [values[-1] + (values[-1] - mids[-1])])
+    )
 
 
 def _stall_lines(ax, result) -> None:
     ax.axvline(result.stall_alpha_deg, color="k", ls="--", lw=1.2)
     ax.axvline(result.stall_alpha_plasma_deg, color="k", ls=":", lw=1.0)
-    ax.text(result.stall_alpha_deg, 0.98, " stall", transform=ax.get_xaxis_transform(),
-            ha="left", va="top", fontsize=8)
+    ax.text(
+        result.stall_alpha_deg,
+        0.98,
+        " stall",
+        transform=ax.get_xaxis_transform(),
+        ha="left",
+        va="top",
+        fontsize=8,
+    )
 
 
 def envelope_figure(result) -> Figure:
@@ -60,13 +79,27 @@ def envelope_figure(result) -> Figure:
     regime = regime.reindex(index=speeds, columns=alphas)
     for ax, name in zip(axes, names):
         grid = result.level_grid(name).reindex(index=speeds, columns=alphas).to_numpy(float)
-        ax.pcolormesh(x, y, np.ma.masked_invalid(grid), cmap=cmap, norm=norm,
-                      edgecolors="white", linewidth=0.4)
+        ax.pcolormesh(
+            x,
+            y,
+            np.ma.masked_invalid(grid),
+            cmap=cmap,
+            norm=norm,
+            edgecolors="white",
+            linewidth=0.4,
+        )
         for hatch, kind, colour in (("//", "stall", "0.3"), ("xx", "autorotation", "k")):
             mask = (regime.to_numpy() == kind).astype(float)
             if mask.any():
-                ax.pcolor(x, y, np.ma.masked_equal(mask, 0.0), hatch=hatch, facecolor="none",
-                          edgecolor=colour, linewidth=0.0)
+                ax.pcolor(
+                    x,
+                    y,
+                    np.ma.masked_equal(mask, 0.0),
+                    hatch=hatch,
+                    facecolor="none",
+                    edgecolor=colour,
+                    linewidth=0.0,
+                )
         _stall_lines(ax, result)
         # the stall boundary is drawn even when the grid stops short of it
         ax.set_xlim(x[0], max(x[-1], result.stall_alpha_deg + 1.0))
@@ -77,17 +110,25 @@ def envelope_figure(result) -> Figure:
     legend = axes[-1]
     legend.axis("off")
     handles = [Patch(facecolor=c, label=n) for c, n in zip(LEVEL_COLOURS, LEVEL_NAMES)]
-    handles += [Patch(facecolor=NOT_EVALUATED_COLOUR, label="not evaluated"),
-                Patch(facecolor="white", edgecolor="0.3", hatch="//", label="stall (flagged)"),
-                Patch(facecolor="white", edgecolor="k", hatch="xx",
-                      label="autorotation (not graded)")]
+    handles += [
+        Patch(facecolor=NOT_EVALUATED_COLOUR, label="not evaluated"),
+        Patch(facecolor="white", edgecolor="0.3", hatch="//", label="stall (flagged)"),
+        Patch(facecolor="white", edgecolor="k", hatch="xx", label="autorotation (not graded)"),
+    ]
     legend.legend(handles=handles, loc="center", fontsize=10, frameon=False)
     study = result.study
-    legend.text(0.5, 0.02, f"MIL-F-8785C Class {study.flight_class}, Category {study.category}; "
-                f"{study.dynamics} dynamics, {study.law} law\ndashed: stall, plasma off "
-                f"({result.stall_alpha_deg:g} deg); dotted: plasma on "
-                f"({result.stall_alpha_plasma_deg:g} deg)", ha="center", va="bottom",
-                fontsize=9, transform=legend.transAxes)
+    legend.text(
+        0.5,
+        0.02,
+        f"MIL-F-8785C Class {study.flight_class}, Category {study.category}; "
+        f"{study.dynamics} dynamics, {study.law} law\ndashed: stall, plasma off "
+        f"({result.stall_alpha_deg:g} deg); dotted: plasma on "
+        f"({result.stall_alpha_plasma_deg:g} deg)",
+        ha="center",
+        va="bottom",
+        fontsize=9,
+        transform=legend.transAxes,
+    )
     return fig
 
 
@@ -102,8 +143,11 @@ def sizing_figure(grid) -> Figure:
     speeds = np.array(sorted(set(table["airspeed_m_s"])))
 
     def pivot(column):
-        return table.pivot(index="airspeed_m_s", columns="alpha_deg", values=column).reindex(
-            index=speeds, columns=alphas).to_numpy(float)
+        return (
+            table.pivot(index="airspeed_m_s", columns="alpha_deg", values=column)
+            .reindex(index=speeds, columns=alphas)
+            .to_numpy(float)
+        )
 
     k = pivot("multiplier")
     ratio = pivot("multiplier_over_achievable")
@@ -112,9 +156,15 @@ def sizing_figure(grid) -> Figure:
     finite = k[np.isfinite(k)]
     low = max(1e-2, float(finite.min())) if finite.size else 0.1
     high = max(float(finite.max()) if finite.size else 10.0, low * 10)
-    mesh = ax.pcolormesh(_edges(alphas), _edges(speeds), np.ma.masked_invalid(k),
-                         cmap="viridis", norm=LogNorm(low, high), edgecolors="white",
-                         linewidth=0.4)
+    mesh = ax.pcolormesh(
+        _edges(alphas),
+        _edges(speeds),
+        np.ma.masked_invalid(k),
+        cmap="viridis",
+        norm=LogNorm(low, high),
+        edgecolors="white",
+        linewidth=0.4,
+    )
     fig.colorbar(mesh, ax=ax, label="required multiplier on today's plasma authority")
     notes = []
     for values, name in ((k, "x1 (today)"), (ratio, "achievable")):
@@ -125,15 +175,26 @@ def sizing_figure(grid) -> Figure:
         a, u = np.meshgrid(alphas, speeds)
         with np.errstate(divide="ignore", invalid="ignore"):
             if np.isfinite(k).sum() >= 4:
-                lines = ax.contour(a, u, np.ma.masked_invalid(k), levels=[1.0], colors="white",
-                                   linewidths=2.0)
+                lines = ax.contour(
+                    a, u, np.ma.masked_invalid(k), levels=[1.0], colors="white", linewidths=2.0
+                )
                 ax.clabel(lines, fmt={1.0: "x1 (today)"}, fontsize=8)
             if np.isfinite(ratio).sum() >= 4:
-                lines = ax.contour(a, u, np.ma.masked_invalid(ratio), levels=[1.0],
-                                   colors="red", linewidths=2.0, linestyles="--")
+                lines = ax.contour(
+                    a,
+                    u,
+                    np.ma.masked_invalid(ratio),
+                    levels=[1.0],
+                    colors="red",
+                    linewidths=2.0,
+                    linestyles="--",
+                )
                 ax.clabel(lines, fmt={1.0: "achievable (literature)"}, fontsize=8)
-    status = table.pivot(index="airspeed_m_s", columns="alpha_deg", values="status").reindex(
-        index=speeds, columns=alphas).to_numpy()
+    status = (
+        table.pivot(index="airspeed_m_s", columns="alpha_deg", values="status")
+        .reindex(index=speeds, columns=alphas)
+        .to_numpy()
+    )
     for i, speed in enumerate(speeds):
         for j, alpha in enumerate(alphas):
             if status[i, j] in ("unreachable", "autorotation"):
@@ -143,8 +204,11 @@ def sizing_figure(grid) -> Figure:
     ax.set_xlabel("angle of attack [deg]")
     ax.set_ylabel("airspeed [m/s]")
     first = table.iloc[0]
-    ax.set_title(f"Plasma authority for Level {int(first['level'])} "
-                 f"{first['criterion']} ({first['dynamics']} dynamics)\n"
-                 "x: no multiplier reaches it; dot: already met (multiplier that just meets it)"
-                 + ("\n" + "; ".join(notes) if notes else ""), fontsize=10)
+    ax.set_title(
+        f"Plasma authority for Level {int(first['level'])} "
+        f"{first['criterion']} ({first['dynamics']} dynamics)\n"
+        "x: no multiplier reaches it; dot: already met (multiplier that just meets it)"
+        + ("\n" + "; ".join(notes) if notes else ""),
+        fontsize=10,
+    )
     return fig

@@ -14,8 +14,9 @@ def plot_trim_envelope(table: pd.DataFrame) -> Figure:
     ok = table[table["trimmed"]]
     fig = Figure(figsize=(6, 7))
     axes = fig.subplots(3, 1, sharex=True)
-    for ax, column, label in zip(axes, ("alpha_deg", "elevator_deg", "throttle"),
-                                 ("alpha, deg", "elevator, deg", "throttle")):
+    for ax, column, label in zip(
+        axes, ("alpha_deg", "elevator_deg", "throttle"), ("alpha, deg", "elevator, deg", "throttle")
+    ):
         ax.plot(ok["airspeed_m_s"], ok[column], "o-")
         ax.set_ylabel(label)
         ax.grid(True, alpha=0.3)

@@ -6,9 +6,9 @@ from __future__ import annotations
 import numpy as np
 from matplotlib.figure import Figure
 
-from plasma_fcs.vehicles import model_data
 from plasma_fcs.grading.flying_qualities import unwrapped_phi_deg
 from plasma_fcs.plot.runs import PLASMA_COEFFICIENT
+from plasma_fcs.vehicles import model_data
 
 __all__ = ["plot_dynamics", "plot_hold", "plot_model", "ZOOM_S"]
 
@@ -44,10 +44,20 @@ def plot_model() -> Figure:
     ax_z.grid(alpha=0.3)
     ax_z.legend(loc="lower right", fontsize=8)
     k, factor = model_data.constant(model_data.STRIP_K), model_data.constant(model_data.CALIBRATION)
-    ax_l.plot(alpha[keep], clp[keep], "tab:blue",
-              label=f"{PLASMA_COEFFICIENT} shipped (strip theory x {factor:.3f})")
-    ax_l.plot(alpha[keep], clp[keep] / factor, "tab:blue", ls="--", lw=1,
-              label=f"strip theory, k = {k:.4f}")
+    ax_l.plot(
+        alpha[keep],
+        clp[keep],
+        "tab:blue",
+        label=f"{PLASMA_COEFFICIENT} shipped (strip theory x {factor:.3f})",
+    )
+    ax_l.plot(
+        alpha[keep],
+        clp[keep] / factor,
+        "tab:blue",
+        ls="--",
+        lw=1,
+        label=f"strip theory, k = {k:.4f}",
+    )
     i12 = int(np.flatnonzero(alpha == 12.0)[0])
     ax_l.plot([12], [clp[i12]], "rs", ms=6, label="calibrated to R1 (T* = 1.5 s) at 12 deg")
     ax_l.set_xlabel("angle of attack [deg]")
@@ -88,9 +98,10 @@ def plot_dynamics(paper, physical, physical_holds: dict, tau_s: float) -> Figure
     its first `ZOOM_S` seconds, the whole record in an inset), with the fitted tau_R marked."""
     fig = Figure(figsize=(11, 4.2), layout="constrained")
     ax_t, ax_p = fig.subplots(1, 2)
-    for result, label in ((paper, "paper dynamics (no roll damping)"),
-                          (physical, f"physical (roll damping, plasma lag "
-                                     f"{physical.case.lag_s:g} s)")):
+    for result, label in (
+        (paper, "paper dynamics (no roll damping)"),
+        (physical, f"physical (roll damping, plasma lag {physical.case.lag_s:g} s)"),
+    ):
         ax_t.plot(result.history["time_s"], result.history["phi_deg"], label=label)
     ax_t.axhline(10.0, color="grey", ls=":", lw=0.8, label="target 10 deg")
     ax_t.set_xlabel("time [s]")
@@ -100,11 +111,16 @@ def plot_dynamics(paper, physical, physical_holds: dict, tau_s: float) -> Figure
     t, p = held["time_s"].to_numpy(), held["p_deg_s"].to_numpy()
     zoom = t <= ZOOM_S
     ax_p.plot(t[zoom], p[zoom], label="physical, left bank held")
-    steady = float(np.median(p[len(p) // 2:]))
+    steady = float(np.median(p[len(p) // 2 :]))
     ax_p.axhline(steady, color="grey", ls=":", lw=0.8, label=f"steady rate {steady:.2f} deg/s")
     if np.isfinite(tau_s):
-        ax_p.axvline(tau_s, color="tab:red", ls="--", lw=0.8,
-                     label=f"tau_R = {tau_s:.3f} s (fit, section 'Roll-mode time constant')")
+        ax_p.axvline(
+            tau_s,
+            color="tab:red",
+            ls="--",
+            lw=0.8,
+            label=f"tau_R = {tau_s:.3f} s (fit, section 'Roll-mode time constant')",
+        )
     ax_p.set_xlim(0, ZOOM_S)
     ax_p.set_xlabel("time [s]")
     ax_p.set_ylabel("roll rate p [deg/s]")

@@ -15,7 +15,14 @@ from matplotlib.figure import Figure
 
 from plasma_fcs.units import DEG_PER_RAD, RAD_PER_DEG
 
-__all__ = ["DPI", "PLASMA_COEFFICIENT", "plot_nominal", "save_png", "switching_curve_deg", "window_mean"]
+__all__ = [
+    "DPI",
+    "PLASMA_COEFFICIENT",
+    "plot_nominal",
+    "save_png",
+    "switching_curve_deg",
+    "window_mean",
+]
 
 if TYPE_CHECKING:  # a type only: plotting must not pull in the simulator
     from plasma_fcs.runs.simulate import RunResult
@@ -32,8 +39,9 @@ def save_png(fig: Figure, path: str | Path) -> None:
     fig.savefig(path, format="png", dpi=DPI)
 
 
-def switching_curve_deg(target_deg: float, authority_rad_s2: float,
-                        p_deg_s: np.ndarray) -> np.ndarray:
+def switching_curve_deg(
+    target_deg: float, authority_rad_s2: float, p_deg_s: np.ndarray
+) -> np.ndarray:
     """Bank angle on the paper's on-off line, phi = phi_T - p |p| / (2a), deg, for rates in deg/s.
 
     Examples
@@ -100,8 +108,13 @@ def plot_nominal(result: RunResult) -> Figure:
     ax_t.plot(t, history["phi_deg"], label="phi (JSBSim, Python law)")
     ax_t.axhline(target, color="k", lw=0.8, ls=":", label=f"target {target:g} deg")
     if np.isfinite(result.minimum_time_s):
-        ax_t.axvline(result.minimum_time_s, color="grey", lw=0.8, ls="--",
-                     label=f"T* = {result.minimum_time_s:.3f} s (minimum time)")
+        ax_t.axvline(
+            result.minimum_time_s,
+            color="grey",
+            lw=0.8,
+            ls="--",
+            label=f"T* = {result.minimum_time_s:.3f} s (minimum time)",
+        )
     ax_t.set_ylabel("bank angle phi [deg]")
     ax_t.set_title(f"Roll 0 -> {target:g} deg at alpha = {result.case.alpha_deg:g} deg")
     ax_t.legend(loc="lower right", fontsize=8)
@@ -121,8 +134,13 @@ def plot_nominal(result: RunResult) -> Figure:
     span = max(abs(p).max(), 1e-6) * 1.15
     rates = np.linspace(-span, span, 201)
     ax_ph.plot(history["phi_deg"], p, label="phase line")
-    ax_ph.plot(switching_curve_deg(target, result.authority_rad_s2, rates), rates, "k--", lw=1,
-               label="switching curve (on-off line)")
+    ax_ph.plot(
+        switching_curve_deg(target, result.authority_rad_s2, rates),
+        rates,
+        "k--",
+        lw=1,
+        label="switching curve (on-off line)",
+    )
     ax_ph.plot([target], [0.0], "ko", ms=4, label="target at rest")
     ax_ph.set_xlabel("bank angle phi [deg]")
     ax_ph.set_ylabel("roll rate p [deg/s]")

@@ -14,7 +14,9 @@ __all__ = ["plot_scenarios"]
 def plot_scenarios(table: pd.DataFrame) -> Figure:
     """Overshoot and switches per second after arrival, per scenario, one bar per law (a
     matplotlib Figure, built without pyplot)."""
-    scenarios = list(dict.fromkeys(table["scenario"]))  # in the table's order (scenario_table sorts it)
+    scenarios = list(
+        dict.fromkeys(table["scenario"])
+    )  # in the table's order (scenario_table sorts it)
     laws = [law for law in LAW_NAMES if law in set(table["law"])]
     fig = Figure(figsize=(11, 4))
     axes = fig.subplots(1, 2)
@@ -23,8 +25,12 @@ def plot_scenarios(table: pd.DataFrame) -> Figure:
     for i, law in enumerate(laws):
         rows = table[table["law"] == law].set_index("scenario").reindex(scenarios)
         for ax, column in zip(axes, ("overshoot_pct", "switch_rate_after_arrival_hz")):
-            ax.bar(x + (i - (len(laws) - 1) / 2) * width, rows[column].to_numpy(dtype=float),
-                   width, label=law)
+            ax.bar(
+                x + (i - (len(laws) - 1) / 2) * width,
+                rows[column].to_numpy(dtype=float),
+                width,
+                label=law,
+            )
     axes[0].set_ylabel("largest overshoot, % of the command")
     axes[0].set_yscale("symlog", linthresh=0.01)
     axes[1].set_ylabel("switches per second after arrival")

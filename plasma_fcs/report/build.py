@@ -23,21 +23,35 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.report import laws as report_laws
-from plasma_fcs.runs.case import Case
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.plot.runs import save_png
+from plasma_fcs.report import laws as report_laws
+from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
 from plasma_fcs.report.folder import claim_report_folder
 from plasma_fcs.report.render import to_html, to_markdown
 from plasma_fcs.report.sections import SECTION_BUILDERS, SectionBuilder, assumptions_section
-from plasma_fcs.report.tables import HOLD_S, LAG_FREE_HOLD_S, PHYSICAL_HOLD_S, SERIES_COMMANDS, claims_table, milspec_table, tau_cross_checks, tracking_table
+from plasma_fcs.report.tables import (
+    HOLD_S,
+    LAG_FREE_HOLD_S,
+    PHYSICAL_HOLD_S,
+    SERIES_COMMANDS,
+    claims_table,
+    milspec_table,
+    tau_cross_checks,
+    tracking_table,
+)
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.simulate import simulate, simulate_hold
-from plasma_fcs.studies.definitions import DisturbanceStudy, LawComparisonStudy, MonteCarloStudy, SeriesStudy, SweepStudy
 from plasma_fcs.studies.budget import check_study_budget
+from plasma_fcs.studies.definitions import (
+    DisturbanceStudy,
+    LawComparisonStudy,
+    MonteCarloStudy,
+    SeriesStudy,
+    SweepStudy,
+)
 from plasma_fcs.studies.results import json_records, run_study
-
-from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
 
 __all__ = ["build_report", "HOLDS_FILE"]
 
@@ -68,26 +82,38 @@ def _held_commands(work: Path, resume: bool) -> dict:
     """
     from plasma_fcs.version import VERSION as __version__
 
-    plan = {("paper", 1.0): (Case(), HOLD_S), ("paper", -1.0): (Case(), HOLD_S),
-            ("physical", 1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
-            ("physical", -1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
-            ("lag-free", 1.0): (Case(dynamics="physical", plasma_lag_s=0.0), LAG_FREE_HOLD_S)}
+    plan = {
+        ("paper", 1.0): (Case(), HOLD_S),
+        ("paper", -1.0): (Case(), HOLD_S),
+        ("physical", 1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
+        ("physical", -1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
+        ("lag-free", 1.0): (Case(dynamics="physical", plasma_lag_s=0.0), LAG_FREE_HOLD_S),
+    }
     stamp = repr((__version__, sorted((k, repr(c), s) for k, (c, s) in plan.items())))
     path = work / HOLDS_FILE
     if resume and path.exists():
         try:
             with np.load(path, allow_pickle=False) as data:
                 if str(data["stamp"]) == stamp:
-                    return {key: pd.DataFrame({name.split("|", 2)[2]: data[name]
-                                               for name in data.files
-                                               if name.startswith(f"{key[0]}|{key[1]:+g}|")})
-                            for key in plan}
+                    return {
+                        key: pd.DataFrame(
+                            {
+                                name.split("|", 2)[2]: data[name]
+                                for name in data.files
+                                if name.startswith(f"{key[0]}|{key[1]:+g}|")
+                            }
+                        )
+                        for key in plan
+                    }
         except (OSError, ValueError, KeyError):
             pass  # unreadable or stale: fly them again
     holds = {key: simulate_hold(case, key[1], duration) for key, (case, duration) in plan.items()}
     buffer = io.BytesIO()
-    columns = {f"{k[0]}|{k[1]:+g}|{column}": frame[column].to_numpy()
-               for k, frame in holds.items() for column in frame}
+    columns = {
+        f"{k[0]}|{k[1]:+g}|{column}": frame[column].to_numpy()
+        for k, frame in holds.items()
+        for column in frame
+    }
     np.savez(buffer, stamp=np.array(stamp), **columns)
     replace_atomically(path, buffer.getvalue())
     return holds
@@ -99,8 +125,12 @@ def _say(options: ReportOptions, text: str) -> None:
         print(f"report: {text}", file=sys.stderr, flush=True)
 
 
-def build_report(out_dir: Path | str, options: ReportOptions = ReportOptions(), *,
-                 extra_sections: Sequence[SectionBuilder] = ()) -> dict:
+def build_report(
+    out_dir: Path | str,
+    options: ReportOptions = ReportOptions(),
+    *,
+    extra_sections: Sequence[SectionBuilder] = (),
+) -> dict:
     """Fly the paper's studies and write the report into ``out_dir``; return its key numbers.
 
     Parameters
@@ -120,8 +150,12 @@ def build_report(out_dir: Path | str, options: ReportOptions = ReportOptions(), 
     """
     for study in _studies(options).values():  # every study's cost, before anything is written
         check_study_budget(study)
-    out_dir, work = claim_report_folder(out_dir, [*_studies(options), *OTHER_STUDY_FOLDERS],
-                                        resume=options.execution.resume, force=options.force)
+    out_dir, work = claim_report_folder(
+        out_dir,
+        [*_studies(options), *OTHER_STUDY_FOLDERS],
+        resume=options.execution.resume,
+        force=options.force,
+    )
 
     _say(options, "flying the nominal rolls and the held commands")
     nominal = simulate(Case())
@@ -129,30 +163,46 @@ def build_report(out_dir: Path | str, options: ReportOptions = ReportOptions(), 
     flown = _held_commands(work, options.execution.resume)
     holds = {c: flown["paper", c] for c in (1.0, -1.0)}
     physical_holds = {c: flown["physical", c] for c in (1.0, -1.0)}
-    results = {kind: run_study(study, work / kind, options.execution)
-               for kind, study in _studies(options).items()}
+    results = {
+        kind: run_study(study, work / kind, options.execution)
+        for kind, study in _studies(options).items()
+    }
 
     _say(options, "MIL-F-8785C criteria, tables and figures")
     claims = claims_table(nominal, results)
-    fq_table = pd.concat([milspec_table(nominal.history, holds, options).assign(dynamics="paper"),
-                          milspec_table(physical.history, physical_holds, options).assign(
-                              dynamics="physical")], ignore_index=True)
+    fq_table = pd.concat(
+        [
+            milspec_table(nominal.history, holds, options).assign(dynamics="paper"),
+            milspec_table(physical.history, physical_holds, options).assign(dynamics="physical"),
+        ],
+        ignore_index=True,
+    )
     fq_table = fq_table[["dynamics"] + [c for c in fq_table.columns if c != "dynamics"]]
-    metrics = pd.concat([r.metrics.assign(study=k) for k, r in results.items()],
-                        ignore_index=True)
+    metrics = pd.concat([r.metrics.assign(study=k) for k, r in results.items()], ignore_index=True)
     metrics = metrics[["study"] + [c for c in metrics.columns if c != "study"]]
-    data = ReportData(options=options, out_dir=out_dir, nominal=nominal, physical=physical,
-                      results=results, holds=holds, physical_holds=physical_holds, claims=claims,
-                      milspec=fq_table,
-                      cross_checks=tau_cross_checks(physical, fq_table, options,
-                                                    flown["lag-free", 1.0]))
-    for name, frame in (("claims", claims), ("milspec", fq_table), ("metrics", metrics),
-                        ("sweep", results["sweep"].sweep_table()),
-                        ("disturbance", results["disturbance"].disturbance_table()),
-                        ("tracking", tracking_table(results["series"])),
-                        ("laws", results["laws"].law_table()),
-                        ("montecarlo_summary", results["montecarlo"].summary()),
-                        ("tau_R", data.cross_checks)):
+    data = ReportData(
+        options=options,
+        out_dir=out_dir,
+        nominal=nominal,
+        physical=physical,
+        results=results,
+        holds=holds,
+        physical_holds=physical_holds,
+        claims=claims,
+        milspec=fq_table,
+        cross_checks=tau_cross_checks(physical, fq_table, options, flown["lag-free", 1.0]),
+    )
+    for name, frame in (
+        ("claims", claims),
+        ("milspec", fq_table),
+        ("metrics", metrics),
+        ("sweep", results["sweep"].sweep_table()),
+        ("disturbance", results["disturbance"].disturbance_table()),
+        ("tracking", tracking_table(results["series"])),
+        ("laws", results["laws"].law_table()),
+        ("montecarlo_summary", results["montecarlo"].summary()),
+        ("tau_R", data.cross_checks),
+    ):
         data.add_table(name, frame)
     builders = list(SECTION_BUILDERS)
     at = builders.index(assumptions_section)
@@ -173,5 +223,3 @@ def build_report(out_dir: Path | str, options: ReportOptions = ReportOptions(), 
         files.commit()
     _say(options, f"written to {out_dir / 'index.html'}")
     return {"claims": json_records(claims), "milspec": json_records(fq_table), **data.summary}
-
-

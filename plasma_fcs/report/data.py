@@ -8,9 +8,9 @@ from pathlib import Path
 
 import pandas as pd
 
-from plasma_fcs.grading import milspec
-from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.errors import InputError
+from plasma_fcs.execution.campaign import Execution
+from plasma_fcs.grading import milspec
 from plasma_fcs.studies.definitions import MonteCarloStudy
 from plasma_fcs.studies.results import StudyResult, run_study
 
@@ -18,7 +18,6 @@ __all__ = ["OTHER_STUDY_FOLDERS", "ReportData", "ReportOptions", "TITLE"]
 
 
 TITLE = "plasma-fcs: plasma-actuator roll control of a NACA 0015 wing - flying-qualities report"
-
 
 
 @dataclass(frozen=True)
@@ -58,8 +57,9 @@ class ReportOptions:
     def __post_init__(self) -> None:
         object.__setattr__(self, "categories", tuple(self.categories))
         if not self.categories:
-            raise InputError("categories needs at least one Category, of "
-                             f"{', '.join(milspec.CATEGORIES)}")
+            raise InputError(
+                f"categories needs at least one Category, of {', '.join(milspec.CATEGORIES)}"
+            )
         for category in self.categories:
             milspec.check_class(self.flight_class, category)
             milspec.roll_performance(self.flight_class, category, self.speed_range)
@@ -124,8 +124,11 @@ class ReportData:
         """One row of the MIL-F-8785C long table (the first Category by default)."""
         category = category or self.options.categories[0]
         table = self.milspec
-        rows = table[(table["dynamics"] == dynamics) & (table["criterion"] == criterion)
-                     & (table["category"] == category)]
+        rows = table[
+            (table["dynamics"] == dynamics)
+            & (table["criterion"] == criterion)
+            & (table["category"] == category)
+        ]
         return rows.iloc[0].to_dict()
 
 

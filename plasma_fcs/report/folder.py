@@ -13,8 +13,8 @@ import json
 import shutil
 from pathlib import Path
 
-from plasma_fcs.execution.campaign import prepare_out_dir
 from plasma_fcs.errors import InputError
+from plasma_fcs.execution.campaign import prepare_out_dir
 from plasma_fcs.outputs import replace_atomically
 
 __all__ = ["claim_report_folder", "RECORD", "STUDIES"]
@@ -33,8 +33,9 @@ def _recorded(out_dir: Path) -> list[str] | None:
     return [s for s in studies if isinstance(s, str) and "/" not in s and s not in ("", ".", "..")]
 
 
-def claim_report_folder(out_dir: Path, kinds: list[str], *, resume: bool,
-                        force: bool) -> tuple[Path, Path]:
+def claim_report_folder(
+    out_dir: Path, kinds: list[str], *, resume: bool, force: bool
+) -> tuple[Path, Path]:
     """Make ``out_dir`` ready for the report; return it and its studies folder.
 
     Parameters
@@ -57,18 +58,24 @@ def claim_report_folder(out_dir: Path, kinds: list[str], *, resume: bool,
     ours = _recorded(out_dir)
     if any(out_dir.iterdir()) and not (resume or force):
         held = "an earlier report" if ours is not None else "files the report did not write"
-        raise InputError(f"out_dir {str(out_dir)!r} is not empty (it holds {held}); pass "
-                         "resume=True to continue the report in it, force=True to write the "
-                         "report into it anyway, or choose an empty folder")
+        raise InputError(
+            f"out_dir {str(out_dir)!r} is not empty (it holds {held}); pass "
+            "resume=True to continue the report in it, force=True to write the "
+            "report into it anyway, or choose an empty folder"
+        )
     work = out_dir / STUDIES
     if force and not resume:
         for kind in ours or []:  # only what an earlier report recorded as its own
             if (work / kind).is_dir() and not (work / kind).is_symlink():
                 shutil.rmtree(work / kind)
     created = [kind for kind in kinds if not (work / kind).exists()]
-    record = sorted(set(ours or []) | set(created)) if (ours is not None or not resume) \
+    record = (
+        sorted(set(ours or []) | set(created))
+        if (ours is not None or not resume)
         else sorted(created)
-    replace_atomically(out_dir / RECORD, json.dumps({"studies": record}, indent=2) + "\n",
-                       name="--out")
+    )
+    replace_atomically(
+        out_dir / RECORD, json.dumps({"studies": record}, indent=2) + "\n", name="--out"
+    )
     work.mkdir(exist_ok=True)
     return out_dir, work

@@ -19,14 +19,20 @@ import numpy as np
 import pandas as pd
 from matplotlib.figure import Figure
 
-from plasma_fcs.runs import free_flight
-from plasma_fcs.runs.case import Case
+from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.flying_qualities import evaluate
 from plasma_fcs.report.render import Section
-from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.runs import free_flight
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import simulate_hold
 
-__all__ = ["AIRSPEED_M_S", "envelope_caption", "ENVELOPE_M_S", "free_flight_report", "FreeFlightReport"]
+__all__ = [
+    "AIRSPEED_M_S",
+    "envelope_caption",
+    "ENVELOPE_M_S",
+    "free_flight_report",
+    "FreeFlightReport",
+]
 
 #: The trim envelope's airspeeds, m/s.
 ENVELOPE_M_S = tuple(np.arange(10.0, 30.0 + 1e-9, 2.0))
@@ -69,10 +75,13 @@ def envelope_caption(envelope: pd.DataFrame) -> str:
     low, high = ok["airspeed_m_s"].min(), ok["airspeed_m_s"].max()
     top = float(ok.loc[ok["airspeed_m_s"] == high, "throttle"].iloc[0])
     failed = envelope.loc[~envelope["trimmed"], "airspeed_m_s"]
-    below = (f"; at {', '.join(f'{v:g}' for v in failed)} m/s FGTrim finds no level flight (the "
-             "wing's C_z table cannot carry the weight below its stall)" if len(failed) else "")
-    return (f"Level trim from {low:g} to {high:g} m/s, throttle {top:.0%} at {high:g} m/s"
-            f"{below}.")
+    below = (
+        f"; at {', '.join(f'{v:g}' for v in failed)} m/s FGTrim finds no level flight (the "
+        "wing's C_z table cannot carry the weight below its stall)"
+        if len(failed)
+        else ""
+    )
+    return f"Level trim from {low:g} to {high:g} m/s, throttle {top:.0%} at {high:g} m/s{below}."
 
 
 def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> FreeFlightReport:
@@ -91,72 +100,143 @@ def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> F
     for category in categories:
         for c in evaluate(rig_hold, flight_class, category):
             if c.criterion in ("tau_R", "roll_performance"):
-                rig_rows.append(dict(c.to_dict(), category=category, level=c.level_label,
-                                     vehicle="rig"))
+                rig_rows.append(
+                    dict(c.to_dict(), category=category, level=c.level_label, vehicle="rig")
+                )
     rig_table = pd.DataFrame(rig_rows)
     levels = pd.concat([grades.assign(vehicle="UAV, free flight"), rig_table], ignore_index=True)
-    levels = levels[["vehicle", "category", "criterion", "value", "unit", "level", "reference",
-                     "reason"]]
+    levels = levels[
+        ["vehicle", "category", "criterion", "value", "unit", "level", "reference", "reason"]
+    ]
     lin, fit = check.linear, check.fitted_dutch_roll
-    modes = pd.DataFrame([
-        {"mode": "roll subsidence", "quantity": "tau_R, s", "linear": lin.roll_tau_s,
-         "nonlinear fit": check.fitted_roll_tau_s},
-        {"mode": "spiral", "quantity": "root lambda_S, 1/s", "linear": lin.spiral_root_1_s,
-         "nonlinear fit": check.fitted_spiral_root_1_s},
-        {"mode": "spiral", "quantity": "time to double, s", "linear":
-            lin.spiral_time_to_double_s, "nonlinear fit":
-            math.log(2) / check.fitted_spiral_root_1_s if check.fitted_spiral_root_1_s > 0
-            else np.nan},
-        {"mode": "Dutch roll", "quantity": "zeta_d", "linear": lin.dutch_roll.zeta,
-         "nonlinear fit": fit.zeta},
-        {"mode": "Dutch roll", "quantity": "omega_nd, rad/s", "linear": lin.dutch_roll.omega_rad_s,
-         "nonlinear fit": fit.omega_rad_s},
-        {"mode": "Dutch roll", "quantity": "zeta_d omega_nd, rad/s",
-         "linear": lin.dutch_roll.zeta_omega_rad_s, "nonlinear fit": fit.zeta_omega_rad_s},
-        {"mode": "short period", "quantity": "zeta / omega_n, rad/s",
-         "linear": f"{lin.short_period.zeta:.3f} / {lin.short_period.omega_rad_s:.3f}",
-         "nonlinear fit": np.nan},
-        {"mode": "phugoid", "quantity": "zeta / omega_n, rad/s",
-         "linear": f"{lin.phugoid.zeta:.3f} / {lin.phugoid.omega_rad_s:.3f}",
-         "nonlinear fit": np.nan},
-    ])
+    modes = pd.DataFrame(
+        [
+            {
+                "mode": "roll subsidence",
+                "quantity": "tau_R, s",
+                "linear": lin.roll_tau_s,
+                "nonlinear fit": check.fitted_roll_tau_s,
+            },
+            {
+                "mode": "spiral",
+                "quantity": "root lambda_S, 1/s",
+                "linear": lin.spiral_root_1_s,
+                "nonlinear fit": check.fitted_spiral_root_1_s,
+            },
+            {
+                "mode": "spiral",
+                "quantity": "time to double, s",
+                "linear": lin.spiral_time_to_double_s,
+                "nonlinear fit": math.log(2) / check.fitted_spiral_root_1_s
+                if check.fitted_spiral_root_1_s > 0
+                else np.nan,
+            },
+            {
+                "mode": "Dutch roll",
+                "quantity": "zeta_d",
+                "linear": lin.dutch_roll.zeta,
+                "nonlinear fit": fit.zeta,
+            },
+            {
+                "mode": "Dutch roll",
+                "quantity": "omega_nd, rad/s",
+                "linear": lin.dutch_roll.omega_rad_s,
+                "nonlinear fit": fit.omega_rad_s,
+            },
+            {
+                "mode": "Dutch roll",
+                "quantity": "zeta_d omega_nd, rad/s",
+                "linear": lin.dutch_roll.zeta_omega_rad_s,
+                "nonlinear fit": fit.zeta_omega_rad_s,
+            },
+            {
+                "mode": "short period",
+                "quantity": "zeta / omega_n, rad/s",
+                "linear": f"{lin.short_period.zeta:.3f} / {lin.short_period.omega_rad_s:.3f}",
+                "nonlinear fit": np.nan,
+            },
+            {
+                "mode": "phugoid",
+                "quantity": "zeta / omega_n, rad/s",
+                "linear": f"{lin.phugoid.zeta:.3f} / {lin.phugoid.omega_rad_s:.3f}",
+                "nonlinear fit": np.nan,
+            },
+        ]
+    )
     rig = Rig(alpha_deg=alpha, airspeed_m_s=AIRSPEED_M_S, dt_s=0.001, dynamics="physical")
     rig_tau = rig.roll_time_constant_s()
     gap_pct = 100.0 * (lin.roll_tau_s / rig_tau - 1.0)
-    section = Section("Free flight: the plasma wing on a small UAV").p(
-        "The wing, with the rig's C_z tables, plasma banks, strip-theory roll damping and C_mu "
-        "scaling, on a 6.6 kg UAV (boom, horizontal tail with elevator, vertical tail with rudder, "
-        "4 deg dihedral, tractor motor; no ailerons) in 6-DOF JSBSim. The configuration's "
-        "derivatives are AVL's vortex lattice, cross-checked by AeroSandbox's "
-        "(tools/build_uav.py, tools/data/plasma_uav_derivatives.json). Level flight is JSBSim's own "
-        "trim (FGTrim); the modes are its linearisation (FGLinearization), cross-checked by Prony "
-        "fits of the nonlinear responses to a held-and-released plasma command (roll) and a rudder "
-        "doublet (Dutch roll, spiral).").table(envelope[["airspeed_m_s", "trimmed", "alpha_deg", "elevator_deg",
-                                     "throttle", "udot_m_s2", "wdot_m_s2", "qdot_rad_s2",
-                                     "reason"]]).figure(
-        "figures/trim_envelope.png", envelope_caption(envelope)).table(modes).p(
-        f"At {AIRSPEED_M_S:g} m/s (alpha {alpha:.2f} deg) the free-flight roll subsidence, "
-        f"tau_R = {lin.roll_tau_s:.3f} s, is the rig's I_x / (-L_p) = {rig_tau:.3f} s (physical "
-        f"dynamics, same alpha) {gap_pct:+.1f} %: the wing's own damping dominates; the tail and "
-        "the coupling with sideslip make the difference. What the rig cannot show is the other "
-        f"two lateral modes: a lightly damped Dutch roll (zeta_d = {lin.dutch_roll.zeta:.3f}) and a "
-        f"divergent spiral (time to double {lin.spiral_time_to_double_s:.1f} s). After "
-        f"{free_flight.ROLL_HOLD_S:g} s of held full plasma command the UAV has banked "
-        f"{free_hold['phi_deg'].iloc[-1]:.1f} deg and turned {free_hold['psi_deg'].iloc[-1]:.1f} "
-        f"deg, the rig has rolled {rig_hold['phi_deg'].iloc[-1]:.1f} deg.").table(
-        # the UAV's rows, then the rig's: two short tables (free_flight_milspec.csv has both)
-        levels[levels["vehicle"] != "rig"]).table(levels[levels["vehicle"] == "rig"]).figure(
-        "figures/free_flight_roll.png", "A held full plasma command from trim: free flight "
-        "against the rig (physical dynamics, same alpha and airspeed; the rig's held-command rows "
-        "above fit its first-order roll rate).").p(
-        "Table VI and 3.3.1.4 are carried with a transcription caveat (milspec.py): their cells "
-        "were checked against independent transcriptions, not against the specification's page.")
-    summary = {"trim_15": vehicle.trim.to_dict(), "modes_15": check.to_dict(),
-               "levels": levels.replace({np.nan: None}).to_dict("records")}
+    section = (
+        Section("Free flight: the plasma wing on a small UAV")
+        .p(
+            "The wing, with the rig's C_z tables, plasma banks, strip-theory roll damping and C_mu "
+            "scaling, on a 6.6 kg UAV (boom, horizontal tail with elevator, vertical tail with rudder, "
+            "4 deg dihedral, tractor motor; no ailerons) in 6-DOF JSBSim. The configuration's "
+            "derivatives are AVL's vortex lattice, cross-checked by AeroSandbox's "
+            "(tools/build_uav.py, tools/data/plasma_uav_derivatives.json). Level flight is JSBSim's own "
+            "trim (FGTrim); the modes are its linearisation (FGLinearization), cross-checked by Prony "
+            "fits of the nonlinear responses to a held-and-released plasma command (roll) and a rudder "
+            "doublet (Dutch roll, spiral)."
+        )
+        .table(
+            envelope[
+                [
+                    "airspeed_m_s",
+                    "trimmed",
+                    "alpha_deg",
+                    "elevator_deg",
+                    "throttle",
+                    "udot_m_s2",
+                    "wdot_m_s2",
+                    "qdot_rad_s2",
+                    "reason",
+                ]
+            ]
+        )
+        .figure("figures/trim_envelope.png", envelope_caption(envelope))
+        .table(modes)
+        .p(
+            f"At {AIRSPEED_M_S:g} m/s (alpha {alpha:.2f} deg) the free-flight roll subsidence, "
+            f"tau_R = {lin.roll_tau_s:.3f} s, is the rig's I_x / (-L_p) = {rig_tau:.3f} s (physical "
+            f"dynamics, same alpha) {gap_pct:+.1f} %: the wing's own damping dominates; the tail and "
+            "the coupling with sideslip make the difference. What the rig cannot show is the other "
+            f"two lateral modes: a lightly damped Dutch roll (zeta_d = {lin.dutch_roll.zeta:.3f}) and a "
+            f"divergent spiral (time to double {lin.spiral_time_to_double_s:.1f} s). After "
+            f"{free_flight.ROLL_HOLD_S:g} s of held full plasma command the UAV has banked "
+            f"{free_hold['phi_deg'].iloc[-1]:.1f} deg and turned {free_hold['psi_deg'].iloc[-1]:.1f} "
+            f"deg, the rig has rolled {rig_hold['phi_deg'].iloc[-1]:.1f} deg."
+        )
+        .table(
+            # the UAV's rows, then the rig's: two short tables (free_flight_milspec.csv has both)
+            levels[levels["vehicle"] != "rig"]
+        )
+        .table(levels[levels["vehicle"] == "rig"])
+        .figure(
+            "figures/free_flight_roll.png",
+            "A held full plasma command from trim: free flight "
+            "against the rig (physical dynamics, same alpha and airspeed; the rig's held-command rows "
+            "above fit its first-order roll rate).",
+        )
+        .p(
+            "Table VI and 3.3.1.4 are carried with a transcription caveat (milspec.py): their cells "
+            "were checked against independent transcriptions, not against the specification's page."
+        )
+    )
+    summary = {
+        "trim_15": vehicle.trim.to_dict(),
+        "modes_15": check.to_dict(),
+        "levels": levels.replace({np.nan: None}).to_dict("records"),
+    }
     return FreeFlightReport(
         section=section,
-        tables={"free_flight_trim": envelope, "free_flight_modes": modes,
-                "free_flight_milspec": levels},
-        figures={"trim_envelope": plot_trim_envelope(envelope),
-                 "free_flight_roll": _plot_rolls(free_hold, rig_hold)},
-        summary=summary)
+        tables={
+            "free_flight_trim": envelope,
+            "free_flight_modes": modes,
+            "free_flight_milspec": levels,
+        },
+        figures={
+            "trim_envelope": plot_trim_envelope(envelope),
+            "free_flight_roll": _plot_rolls(free_hold, rig_hold),
+        },
+        summary=summary,
+    )

@@ -14,10 +14,10 @@ import numpy as np
 from matplotlib.figure import Figure
 
 from plasma_fcs.execution.campaign import Execution
-from plasma_fcs.studies.gusts import GustResult, GustStudy, run_gust_study, verdict
-from plasma_fcs.runs.gusts import HOLD_PEAK_DEG, HOLD_RMS_DEG, LEAD_IN_S
 from plasma_fcs.report.render import Section
+from plasma_fcs.runs.gusts import HOLD_PEAK_DEG, HOLD_RMS_DEG, LEAD_IN_S
 from plasma_fcs.runs.turbulence import LEVELS
+from plasma_fcs.studies.gusts import GustResult, GustStudy, run_gust_study, verdict
 
 #: Gust fields per point in the report (the study command defaults to 10; the report flies the
 #: whole paper besides, so it takes half: the spread is then a range over 5 seeds).
@@ -35,8 +35,11 @@ def _plot_distributions(result: GustResult) -> Figure:
         data, labels, colours = [], [], []
         for level in levels:
             for control, colour in ((law, "tab:blue"), ("none", "tab:grey")):
-                rows = runs[(runs["turbulence"] == level) & (runs["target_deg"] == target)
-                            & (runs["control"] == control)]
+                rows = runs[
+                    (runs["turbulence"] == level)
+                    & (runs["target_deg"] == target)
+                    & (runs["control"] == control)
+                ]
                 data.append(rows["rms_error_deg"].to_numpy())
                 labels.append(f"{level}\n{'plasma' if control != 'none' else 'none'}")
                 colours.append(colour)
@@ -70,8 +73,11 @@ def representative_runs(result: GustResult) -> tuple[int, int]:
     """Indices of the time-history figure's two runs: light turbulence, wings level, the study's
     first seed, with the law and with the plasma off."""
     runs = result.runs
-    pick = runs[(runs["label"] == "hold 0") & (runs["turbulence"] == "light")
-                & (runs["seed"] == result.study.seed)]
+    pick = runs[
+        (runs["label"] == "hold 0")
+        & (runs["turbulence"] == "light")
+        & (runs["seed"] == result.study.seed)
+    ]
     law = int(pick[pick["control"] == result.study.law]["index"].iloc[0])
     off = int(pick[pick["control"] == "none"]["index"].iloc[0])
     return law, off
@@ -103,89 +109,126 @@ def gust_section(result: GustResult) -> Section:
     """The section's text, tables and figure references, from a study's result."""
     study, limit = result.study, result.limit
     holds = result.holds.copy()
-    columns = ["turbulence", "w20_kt", "target_deg", "control", "seeds", "rms_error_median_deg",
-               "rms_error_p10_deg", "rms_error_p90_deg", "peak_error_max_deg", "duty_mean",
-               "plasma_energy_mean_J", "switches_per_s_mean", "hold_fraction",
-               "rms_beta_mean_deg"]
+    columns = [
+        "turbulence",
+        "w20_kt",
+        "target_deg",
+        "control",
+        "seeds",
+        "rms_error_median_deg",
+        "rms_error_p10_deg",
+        "rms_error_p90_deg",
+        "peak_error_max_deg",
+        "duty_mean",
+        "plasma_energy_mean_J",
+        "switches_per_s_mean",
+        "hold_fraction",
+        "rms_beta_mean_deg",
+    ]
     series = result.runs[result.runs["label"] == "series"]
     per_seed = ", ".join(f"{v:g}" for v in limit["per_seed_kt"].values())
-    section = Section("Free flight in turbulence: bank control by plasma alone").p(
-        verdict(result)).p(
-        f"Each run flies the trimmed UAV at {study.airspeed_m_s:g} m/s and 100 m over terrain at "
-        "0 ft in JSBSim's own MIL-F-8785C turbulence (FGWinds, turb-type 3: the MIL-STD-1797A "
-        "discrete Dryden form; intensity from the wind speed at 20 ft, W20 = 15, 30, 45 kt for "
-        "light, moderate, severe, MIL-F-8785C Fig. 11), a "
-        f"{LEAD_IN_S:g} s lead-in and then a {study.window_s:g} s window in which the bank error "
-        "is measured. Pitch attitude is held by the elevator and airspeed by the throttle, both "
-        "JSBSim systems (aircraft/plasma_uav/Systems/uav_autopilot.xml, gains and design in "
-        f"the file); the rudder coordinates the turn ({'on' if study.coordination else 'off'}). "
-        f"The bank is the plasma's alone, commanded by the {study.law} law from Python, one "
-        "evaluation per JSBSim step, with the free-flight roll mode as its model (the UAV's "
-        "nominal M / I_x at trim and tau_R of its linearisation); 'none' is the same flight "
-        "with the plasma off. Seed k is the same gust field for every point, with and without "
-        f"plasma ({study.seeds} seeds).").table(holds[columns]).figure(
-        "figures/gust_distributions.png",
-        "Left and middle: RMS bank error over the window against intensity, plasma (blue) and "
-        "no roll control (grey), wings level and in the bank hold, over the seeds. Right: RMS "
-        "bank error of the wings-level hold with plasma against the wind speed at 20 ft, one "
-        "line per seed; the intensity limit is where it crosses 2 deg (or the peak 5 deg).").p(
-        f"Intensity limit of plasma alone (wings level, |error| <= {HOLD_PEAK_DEG:g} deg and RMS "
-        f"<= {HOLD_RMS_DEG:g} deg for {study.window_s:g} s): median {limit['median_kt']:g} kt "
-        f"W20, range {limit.get('min_kt', np.nan):g}-{limit.get('max_kt', np.nan):g} kt over "
-        f"{limit.get('seeds', 0)} seeds (per seed: {per_seed}), on the grid "
-        f"{', '.join(f'{w:g}' for w in study.limit_grid_kt)} kt. Light turbulence is "
-        f"{LEVELS['light'][0]:g} kt.").figure(
-        "figures/gust_history.png",
-        "A representative run: light turbulence, wings level, the first seed; bank angle with "
-        "and without plasma (the +-5 deg band dashed), the plasma command, and the sideslip.").p(
-        f"Command series in gusts (R5 in free flight, {study.series_level} turbulence, commands "
-        f"{study.series} from the window's start): median RMS tracking error "
-        f"{series['rms_error_deg'].median():.2f} deg, largest error "
-        f"{series['peak_error_deg'].max():.2f} deg over {len(series)} seeds; the paper's 10 deg "
-        "series seconds apart is out of reach in free flight, where full plasma rolls the UAV "
-        "at about 2 deg/s (a tau_R-limited steady rate a tau_R).").items([
-            "Why: the plasma's moment (0.8 N m at trim) is smaller than the gusts'. The roll "
-            "gust alone (JSBSim's sigma_p = 4.8 deg/s RMS at light intensity, 100 m; statistics "
-            "test) acts through the roll damping, whose derivative is L_p = I_x / tau_R = "
-            "4.06 / 0.186 = 22 N m s/rad: an RMS gust moment of about 1.8 N m, twice the "
-            "plasma's full moment; the lateral gust acts through the dihedral "
-            "effect (C_l_beta) on top. In a coordinated turn at 20 deg of bank the body yaw rate "
-            "is r = g tan(phi) cos(phi) cos(theta) / V = 0.22 rad/s, and its roll moment "
-            "qbar S b C_l_r r b / 2V (C_l_r = 0.129, AVL, plasma_uav.xml) is 1.06 N m, more "
-            "than the plasma's 0.8 N m: with the turn "
-            "coordinator on, the 20 deg bank is not held even in still air (the UAV overbanks); "
-            "uncoordinated, the sideslip's dihedral moment balances it.",
-            "JSBSim's departures from MIL-F-8785C (plasma_fcs/runs/turbulence.py): the model is "
-            "evaluated at the altitude above sea level (here equal to the height above ground, "
-            "the terrain being at 0 ft); the roll gust uses MIL-STD-1797A's 1.9 sigma_w / "
-            "sqrt(L_w b), 11 % above the integral of 8785C's Phi_p at this height and span; the "
-            "v and w filters are first-order stand-ins for the second-order Dryden spectra "
-            "(variance right, spectrum shape not); the u gust is along the mean wind's azimuth "
-            "(north), so it turns with respect to the body in a turn.",
-            "Assumptions: the lead-in is excluded (the gust filters start from rest); a bank "
-            "hold starts banked, from the trim's alpha, theta and airspeed; energy is 180 W per "
-            "bank while on; the plasma lag is the physical dynamics' 2 c / U; the inner loops' "
-            "gains are stated in their XML and not tuned for plasma.",
-        ])
+    section = (
+        Section("Free flight in turbulence: bank control by plasma alone")
+        .p(verdict(result))
+        .p(
+            f"Each run flies the trimmed UAV at {study.airspeed_m_s:g} m/s and 100 m over terrain at "
+            "0 ft in JSBSim's own MIL-F-8785C turbulence (FGWinds, turb-type 3: the MIL-STD-1797A "
+            "discrete Dryden form; intensity from the wind speed at 20 ft, W20 = 15, 30, 45 kt for "
+            "light, moderate, severe, MIL-F-8785C Fig. 11), a "
+            f"{LEAD_IN_S:g} s lead-in and then a {study.window_s:g} s window in which the bank error "
+            "is measured. Pitch attitude is held by the elevator and airspeed by the throttle, both "
+            "JSBSim systems (aircraft/plasma_uav/Systems/uav_autopilot.xml, gains and design in "
+            f"the file); the rudder coordinates the turn ({'on' if study.coordination else 'off'}). "
+            f"The bank is the plasma's alone, commanded by the {study.law} law from Python, one "
+            "evaluation per JSBSim step, with the free-flight roll mode as its model (the UAV's "
+            "nominal M / I_x at trim and tau_R of its linearisation); 'none' is the same flight "
+            "with the plasma off. Seed k is the same gust field for every point, with and without "
+            f"plasma ({study.seeds} seeds)."
+        )
+        .table(holds[columns])
+        .figure(
+            "figures/gust_distributions.png",
+            "Left and middle: RMS bank error over the window against intensity, plasma (blue) and "
+            "no roll control (grey), wings level and in the bank hold, over the seeds. Right: RMS "
+            "bank error of the wings-level hold with plasma against the wind speed at 20 ft, one "
+            "line per seed; the intensity limit is where it crosses 2 deg (or the peak 5 deg).",
+        )
+        .p(
+            f"Intensity limit of plasma alone (wings level, |error| <= {HOLD_PEAK_DEG:g} deg and RMS "
+            f"<= {HOLD_RMS_DEG:g} deg for {study.window_s:g} s): median {limit['median_kt']:g} kt "
+            f"W20, range {limit.get('min_kt', np.nan):g}-{limit.get('max_kt', np.nan):g} kt over "
+            f"{limit.get('seeds', 0)} seeds (per seed: {per_seed}), on the grid "
+            f"{', '.join(f'{w:g}' for w in study.limit_grid_kt)} kt. Light turbulence is "
+            f"{LEVELS['light'][0]:g} kt."
+        )
+        .figure(
+            "figures/gust_history.png",
+            "A representative run: light turbulence, wings level, the first seed; bank angle with "
+            "and without plasma (the +-5 deg band dashed), the plasma command, and the sideslip.",
+        )
+        .p(
+            f"Command series in gusts (R5 in free flight, {study.series_level} turbulence, commands "
+            f"{study.series} from the window's start): median RMS tracking error "
+            f"{series['rms_error_deg'].median():.2f} deg, largest error "
+            f"{series['peak_error_deg'].max():.2f} deg over {len(series)} seeds; the paper's 10 deg "
+            "series seconds apart is out of reach in free flight, where full plasma rolls the UAV "
+            "at about 2 deg/s (a tau_R-limited steady rate a tau_R)."
+        )
+        .items(
+            [
+                "Why: the plasma's moment (0.8 N m at trim) is smaller than the gusts'. The roll "
+                "gust alone (JSBSim's sigma_p = 4.8 deg/s RMS at light intensity, 100 m; statistics "
+                "test) acts through the roll damping, whose derivative is L_p = I_x / tau_R = "
+                "4.06 / 0.186 = 22 N m s/rad: an RMS gust moment of about 1.8 N m, twice the "
+                "plasma's full moment; the lateral gust acts through the dihedral "
+                "effect (C_l_beta) on top. In a coordinated turn at 20 deg of bank the body yaw rate "
+                "is r = g tan(phi) cos(phi) cos(theta) / V = 0.22 rad/s, and its roll moment "
+                "qbar S b C_l_r r b / 2V (C_l_r = 0.129, AVL, plasma_uav.xml) is 1.06 N m, more "
+                "than the plasma's 0.8 N m: with the turn "
+                "coordinator on, the 20 deg bank is not held even in still air (the UAV overbanks); "
+                "uncoordinated, the sideslip's dihedral moment balances it.",
+                "JSBSim's departures from MIL-F-8785C (plasma_fcs/runs/turbulence.py): the model is "
+                "evaluated at the altitude above sea level (here equal to the height above ground, "
+                "the terrain being at 0 ft); the roll gust uses MIL-STD-1797A's 1.9 sigma_w / "
+                "sqrt(L_w b), 11 % above the integral of 8785C's Phi_p at this height and span; the "
+                "v and w filters are first-order stand-ins for the second-order Dryden spectra "
+                "(variance right, spectrum shape not); the u gust is along the mean wind's azimuth "
+                "(north), so it turns with respect to the body in a turn.",
+                "Assumptions: the lead-in is excluded (the gust filters start from rest); a bank "
+                "hold starts banked, from the trim's alpha, theta and airspeed; energy is 180 W per "
+                "bank while on; the plasma lag is the physical dynamics' 2 c / U; the inner loops' "
+                "gains are stated in their XML and not tuned for plasma.",
+            ]
+        )
+    )
     return section
 
 
-def gust_report(work_dir: Path, execution: Execution = Execution(), seeds: int = REPORT_SEEDS,
-                study: GustStudy | None = None):
+def gust_report(
+    work_dir: Path,
+    execution: Execution = Execution(),
+    seeds: int = REPORT_SEEDS,
+    study: GustStudy | None = None,
+):
     """Fly the section's gust study in ``work_dir`` and return its content."""
     from plasma_fcs.report.free_flight import FreeFlightReport
 
     study = study if study is not None else GustStudy(seeds=seeds)
     result = run_gust_study(study, work_dir, execution)
-    summary = {"verdict": verdict(result), "intensity_limit": result.limit,
-               "holds": result.holds.replace({np.nan: None}).to_dict("records")}
+    summary = {
+        "verdict": verdict(result),
+        "intensity_limit": result.limit,
+        "holds": result.holds.replace({np.nan: None}).to_dict("records"),
+    }
     return FreeFlightReport(
         section=gust_section(result),
-        tables={"gust_holds": result.holds,
-                "gust_runs": result.runs.drop(columns=["index"])},
-        figures={"gust_distributions": _plot_distributions(result),
-                 "gust_history": _plot_history(result)},
-        summary=summary)
+        tables={"gust_holds": result.holds, "gust_runs": result.runs.drop(columns=["index"])},
+        figures={
+            "gust_distributions": _plot_distributions(result),
+            "gust_history": _plot_history(result),
+        },
+        summary=summary,
+    )
 
 
 __all__ = ["gust_report", "gust_section", "representative_runs", "REPORT_SEEDS"]

@@ -16,15 +16,24 @@ import math
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.vehicles import model_data
-from plasma_fcs.runs.case import Case
-from plasma_fcs.grading.metrics import first_crossing_time
-from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
-from plasma_fcs.report.render import Section, to_markdown
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.grading.metrics import first_crossing_time
+from plasma_fcs.report.render import Section, to_markdown
+from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
 from plasma_fcs.runs.simulate import simulate_hold
+from plasma_fcs.vehicles import model_data
 
-__all__ = ["airspeed_table", "ALPHA_DEG", "BANK_DEG", "held_roll", "main", "model_choices_section", "SPEEDS_M_S", "wing_table"]
+__all__ = [
+    "airspeed_table",
+    "ALPHA_DEG",
+    "BANK_DEG",
+    "held_roll",
+    "main",
+    "model_choices_section",
+    "SPEEDS_M_S",
+    "wing_table",
+]
 
 #: The airspeeds the issue asks about, m/s.
 SPEEDS_M_S = (10.0, 15.0, 20.0, 30.0)
@@ -44,18 +53,29 @@ def held_roll(case: Case, rig: Rig) -> tuple[float, float]:
 
 
 def _row(case: Case) -> dict:
-    rig = Rig(alpha_deg=case.alpha_deg, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s,
-              dynamics="physical", plasma_scaling=case.plasma_scaling, wing=case.wing)
+    rig = Rig(
+        alpha_deg=case.alpha_deg,
+        airspeed_m_s=case.airspeed_m_s,
+        dt_s=case.dt_s,
+        dynamics="physical",
+        plasma_scaling=case.plasma_scaling,
+        wing=case.wing,
+    )
     rate, t_bank = held_roll(case, rig)
     damping = rig.roll_damping_Nm_s()
     qbar, span, area = rig.qbar_Pa, rig.span_m, rig.area_m2
-    return {"moment_Nm": rig.nominal_moment_Nm, "g": rig.increment_scale,
-            "tau_R_s": rig.roll_time_constant_s(),
-            # the damping derivative L_p / (qbar S b (b / 2U))
-            "C_l_p": damping * 2 * case.airspeed_m_s / (qbar * area * span**2),
-            "steady_rate_deg_s": rate, f"t_{BANK_DEG:g}deg_s": t_bank,
-            "t_min_0_30deg_s": plant_minimum_time(math.radians(BANK_DEG), alpha_deg=case.alpha_deg,
-                                                  rig=rig).time_s}
+    return {
+        "moment_Nm": rig.nominal_moment_Nm,
+        "g": rig.increment_scale,
+        "tau_R_s": rig.roll_time_constant_s(),
+        # the damping derivative L_p / (qbar S b (b / 2U))
+        "C_l_p": damping * 2 * case.airspeed_m_s / (qbar * area * span**2),
+        "steady_rate_deg_s": rate,
+        f"t_{BANK_DEG:g}deg_s": t_bank,
+        "t_min_0_30deg_s": plant_minimum_time(
+            math.radians(BANK_DEG), alpha_deg=case.alpha_deg, rig=rig
+        ).time_s,
+    }
 
 
 def airspeed_table(speeds_m_s=SPEEDS_M_S) -> pd.DataFrame:
@@ -63,8 +83,14 @@ def airspeed_table(speeds_m_s=SPEEDS_M_S) -> pd.DataFrame:
     rows = []
     for scaling in ("cmu", "constant"):
         for speed in speeds_m_s:
-            row = _row(Case(alpha_deg=ALPHA_DEG, airspeed_m_s=speed, dynamics="physical",
-                            plasma_scaling=scaling))
+            row = _row(
+                Case(
+                    alpha_deg=ALPHA_DEG,
+                    airspeed_m_s=speed,
+                    dynamics="physical",
+                    plasma_scaling=scaling,
+                )
+            )
             rows.append({"plasma_scaling": scaling, "airspeed_m_s": speed, **row})
     return pd.DataFrame(rows).drop(columns=["C_l_p"])
 
@@ -77,14 +103,20 @@ def wing_table() -> pd.DataFrame:
         mask = (alpha >= 0) & (alpha <= 8)
         x = np.radians(alpha[mask])
         row = _row(Case(alpha_deg=ALPHA_DEG, dynamics="physical", wing=wing))
-        rows.append({"wing": wing, "lift_slope_per_rad": float(x @ cz[mask] / (x @ x)),
-                     "calibration": model_data.constant("aero/plasma/calibration-factor", wing),
-                     **{k: v for k, v in row.items() if k != "g"}})
+        rows.append(
+            {
+                "wing": wing,
+                "lift_slope_per_rad": float(x @ cz[mask] / (x @ x)),
+                "calibration": model_data.constant("aero/plasma/calibration-factor", wing),
+                **{k: v for k, v in row.items() if k != "g"},
+            }
+        )
     return pd.DataFrame(rows)
 
 
-def model_choices_section(speeds: pd.DataFrame | None = None,
-                          wings: pd.DataFrame | None = None) -> Section:
+def model_choices_section(
+    speeds: pd.DataFrame | None = None, wings: pd.DataFrame | None = None
+) -> Section:
     """The report section (computes both tables unless given)."""
     speeds = airspeed_table() if speeds is None else speeds
     wings = wing_table() if wings is None else wings
@@ -96,41 +128,49 @@ def model_choices_section(speeds: pd.DataFrame | None = None,
 
     low, high = min(SPEEDS_M_S), max(SPEEDS_M_S)
     ar3, ar10 = (wings[wings["wing"] == w].iloc[0] for w in ("ar3", "ar10"))
-    return (Section("Beyond the paper: plasma authority against airspeed, and the wing's aspect ratio")
-            .p("The tables are the paper's 15 m/s tunnel data. A DBD actuator's body force is fixed "
-               "by its voltage and frequency, so its momentum coefficient C_mu = F' / (qbar c) falls "
-               "as 1/qbar; by default (plasma scaling 'cmu') the plasma lift increment is scaled by "
-               "g = min(C_mu / C_mu(15 m/s), 4), linear below a saturation at 7.5 m/s (an "
-               "assumption, stated with its sources in the aircraft XML). The moment is then the "
-               "same at every speed above 7.5 m/s, while the wing's roll damping grows as U. "
-               "'constant' keeps the 15 m/s coefficient, and the moment grows as U^2.")
-            .p(f"With C_mu scaling, from {low:g} to {high:g} m/s: tau_R falls from "
-               f"{at('cmu', low, 'tau_R_s'):.3f} s to {at('cmu', high, 'tau_R_s'):.3f} s (as 1/U), "
-               f"the steady roll rate under full plasma from "
-               f"{at('cmu', low, 'steady_rate_deg_s'):.2f} to "
-               f"{at('cmu', high, 'steady_rate_deg_s'):.2f} deg/s, and the time to a "
-               f"{BANK_DEG:g} deg bank grows from {at('cmu', low, bank):.1f} s to "
-               f"{at('cmu', high, bank):.1f} s: the faster the wing flies, the less the plasma "
-               f"can roll it. With a constant coefficient the steady rate instead grows "
-               f"({at('constant', low, 'steady_rate_deg_s'):.2f} to "
-               f"{at('constant', high, 'steady_rate_deg_s'):.2f} deg/s) and the time to "
-               f"{BANK_DEG:g} deg falls ({at('constant', low, bank):.1f} s to "
-               f"{at('constant', high, bank):.1f} s), which a DBD actuator does not do. tau_R is "
-               "the same for both (the plasma-off damping).")
-            .table(speeds)
-            .p(f"The wing: the tables keep the AR-3 tunnel model's lift slope "
-               f"({ar3['lift_slope_per_rad']:.2f} /rad), the paper's reading. Converted to the "
-               f"aspect-ratio-10 simulation wing by Helmbold's slope "
-               f"({ar10['lift_slope_per_rad']:.2f} /rad; plasma increment by the same factor, "
-               f"ΔC_l,plasma recalibrated to R1, factor {ar10['calibration']:.3f} instead of "
-               f"{ar3['calibration']:.3f}), the plasma moment at 12 deg is the same and the roll "
-               f"damping is {ar10['C_l_p'] / ar3['C_l_p']:.2f} times stronger by strip theory: "
-               f"tau_R {ar10['tau_R_s']:.3f} s against {ar3['tau_R_s']:.3f} s, steady rate "
-               f"{ar10['steady_rate_deg_s']:.2f} against {ar3['steady_rate_deg_s']:.2f} deg/s. "
-               "Strip theory over-predicts the damping of an AR-10 wing (lifting line: C_l_p about "
-               "-0.64), so the AR-10 numbers bound the damping from above. plasma-fcs --wing ar10 "
-               "flies this reading; the rest of this report flies the AR-3 one.")
-            .table(wings))
+    return (
+        Section("Beyond the paper: plasma authority against airspeed, and the wing's aspect ratio")
+        .p(
+            "The tables are the paper's 15 m/s tunnel data. A DBD actuator's body force is fixed "
+            "by its voltage and frequency, so its momentum coefficient C_mu = F' / (qbar c) falls "
+            "as 1/qbar; by default (plasma scaling 'cmu') the plasma lift increment is scaled by "
+            "g = min(C_mu / C_mu(15 m/s), 4), linear below a saturation at 7.5 m/s (an "
+            "assumption, stated with its sources in the aircraft XML). The moment is then the "
+            "same at every speed above 7.5 m/s, while the wing's roll damping grows as U. "
+            "'constant' keeps the 15 m/s coefficient, and the moment grows as U^2."
+        )
+        .p(
+            f"With C_mu scaling, from {low:g} to {high:g} m/s: tau_R falls from "
+            f"{at('cmu', low, 'tau_R_s'):.3f} s to {at('cmu', high, 'tau_R_s'):.3f} s (as 1/U), "
+            f"the steady roll rate under full plasma from "
+            f"{at('cmu', low, 'steady_rate_deg_s'):.2f} to "
+            f"{at('cmu', high, 'steady_rate_deg_s'):.2f} deg/s, and the time to a "
+            f"{BANK_DEG:g} deg bank grows from {at('cmu', low, bank):.1f} s to "
+            f"{at('cmu', high, bank):.1f} s: the faster the wing flies, the less the plasma "
+            f"can roll it. With a constant coefficient the steady rate instead grows "
+            f"({at('constant', low, 'steady_rate_deg_s'):.2f} to "
+            f"{at('constant', high, 'steady_rate_deg_s'):.2f} deg/s) and the time to "
+            f"{BANK_DEG:g} deg falls ({at('constant', low, bank):.1f} s to "
+            f"{at('constant', high, bank):.1f} s), which a DBD actuator does not do. tau_R is "
+            "the same for both (the plasma-off damping)."
+        )
+        .table(speeds)
+        .p(
+            f"The wing: the tables keep the AR-3 tunnel model's lift slope "
+            f"({ar3['lift_slope_per_rad']:.2f} /rad), the paper's reading. Converted to the "
+            f"aspect-ratio-10 simulation wing by Helmbold's slope "
+            f"({ar10['lift_slope_per_rad']:.2f} /rad; plasma increment by the same factor, "
+            f"ΔC_l,plasma recalibrated to R1, factor {ar10['calibration']:.3f} instead of "
+            f"{ar3['calibration']:.3f}), the plasma moment at 12 deg is the same and the roll "
+            f"damping is {ar10['C_l_p'] / ar3['C_l_p']:.2f} times stronger by strip theory: "
+            f"tau_R {ar10['tau_R_s']:.3f} s against {ar3['tau_R_s']:.3f} s, steady rate "
+            f"{ar10['steady_rate_deg_s']:.2f} against {ar3['steady_rate_deg_s']:.2f} deg/s. "
+            "Strip theory over-predicts the damping of an AR-10 wing (lifting line: C_l_p about "
+            "-0.64), so the AR-10 numbers bound the damping from above. plasma-fcs --wing ar10 "
+            "flies this reading; the rest of this report flies the AR-3 one."
+        )
+        .table(wings)
+    )
 
 
 def main() -> None:

@@ -14,7 +14,16 @@ from dataclasses import dataclass, field
 
 import pandas as pd
 
-__all__ = ["anchor", "column_groups", "MAX_TABLE_COLUMNS", "MAX_TABLE_ROWS", "Section", "STYLE", "to_html", "to_markdown"]
+__all__ = [
+    "anchor",
+    "column_groups",
+    "MAX_TABLE_COLUMNS",
+    "MAX_TABLE_ROWS",
+    "Section",
+    "STYLE",
+    "to_html",
+    "to_markdown",
+]
 
 #: A table on the page has at most this many columns and rows (tests/test_report.py checks).
 MAX_TABLE_COLUMNS = 9
@@ -89,7 +98,7 @@ def column_groups(frame: pd.DataFrame) -> list[pd.DataFrame]:
         return [frame]
     key, rest = frame.columns[0], list(frame.columns[1:])
     width = MAX_TABLE_COLUMNS - 1
-    return [frame[[key] + rest[i:i + width]] for i in range(0, len(rest), width)]
+    return [frame[[key] + rest[i : i + width]] for i in range(0, len(rest), width)]
 
 
 def _md_cell(value) -> str:
@@ -139,9 +148,18 @@ STYLE = (
 
 def to_html(title: str, sections: list[Section]) -> str:
     e = html.escape
-    parts = ["<!DOCTYPE html>", '<html lang="en">', "<head>", '<meta charset="utf-8">',
-             f"<title>{e(title)}</title>", f"<style>{STYLE}</style>", "</head>", "<body>",
-             f"<h1>{e(title)}</h1>", "<nav><strong>Contents</strong><ol>"]
+    parts = [
+        "<!DOCTYPE html>",
+        '<html lang="en">',
+        "<head>",
+        '<meta charset="utf-8">',
+        f"<title>{e(title)}</title>",
+        f"<style>{STYLE}</style>",
+        "</head>",
+        "<body>",
+        f"<h1>{e(title)}</h1>",
+        "<nav><strong>Contents</strong><ol>",
+    ]
     parts += [f'<li><a href="#{anchor(s.title)}">{e(s.title)}</a></li>' for s in sections]
     parts.append("</ol></nav>")
     for number, section in enumerate(sections, start=1):
@@ -154,19 +172,26 @@ def to_html(title: str, sections: list[Section]) -> str:
             elif block[0] == "list":
                 parts.append("<ul>" + "".join(f"<li>{e(i)}</li>" for i in block[1]) + "</ul>")
             elif block[0] == "notes":
-                parts.append('<ol class="notes">' + "".join(f"<li>{e(i)}</li>" for i in block[1])
-                             + "</ol>")
+                parts.append(
+                    '<ol class="notes">' + "".join(f"<li>{e(i)}</li>" for i in block[1]) + "</ol>"
+                )
             elif block[0] == "table":
                 for frame in column_groups(block[1]):  # a wide table as several that fit
                     # a long column name may break after its underscores, never inside a number
-                    head = "".join(f"<th>{e(str(c)).replace('_', '_<wbr>')}</th>"
-                                   for c in frame.columns)
-                    body = "".join("<tr>" + "".join(f"<td>{e(_cell(v))}</td>" for v in row)
-                                   + "</tr>" for row in frame.itertuples(index=False))
-                    parts.append(f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody>"
-                                 "</table>")
+                    head = "".join(
+                        f"<th>{e(str(c)).replace('_', '_<wbr>')}</th>" for c in frame.columns
+                    )
+                    body = "".join(
+                        "<tr>" + "".join(f"<td>{e(_cell(v))}</td>" for v in row) + "</tr>"
+                        for row in frame.itertuples(index=False)
+                    )
+                    parts.append(
+                        f"<table><thead><tr>{head}</tr></thead><tbody>{body}</tbody></table>"
+                    )
             else:
-                parts.append(f'<figure><img src="{e(block[1])}" alt="{e(block[2])}">'
-                             f"<figcaption>{e(block[2])}</figcaption></figure>")
+                parts.append(
+                    f'<figure><img src="{e(block[1])}" alt="{e(block[2])}">'
+                    f"<figcaption>{e(block[2])}</figcaption></figure>"
+                )
     parts += ["</body>", "</html>", ""]
     return "\n".join(parts)

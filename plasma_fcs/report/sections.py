@@ -13,45 +13,60 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs.grading import milspec
-from plasma_fcs.vehicles import model_data
 from plasma_fcs.plot import studies as study_plots
-from plasma_fcs.grading.metrics import ARRIVAL_BAND
-from plasma_fcs.plot.runs import PLASMA_COEFFICIENT, plot_nominal
-from plasma_fcs.plot.model import plot_dynamics, plot_hold, plot_model
+from plasma_fcs.plot.model import plot_dynamics
+from plasma_fcs.plot.runs import PLASMA_COEFFICIENT
+from plasma_fcs.report.paper_sections import (
+    _answer,
+    _fmt,
+    _level,
+    _worst,
+    claims_section,
+    disturbance_section,
+    milspec_section,
+    model_section,
+    montecarlo_section,
+    nominal_section,
+    series_section,
+    sweep_section,
+    tau_section,
+)
 from plasma_fcs.report.render import Section
-from plasma_fcs.report.tables import NEAR_LIMIT_PCT, PHYSICAL_HOLD_S, SERIES_COMMANDS, _missing, milspec_pivot
+from plasma_fcs.report.tables import (
+    NEAR_LIMIT_PCT,
+    _missing,
+)
+from plasma_fcs.vehicles import model_data
 
-__all__ = ["about_section", "assumptions_section", "claims_section", "disturbance_section", "envelope", "files_section", "free_flight", "free_flight_gusts", "laws_section", "milspec_section", "model_choices", "model_section", "montecarlo_section", "nominal_section", "physical_section", "sampled_laws", "SECTION_BUILDERS", "SectionBuilder", "series_section", "summary_section", "sweep_section", "tau_section"]
+__all__ = [
+    "about_section",
+    "assumptions_section",
+    "claims_section",
+    "disturbance_section",
+    "envelope",
+    "files_section",
+    "free_flight",
+    "free_flight_gusts",
+    "laws_section",
+    "milspec_section",
+    "model_choices",
+    "model_section",
+    "montecarlo_section",
+    "nominal_section",
+    "physical_section",
+    "sampled_laws",
+    "SECTION_BUILDERS",
+    "SectionBuilder",
+    "series_section",
+    "summary_section",
+    "sweep_section",
+    "tau_section",
+]
 
 if TYPE_CHECKING:
     from plasma_fcs.report.data import ReportData
 
 SectionBuilder = Callable[["ReportData"], "Section | None"]
-
-
-def _worst(data: ReportData, dynamics: str) -> tuple[str, list[dict]]:
-    """The worst MIL-F-8785C Level over tau_R, roll performance and oscillation, and its rows."""
-    table = data.milspec
-    rows = table[(table["dynamics"] == dynamics) & (table["criterion"] != "paper_t63")
-                 & (table["level"] != "-")]
-    order = {"1": 1, "2": 2, "3": 3, "beyond 3": 4}
-    worst = max(rows["level"], key=order.get)
-    return worst, [r for r in rows.to_dict(orient="records") if r["level"] == worst]
-
-
-def _answer(worst: str) -> str:
-    return {"1": "yes, Level 1 throughout", "2": "adequately, at Level 2",
-            "3": "only at Level 3 (controllable, not adequate)"}.get(worst, "no")
-
-
-def _level(level: str) -> str:
-    """A Level label for a sentence: "Level 2", "beyond Level 3", "not evaluated"."""
-    return {"beyond 3": "beyond Level 3", "-": "not evaluated"}.get(level, f"Level {level}")
-
-
-def _fmt(value, digits: int = 3, unit: str = " s") -> str:
-    return "-" if value is None or (isinstance(value, float) and math.isnan(value)) else (
-        f"{value:.{digits}g}{unit}")
 
 
 def summary_section(data: ReportData) -> Section:
@@ -61,187 +76,79 @@ def summary_section(data: ReportData) -> Section:
     perf = data.criterion("physical", "roll_performance")
     perf_paper = data.criterion("paper", "roll_performance")
     tau = data.criterion("physical", "tau_R")
-    bank = milspec.roll_performance(data.options.flight_class, data.options.categories[0],
-                                    data.options.speed_range)
+    bank = milspec.roll_performance(
+        data.options.flight_class, data.options.categories[0], data.options.speed_range
+    )
     level3 = bank.limits[2]
     why_paper = ", ".join(sorted({r["criterion"] for r in paper_rows}))
     margin = perf_paper.get("margin_pct")
-    near = (f", only {margin:.2g} % inside its limit" if not _missing(margin)
-            and margin < NEAR_LIMIT_PCT else "")
-    slow = (f"a {bank.bank_change_deg:g} deg bank change takes {_fmt(perf['value'])} against the "
-            f"{level3:g} s Level 3 limit" if perf["value"] is not None else
-            f"a {bank.bank_change_deg:g} deg bank change is not reached within the Level 3 "
-            f"{level3:g} s")
-    text = (f"Can plasma alone roll this wing well enough (MIL-F-8785C, Class "
-            f"{data.options.flight_class}, Category {', '.join(data.options.categories)})? "
-            f"With the paper's dynamics (no roll damping): {_answer(paper_worst)} - the paper's "
-            f"claims reproduce ({held} of 5 hold outright) and its {bank.bank_change_deg:g} deg "
-            f"roll takes {_fmt(perf_paper['value'], 4)} ({_level(perf_paper['level'])}{near}), "
-            "but that model has no "
-            f"roll mode at all, so {why_paper} {'is' if ',' not in why_paper else 'are'} "
-            f"{'beyond Level 3' if paper_worst == 'beyond 3' else 'Level ' + paper_worst}. "
-            f"With the physical dynamics (strip-theory roll damping, plasma lag): "
-            f"{_answer(phys_worst)} - the roll mode is quick (tau_R = {_fmt(tau['value'])}, "
-            f"{_level(tau['level'])}), but the damping balances the weak plasma moment at a few "
-            "deg/s, so "
-            f"{slow}.")
-    return (Section("Summary").verdict(text)
-            .p("Section 3 checks the paper's claims R1-R5, section 4 the MIL-F-8785C roll "
-               "criteria for both dynamics; sections 6-11 repeat the paper's figures; sections "
-               "12-13 go beyond the paper. Every number on this page is computed from the runs "
-               "in studies/ and the CSV tables beside it."))
+    near = (
+        f", only {margin:.2g} % inside its limit"
+        if not _missing(margin) and margin < NEAR_LIMIT_PCT
+        else ""
+    )
+    slow = (
+        f"a {bank.bank_change_deg:g} deg bank change takes {_fmt(perf['value'])} against the "
+        f"{level3:g} s Level 3 limit"
+        if perf["value"] is not None
+        else f"a {bank.bank_change_deg:g} deg bank change is not reached within the Level 3 "
+        f"{level3:g} s"
+    )
+    text = (
+        f"Can plasma alone roll this wing well enough (MIL-F-8785C, Class "
+        f"{data.options.flight_class}, Category {', '.join(data.options.categories)})? "
+        f"With the paper's dynamics (no roll damping): {_answer(paper_worst)} - the paper's "
+        f"claims reproduce ({held} of 5 hold outright) and its {bank.bank_change_deg:g} deg "
+        f"roll takes {_fmt(perf_paper['value'], 4)} ({_level(perf_paper['level'])}{near}), "
+        "but that model has no "
+        f"roll mode at all, so {why_paper} {'is' if ',' not in why_paper else 'are'} "
+        f"{'beyond Level 3' if paper_worst == 'beyond 3' else 'Level ' + paper_worst}. "
+        f"With the physical dynamics (strip-theory roll damping, plasma lag): "
+        f"{_answer(phys_worst)} - the roll mode is quick (tau_R = {_fmt(tau['value'])}, "
+        f"{_level(tau['level'])}), but the damping balances the weak plasma moment at a few "
+        "deg/s, so "
+        f"{slow}."
+    )
+    return (
+        Section("Summary")
+        .verdict(text)
+        .p(
+            "Section 3 checks the paper's claims R1-R5, section 4 the MIL-F-8785C roll "
+            "criteria for both dynamics; sections 6-11 repeat the paper's figures; sections "
+            "12-13 go beyond the paper. Every number on this page is computed from the runs "
+            "in studies/ and the CSV tables beside it."
+        )
+    )
 
 
 def about_section(data: ReportData) -> Section:
     nominal = data.nominal
-    return Section("What this is").p(
-        "A reproduction, on the JSBSim flight-dynamics engine, of Wei, Niu, Chen and Huang, "
-        "'Airfoil Roll Control by Bang-Bang Optimal Control Method with Plasma Actuators' "
-        "(arXiv 1204.2491): a NACA 0015 wing, 3 m span, 0.3 m chord, 5.4 kg, I_x = 4.05 kg m^2, "
-        "in a 15 m/s freestream, rolled only by two banks of on/off DBD plasma actuators under "
-        "the paper's time-optimal bang-bang law. The wing sits on a roll rig (translation "
-        "frozen, roll axis along the freestream) with the paper's dynamics: the plasma moment "
-        "is the only roll moment, phi'' = +-M / I_x.").p(
-        f"Names: {PLASMA_COEFFICIENT} is the plasma roll-moment coefficient M / (q S b) with one "
-        "bank on (the paper's C_lp; renamed because C_l_p is the roll-damping derivative "
-        "dC_l / d(p b / 2U), which the physical dynamics also use). T* is the minimum time of the "
-        "nominal model; t63 the time to 63.2 % of a commanded change; tau_R MIL-F-8785C's "
-        "roll-mode time constant.").p(
-        f"Nominal case: M = {nominal.nominal_moment_Nm:.4f} N m at alpha = 12 deg, "
-        f"a = M / I_x = {nominal.authority_rad_s2:.4f} rad/s^2, minimum time for 10 deg "
-        f"T* = {nominal.minimum_time_s:.3f} s. Runs: {data.options.runs} Monte Carlo runs and "
-        f"{data.options.runs} per sweep point (plus one nominal run each), seed "
-        f"{data.options.seed}.")
-
-
-def claims_section(data: ReportData) -> Section:
-    m = data.nominal.metrics
-    track = data.tables["tracking"]
-    reached = track[track["reached"].astype(bool)]
-    negative = reached[reached["delay_s"] < 0]
-    section = Section("The paper's claims, R1-R5").table(data.claims).p(
-        "R4's phase-line change is the largest distance between the perturbed and nominal "
-        "phase lines in the plane (phi / commanded change, p / nominal peak rate); the paper "
-        "gives no measure. R5's tracking delay is the time, beyond the time-optimal response "
-        f"from the same state, that the wing takes to come within {100 * ARRIVAL_BAND:g} % of "
-        "each command; a command replaced before it is reached is 'superseded'. Under the "
-        "classical reading (time to half the step) larger steps exceed 0.5 s: see tracking.csv, "
-        "column t50_s.")
-    section.p(
-        f"Faster than T*? R1's arrival ({m.arrival_time_s:.3f} s) comes before T* = "
-        f"{data.nominal.minimum_time_s:.3f} s, and {len(negative)} of {len(reached)} tracking "
-        "delays are negative. Neither beats the minimum time. T* is the time to stop exactly on "
-        f"the target; arrival is the first entry into the +-{100 * ARRIVAL_BAND:g} % band, and "
-        "the ideal response time of a delay is the time-optimal trajectory's entry into that "
-        "band, decelerating to rest. The sampled law brakes one 1 ms step late, so the wing "
-        f"enters the band still rolling faster (and overshoots a little, {m.overshoot_pct:.3f} % "
-        "in R1) - earlier than a trajectory that stops exactly on the target. In the perturbed "
-        "series the true moment is also above nominal half of the time, while the time-optimal "
-        "reference assumes the nominal moment.")
-    return section
-
-
-def milspec_section(data: ReportData) -> Section:
-    pivot, notes = milspec_pivot(data.milspec, data.options)
-    flagged = int(pivot.apply(lambda r: "[!]" in r["paper dynamics"] + r["physical dynamics"],
-                              axis=1).sum())
-    section = Section(f"MIL-F-8785C roll criteria, Class {data.options.flight_class}").table(
-        pivot).notes(notes)
-    section.p(
-        "Each cell: the Level the value earns, and the value. paper_t63 is the paper's figure of "
-        "merit (closed-loop bank angle to 63.2 % of the command) and is compared, as the paper "
-        "does, with the 10 s Level 3 bound of Table VII only: 'within the bound' is all it can "
-        "say, not a poor rating. tau_R is the specification's roll-mode time constant (section "
-        "5). Roll performance is the time to the table's bank-angle change under a held full "
-        "command from wings level, the worse of left and right. [!] marks a value within "
-        f"{NEAR_LIMIT_PCT:g} % of a Level limit ({flagged} here): one change in the model could "
-        "move it across. The long table with every reason is milspec.csv.")
-    return section.figure(data.add_figure("hold", plot_hold(data.holds)),
-                          "Held full commands from wings level (paper dynamics): the MIL-F-8785C "
-                          "step input.")
-
-
-def tau_section(data: ReportData) -> Section:
-    checks = data.cross_checks
-    fit, no_lag, linear, closed, short = checks["tau_R_s"].tolist()
-    per_mille = None if None in (short, fit) else 1000 * (short / fit - 1)
-    return (Section("Roll-mode time constant tau_R")
-            .verdict(f"tau_R = {_fmt(fit, 4)} (physical dynamics): the fit below, the value "
-                     "every table and figure of this report uses.")
-            .table(checks)
-            .p(f"The plasma lag adds {_fmt(fit - no_lag, 2) if None not in (fit, no_lag) else '-'}"
-               f" to the fitted time constant; with the lag at 0 the fit "
-               f"({_fmt(no_lag, 4)}) is below the plasma-off value ({_fmt(linear, 4)}) "
-               "because the bank's own lift increment adds damping. The linearisation and the "
-               f"closed form agree ({_fmt(linear, 4)} and {_fmt(closed, 4)}). plasma-fcs check "
-               "on a closed-loop history fits that history's first held segment only, and reads "
-               f"{_fmt(short, 4)} on the nominal roll "
-               f"({_fmt(per_mille, 2, ' per mille')}"
-               f" off); the {PHYSICAL_HOLD_S:g} s held command here is the specification's "
-               "input."))
-
-
-def model_section(data: ReportData) -> Section:
-    k = model_data.constant(model_data.STRIP_K)
-    factor = model_data.constant(model_data.CALIBRATION)
-    return Section("The model's tables").figure(
-        data.add_figure("model", plot_model()),
-        f"C_z plasma off/on and {PLASMA_COEFFICIENT} as the model uses them; red squares: the "
-        "paper's stated points; dotted: the stall angles.").p(
-        f"{PLASMA_COEFFICIENT} = k dC_z with the strip-theory k = {k:.4f}, times the calibration "
-        f"factor {factor:.4f} that makes the nominal case reach 10 deg in T* = 1.5 s.")
-
-
-def nominal_section(data: ReportData) -> Section:
-    m = data.nominal.metrics
-    return Section("Nominal roll").figure(
-        data.add_figure("nominal", plot_nominal(data.nominal)),
-        f"0 -> 10 deg at alpha = 12 deg: t63 = {m.t63_s:.3f} s, arrival {m.arrival_time_s:.3f} "
-        f"s, overshoot {m.overshoot_pct:.2f} %, {m.switches} switches. Left: bank angle, the "
-        "plasma command u (bang-bang: +1 left bank, -1 right bank, chattering at the target) and "
-        "the roll rate; right: the phase portrait and the paper's on-off switching curve.")
-
-
-def montecarlo_section(data: ReportData) -> Section:
-    result = data.results["montecarlo"]
-    return Section("Monte Carlo (Fig. MC1)").figure(
-        data.add_figure("montecarlo", study_plots.plot_montecarlo(result)),
-        f"Every run's phi(t) and phase line ({result.study.runs} random runs and the nominal "
-        "one); the law assumes the nominal moment.").table(result.summary())
-
-
-def sweep_section(data: ReportData) -> Section:
-    table = data.tables["sweep"]
-    shown = table[["alpha_deg", "target_deg", "runs", "t63_nominal_s", "t63_mean_s",
-                   "t63_min_s", "t63_max_s", "below_level3"]]
-    return Section("t63 against target and angle of attack (Fig. MC2)").figure(
-        data.add_figure("sweep", study_plots.plot_sweep(data.results["sweep"])),
-        "Mean with min-max and +-1 std over the Monte Carlo runs; red dashed: the 10 s Level 3 "
-        "bound the paper quotes.").table(shown).p(
-        "Percentiles and standard deviations: sweep.csv.")
-
-
-def disturbance_section(data: ReportData) -> Section:
-    result = data.results["disturbance"]
-    return Section("Sinusoidal disturbances, 1 Hz and 30 Hz").figure(
-        data.add_figure("disturbance", study_plots.plot_disturbance(result)),
-        f"Plasma moment (its {1000 * study_plots.MOMENT_WINDOW_S:g} ms window average; the raw "
-        "bang-bang moment faint behind), "
-        "phi(t) and phase line, with the moment varied as 1 + 0.2 sin(2 pi f t) from t = 0."
-        ).table(data.tables["disturbance"])
-
-
-def series_section(data: ReportData) -> Section:
-    table = data.tables["tracking"]
-    shown = table[["run", "command_time_s", "target_deg", "reached", "arrival_time_s",
-                   "response_time_s", "ideal_response_time_s", "delay_s", "t50_s"]]
-    return Section("A series of roll commands (Fig. TVphi)").figure(
-        data.add_figure("series", study_plots.plot_series(data.results["series"])),
-        f"Commands {SERIES_COMMANDS} (s:deg), nominal and with 20 % at 1 Hz.").table(shown).p(
-        "delay_s is response time minus the time-optimal (ideal) response time from the same "
-        "state with the nominal moment. Negative: the wing entered the arrival band still "
-        "rolling, ahead of the time-optimal trajectory that stops on the target, and in the "
-        "perturbed run with more than the nominal moment part of the time (section 3).")
+    return (
+        Section("What this is")
+        .p(
+            "A reproduction, on the JSBSim flight-dynamics engine, of Wei, Niu, Chen and Huang, "
+            "'Airfoil Roll Control by Bang-Bang Optimal Control Method with Plasma Actuators' "
+            "(arXiv 1204.2491): a NACA 0015 wing, 3 m span, 0.3 m chord, 5.4 kg, I_x = 4.05 kg m^2, "
+            "in a 15 m/s freestream, rolled only by two banks of on/off DBD plasma actuators under "
+            "the paper's time-optimal bang-bang law. The wing sits on a roll rig (translation "
+            "frozen, roll axis along the freestream) with the paper's dynamics: the plasma moment "
+            "is the only roll moment, phi'' = +-M / I_x."
+        )
+        .p(
+            f"Names: {PLASMA_COEFFICIENT} is the plasma roll-moment coefficient M / (q S b) with one "
+            "bank on (the paper's C_lp; renamed because C_l_p is the roll-damping derivative "
+            "dC_l / d(p b / 2U), which the physical dynamics also use). T* is the minimum time of the "
+            "nominal model; t63 the time to 63.2 % of a commanded change; tau_R MIL-F-8785C's "
+            "roll-mode time constant."
+        )
+        .p(
+            f"Nominal case: M = {nominal.nominal_moment_Nm:.4f} N m at alpha = 12 deg, "
+            f"a = M / I_x = {nominal.authority_rad_s2:.4f} rad/s^2, minimum time for 10 deg "
+            f"T* = {nominal.minimum_time_s:.3f} s. Runs: {data.options.runs} Monte Carlo runs and "
+            f"{data.options.runs} per sweep point (plus one nominal run each), seed "
+            f"{data.options.seed}."
+        )
+    )
 
 
 def physical_section(data: ReportData) -> Section:
@@ -249,48 +156,63 @@ def physical_section(data: ReportData) -> Section:
     tau = data.criterion("physical", "tau_R")["value"]
     rate = math.degrees(physical.authority_rad_s2 * physical.roll_time_constant_s)
     held = data.physical_holds[1.0]["p_deg_s"].to_numpy()
-    steady = float(np.median(held[len(held) // 2:]))  # as the dynamics figure marks it
+    steady = float(np.median(held[len(held) // 2 :]))  # as the dynamics figure marks it
     ixx = physical.nominal_moment_Nm / physical.authority_rad_s2  # M / a
     perf = data.criterion("physical", "roll_performance")
     perf_paper = data.criterion("paper", "roll_performance")
-    bank = milspec.roll_performance(data.options.flight_class, data.options.categories[0],
-                                    data.options.speed_range).bank_change_deg
-    return (Section("Beyond the paper: physical dynamics")
-            .p("The paper's dynamics leave out the wing's own roll damping. The physical dynamics "
-               "cut the wing into 24 strips, each seeing alpha + p y / U through the same C_z "
-               "tables, with each plasma bank on its own strips and a first-order plasma lag of "
-               f"{physical.case.lag_s:g} s (2 c / U, an assumption). At alpha = 12 deg the damping "
-               f"is L_p = {-ixx / physical.roll_time_constant_s:.1f} N m s/rad (strip theory, "
-               f"C_l_p = -a/6), and it balances the full plasma moment "
-               f"({physical.nominal_moment_Nm:.2f} N m) at a steady rate of only "
-               f"{steady:.2f} deg/s under the held command (a tau with the plasma-off damping: "
-               f"{rate:.2f} deg/s; the bank's own lift increment damps a little more). The 10 deg "
-               f"roll takes {physical.metrics.arrival_time_s:.2f} s, "
-               f"against {paper.metrics.arrival_time_s:.2f} s with the paper's dynamics.")
-            .figure(data.add_figure("dynamics", plot_dynamics(paper, physical,
-                                                               data.physical_holds,
-                                                               tau if tau is not None
-                                                               else math.inf)),
-                    "Left: the nominal roll under both dynamics. Right: the held full command "
-                    "under the physical ones, its first seconds (the whole hold in the inset).")
-            .p(f"MIL-F-8785C (section 4): tau_R now exists ({_fmt(tau, 4)}, "
-               f"{_level(data.criterion('physical', 'tau_R')['level'])}), but roll performance - a "
-               f"{bank:g} deg bank change - takes {_fmt(perf['value'])} ({_level(perf['level'])}). "
-               f"The paper's model has no roll mode at all and makes the same bank change in "
-               f"{_fmt(perf_paper['value'])}."))
+    bank = milspec.roll_performance(
+        data.options.flight_class, data.options.categories[0], data.options.speed_range
+    ).bank_change_deg
+    return (
+        Section("Beyond the paper: physical dynamics")
+        .p(
+            "The paper's dynamics leave out the wing's own roll damping. The physical dynamics "
+            "cut the wing into 24 strips, each seeing alpha + p y / U through the same C_z "
+            "tables, with each plasma bank on its own strips and a first-order plasma lag of "
+            f"{physical.case.lag_s:g} s (2 c / U, an assumption). At alpha = 12 deg the damping "
+            f"is L_p = {-ixx / physical.roll_time_constant_s:.1f} N m s/rad (strip theory, "
+            f"C_l_p = -a/6), and it balances the full plasma moment "
+            f"({physical.nominal_moment_Nm:.2f} N m) at a steady rate of only "
+            f"{steady:.2f} deg/s under the held command (a tau with the plasma-off damping: "
+            f"{rate:.2f} deg/s; the bank's own lift increment damps a little more). The 10 deg "
+            f"roll takes {physical.metrics.arrival_time_s:.2f} s, "
+            f"against {paper.metrics.arrival_time_s:.2f} s with the paper's dynamics."
+        )
+        .figure(
+            data.add_figure(
+                "dynamics",
+                plot_dynamics(
+                    paper, physical, data.physical_holds, tau if tau is not None else math.inf
+                ),
+            ),
+            "Left: the nominal roll under both dynamics. Right: the held full command "
+            "under the physical ones, its first seconds (the whole hold in the inset).",
+        )
+        .p(
+            f"MIL-F-8785C (section 4): tau_R now exists ({_fmt(tau, 4)}, "
+            f"{_level(data.criterion('physical', 'tau_R')['level'])}), but roll performance - a "
+            f"{bank:g} deg bank change - takes {_fmt(perf['value'])} ({_level(perf['level'])}). "
+            f"The paper's model has no roll mode at all and makes the same bank change in "
+            f"{_fmt(perf_paper['value'])}."
+        )
+    )
 
 
 def laws_section(data: ReportData) -> Section:
     result = data.results["laws"]
     table = data.tables["laws"]
     attached = table[table["minimum_time_s"].notna() & (table["alpha_deg"] <= 14.0)]
-    summary = (table.groupby(["law", "plasma_lag_s"], sort=False)
-               .agg(runs=("arrival_time_s", "size"),
-                    arrival_over_min_max=("arrival_over_minimum", "max"),
-                    overshoot_max_pct=("overshoot_pct", "max"),
-                    switch_rate_after_max_hz=("switch_rate_after_arrival_hz", "max"),
-                    error_after_max_deg=("error_after_arrival_deg", "max"))
-               .reset_index())
+    summary = (
+        table.groupby(["law", "plasma_lag_s"], sort=False)
+        .agg(
+            runs=("arrival_time_s", "size"),
+            arrival_over_min_max=("arrival_over_minimum", "max"),
+            overshoot_max_pct=("overshoot_pct", "max"),
+            switch_rate_after_max_hz=("switch_rate_after_arrival_hz", "max"),
+            error_after_max_deg=("error_after_arrival_deg", "max"),
+        )
+        .reset_index()
+    )
 
     def worst(law: str, column: str, rows=attached, lag_zero: bool = True) -> float:
         lagless = rows["plasma_lag_s"] == 0.0
@@ -300,49 +222,62 @@ def laws_section(data: ReportData) -> Section:
     negative = sorted(a for a, tau in result.roll_time_constant_s.items() if tau < 0)
     diverging = ", ".join(f"{a:g}" for a in negative) + " deg" if negative else "no alpha flown"
     stalled = table[table["alpha_deg"] >= 18.0]
-    overshoots = (stalled.groupby("alpha_deg")["overshoot_pct"].max() if len(stalled)
-                  else pd.Series(dtype=float))
+    overshoots = (
+        stalled.groupby("alpha_deg")["overshoot_pct"].max()
+        if len(stalled)
+        else pd.Series(dtype=float)
+    )
     overshoot_text = ", ".join(f"{v:.0f} % at {a:g} deg" for a, v in overshoots.items())
     fast = table[table["arrival_over_minimum"] < 1.0]
-    fast_text = (f"Ratios below 1 ({len(fast)} runs, down to "
-                 f"{fast['arrival_over_minimum'].min():.3f} at alpha = "
-                 f"{', '.join(f'{a:g}' for a in sorted(set(fast['alpha_deg'])))} deg) do not "
-                 "beat the minimum: arrival is the entry into the 0.1 % band, which a wing still "
-                 "rolling reaches before a rest-to-rest manoeuvre stops on the target, and T_min "
-                 "is the one-switch bang-bang of the plant without lag (for the lagged runs a "
-                 "reference, not a bound)." if len(fast) else "")
-    return (Section("Beyond the paper: laws that know the damping")
-            .p("Each law against the minimum time T_min of the plant it flies, found numerically "
-               "on JSBSim (bang-bang with one switch, the switch time by a root finder; checked "
-               "against scipy on the same strip model in the tests), which is longer than the "
-               "linear damped roll's closed form (laws.csv, column minimum_time_linear_s) because "
-               "the plasma strips of the rising wing lose angle of attack as it rolls. With the "
-               "lag at zero - the laws' own model - the damped time-optimal law arrives at up to "
-               f"{worst('damped', 'arrival_over_minimum'):.3f} times T_min for alpha up to 14 "
-               f"deg, the paper's law at up to {worst('paper', 'arrival_over_minimum'):.3f} "
-               "times; but the paper's law "
-               "then chatters at the target, up to "
-               f"{worst('paper', 'switch_rate_after_arrival_hz', table):.0f} switches per second. "
-               "The hold law (band 0.05 deg) stops that: at most "
-               f"{worst('hold', 'switch_rate_after_arrival_hz'):.1f} switches per second after "
-               f"arrival, error within {worst('hold', 'error_after_arrival_deg'):.3f} deg. With "
-               "the plasma lag the laws overshoot their own model and limit-cycle: the hold law "
-               "then switches up to "
-               f"{worst('hold', 'switch_rate_after_arrival_hz', lag_zero=False):.0f}"
-               " times per second with errors up to "
-               f"{worst('hold', 'error_after_arrival_deg', lag_zero=False):.2f} deg, and no law "
-               "knows the lag. Near and beyond stall the lift slope falls and turns negative: the "
-               "roll damping fades, then the roll mode diverges (the stalled wing autorotates; "
-               f"tau < 0 at alpha = {diverging}) and no linear minimum time exists"
-               + (f"; the largest overshoot there is {overshoot_text}" if overshoot_text else "")
-               + ".")
-            .p(fast_text)
-            .figure(data.add_figure("laws", study_plots.plot_laws(result)),
-                    "Top: arrival over the plant's minimum time (green: within 2 %). Bottom: switches"
-                    " per second from 0.5 s after arrival (red dotted: 2 per second, holding "
-                    "rather than chattering). Solid: lag 0; dashed: the physical lag.")
-            .table(summary)
-            .p(f"One row per law and lag over all {len(table)} runs; every run is in laws.csv."))
+    fast_text = (
+        f"Ratios below 1 ({len(fast)} runs, down to "
+        f"{fast['arrival_over_minimum'].min():.3f} at alpha = "
+        f"{', '.join(f'{a:g}' for a in sorted(set(fast['alpha_deg'])))} deg) do not "
+        "beat the minimum: arrival is the entry into the 0.1 % band, which a wing still "
+        "rolling reaches before a rest-to-rest manoeuvre stops on the target, and T_min "
+        "is the one-switch bang-bang of the plant without lag (for the lagged runs a "
+        "reference, not a bound)."
+        if len(fast)
+        else ""
+    )
+    return (
+        Section("Beyond the paper: laws that know the damping")
+        .p(
+            "Each law against the minimum time T_min of the plant it flies, found numerically "
+            "on JSBSim (bang-bang with one switch, the switch time by a root finder; checked "
+            "against scipy on the same strip model in the tests), which is longer than the "
+            "linear damped roll's closed form (laws.csv, column minimum_time_linear_s) because "
+            "the plasma strips of the rising wing lose angle of attack as it rolls. With the "
+            "lag at zero - the laws' own model - the damped time-optimal law arrives at up to "
+            f"{worst('damped', 'arrival_over_minimum'):.3f} times T_min for alpha up to 14 "
+            f"deg, the paper's law at up to {worst('paper', 'arrival_over_minimum'):.3f} "
+            "times; but the paper's law "
+            "then chatters at the target, up to "
+            f"{worst('paper', 'switch_rate_after_arrival_hz', table):.0f} switches per second. "
+            "The hold law (band 0.05 deg) stops that: at most "
+            f"{worst('hold', 'switch_rate_after_arrival_hz'):.1f} switches per second after "
+            f"arrival, error within {worst('hold', 'error_after_arrival_deg'):.3f} deg. With "
+            "the plasma lag the laws overshoot their own model and limit-cycle: the hold law "
+            "then switches up to "
+            f"{worst('hold', 'switch_rate_after_arrival_hz', lag_zero=False):.0f}"
+            " times per second with errors up to "
+            f"{worst('hold', 'error_after_arrival_deg', lag_zero=False):.2f} deg, and no law "
+            "knows the lag. Near and beyond stall the lift slope falls and turns negative: the "
+            "roll damping fades, then the roll mode diverges (the stalled wing autorotates; "
+            f"tau < 0 at alpha = {diverging}) and no linear minimum time exists"
+            + (f"; the largest overshoot there is {overshoot_text}" if overshoot_text else "")
+            + "."
+        )
+        .p(fast_text)
+        .figure(
+            data.add_figure("laws", study_plots.plot_laws(result)),
+            "Top: arrival over the plant's minimum time (green: within 2 %). Bottom: switches"
+            " per second from 0.5 s after arrival (red dotted: 2 per second, holding "
+            "rather than chattering). Solid: lag 0; dashed: the physical lag.",
+        )
+        .table(summary)
+        .p(f"One row per law and lag over all {len(table)} runs; every run is in laws.csv.")
+    )
 
 
 def model_choices(data: ReportData) -> Section:
@@ -358,8 +293,13 @@ def envelope(data: ReportData) -> Section:
     from plasma_fcs.report import envelope as report_envelope
 
     options = data.options
-    part = report_envelope.build(data.out_dir / "studies" / "envelope", options.flight_class,
-                                 options.categories[0], options.speed_range, options.execution)
+    part = report_envelope.build(
+        data.out_dir / "studies" / "envelope",
+        options.flight_class,
+        options.categories[0],
+        options.speed_range,
+        options.execution,
+    )
     for name, figure in part.figures.items():
         data.add_figure(name, figure)
     for name, frame in part.tables.items():
@@ -412,21 +352,44 @@ def assumptions_section(data: ReportData) -> Section:
 
 
 def files_section(data: ReportData) -> Section:
-    return Section("Files").items([
-        "claims.csv, milspec.csv (the long form of section 4, with reasons and margins), "
-        "tau_R.csv", "metrics.csv: every run's metrics, all studies",
-        "sweep.csv, disturbance.csv, tracking.csv, laws.csv, montecarlo_summary.csv: the study "
-        "tables", "figures/*.png", "studies/*/: the finished runs of each study "
-        "(plasma-fcs report --resume continues an interrupted report)"])
+    return Section("Files").items(
+        [
+            "claims.csv, milspec.csv (the long form of section 4, with reasons and margins), "
+            "tau_R.csv",
+            "metrics.csv: every run's metrics, all studies",
+            "sweep.csv, disturbance.csv, tracking.csv, laws.csv, montecarlo_summary.csv: the study "
+            "tables",
+            "figures/*.png",
+            "studies/*/: the finished runs of each study "
+            "(plasma-fcs report --resume continues an interrupted report)",
+        ]
+    )
 
 
 #: The report's sections, in order. ``build_report(..., extra_sections=...)`` inserts more
 #: before `assumptions_section`.
 SECTION_BUILDERS: list[SectionBuilder] = [
-    summary_section, about_section, claims_section, milspec_section, tau_section, model_section,
-    nominal_section, montecarlo_section, sweep_section, disturbance_section, series_section,
-    physical_section, laws_section, sampled_laws, model_choices, envelope, free_flight,
-    free_flight_gusts, assumptions_section, files_section]
+    summary_section,
+    about_section,
+    claims_section,
+    milspec_section,
+    tau_section,
+    model_section,
+    nominal_section,
+    montecarlo_section,
+    sweep_section,
+    disturbance_section,
+    series_section,
+    physical_section,
+    laws_section,
+    sampled_laws,
+    model_choices,
+    envelope,
+    free_flight,
+    free_flight_gusts,
+    assumptions_section,
+    files_section,
+]
 
 
 def _assumptions(k: float, factor: float) -> list[str]:
@@ -454,4 +417,3 @@ def _assumptions(k: float, factor: float) -> list[str]:
         "disturbances multiply it by 1 + 0.2 sin(2 pi f t) from t = 0. The law always assumes "
         "the nominal moment.",
     ]
-

@@ -10,14 +10,26 @@ from typing import TYPE_CHECKING
 import pandas as pd
 
 from plasma_fcs.grading import flying_qualities as fq
-from plasma_fcs.runs.case import Case
 from plasma_fcs.grading.flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S
 from plasma_fcs.grading.metrics import ARRIVAL_BAND
 from plasma_fcs.report.render import _cell
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
 from plasma_fcs.runs.simulate import rig_for
 
-__all__ = ["claims_table", "CRITERIA", "HOLD_S", "LAG_FREE_HOLD_S", "milspec_pivot", "milspec_table", "NEAR_LIMIT_PCT", "PHYSICAL_HOLD_S", "SERIES_COMMANDS", "tau_cross_checks", "tracking_table"]
+__all__ = [
+    "claims_table",
+    "CRITERIA",
+    "HOLD_S",
+    "LAG_FREE_HOLD_S",
+    "milspec_pivot",
+    "milspec_table",
+    "NEAR_LIMIT_PCT",
+    "PHYSICAL_HOLD_S",
+    "SERIES_COMMANDS",
+    "tau_cross_checks",
+    "tracking_table",
+]
 
 if TYPE_CHECKING:
     from plasma_fcs.report.data import ReportOptions
@@ -41,9 +53,11 @@ def _near_limit(criterion: fq.Criterion) -> tuple[float | None, str]:
     """(smallest margin to a finite Level limit in %, "level_N" of that limit) for a value."""
     if criterion.value is None:
         return None, ""
-    margins = [(abs(criterion.value - limit) / abs(limit) * 100.0, name)
-               for name, limit in criterion.limits.items()
-               if name.startswith("level_") and isinstance(limit, float) and limit != 0]
+    margins = [
+        (abs(criterion.value - limit) / abs(limit) * 100.0, name)
+        for name, limit in criterion.limits.items()
+        if name.startswith("level_") and isinstance(limit, float) and limit != 0
+    ]
     if not margins:
         return None, ""
     margin, name = min(margins)
@@ -62,26 +76,37 @@ def milspec_table(closed_loop: pd.DataFrame, holds: dict, options: ReportOptions
     _, fit = fq.tau_r(holds[1.0], options.flight_class, options.categories[0])  # fit once
     for category in options.categories:
         tau, _ = fq.tau_r(holds[1.0], options.flight_class, category, fit=fit)
-        performance = [fq.roll_performance(holds[c], options.flight_class, category,
-                                           options.speed_range) for c in (1.0, -1.0)]
+        performance = [
+            fq.roll_performance(holds[c], options.flight_class, category, options.speed_range)
+            for c in (1.0, -1.0)
+        ]
         worst = max(performance, key=lambda c: math.inf if c.value is None else c.value)
         oscillation = fq.roll_rate_oscillation(holds[1.0], category)
         for c in (t63, tau, worst, oscillation):
-            limits = ", ".join(f"{k}: {v:g}" if isinstance(v, float) else f"{k}: {v}"
-                               for k, v in c.limits.items())
+            limits = ", ".join(
+                f"{k}: {v:g}" if isinstance(v, float) else f"{k}: {v}" for k, v in c.limits.items()
+            )
             margin, nearest = _near_limit(c)
-            rows.append({"class": options.flight_class, "category": category,
-                         "criterion": c.criterion,
-                         "value": None if c.value is None else round(c.value, 4),
-                         "unit": c.unit, "level": c.level_label, "limits": limits,
-                         "margin_pct": None if margin is None else round(margin, 3),
-                         "nearest_limit": nearest,
-                         "reference": c.reference, "reason": c.reason})
+            rows.append(
+                {
+                    "class": options.flight_class,
+                    "category": category,
+                    "criterion": c.criterion,
+                    "value": None if c.value is None else round(c.value, 4),
+                    "unit": c.unit,
+                    "level": c.level_label,
+                    "limits": limits,
+                    "margin_pct": None if margin is None else round(margin, 3),
+                    "nearest_limit": nearest,
+                    "reference": c.reference,
+                    "reason": c.reason,
+                }
+            )
     return pd.DataFrame(rows)
 
 
 def _limits_text(row: dict) -> str:
-    """"<= 1 / 1.4 / 10 s" (Levels 1 / 2 / 3) from a long-table row's limits; "any" where a
+    """ "<= 1 / 1.4 / 10 s" (Levels 1 / 2 / 3) from a long-table row's limits; "any" where a
     Level has no limit."""
     parts = dict(item.split(": ", 1) for item in row["limits"].split(", "))
     sign = "<=" if parts.get("sense") == "no greater than" else ">="
@@ -101,13 +126,17 @@ def _pivot_cell(row: dict) -> str:
     unit = "" if row["unit"] == "-" else f" {row['unit']}"
     value = "" if _missing(row["value"]) else f"{_cell(row['value'])}{unit}"
     if row["criterion"] == "paper_t63":  # only a Level 3 bound exists: no Level 1 or 2 to claim
-        level = ("within the 10 s bound" if row["level"] == "3" else
-                 "beyond the 10 s bound" if row["level"] == "beyond 3" else "not evaluated")
+        level = (
+            "within the 10 s bound"
+            if row["level"] == "3"
+            else "beyond the 10 s bound"
+            if row["level"] == "beyond 3"
+            else "not evaluated"
+        )
     elif row["level"] == "-":
         level = "not evaluated"
     elif row["level"] == "beyond 3":
-        level = "beyond Level 3" + (" (unbounded)" if row["reason"].startswith("unbounded")
-                                    else "")
+        level = "beyond Level 3" + (" (unbounded)" if row["reason"].startswith("unbounded") else "")
     else:
         level = f"Level {row['level']}"
     if not value and row["criterion"] == "roll_rate_oscillation" and row["level"] == "1":
@@ -128,30 +157,44 @@ def milspec_pivot(table: pd.DataFrame, options: ReportOptions) -> tuple[pd.DataF
         if part.empty:
             continue
         first = part.iloc[0].to_dict()
-        by_dynamics = {d: part[part["dynamics"] == d].iloc[0]["reason"]
-                       for d in ("paper", "physical") if (part["dynamics"] == d).any()}
-        reasons = ("; ".join(f"{d} dynamics: {r}" for d, r in by_dynamics.items())
-                   if len(set(by_dynamics.values())) > 1
-                   else f"both dynamics: {next(iter(by_dynamics.values()))}")
+        by_dynamics = {
+            d: part[part["dynamics"] == d].iloc[0]["reason"]
+            for d in ("paper", "physical")
+            if (part["dynamics"] == d).any()
+        }
+        reasons = (
+            "; ".join(f"{d} dynamics: {r}" for d, r in by_dynamics.items())
+            if len(set(by_dynamics.values())) > 1
+            else f"both dynamics: {next(iter(by_dynamics.values()))}"
+        )
         notes.append(f"{criterion}: {first['reference']}. {reasons}.")
         marker = f"{criterion} [{len(notes)}]"
         categories = options.categories[:1] if criterion == "paper_t63" else options.categories
         for category in categories:
-            cells = {d: part[(part["dynamics"] == d) & (part["category"] == category)]
-                     for d in ("paper", "physical")}
+            cells = {
+                d: part[(part["dynamics"] == d) & (part["category"] == category)]
+                for d in ("paper", "physical")
+            }
             row0 = cells["paper"].iloc[0].to_dict()
-            rows.append({"criterion": marker,
-                         "Category": "any" if criterion == "paper_t63" else category,
-                         "limits, Level 1 / 2 / 3": ("<= 10 s (Level 3 bound only)"
-                                                     if criterion == "paper_t63"
-                                                     else _limits_text(row0)),
-                         "paper dynamics": _pivot_cell(row0),
-                         "physical dynamics": _pivot_cell(cells["physical"].iloc[0].to_dict())})
+            rows.append(
+                {
+                    "criterion": marker,
+                    "Category": "any" if criterion == "paper_t63" else category,
+                    "limits, Level 1 / 2 / 3": (
+                        "<= 10 s (Level 3 bound only)"
+                        if criterion == "paper_t63"
+                        else _limits_text(row0)
+                    ),
+                    "paper dynamics": _pivot_cell(row0),
+                    "physical dynamics": _pivot_cell(cells["physical"].iloc[0].to_dict()),
+                }
+            )
     return pd.DataFrame(rows), notes
 
 
-def tau_cross_checks(physical, fq_table: pd.DataFrame, options: ReportOptions,
-                     lag_free_hold: pd.DataFrame) -> pd.DataFrame:
+def tau_cross_checks(
+    physical, fq_table: pd.DataFrame, options: ReportOptions, lag_free_hold: pd.DataFrame
+) -> pd.DataFrame:
     """The report's tau_R (the held-command fit) and the independent values it is checked with.
 
     ``lag_free_hold`` is the held full command of the physical dynamics with the plasma lag at 0.
@@ -165,29 +208,41 @@ def tau_cross_checks(physical, fq_table: pd.DataFrame, options: ReportOptions,
     start, end = fq.held_segment(physical.history) or (0, 1)
     time_s = physical.history["time_s"]
     segment_s = float(time_s.iloc[end - 1] - time_s.iloc[start])
-    return pd.DataFrame([
-        {"method": "the report's value: least-squares fit K(1 - exp(-(t - t_d)/tau)) to the roll "
-                   f"rate under the held full command, {PHYSICAL_HOLD_S:g} s, plasma lag {lag:g} s",
-         "tau_R_s": fit_value,
-         "what it includes": "everything the simulated wing has: roll damping with the bank's own "
-                             "lift increment, the plasma lag (absorbed partly in t_d, partly in "
-                             "tau)"},
-        {"method": f"the same fit with the plasma lag set to 0 ({LAG_FREE_HOLD_S:g} s hold)",
-         "tau_R_s": tau_no_lag.value,
-         "what it includes": "roll damping with the bank on, no lag: the lag's share is the "
-                             "difference to the row above"},
-        {"method": "JSBSim's own linearisation at wings level (FGLinearization, -1 / A[P, P])",
-         "tau_R_s": linearised,
-         "what it includes": "roll damping, plasma off (the linear model has no command)"},
-        {"method": "closed form I_x / (-L_p), strip theory over the model's lift tables",
-         "tau_R_s": physical.roll_time_constant_s,
-         "what it includes": "roll damping, plasma off: equals the linearisation"},
-        {"method": "plasma-fcs check on the nominal closed-loop roll (its first held segment, "
-                   f"{segment_s:.3g} s)",
-         "tau_R_s": closed_loop.value,
-         "what it includes": "as the report's value, fitted over a short record: the tail that "
-                             "pins the steady rate is missing"},
-    ])
+    return pd.DataFrame(
+        [
+            {
+                "method": "the report's value: least-squares fit K(1 - exp(-(t - t_d)/tau)) to the roll "
+                f"rate under the held full command, {PHYSICAL_HOLD_S:g} s, plasma lag {lag:g} s",
+                "tau_R_s": fit_value,
+                "what it includes": "everything the simulated wing has: roll damping with the bank's own "
+                "lift increment, the plasma lag (absorbed partly in t_d, partly in "
+                "tau)",
+            },
+            {
+                "method": f"the same fit with the plasma lag set to 0 ({LAG_FREE_HOLD_S:g} s hold)",
+                "tau_R_s": tau_no_lag.value,
+                "what it includes": "roll damping with the bank on, no lag: the lag's share is the "
+                "difference to the row above",
+            },
+            {
+                "method": "JSBSim's own linearisation at wings level (FGLinearization, -1 / A[P, P])",
+                "tau_R_s": linearised,
+                "what it includes": "roll damping, plasma off (the linear model has no command)",
+            },
+            {
+                "method": "closed form I_x / (-L_p), strip theory over the model's lift tables",
+                "tau_R_s": physical.roll_time_constant_s,
+                "what it includes": "roll damping, plasma off: equals the linearisation",
+            },
+            {
+                "method": "plasma-fcs check on the nominal closed-loop roll (its first held segment, "
+                f"{segment_s:.3g} s)",
+                "tau_R_s": closed_loop.value,
+                "what it includes": "as the report's value, fitted over a short record: the tail that "
+                "pins the steady rate is missing",
+            },
+        ]
+    )
 
 
 def tracking_table(result: StudyResult) -> pd.DataFrame:
@@ -212,46 +267,63 @@ def claims_table(nominal, results: dict) -> pd.DataFrame:
 
     r1 = abs(m.arrival_time_s - 1.5) <= 0.1 and m.overshoot_pct <= 2.0
     r2 = runs["overshoot_pct"].max() > m.overshoot_pct + 2.0 and (
-        runs["arrival_time_s"].max() - runs["arrival_time_s"].min() > 0.05)
+        runs["arrival_time_s"].max() - runs["arrival_time_s"].min() > 0.05
+    )
     r3 = bool(sweep["t63_max_s"].max() < PAPER_LEVEL3_T63_S) and 18.0 <= best_alpha <= 22.0
     phi1, phase1 = dist.loc[1.0, "max_dphi_pct"], dist.loc[1.0, "max_dphase_pct"]
     phi30, phase30 = dist.loc[30.0, "max_dphi_pct"], dist.loc[30.0, "max_dphase_pct"]
     r5 = bool((reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all())
     rows = [
-        ("R1", "0 -> 10 deg at alpha = 12 deg reached in about 1.5 s, almost no overshoot",
-         f"minimum time T* = {nominal.minimum_time_s:.3f} s; arrival (within "
-         f"{100 * ARRIVAL_BAND:g} %) {m.arrival_time_s:.3f} s; overshoot {m.overshoot_pct:.2f} %",
-         "yes" if r1 else "no"),
-        ("R2", "Monte Carlo, moment in [0.8, 1.2] x nominal, 100 runs: overshoots appear, rise "
-               "time and phase line change",
-         f"{len(runs)} runs: overshoot up to {runs['overshoot_pct'].max():.1f} % (nominal "
-         f"{m.overshoot_pct:.2f} %); arrival {runs['arrival_time_s'].min():.3f}-"
-         f"{runs['arrival_time_s'].max():.3f} s; t63 {runs['t63_s'].min():.3f}-"
-         f"{runs['t63_s'].max():.3f} s", "yes" if r2 else "no"),
-        ("R3", "t63 for 10-90 deg at 12 deg and for 10 deg at 4-24 deg: all below the 10 s of "
-               "Level 3; most effective near alpha = 20 deg",
-         f"largest t63 over every point and run {sweep['t63_max_s'].max():.2f} s; shortest mean "
-         f"t63 at alpha = {best_alpha:g} deg", "yes" if r3 else "no"),
-        ("R4", "+-20 % at 1 Hz: < 5 % change in roll response and phase line; at 30 Hz almost "
-               "no change",
-         f"1 Hz: phi(t) changes by {phi1:.2f} % of the command, the phase line moves by "
-         f"{phase1:.1f} %; 30 Hz: {phi30:.2f} % and {phase30:.1f} %",
-         _r4_verdict(phi1, phase1, phi30)),
-        ("R5", "a series of roll commands tracked with < 0.5 s delay, nominal and with 20 % at "
-               "1 Hz",
-         f"largest |tracking delay| {reached['delay_s'].abs().max():.3f} s over "
-         f"{len(reached)} reached commands ({superseded} superseded before arrival)",
-         "yes" if r5 else "no"),
+        (
+            "R1",
+            "0 -> 10 deg at alpha = 12 deg reached in about 1.5 s, almost no overshoot",
+            f"minimum time T* = {nominal.minimum_time_s:.3f} s; arrival (within "
+            f"{100 * ARRIVAL_BAND:g} %) {m.arrival_time_s:.3f} s; overshoot {m.overshoot_pct:.2f} %",
+            "yes" if r1 else "no",
+        ),
+        (
+            "R2",
+            "Monte Carlo, moment in [0.8, 1.2] x nominal, 100 runs: overshoots appear, rise "
+            "time and phase line change",
+            f"{len(runs)} runs: overshoot up to {runs['overshoot_pct'].max():.1f} % (nominal "
+            f"{m.overshoot_pct:.2f} %); arrival {runs['arrival_time_s'].min():.3f}-"
+            f"{runs['arrival_time_s'].max():.3f} s; t63 {runs['t63_s'].min():.3f}-"
+            f"{runs['t63_s'].max():.3f} s",
+            "yes" if r2 else "no",
+        ),
+        (
+            "R3",
+            "t63 for 10-90 deg at 12 deg and for 10 deg at 4-24 deg: all below the 10 s of "
+            "Level 3; most effective near alpha = 20 deg",
+            f"largest t63 over every point and run {sweep['t63_max_s'].max():.2f} s; shortest mean "
+            f"t63 at alpha = {best_alpha:g} deg",
+            "yes" if r3 else "no",
+        ),
+        (
+            "R4",
+            "+-20 % at 1 Hz: < 5 % change in roll response and phase line; at 30 Hz almost "
+            "no change",
+            f"1 Hz: phi(t) changes by {phi1:.2f} % of the command, the phase line moves by "
+            f"{phase1:.1f} %; 30 Hz: {phi30:.2f} % and {phase30:.1f} %",
+            _r4_verdict(phi1, phase1, phi30),
+        ),
+        (
+            "R5",
+            "a series of roll commands tracked with < 0.5 s delay, nominal and with 20 % at 1 Hz",
+            f"largest |tracking delay| {reached['delay_s'].abs().max():.3f} s over "
+            f"{len(reached)} reached commands ({superseded} superseded before arrival)",
+            "yes" if r5 else "no",
+        ),
     ]
     return pd.DataFrame(rows, columns=["claim", "paper", "measured", "holds"])
 
 
 def _r4_verdict(phi1: float, phase1: float, phi30: float) -> str:
-    parts = ["roll response: " + ("yes" if phi1 < 5.0 else "no") +
-             (" (on the edge)" if 4.5 <= phi1 < 5.0 else "")]
+    parts = [
+        "roll response: "
+        + ("yes" if phi1 < 5.0 else "no")
+        + (" (on the edge)" if 4.5 <= phi1 < 5.0 else "")
+    ]
     parts.append("phase line: " + ("yes" if phase1 < 5.0 else "no, by the distance measure used"))
     parts.append("30 Hz: " + ("yes" if phi30 < 0.1 * phi1 else "no"))
     return "; ".join(parts)
-
-
-

@@ -17,7 +17,15 @@ import numpy as np
 
 from plasma_fcs.errors import check_range
 
-__all__ = ["AMPLITUDE_RANGE", "Authority", "AuthorityModel", "FREQ_RANGE_HZ", "run_rng", "SCALE_RANGE", "SPREAD_RANGE"]
+__all__ = [
+    "AMPLITUDE_RANGE",
+    "Authority",
+    "AuthorityModel",
+    "FREQ_RANGE_HZ",
+    "run_rng",
+    "SCALE_RANGE",
+    "SPREAD_RANGE",
+]
 
 #: Up to 1000 times nominal: actuator sizing (plasma_fcs.studies.sizing) searches multipliers far beyond
 #: today's actuators to find where a Level becomes reachable, or show that none does.
@@ -54,11 +62,6 @@ class Authority:
         check_range("authority scale", self.scale, *SCALE_RANGE, low_open=True)
         check_range("sine amplitude", self.sine_amplitude, *AMPLITUDE_RANGE, high_open=True)
         check_range("sine frequency (Hz)", self.sine_freq_hz, *FREQ_RANGE_HZ)
-
-    @property
-    def is_nominal(self) -> bool:
-        """True when the run sees exactly the nominal moment."""
-        return self.scale == 1.0 and self.sine_amplitude == 0.0
 
 
 @dataclass(frozen=True)

@@ -9,14 +9,29 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from plasma_fcs.runs.authority import Authority
-from plasma_fcs.fdm.door import PLASMA_SCALINGS
-from plasma_fcs.vehicles.resources import WINGS
 from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.fdm.door import PLASMA_SCALINGS
 from plasma_fcs.laws.bang_bang import LAW_NAMES
+from plasma_fcs.runs.authority import Authority
 from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.vehicles.resources import WINGS
 
-__all__ = ["AIRSPEED_RANGE_M_S", "ALPHA_RANGE_DEG", "Case", "CHORD_M", "DT_RANGE_S", "DURATION_RANGE_S", "DYNAMICS", "HOLD_BAND_RANGE_DEG", "LAG_CONVECTIVE_TIMES", "LAG_RANGE_S", "MAX_SINE_CYCLES_PER_STEP", "MIN_ABS_TARGET_DEG", "ROLL_AXES", "TARGET_RANGE_DEG"]
+__all__ = [
+    "AIRSPEED_RANGE_M_S",
+    "ALPHA_RANGE_DEG",
+    "Case",
+    "CHORD_M",
+    "DT_RANGE_S",
+    "DURATION_RANGE_S",
+    "DYNAMICS",
+    "HOLD_BAND_RANGE_DEG",
+    "LAG_CONVECTIVE_TIMES",
+    "LAG_RANGE_S",
+    "MAX_SINE_CYCLES_PER_STEP",
+    "MIN_ABS_TARGET_DEG",
+    "ROLL_AXES",
+    "TARGET_RANGE_DEG",
+]
 
 #: Angle of attack: the plasma moment must be positive (it vanishes at 0 deg and changes sign
 #: below, where a law that assumes a = M / I_x > 0 is meaningless) and the tables end at +-180 deg;
@@ -125,35 +140,46 @@ class Case:
         check_range("alpha_deg", self.alpha_deg, *ALPHA_RANGE_DEG)
         check_range("target_deg", self.target_deg, *TARGET_RANGE_DEG)
         if abs(float(self.target_deg)) < MIN_ABS_TARGET_DEG:
-            raise InputError(f"target_deg must be at least {MIN_ABS_TARGET_DEG:g} deg away from 0, "
-                             f"in [-90, 90] (the roll starts at 0), got {self.target_deg!r}")
+            raise InputError(
+                f"target_deg must be at least {MIN_ABS_TARGET_DEG:g} deg away from 0, "
+                f"in [-90, 90] (the roll starts at 0), got {self.target_deg!r}"
+            )
         check_range("airspeed_m_s", self.airspeed_m_s, *AIRSPEED_RANGE_M_S)
         check_range("dt_s", self.dt_s, *DT_RANGE_S, low_open=True)
         if self.duration_s is not None:
             check_range("duration_s", self.duration_s, *DURATION_RANGE_S, low_open=True)
             if float(self.duration_s) < float(self.dt_s):
-                raise InputError(f"duration_s must be at least one step, dt_s = {self.dt_s:g} s; "
-                                 f"got {self.duration_s:g} s")
+                raise InputError(
+                    f"duration_s must be at least one step, dt_s = {self.dt_s:g} s; "
+                    f"got {self.duration_s:g} s"
+                )
         if self.law not in LAW_NAMES:
             raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         if not isinstance(self.authority, Authority):
             raise InputError("authority must be an Authority")
         if self.authority.sine_freq_hz * self.dt_s > MAX_SINE_CYCLES_PER_STEP:
-            raise InputError(f"authority sine frequency must be at most "
-                             f"{MAX_SINE_CYCLES_PER_STEP:g} / dt_s = "
-                             f"{MAX_SINE_CYCLES_PER_STEP / self.dt_s:g} Hz at dt_s = {self.dt_s:g} s "
-                             f"(ten steps per period), got {self.authority.sine_freq_hz:g} Hz")
+            raise InputError(
+                f"authority sine frequency must be at most "
+                f"{MAX_SINE_CYCLES_PER_STEP:g} / dt_s = "
+                f"{MAX_SINE_CYCLES_PER_STEP / self.dt_s:g} Hz at dt_s = {self.dt_s:g} s "
+                f"(ten steps per period), got {self.authority.sine_freq_hz:g} Hz"
+            )
         if self.dynamics not in DYNAMICS:
-            raise InputError(f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}")
+            raise InputError(
+                f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
+            )
         if self.roll_axis not in ROLL_AXES:
-            raise InputError(f"roll_axis must be one of {', '.join(ROLL_AXES)}, "
-                             f"got {self.roll_axis!r}")
+            raise InputError(
+                f"roll_axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
+            )
         if self.plasma_lag_s is not None:
             check_range("plasma_lag_s", self.plasma_lag_s, *LAG_RANGE_S)
         check_range("hold_band_deg", self.hold_band_deg, *HOLD_BAND_RANGE_DEG, low_open=True)
         if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                             f"got {self.plasma_scaling!r}")
+            raise InputError(
+                f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                f"got {self.plasma_scaling!r}"
+            )
         if self.wing not in WINGS:
             raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
         if not isinstance(self.sensors, Sensors):
@@ -164,8 +190,11 @@ class Case:
         """The plasma lag in force, s (the default of the dynamics when none is given)."""
         if self.plasma_lag_s is not None:
             return float(self.plasma_lag_s)
-        return LAG_CONVECTIVE_TIMES * CHORD_M / self.airspeed_m_s if self.dynamics == "physical" \
+        return (
+            LAG_CONVECTIVE_TIMES * CHORD_M / self.airspeed_m_s
+            if self.dynamics == "physical"
             else 0.0
+        )
 
     @property
     def target_rad(self) -> float:

@@ -18,16 +18,42 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.grading import milspec
 from plasma_fcs.errors import JSBSimError, check_range
-from plasma_fcs.grading.flying_qualities import Criterion, evaluate
-from plasma_fcs.fdm.history import history_frame
-from plasma_fcs.grading.modes import Modes, Oscillation, classify, dutch_roll_from_roots, response_roots
 from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.fdm.trim import TrimPoint
+from plasma_fcs.grading import milspec
+from plasma_fcs.grading.flying_qualities import Criterion, evaluate
+from plasma_fcs.grading.modes import (
+    Modes,
+    Oscillation,
+    classify,
+    dutch_roll_from_roots,
+    response_roots,
+)
 from plasma_fcs.units import DEG_PER_RAD
 
-__all__ = ["AIRSPEED_RANGE_M_S", "DOUBLET_AMPLITUDE", "DOUBLET_HALF_S", "DUTCH_FIT_S", "fitted_lateral", "fitted_roll_tau_s", "FREE_FLIGHT_DT_S", "grade_free_flight", "grade_modes", "held_roll_history", "linear_modes", "modes_check", "ModesCheck", "ROLL_FIT_SAMPLE_S", "ROLL_FREE_FIT_S", "ROLL_HOLD_FIT_S", "ROLL_HOLD_S", "trim_sweep", "uav"]
+__all__ = [
+    "AIRSPEED_RANGE_M_S",
+    "DOUBLET_AMPLITUDE",
+    "DOUBLET_HALF_S",
+    "DUTCH_FIT_S",
+    "fitted_lateral",
+    "fitted_roll_tau_s",
+    "FREE_FLIGHT_DT_S",
+    "grade_free_flight",
+    "grade_modes",
+    "held_roll_history",
+    "linear_modes",
+    "modes_check",
+    "ModesCheck",
+    "ROLL_FIT_SAMPLE_S",
+    "ROLL_FREE_FIT_S",
+    "ROLL_HOLD_FIT_S",
+    "ROLL_HOLD_S",
+    "trim_sweep",
+    "uav",
+]
 
 #: Trim airspeeds the model is built for, m/s: below 10 the wing's C_z table cannot carry the
 #: weight, above 40 the tables leave the tunnel data's speed range far behind.
@@ -60,13 +86,19 @@ class ModesCheck:
     fitted_spiral_root_1_s: float
 
     def to_dict(self) -> dict:
-        return {"trim": self.trim.to_dict(), "linear": self.linear.to_dict(),
-                "nonlinear": {"roll_tau_s": self.fitted_roll_tau_s,
-                              "spiral_root_1_s": self.fitted_spiral_root_1_s,
-                              "dutch_roll": {"zeta": self.fitted_dutch_roll.zeta,
-                                             "omega_rad_s": self.fitted_dutch_roll.omega_rad_s,
-                                             "zeta_omega_rad_s":
-                                                 self.fitted_dutch_roll.zeta_omega_rad_s}}}
+        return {
+            "trim": self.trim.to_dict(),
+            "linear": self.linear.to_dict(),
+            "nonlinear": {
+                "roll_tau_s": self.fitted_roll_tau_s,
+                "spiral_root_1_s": self.fitted_spiral_root_1_s,
+                "dutch_roll": {
+                    "zeta": self.fitted_dutch_roll.zeta,
+                    "omega_rad_s": self.fitted_dutch_roll.omega_rad_s,
+                    "zeta_omega_rad_s": self.fitted_dutch_roll.zeta_omega_rad_s,
+                },
+            },
+        }
 
 
 def uav(airspeed_m_s: float = 15.0, *, tail: bool = True, verbose: bool = False) -> FreeFlight:
@@ -116,8 +148,9 @@ def fitted_roll_tau_s(vehicle: FreeFlight) -> float:
     trace = vehicle.fly_open_loop(plasma, np.zeros_like(plasma))
     stride = max(1, int(round(ROLL_FIT_SAMPLE_S / vehicle.dt_s)))
     start = n_on + 1
-    signals = np.vstack([trace.p_rad_s[start::stride] * DEG_PER_RAD,
-                         trace.extra["beta_deg"][start::stride]])
+    signals = np.vstack(
+        [trace.p_rad_s[start::stride] * DEG_PER_RAD, trace.extra["beta_deg"][start::stride]]
+    )
     roots = response_roots(trace.time_s[start::stride], signals, order=5)
     # real roots the sampling resolves (|s| dt < 0.5), faster than the spiral's
     real = [r.real for r in roots if abs(r.imag) < 1e-6 and -0.5 / ROLL_FIT_SAMPLE_S < r.real < -1]
@@ -132,17 +165,22 @@ def fitted_lateral(vehicle: FreeFlight) -> tuple[Oscillation, float]:
     bank angle carries the slow spiral, the sideslip the Dutch roll)."""
     half = int(round(DOUBLET_HALF_S / vehicle.dt_s))
     free = int(round(DUTCH_FIT_S / vehicle.dt_s))
-    rudder = np.concatenate([np.full(half, DOUBLET_AMPLITUDE), np.full(half, -DOUBLET_AMPLITUDE),
-                             np.zeros(free + 1)])
+    rudder = np.concatenate(
+        [np.full(half, DOUBLET_AMPLITUDE), np.full(half, -DOUBLET_AMPLITUDE), np.zeros(free + 1)]
+    )
     trace = vehicle.fly_open_loop(np.zeros_like(rudder), rudder)
     start = 2 * half + 1
     # decimate to 20 Hz: the recurrence then spans the Dutch roll period with few coefficients
     stride = max(1, int(round(0.05 / vehicle.dt_s)))
     time = trace.time_s[start::stride]
     # the trim has beta = p = phi = 0: the free response is the sum of the lateral modes alone
-    signals = np.vstack([trace.extra["beta_deg"][start::stride],
-                         trace.p_rad_s[start::stride] * DEG_PER_RAD,
-                         trace.phi_rad[start::stride] * DEG_PER_RAD])
+    signals = np.vstack(
+        [
+            trace.extra["beta_deg"][start::stride],
+            trace.p_rad_s[start::stride] * DEG_PER_RAD,
+            trace.phi_rad[start::stride] * DEG_PER_RAD,
+        ]
+    )
     roots = response_roots(time, signals, order=5)
     dutch = dutch_roll_from_roots(roots)
     real = [r.real for r in roots if abs(r.imag) < 1e-6]
@@ -151,8 +189,9 @@ def fitted_lateral(vehicle: FreeFlight) -> tuple[Oscillation, float]:
     return dutch, min(real, key=abs)
 
 
-def modes_check(airspeed_m_s: float = 15.0, *, tail: bool = True,
-                verbose: bool = False) -> ModesCheck:
+def modes_check(
+    airspeed_m_s: float = 15.0, *, tail: bool = True, verbose: bool = False
+) -> ModesCheck:
     """Linearised modes at ``airspeed_m_s`` with their nonlinear cross-checks.
 
     Examples
@@ -164,64 +203,118 @@ def modes_check(airspeed_m_s: float = 15.0, *, tail: bool = True,
     vehicle = uav(airspeed_m_s, tail=tail, verbose=verbose)
     linear = linear_modes(vehicle)
     dutch, spiral = fitted_lateral(vehicle)
-    return ModesCheck(trim=vehicle.trim, linear=linear,
-                      fitted_roll_tau_s=fitted_roll_tau_s(vehicle), fitted_dutch_roll=dutch,
-                      fitted_spiral_root_1_s=spiral)
+    return ModesCheck(
+        trim=vehicle.trim,
+        linear=linear,
+        fitted_roll_tau_s=fitted_roll_tau_s(vehicle),
+        fitted_dutch_roll=dutch,
+        fitted_spiral_root_1_s=spiral,
+    )
 
 
-def held_roll_history(vehicle: FreeFlight, command: float = 1.0,
-                      duration_s: float = ROLL_HOLD_S) -> pd.DataFrame:
+def held_roll_history(
+    vehicle: FreeFlight, command: float = 1.0, duration_s: float = ROLL_HOLD_S
+) -> pd.DataFrame:
     """A held plasma command from trim in free flight (elevator and throttle at trim)."""
     trace = vehicle.hold(command, int(round(duration_s / vehicle.dt_s)))
     return history_frame(trace, vehicle.trim.alpha_deg)
 
 
-def _criterion(name: str, value: float | None, requirement: milspec.Requirement, reason: str,
-               unit: str | None = None) -> Criterion:
-    limits = {f"level_{i}": v for i, v in enumerate(requirement.limits, start=1)
-              if math.isfinite(v)}
+def _criterion(
+    name: str,
+    value: float | None,
+    requirement: milspec.Requirement,
+    reason: str,
+    unit: str | None = None,
+) -> Criterion:
+    limits = {
+        f"level_{i}": v for i, v in enumerate(requirement.limits, start=1) if math.isfinite(v)
+    }
     limits["sense"] = "no greater than" if requirement.sense == "max" else "at least"
     level = requirement.level(value) if value is not None else None
-    return Criterion(name, value, unit or requirement.unit, level, limits, requirement.reference,
-                     reason)
+    return Criterion(
+        name, value, unit or requirement.unit, level, limits, requirement.reference, reason
+    )
 
 
 def grade_modes(modes: Modes, flight_class: str, category: str) -> list[Criterion]:
     """MIL-F-8785C Levels of the linearised lateral-directional modes (Tables VII, VIII, VI)."""
-    out = [_criterion("tau_R", modes.roll_tau_s,
-                      milspec.roll_mode_time_constant(flight_class, category),
-                      "-1 / lambda_R of JSBSim's linearisation at trim")]
+    out = [
+        _criterion(
+            "tau_R",
+            modes.roll_tau_s,
+            milspec.roll_mode_time_constant(flight_class, category),
+            "-1 / lambda_R of JSBSim's linearisation at trim",
+        )
+    ]
     spiral = milspec.spiral_stability(category)
     t2 = modes.spiral_time_to_double_s
-    out.append(_criterion("spiral_time_to_double", None if math.isinf(t2) else t2, spiral,
-                          "ln 2 / lambda_S" if math.isfinite(t2) else
-                          "the spiral is stable (time to half "
-                          f"{modes.spiral_time_to_half_s:.3g} s): no divergence to grade"))
+    out.append(
+        _criterion(
+            "spiral_time_to_double",
+            None if math.isinf(t2) else t2,
+            spiral,
+            "ln 2 / lambda_S"
+            if math.isfinite(t2)
+            else "the spiral is stable (time to half "
+            f"{modes.spiral_time_to_half_s:.3g} s): no divergence to grade",
+        )
+    )
     if math.isinf(t2):  # a stable spiral meets every Level of Table VIII
-        out[-1] = Criterion(out[-1].criterion, None, "s", 1, out[-1].limits, out[-1].reference,
-                            out[-1].reason)
+        out[-1] = Criterion(
+            out[-1].criterion, None, "s", 1, out[-1].limits, out[-1].reference, out[-1].reason
+        )
     zeta_r, zw_r, omega_r = milspec.dutch_roll(flight_class, category)
     dr = modes.dutch_roll
     if dr is None:
-        for name, req in (("dutch_roll_zeta", zeta_r), ("dutch_roll_zeta_omega", zw_r),
-                          ("dutch_roll_omega", omega_r)):
-            out.append(Criterion(name, None, req.unit, None, {}, req.reference,
-                                 "no lateral oscillatory pair: beyond Level 3"))
+        for name, req in (
+            ("dutch_roll_zeta", zeta_r),
+            ("dutch_roll_zeta_omega", zw_r),
+            ("dutch_roll_omega", omega_r),
+        ):
+            out.append(
+                Criterion(
+                    name,
+                    None,
+                    req.unit,
+                    None,
+                    {},
+                    req.reference,
+                    "no lateral oscillatory pair: beyond Level 3",
+                )
+            )
     else:
-        out += [_criterion("dutch_roll_zeta", dr.zeta, zeta_r, "zeta_d of the linearisation"),
-                _criterion("dutch_roll_zeta_omega", dr.zeta_omega_rad_s, zw_r,
-                           "zeta_d omega_nd of the linearisation"),
-                _criterion("dutch_roll_omega", dr.omega_rad_s, omega_r,
-                           "omega_nd of the linearisation")]
+        out += [
+            _criterion("dutch_roll_zeta", dr.zeta, zeta_r, "zeta_d of the linearisation"),
+            _criterion(
+                "dutch_roll_zeta_omega",
+                dr.zeta_omega_rad_s,
+                zw_r,
+                "zeta_d omega_nd of the linearisation",
+            ),
+            _criterion(
+                "dutch_roll_omega", dr.omega_rad_s, omega_r, "omega_nd of the linearisation"
+            ),
+        ]
     rs = milspec.roll_spiral_oscillation()
-    out.append(Criterion("roll_spiral_oscillation", None, rs.unit, None, {}, rs.reference,
-                         "not evaluated: roll and spiral are two real roots, no coupled "
-                         "roll-spiral oscillation (the requirement does not apply)"))
+    out.append(
+        Criterion(
+            "roll_spiral_oscillation",
+            None,
+            rs.unit,
+            None,
+            {},
+            rs.reference,
+            "not evaluated: roll and spiral are two real roots, no coupled "
+            "roll-spiral oscillation (the requirement does not apply)",
+        )
+    )
     return out
 
 
-def grade_free_flight(vehicle: FreeFlight, flight_class: str = "I",
-                      categories=milspec.CATEGORIES) -> pd.DataFrame:
+def grade_free_flight(
+    vehicle: FreeFlight, flight_class: str = "I", categories=milspec.CATEGORIES
+) -> pd.DataFrame:
     """Every criterion for each Category: the modes, and the held-command roll in free flight."""
     modes = linear_modes(vehicle)
     history = held_roll_history(vehicle)
@@ -230,8 +323,11 @@ def grade_free_flight(vehicle: FreeFlight, flight_class: str = "I",
         criteria = grade_modes(modes, flight_class, category)
         # roll performance flown; tau_R is the linearisation's (the held response in free flight
         # mixes the roll with the Dutch roll and the turn: no first-order fit describes it)
-        criteria += [c for c in evaluate(history, flight_class, category)
-                     if c.criterion == "roll_performance"]
+        criteria += [
+            c
+            for c in evaluate(history, flight_class, category)
+            if c.criterion == "roll_performance"
+        ]
         for c in criteria:
             row = c.to_dict()
             row.update({"class": flight_class, "category": category, "level": c.level_label})

@@ -32,15 +32,33 @@ from functools import lru_cache
 
 import numpy as np
 
-from plasma_fcs.runs.case import Case
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.fdm.history import history_columns
 from plasma_fcs.grading.metrics import PLASMA_POWER_W
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import NONE, Turbulence
 from plasma_fcs.units import RAD_PER_DEG
 
-__all__ = ["CONTROLS", "fly_gust", "GUST_HISTORY_COLUMNS", "gust_law", "gust_metrics", "GUST_TARGET_RANGE_DEG", "GustCase", "GustMetrics", "GustRun", "GustSpec", "HOLD_PEAK_DEG", "HOLD_RMS_DEG", "LEAD_IN_S", "roll_model", "RollModel", "vehicle_for", "WINDOW_RANGE_S"]
+__all__ = [
+    "CONTROLS",
+    "fly_gust",
+    "GUST_HISTORY_COLUMNS",
+    "gust_law",
+    "gust_metrics",
+    "GUST_TARGET_RANGE_DEG",
+    "GustCase",
+    "GustMetrics",
+    "GustRun",
+    "GustSpec",
+    "HOLD_PEAK_DEG",
+    "HOLD_RMS_DEG",
+    "LEAD_IN_S",
+    "roll_model",
+    "RollModel",
+    "vehicle_for",
+    "WINDOW_RANGE_S",
+]
 
 #: The bank-hold criterion of the issue: peak and RMS bank error over the window, deg.
 HOLD_PEAK_DEG = 5.0
@@ -54,8 +72,15 @@ GUST_TARGET_RANGE_DEG = (-45.0, 45.0)
 #: Window length, s (at most an hour of flight per run).
 WINDOW_RANGE_S = (1.0, 3600.0)
 #: History columns kept by a study run.
-GUST_HISTORY_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "target_deg", "u", "beta_deg",
-                        "airspeed_m_s")
+GUST_HISTORY_COLUMNS = (
+    "time_s",
+    "phi_deg",
+    "p_deg_s",
+    "target_deg",
+    "u",
+    "beta_deg",
+    "airspeed_m_s",
+)
 
 
 @dataclass(frozen=True)
@@ -106,7 +131,7 @@ class GustCase:
             raise InputError("turbulence must be a Turbulence (plasma_fcs.runs.turbulence)")
         if self.control not in CONTROLS:
             raise InputError(f"control must be one of {', '.join(CONTROLS)}, got {self.control!r}")
-        check_range("seed", self.seed, 0, 2 ** 31 - 2)
+        check_range("seed", self.seed, 0, 2**31 - 2)
         check_range("target_deg", self.target_deg, *GUST_TARGET_RANGE_DEG)
         check_range("window_s", self.window_s, *WINDOW_RANGE_S)
         check_range("lead_in_s", self.lead_in_s, 0.0, 600.0)
@@ -124,8 +149,13 @@ class GustCase:
     def law_case(self) -> Case:
         """The `Case` the law is built from: the free-flight (physical) dynamics at the trim."""
         law = self.control if self.control != "none" else "paper"
-        return Case(target_deg=self.target_deg or 10.0, dt_s=self.dt_s, law=law,
-                    dynamics="physical", airspeed_m_s=self.airspeed_m_s)
+        return Case(
+            target_deg=self.target_deg or 10.0,
+            dt_s=self.dt_s,
+            law=law,
+            dynamics="physical",
+            airspeed_m_s=self.airspeed_m_s,
+        )
 
     def targets_rad(self, time_s: np.ndarray) -> np.ndarray:
         if self.series is None:
@@ -167,9 +197,16 @@ class GustMetrics:
     airspeed_error_m_s: float
 
 
-def gust_metrics(time_s: np.ndarray, phi_deg: np.ndarray, target_deg: np.ndarray, u: np.ndarray,
-                 beta_deg: np.ndarray, airspeed_m_s: np.ndarray, window_start_s: float,
-                 trim_airspeed_m_s: float) -> GustMetrics:
+def gust_metrics(
+    time_s: np.ndarray,
+    phi_deg: np.ndarray,
+    target_deg: np.ndarray,
+    u: np.ndarray,
+    beta_deg: np.ndarray,
+    airspeed_m_s: np.ndarray,
+    window_start_s: float,
+    trim_airspeed_m_s: float,
+) -> GustMetrics:
     """`GustMetrics` of the rows at and after ``window_start_s`` (pure: arrays in, numbers out).
 
     >>> t = np.arange(0.0, 2.0, 0.5)
@@ -186,15 +223,18 @@ def gust_metrics(time_s: np.ndarray, phi_deg: np.ndarray, target_deg: np.ndarray
     dt = float(np.median(np.diff(t)))
     span_s = t[-1] - t[0] + dt
     on_s = float(np.count_nonzero(command[:-1]) * dt)
-    rms = float(np.sqrt(np.mean(error ** 2)))
+    rms = float(np.sqrt(np.mean(error**2)))
     peak = float(np.max(np.abs(error)))
-    return GustMetrics(rms_error_deg=rms, peak_error_deg=peak, duty=on_s / (span_s - dt),
-                       plasma_energy_J=PLASMA_POWER_W * on_s,
-                       switches_per_s=float(np.count_nonzero(np.diff(command))) / span_s,
-                       holds=bool(peak <= HOLD_PEAK_DEG and rms <= HOLD_RMS_DEG),
-                       rms_beta_deg=float(np.sqrt(np.mean(beta_deg[inside] ** 2))),
-                       airspeed_error_m_s=float(np.max(np.abs(airspeed_m_s[inside]
-                                                              - trim_airspeed_m_s))))
+    return GustMetrics(
+        rms_error_deg=rms,
+        peak_error_deg=peak,
+        duty=on_s / (span_s - dt),
+        plasma_energy_J=PLASMA_POWER_W * on_s,
+        switches_per_s=float(np.count_nonzero(np.diff(command))) / span_s,
+        holds=bool(peak <= HOLD_PEAK_DEG and rms <= HOLD_RMS_DEG),
+        rms_beta_deg=float(np.sqrt(np.mean(beta_deg[inside] ** 2))),
+        airspeed_error_m_s=float(np.max(np.abs(airspeed_m_s[inside] - trim_airspeed_m_s))),
+    )
 
 
 def vehicle_for(case: GustCase):
@@ -210,8 +250,9 @@ def vehicle_for(case: GustCase):
 
     lag_s = case.law_case().lag_s
     vehicle = FreeFlight(airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s, plasma_lag_s=lag_s)
-    vehicle._gust_roll_model = _thread_model(threading.get_ident(), case.airspeed_m_s, case.dt_s,
-                                             lag_s)
+    vehicle._gust_roll_model = _thread_model(
+        threading.get_ident(), case.airspeed_m_s, case.dt_s, lag_s
+    )
     return vehicle
 
 
@@ -298,9 +339,16 @@ def fly_gust(case: GustCase, vehicle=None) -> GustRun:
     columns = history_columns(trace)
     columns.update(trace.extra)
     trim_v = vehicle.trim.airspeed_m_s
-    metrics = gust_metrics(columns["time_s"], columns["phi_deg"], columns["target_deg"],
-                           columns["u"], columns["beta_deg"], columns["airspeed_m_s"],
-                           case.lead_in_s, trim_v)
+    metrics = gust_metrics(
+        columns["time_s"],
+        columns["phi_deg"],
+        columns["target_deg"],
+        columns["u"],
+        columns["beta_deg"],
+        columns["airspeed_m_s"],
+        case.lead_in_s,
+        trim_v,
+    )
     return GustRun(case=case, columns=columns, metrics=metrics, trim_airspeed_m_s=trim_v)
 
 
@@ -327,15 +375,22 @@ class GustSpec:
     def execute(self) -> dict[str, dict[str, np.ndarray]]:
         run = fly_gust(self.case)
         case = self.case
-        row = {"index": self.index, "label": self.label, "seed": case.seed,
-               "turbulence": case.turbulence.name, "w20_kt": case.turbulence.w20_kt,
-               "target_deg": case.target_deg, "control": case.control,
-               "coordination": case.coordination, "window_s": case.window_s,
-               "dt_s": case.dt_s, "airspeed_m_s": case.airspeed_m_s,
-               **dataclasses.asdict(run.metrics)}
+        row = {
+            "index": self.index,
+            "label": self.label,
+            "seed": case.seed,
+            "turbulence": case.turbulence.name,
+            "w20_kt": case.turbulence.w20_kt,
+            "target_deg": case.target_deg,
+            "control": case.control,
+            "coordination": case.coordination,
+            "window_s": case.window_s,
+            "dt_s": case.dt_s,
+            "airspeed_m_s": case.airspeed_m_s,
+            **dataclasses.asdict(run.metrics),
+        }
         tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
         if self.history_stride > 0:
-            kept = {c: run.columns[c][::self.history_stride] for c in GUST_HISTORY_COLUMNS}
+            kept = {c: run.columns[c][:: self.history_stride] for c in GUST_HISTORY_COLUMNS}
             tables["history"] = {"index": np.full(len(kept["time_s"]), self.index), **kept}
         return tables
-

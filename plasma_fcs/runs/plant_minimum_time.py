@@ -29,8 +29,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy.optimize import brentq
 
-from plasma_fcs.grading.metrics import minimum_time_damped_s
 from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.grading.metrics import minimum_time_damped_s
 
 __all__ = ["BRAKE_TAU_LIMIT", "plant_minimum_time", "PlantMinimumTime", "SWITCH_XTOL_S"]
 
@@ -70,9 +70,16 @@ def _interp(t: float, time: np.ndarray, values: np.ndarray) -> float:
     return float(np.interp(t, time, values))
 
 
-def plant_minimum_time(change_rad: float, *, alpha_deg: float, airspeed_m_s: float = 15.0,
-                       plasma_scaling: str = "cmu", dynamics: str = "physical",
-                       dt_s: float = 0.001, rig: Rig | None = None) -> PlantMinimumTime:
+def plant_minimum_time(
+    change_rad: float,
+    *,
+    alpha_deg: float,
+    airspeed_m_s: float = 15.0,
+    plasma_scaling: str = "cmu",
+    dynamics: str = "physical",
+    dt_s: float = 0.001,
+    rig: Rig | None = None,
+) -> PlantMinimumTime:
     """Rest-to-rest minimum time of the JSBSim plant for a bank-angle change, s.
 
     Parameters
@@ -96,8 +103,13 @@ def plant_minimum_time(change_rad: float, *, alpha_deg: float, airspeed_m_s: flo
     (8.98, 8.82)
     """
     if rig is None:
-        rig = Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=dt_s, dynamics=dynamics,
-                  plasma_scaling=plasma_scaling)
+        rig = Rig(
+            alpha_deg=alpha_deg,
+            airspeed_m_s=airspeed_m_s,
+            dt_s=dt_s,
+            dynamics=dynamics,
+            plasma_scaling=plasma_scaling,
+        )
     distance = abs(float(change_rad))
     a = rig.nominal_authority_rad_s2
     tau = rig.roll_time_constant_s() if dynamics == "physical" else math.inf
@@ -109,15 +121,19 @@ def plant_minimum_time(change_rad: float, *, alpha_deg: float, airspeed_m_s: flo
     time, phi, p = accelerate.time_s, accelerate.phi_rad, accelerate.p_rad_s
     while phi[-1] < distance and time[-1] < 10 * linear + 10.0:
         more = rig.continue_hold(1.0, steps)
-        time, phi, p = (np.concatenate([time, more.time_s]), np.concatenate([phi, more.phi_rad]),
-                        np.concatenate([p, more.p_rad_s]))
+        time, phi, p = (
+            np.concatenate([time, more.time_s]),
+            np.concatenate([phi, more.phi_rad]),
+            np.concatenate([p, more.p_rad_s]),
+        )
     end = int(np.searchsorted(phi, distance)) + 1
     if end > len(phi) or p[:end].min() < 0.0:
         return PlantMinimumTime(math.nan, math.nan, linear)
     time, phi, p = time[:end], phi[:end], p[:end]
     # braking arc from the highest rate reached: D(p) and T(p) for every lower rate
-    brake_steps = int(math.ceil(BRAKE_TAU_LIMIT * (tau if 0 < tau < math.inf else linear)
-                                / rig.dt_s)) + 2
+    brake_steps = (
+        int(math.ceil(BRAKE_TAU_LIMIT * (tau if 0 < tau < math.inf else linear) / rig.dt_s)) + 2
+    )
     brake = rig.hold(-1.0, brake_steps, initial_rate_rad_s=float(p.max()))
     stop = np.flatnonzero(brake.p_rad_s <= 0.0)
     if stop.size == 0:

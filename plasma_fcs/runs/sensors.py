@@ -20,7 +20,16 @@ from dataclasses import dataclass
 
 from plasma_fcs.errors import InputError, check_range
 
-__all__ = ["BITS_RANGE", "DELAY_RANGE_S", "NOISE_P_RANGE_DEG_S", "NOISE_PHI_RANGE_DEG", "P_SPAN_RAD_S", "parse_noise", "PHI_SPAN_RAD", "Sensors"]
+__all__ = [
+    "BITS_RANGE",
+    "DELAY_RANGE_S",
+    "NOISE_P_RANGE_DEG_S",
+    "NOISE_PHI_RANGE_DEG",
+    "P_SPAN_RAD_S",
+    "parse_noise",
+    "PHI_SPAN_RAD",
+    "Sensors",
+]
 
 #: Noise: 0 to 10 deg on phi, 0 to 100 deg/s on p.
 NOISE_PHI_RANGE_DEG = (0.0, 10.0)
@@ -67,11 +76,17 @@ class Sensors:
         check_range("--sensor-noise PHI_DEG", self.noise_phi_deg, *NOISE_PHI_RANGE_DEG)
         check_range("--sensor-noise P_DEG_S", self.noise_p_deg_s, *NOISE_P_RANGE_DEG_S)
         check_range("--sensor-delay", self.delay_s, *DELAY_RANGE_S)
-        if (isinstance(self.bits, bool) or not isinstance(self.bits, int)
-                or not (self.bits == 0 or 4 <= self.bits <= BITS_RANGE[1])):
+        if (
+            isinstance(self.bits, bool)
+            or not isinstance(self.bits, int)
+            or not (self.bits == 0 or 4 <= self.bits <= BITS_RANGE[1])
+        ):
             raise InputError(f"--sensor-bits must be 0 or an integer in [4, 32], got {self.bits!r}")
-        if isinstance(self.seed, bool) or not isinstance(self.seed, int) or not (
-                0 <= self.seed <= 2**31 - 1):
+        if (
+            isinstance(self.seed, bool)
+            or not isinstance(self.seed, int)
+            or not (0 <= self.seed <= 2**31 - 1)
+        ):
             raise InputError(f"--seed must be an integer in [0, 2147483647], got {self.seed!r}")
 
     @property
@@ -102,6 +117,7 @@ def parse_noise(text: str) -> tuple[float, float]:
     try:
         phi, p = (float(x) for x in parts)
     except ValueError:
-        raise InputError(f"--sensor-noise must be PHI_DEG:P_DEG_S (two numbers), got {text!r}") \
-            from None
+        raise InputError(
+            f"--sensor-noise must be PHI_DEG:P_DEG_S (two numbers), got {text!r}"
+        ) from None
     return phi, p

@@ -35,12 +35,19 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.runs.case import TARGET_RANGE_DEG
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.grading.metrics import ARRIVAL_BAND, first_crossing_time
+from plasma_fcs.runs.case import TARGET_RANGE_DEG
 from plasma_fcs.units import RAD_PER_DEG
 
-__all__ = ["CommandSeries", "minimum_time_from_state_s", "PAPER_DELAY_BOUND_S", "series_duration_s", "SERIES_SETTLE_MARGIN_S", "tracking"]
+__all__ = [
+    "CommandSeries",
+    "minimum_time_from_state_s",
+    "PAPER_DELAY_BOUND_S",
+    "series_duration_s",
+    "SERIES_SETTLE_MARGIN_S",
+    "tracking",
+]
 
 #: The paper's bound on the tracking delay of a command series (R5), s.
 PAPER_DELAY_BOUND_S = 0.5
@@ -91,8 +98,10 @@ class CommandSeries:
         for item in str(text).split(","):
             parts = item.split(":")
             if len(parts) != 2:
-                raise InputError(f"{name} must be TIME:TARGET pairs separated by commas, "
-                                 f"e.g. 0:10,3:-20; got {text!r}")
+                raise InputError(
+                    f"{name} must be TIME:TARGET pairs separated by commas, "
+                    f"e.g. 0:10,3:-20; got {text!r}"
+                )
             try:
                 times.append(float(parts[0]))
                 targets.append(float(parts[1]))
@@ -162,23 +171,40 @@ def tracking(history: pd.DataFrame, series: CommandSeries, authority_rad_s2: flo
         k = int(starts[i])
         end = int(starts[i + 1]) if i + 1 < len(starts) else len(time)
         target = target_deg * RAD_PER_DEG
-        row = {"command_time_s": t_cmd, "target_deg": target_deg, "start_phi_deg": math.nan,
-               "start_p_deg_s": math.nan, "reached": False, "arrival_time_s": math.nan,
-               "response_time_s": math.nan, "ideal_response_time_s": math.nan,
-               "delay_s": math.nan, "t50_s": math.nan}
+        row = {
+            "command_time_s": t_cmd,
+            "target_deg": target_deg,
+            "start_phi_deg": math.nan,
+            "start_p_deg_s": math.nan,
+            "reached": False,
+            "arrival_time_s": math.nan,
+            "response_time_s": math.nan,
+            "ideal_response_time_s": math.nan,
+            "delay_s": math.nan,
+            "t50_s": math.nan,
+        }
         if k < len(time):
             error, rate = phi[k] - target, p[k]
             band = ARRIVAL_BAND * abs(error)
             closeness = -np.abs(phi[k:end] - target)  # reaches -band from below on arrival
             arrival = first_crossing_time(time[k:end], closeness, -band)
-            ideal = (minimum_time_from_state_s(error, rate, authority_rad_s2)
-                     - math.sqrt(2 * band / authority_rad_s2))
+            ideal = minimum_time_from_state_s(error, rate, authority_rad_s2) - math.sqrt(
+                2 * band / authority_rad_s2
+            )
             halfway = first_crossing_time(time[k:end], (phi[k:end] - phi[k]) / -error, 0.5)
-            row.update(start_phi_deg=phi[k] / RAD_PER_DEG, start_p_deg_s=rate / RAD_PER_DEG,
-                       ideal_response_time_s=ideal, t50_s=halfway - time[k])
+            row.update(
+                start_phi_deg=phi[k] / RAD_PER_DEG,
+                start_p_deg_s=rate / RAD_PER_DEG,
+                ideal_response_time_s=ideal,
+                t50_s=halfway - time[k],
+            )
             if not math.isnan(arrival):
                 response = arrival - time[k]
-                row.update(reached=True, arrival_time_s=arrival, response_time_s=response,
-                           delay_s=response - ideal)
+                row.update(
+                    reached=True,
+                    arrival_time_s=arrival,
+                    response_time_s=response,
+                    delay_s=response - ideal,
+                )
         rows.append(row)
     return pd.DataFrame(rows)

@@ -9,20 +9,39 @@ from functools import lru_cache
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.runs.case import Case
-from plasma_fcs.fdm.history import Trace, history_frame
-from plasma_fcs.errors import InputError
-from plasma_fcs.laws.compensated import compensated_law
-from plasma_fcs.laws.bang_bang import damped_law, hold_law, paper_law
 from plasma_fcs.budget import run_steps
-from plasma_fcs.fdm.model_check import ensure_model_loads
-from plasma_fcs.grading.metrics import StepMetrics, minimum_time_damped_s, step_metrics
-from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
-from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.errors import InputError
 from plasma_fcs.fdm.door import sim_time_grid
+from plasma_fcs.fdm.history import Trace, history_frame
+from plasma_fcs.fdm.model_check import ensure_model_loads
+from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.grading.metrics import StepMetrics, minimum_time_damped_s, step_metrics
+from plasma_fcs.laws.bang_bang import damped_law, hold_law, paper_law
+from plasma_fcs.laws.compensated import compensated_law
+from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
 from plasma_fcs.runs.series import CommandSeries, series_duration_s, tracking
 
-__all__ = ["apply_authority", "default_duration_s", "fly_case", "fly_trace", "hold_trace", "law_for", "model_roll_time_constant_s", "nominal_authority_rad_s2", "physical_roll_time_constant_s", "rig_for", "run_duration_s", "run_rows", "RunResult", "SeriesResult", "SETTLE_MARGIN_S", "simulate", "simulate_hold", "simulate_series"]
+__all__ = [
+    "apply_authority",
+    "default_duration_s",
+    "fly_case",
+    "fly_trace",
+    "hold_trace",
+    "law_for",
+    "model_roll_time_constant_s",
+    "nominal_authority_rad_s2",
+    "physical_roll_time_constant_s",
+    "rig_for",
+    "run_duration_s",
+    "run_rows",
+    "RunResult",
+    "SeriesResult",
+    "SETTLE_MARGIN_S",
+    "simulate",
+    "simulate_hold",
+    "simulate_series",
+]
 
 #: Default run length: 2 T* + this margin, s.
 SETTLE_MARGIN_S = 1.0
@@ -102,11 +121,17 @@ def default_duration_s(case: Case, authority_rad_s2: float, tau_s: float = math.
 def apply_authority(rig: Rig, case: Case) -> None:
     """Give the rig the case's true plasma authority (the law keeps assuming the nominal one)
     and its sensors."""
-    rig.set_authority(case.authority.scale, case.authority.sine_amplitude,
-                      case.authority.sine_freq_hz)
+    rig.set_authority(
+        case.authority.scale, case.authority.sine_amplitude, case.authority.sine_freq_hz
+    )
     sensors = case.sensors
-    rig.set_sensors(math.radians(sensors.noise_phi_deg), math.radians(sensors.noise_p_deg_s),
-                    sensors.bits, sensors.delay_steps(case.dt_s), sensors.seed)
+    rig.set_sensors(
+        math.radians(sensors.noise_phi_deg),
+        math.radians(sensors.noise_p_deg_s),
+        sensors.bits,
+        sensors.delay_steps(case.dt_s),
+        sensors.seed,
+    )
 
 
 def model_roll_time_constant_s(rig: Rig, case: Case) -> float:
@@ -132,18 +157,27 @@ def law_for(case: Case, rig: Rig):
         sensors = case.sensors
         if case.law == "adaptive":
             from plasma_fcs.laws.adaptive import adaptive_law
-            law = adaptive_law(authority, case.dt_s, tau, lag, noisy=bool(
-                sensors.noise_phi_deg or sensors.noise_p_deg_s or sensors.bits))
+
+            law = adaptive_law(
+                authority,
+                case.dt_s,
+                tau,
+                lag,
+                noisy=bool(sensors.noise_phi_deg or sensors.noise_p_deg_s or sensors.bits),
+            )
         else:
             law = compensated_law(authority, case.dt_s, tau, lag)
         law.set_delay(sensors.delay_steps(case.dt_s))
         if sensors.noise_phi_deg or sensors.noise_p_deg_s:
-            law.enable_observer(math.radians(sensors.noise_phi_deg),
-                                math.radians(sensors.noise_p_deg_s))
+            law.enable_observer(
+                math.radians(sensors.noise_phi_deg), math.radians(sensors.noise_p_deg_s)
+            )
         if sensors.bits:  # a quantisation step is not noise: rest within it
             band, rate = sensors.quantisation_band()
-            law.rest_band_rad, law.rest_rate_rad_s = (max(law.rest_band_rad, band),
-                                                      max(law.rest_rate_rad_s, rate))
+            law.rest_band_rad, law.rest_rate_rad_s = (
+                max(law.rest_band_rad, band),
+                max(law.rest_rate_rad_s, rate),
+            )
             law.set_authority(law.authority_rad_s2)
         return law
     return paper_law(authority)
@@ -176,8 +210,12 @@ def fly_trace(rig: Rig, case: Case, series: CommandSeries | None = None) -> Trac
     return rig.fly(law, targets)
 
 
-def run_duration_s(case: Case, authority_rad_s2: float, tau_s: float = math.inf,
-                   series: CommandSeries | None = None) -> float:
+def run_duration_s(
+    case: Case,
+    authority_rad_s2: float,
+    tau_s: float = math.inf,
+    series: CommandSeries | None = None,
+) -> float:
     """How long `fly_trace` flies ``case`` (or ``series``), s; inf if it would never end.
 
     A weaker true moment than nominal needs longer: a single roll is sized for the weaker of the
@@ -196,8 +234,13 @@ def run_duration_s(case: Case, authority_rad_s2: float, tau_s: float = math.inf,
         return math.inf
 
 
-def run_rows(case: Case, authority_rad_s2: float, tau_s: float = math.inf,
-             series: CommandSeries | None = None, advice: str | None = None) -> int:
+def run_rows(
+    case: Case,
+    authority_rad_s2: float,
+    tau_s: float = math.inf,
+    series: CommandSeries | None = None,
+    advice: str | None = None,
+) -> int:
     """Rows of the history `fly_trace` returns (steps + 1), within `budget.MAX_RUN_STEPS`.
 
     Raises
@@ -207,18 +250,30 @@ def run_rows(case: Case, authority_rad_s2: float, tau_s: float = math.inf,
     """
     weak = series is None and case.duration_s is None and case.authority.scale < 1.0
     if advice is None and weak:
-        advice = (", shorten duration_s or raise the authority scale (the default length grows "
-                  "as 1 / sqrt(scale))")
-    return run_steps(run_duration_s(case, authority_rad_s2, tau_s, series), case.dt_s,
-                     advice=advice) + 1
+        advice = (
+            ", shorten duration_s or raise the authority scale (the default length grows "
+            "as 1 / sqrt(scale))"
+        )
+    return (
+        run_steps(run_duration_s(case, authority_rad_s2, tau_s, series), case.dt_s, advice=advice)
+        + 1
+    )
 
 
 def rig_for(case: Case, *, verbose: bool = False) -> Rig:
     """A fresh rig for the case's angle of attack, airspeed and step."""
     ensure_model_loads()  # a JSBSim crash becomes an error, not an abort (model_check.py)
-    return Rig(alpha_deg=case.alpha_deg, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s,
-               dynamics=case.dynamics, roll_axis=case.roll_axis, plasma_lag_s=case.lag_s,
-               plasma_scaling=case.plasma_scaling, wing=case.wing, verbose=verbose)
+    return Rig(
+        alpha_deg=case.alpha_deg,
+        airspeed_m_s=case.airspeed_m_s,
+        dt_s=case.dt_s,
+        dynamics=case.dynamics,
+        roll_axis=case.roll_axis,
+        plasma_lag_s=case.lag_s,
+        plasma_scaling=case.plasma_scaling,
+        wing=case.wing,
+        verbose=verbose,
+    )
 
 
 def simulate(case: Case, *, verbose: bool = False) -> RunResult:
@@ -238,17 +293,31 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
     linear = minimum_time_damped_s(case.target_rad, authority, tau) if tau > 0 else math.nan
     t_min = linear
     if case.dynamics == "physical" and case.roll_axis == "wind":
-        plant = Rig(alpha_deg=case.alpha_deg, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s,
-                    dynamics="physical", plasma_scaling=case.plasma_scaling, wing=case.wing)
+        plant = Rig(
+            alpha_deg=case.alpha_deg,
+            airspeed_m_s=case.airspeed_m_s,
+            dt_s=case.dt_s,
+            dynamics="physical",
+            plasma_scaling=case.plasma_scaling,
+            wing=case.wing,
+        )
         t_min = plant_minimum_time(case.target_rad, alpha_deg=case.alpha_deg, rig=plant).time_s
-    return RunResult(case=case, history=history, metrics=step_metrics(history),
-                     authority_rad_s2=authority, nominal_moment_Nm=rig.nominal_moment_Nm,
-                     minimum_time_s=t_min, roll_time_constant_s=tau,
-                     increment_scale=rig.increment_scale, minimum_time_linear_s=linear)
+    return RunResult(
+        case=case,
+        history=history,
+        metrics=step_metrics(history),
+        authority_rad_s2=authority,
+        nominal_moment_Nm=rig.nominal_moment_Nm,
+        minimum_time_s=t_min,
+        roll_time_constant_s=tau,
+        increment_scale=rig.increment_scale,
+        minimum_time_linear_s=linear,
+    )
 
 
-def simulate_series(series: CommandSeries, case: Case | None = None, *,
-                    verbose: bool = False) -> SeriesResult:
+def simulate_series(
+    series: CommandSeries, case: Case | None = None, *, verbose: bool = False
+) -> SeriesResult:
     """Fly a command series with the case's law in Python, one evaluation per JSBSim step.
 
     Parameters
@@ -266,35 +335,51 @@ def simulate_series(series: CommandSeries, case: Case | None = None, *,
     """
     case = case if case is not None else Case(target_deg=series.targets_deg[0])
     if case.dynamics != "paper":
-        raise InputError("command series fly the paper dynamics only: their tracking delay is "
-                         "measured against the double integrator's time-optimal response")
+        raise InputError(
+            "command series fly the paper dynamics only: their tracking delay is "
+            "measured against the double integrator's time-optimal response"
+        )
     rig = rig_for(case, verbose=verbose)
     history = fly_case(rig, case, series)
     authority = rig.nominal_authority_rad_s2
-    return SeriesResult(series=series, case=case, history=history,
-                        tracking=tracking(history, series, authority), authority_rad_s2=authority)
+    return SeriesResult(
+        series=series,
+        case=case,
+        history=history,
+        tracking=tracking(history, series, authority),
+        authority_rad_s2=authority,
+    )
 
 
 @lru_cache(maxsize=256)  # a model constant at each alpha: loading a rig for it costs 25 ms
-def nominal_authority_rad_s2(alpha_deg: float, airspeed_m_s: float = 15.0,
-                             plasma_scaling: str = "cmu", wing: str = "ar3") -> float:
+def nominal_authority_rad_s2(
+    alpha_deg: float, airspeed_m_s: float = 15.0, plasma_scaling: str = "cmu", wing: str = "ar3"
+) -> float:
     """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model)."""
-    return Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001,
-               plasma_scaling=plasma_scaling, wing=wing).nominal_authority_rad_s2
+    return Rig(
+        alpha_deg=alpha_deg,
+        airspeed_m_s=airspeed_m_s,
+        dt_s=0.001,
+        plasma_scaling=plasma_scaling,
+        wing=wing,
+    ).nominal_authority_rad_s2
 
 
 @lru_cache(maxsize=256)
-def physical_roll_time_constant_s(alpha_deg: float, airspeed_m_s: float = 15.0,
-                                  wing: str = "ar3") -> float:
+def physical_roll_time_constant_s(
+    alpha_deg: float, airspeed_m_s: float = 15.0, wing: str = "ar3"
+) -> float:
     """The physical model's roll-mode time constant I_x / (-L_p) at ``alpha_deg``, s (negative:
     a divergent roll mode, the stalled wing autorotates). The plasma-off damping: the same for
     either plasma scaling."""
-    return Rig(alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001,
-               dynamics="physical", wing=wing).roll_time_constant_s()
+    return Rig(
+        alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001, dynamics="physical", wing=wing
+    ).roll_time_constant_s()
 
 
-def simulate_hold(case: Case, command: float, duration_s: float, *,
-                  verbose: bool = False) -> pd.DataFrame:
+def simulate_hold(
+    case: Case, command: float, duration_s: float, *, verbose: bool = False
+) -> pd.DataFrame:
     """Hold the plasma ``command`` (-1, 0 or +1) from wings level at rest for ``duration_s``:
     the open-loop step response that MIL-F-8785C's roll criteria are defined on.
 

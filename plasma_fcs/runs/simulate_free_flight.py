@@ -12,10 +12,10 @@ from __future__ import annotations
 import dataclasses
 import math
 
-from plasma_fcs.runs.case import Case
+from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading.metrics import minimum_time_damped_s, step_metrics
-from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import RunResult, fly_trace
 
 __all__ = ["free_flight_case", "simulate_uav"]
@@ -26,8 +26,9 @@ def free_flight_case(case: Case) -> Case:
     return dataclasses.replace(case, dynamics="physical", roll_axis="wind")
 
 
-def simulate_uav(case: Case, *, verbose: bool = False, turbulence=None, seed: int = 0,
-                 coordination: bool = True) -> RunResult:
+def simulate_uav(
+    case: Case, *, verbose: bool = False, turbulence=None, seed: int = 0, coordination: bool = True
+) -> RunResult:
     """Fly ``case`` on the trimmed UAV and return its `RunResult`.
 
     The history has the rig's columns (alpha_deg is the UAV's own angle of attack, recorded) and
@@ -45,8 +46,13 @@ def simulate_uav(case: Case, *, verbose: bool = False, turbulence=None, seed: in
     True
     """
     case = free_flight_case(case)
-    vehicle = FreeFlight(airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s, plasma_lag_s=case.lag_s,
-                         plasma_scaling=case.plasma_scaling, verbose=verbose)
+    vehicle = FreeFlight(
+        airspeed_m_s=case.airspeed_m_s,
+        dt_s=case.dt_s,
+        plasma_lag_s=case.lag_s,
+        plasma_scaling=case.plasma_scaling,
+        verbose=verbose,
+    )
     # the nominal numbers of the trim, read before the flight moves away from it
     authority = vehicle.nominal_authority_rad_s2
     moment = vehicle.nominal_moment_Nm
@@ -57,6 +63,13 @@ def simulate_uav(case: Case, *, verbose: bool = False, turbulence=None, seed: in
         vehicle.set_autopilot(True, coordination)
     history = history_frame(fly_trace(vehicle, case), vehicle.trim.alpha_deg)
     t_min = minimum_time_damped_s(case.target_rad, authority, tau) if tau > 0 else math.nan
-    return RunResult(case=case, history=history, metrics=step_metrics(history),
-                     authority_rad_s2=authority, nominal_moment_Nm=moment,
-                     minimum_time_s=t_min, roll_time_constant_s=tau, increment_scale=scale)
+    return RunResult(
+        case=case,
+        history=history,
+        metrics=step_metrics(history),
+        authority_rad_s2=authority,
+        nominal_moment_Nm=moment,
+        minimum_time_s=t_min,
+        roll_time_constant_s=tau,
+        increment_scale=scale,
+    )

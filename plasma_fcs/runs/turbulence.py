@@ -63,7 +63,19 @@ from dataclasses import dataclass
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.units import M_PER_FT
 
-__all__ = ["LEVELS", "LOW_ALTITUDE_CEILING_FT", "M_S_PER_KT", "MIN_HEIGHT_FT", "NONE", "parse_turbulence", "spec_sigmas", "SpecSigmas", "Turbulence", "turbulence_from_w20", "W20_RANGE_KT"]
+__all__ = [
+    "LEVELS",
+    "LOW_ALTITUDE_CEILING_FT",
+    "M_S_PER_KT",
+    "MIN_HEIGHT_FT",
+    "NONE",
+    "parse_turbulence",
+    "spec_sigmas",
+    "SpecSigmas",
+    "Turbulence",
+    "turbulence_from_w20",
+    "W20_RANGE_KT",
+]
 
 #: m/s per knot (exact: 1852 m / 3600 s).
 M_S_PER_KT = 1852.0 / 3600.0
@@ -144,8 +156,10 @@ def parse_turbulence(text: str) -> Turbulence:
     except ValueError:
         value = math.nan
     if not math.isfinite(value) or not W20_RANGE_KT[0] <= value <= W20_RANGE_KT[1]:
-        raise InputError(f"--turbulence must be none, light, moderate, severe or a wind speed at "
-                         f"20 ft in kt in [0, 90], got {text!r}")
+        raise InputError(
+            f"--turbulence must be none, light, moderate, severe or a wind speed at "
+            f"20 ft in kt in [0, 90], got {text!r}"
+        )
     return turbulence_from_w20(value)
 
 
@@ -183,17 +197,28 @@ def spec_sigmas(w20_kt: float, height_m: float, span_m: float) -> SpecSigmas:
     """
     h_ft = max(height_m / M_PER_FT, MIN_HEIGHT_FT)
     if h_ft > LOW_ALTITUDE_CEILING_FT:
-        raise InputError(f"height_m must be below {LOW_ALTITUDE_CEILING_FT * M_PER_FT:g} m for the "
-                         f"low-altitude model, got {height_m!r}")
+        raise InputError(
+            f"height_m must be below {LOW_ALTITUDE_CEILING_FT * M_PER_FT:g} m for the "
+            f"low-altitude model, got {height_m!r}"
+        )
     b_ft = span_m / M_PER_FT
     factor = 0.177 + 0.000823 * h_ft
     sigma_w_fps = 0.1 * w20_kt * M_S_PER_KT / M_PER_FT
-    sigma_u_fps = sigma_w_fps / factor ** 0.4
-    length_u_ft, length_w_ft = h_ft / factor ** 1.2, h_ft
-    sigma_p = sigma_w_fps * math.sqrt(0.8 * math.pi ** 2 / (8.0 * length_w_ft * b_ft)
-                                      * (math.pi * length_w_ft / (4.0 * b_ft)) ** (1.0 / 3.0))
+    sigma_u_fps = sigma_w_fps / factor**0.4
+    length_u_ft, length_w_ft = h_ft / factor**1.2, h_ft
+    sigma_p = sigma_w_fps * math.sqrt(
+        0.8
+        * math.pi**2
+        / (8.0 * length_w_ft * b_ft)
+        * (math.pi * length_w_ft / (4.0 * b_ft)) ** (1.0 / 3.0)
+    )
     sigma_p_jsbsim = 1.9 * sigma_w_fps / math.sqrt(length_w_ft * b_ft)
-    return SpecSigmas(sigma_u_m_s=sigma_u_fps * M_PER_FT, sigma_v_m_s=sigma_u_fps * M_PER_FT,
-                      sigma_w_m_s=sigma_w_fps * M_PER_FT, sigma_p_rad_s=sigma_p,
-                      sigma_p_jsbsim_rad_s=sigma_p_jsbsim, length_u_m=length_u_ft * M_PER_FT,
-                      length_w_m=length_w_ft * M_PER_FT)
+    return SpecSigmas(
+        sigma_u_m_s=sigma_u_fps * M_PER_FT,
+        sigma_v_m_s=sigma_u_fps * M_PER_FT,
+        sigma_w_m_s=sigma_w_fps * M_PER_FT,
+        sigma_p_rad_s=sigma_p,
+        sigma_p_jsbsim_rad_s=sigma_p_jsbsim,
+        length_u_m=length_u_ft * M_PER_FT,
+        length_w_m=length_w_ft * M_PER_FT,
+    )

@@ -15,20 +15,34 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
+from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
+from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
-from plasma_fcs.errors import InputError, check_range
-from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
 
-__all__ = ["DisturbanceStudy", "LawComparisonStudy", "MAX_RUNS", "MonteCarloStudy", "parameters", "parse_range", "run_sensors", "SeriesStudy", "SweepStudy"]
+__all__ = [
+    "DisturbanceStudy",
+    "LawComparisonStudy",
+    "MAX_RUNS",
+    "MonteCarloStudy",
+    "parameters",
+    "parse_range",
+    "run_sensors",
+    "SeriesStudy",
+    "SweepStudy",
+]
 MAX_RUNS = 10_000_000
 
 
 def _check_count(name: str, value: int, low: int, high: int) -> int:
-    if isinstance(value, bool) or not isinstance(value, (int, np.integer)) or not low <= value <= high:
+    if (
+        isinstance(value, bool)
+        or not isinstance(value, (int, np.integer))
+        or not low <= value <= high
+    ):
         raise InputError(f"{name} must be an integer in [{low}, {high}], got {value!r}")
     return int(value)
 
@@ -61,6 +75,7 @@ def parse_range(text: str, name: str) -> tuple[float, ...]:
 
 # --- study descriptions -------------------------------------------------------------------
 
+
 def _check_law(study) -> None:
     if study.law not in LAW_NAMES:
         raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {study.law!r}")
@@ -84,8 +99,11 @@ def _flow(study) -> dict:
     Every study carries ``airspeed_m_s`` (m/s, in [5, 40], default 15), ``plasma_scaling``
     ("cmu", the default, or "constant") and ``wing`` ("ar3", the default, or "ar10"), validated
     as `Case` validates them."""
-    return {"airspeed_m_s": study.airspeed_m_s, "plasma_scaling": study.plasma_scaling,
-            "wing": study.wing}
+    return {
+        "airspeed_m_s": study.airspeed_m_s,
+        "plasma_scaling": study.plasma_scaling,
+        "wing": study.wing,
+    }
 
 
 def _freeze_lines(study) -> None:
@@ -157,17 +175,31 @@ class MonteCarloStudy:
         self.case()
 
     def case(self, authority: Authority = Authority(), index: int = 0) -> Case:
-        return Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s,
-                    authority=authority, law=self.law,
-                    sensors=run_sensors(self.sensors, self.seed, index), **_flow(self))
+        return Case(
+            alpha_deg=self.alpha_deg,
+            target_deg=self.target_deg,
+            dt_s=self.dt_s,
+            authority=authority,
+            law=self.law,
+            sensors=run_sensors(self.sensors, self.seed, index),
+            **_flow(self),
+        )
 
     def specs(self) -> list[RunSpec]:
         model = AuthorityModel(spread=self.spread)
-        specs = [RunSpec(0, self.case(), "nominal", NOMINAL_RUN,
-                         history_stride=self.history_stride)]
+        specs = [
+            RunSpec(0, self.case(), "nominal", NOMINAL_RUN, history_stride=self.history_stride)
+        ]
         for run in range(self.runs):
-            specs.append(RunSpec(run + 1, self.case(model.draw(self.seed, run), run + 1), "mc",
-                                 run, history_stride=self.history_stride))
+            specs.append(
+                RunSpec(
+                    run + 1,
+                    self.case(model.draw(self.seed, run), run + 1),
+                    "mc",
+                    run,
+                    history_stride=self.history_stride,
+                )
+            )
         return specs
 
 
@@ -223,19 +255,41 @@ class SweepStudy:
         specs: list[RunSpec] = []
         for alpha, target in self.points():
             index = len(specs)
-            specs.append(RunSpec(index, Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s,
-                                             law=self.law, sensors=run_sensors(
-                                                 self.sensors, self.seed, index),
-                                             **_flow(self)),
-                                 "nominal", NOMINAL_RUN, history_stride=0))
+            specs.append(
+                RunSpec(
+                    index,
+                    Case(
+                        alpha_deg=alpha,
+                        target_deg=target,
+                        dt_s=self.dt_s,
+                        law=self.law,
+                        sensors=run_sensors(self.sensors, self.seed, index),
+                        **_flow(self),
+                    ),
+                    "nominal",
+                    NOMINAL_RUN,
+                    history_stride=0,
+                )
+            )
             for run in range(self.runs):
                 index = len(specs)
-                specs.append(RunSpec(index, Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s,
-                                                 authority=model.draw(self.seed, index),
-                                                 law=self.law, sensors=run_sensors(
-                                                     self.sensors, self.seed, index),
-                                                 **_flow(self)),
-                                     "mc", run, history_stride=0))
+                specs.append(
+                    RunSpec(
+                        index,
+                        Case(
+                            alpha_deg=alpha,
+                            target_deg=target,
+                            dt_s=self.dt_s,
+                            authority=model.draw(self.seed, index),
+                            law=self.law,
+                            sensors=run_sensors(self.sensors, self.seed, index),
+                            **_flow(self),
+                        ),
+                        "mc",
+                        run,
+                        history_stride=0,
+                    )
+                )
         return specs
 
 
@@ -281,8 +335,14 @@ class DisturbanceStudy:
     def specs(self) -> list[RunSpec]:
         # every run gets the nominal case's default length (a unit scale; the sine alone does not
         # lengthen it), so all share one time grid
-        nominal = Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s,
-                       law=self.law, sensors=self.sensors, **_flow(self))
+        nominal = Case(
+            alpha_deg=self.alpha_deg,
+            target_deg=self.target_deg,
+            dt_s=self.dt_s,
+            law=self.law,
+            sensors=self.sensors,
+            **_flow(self),
+        )
         specs = [RunSpec(0, nominal, "nominal", NOMINAL_RUN)]
         for i, f in enumerate(self.freqs_hz):
             case = replace(nominal, authority=Authority(1.0, self.amplitude, f))
@@ -317,17 +377,30 @@ class SeriesStudy:
         _check_law(self)
         check_range("--amplitude", self.amplitude, 0.0, 1.0, high_open=True)
         check_range("--freq", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
-        Case(alpha_deg=self.alpha_deg, target_deg=self.series.targets_deg[0], dt_s=self.dt_s,
-             **_flow(self))
+        Case(
+            alpha_deg=self.alpha_deg,
+            target_deg=self.series.targets_deg[0],
+            dt_s=self.dt_s,
+            **_flow(self),
+        )
 
     def specs(self) -> list[RunSpec]:
-        base = Case(alpha_deg=self.alpha_deg, target_deg=self.series.targets_deg[0], dt_s=self.dt_s,
-                    law=self.law, sensors=self.sensors, **_flow(self))
+        base = Case(
+            alpha_deg=self.alpha_deg,
+            target_deg=self.series.targets_deg[0],
+            dt_s=self.dt_s,
+            law=self.law,
+            sensors=self.sensors,
+            **_flow(self),
+        )
         specs = [RunSpec(0, base, "nominal", NOMINAL_RUN, series=self.series)]
         if self.amplitude > 0:
             perturbed = replace(base, authority=Authority(1.0, self.amplitude, self.freq_hz))
-            specs.append(RunSpec(1, perturbed, f"{self.amplitude:g} at {self.freq_hz:g} Hz",
-                                 series=self.series))
+            specs.append(
+                RunSpec(
+                    1, perturbed, f"{self.amplitude:g} at {self.freq_hz:g} Hz", series=self.series
+                )
+            )
         return specs
 
 
@@ -382,19 +455,30 @@ class LawComparisonStudy:
         for alpha, target in self.points():
             for law in self.laws:
                 for lag in self.lags_s:
-                    yield Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s, law=law,
-                               dynamics="physical", plasma_lag_s=lag,
-                               hold_band_deg=self.hold_band_deg, **_flow(self))
+                    yield Case(
+                        alpha_deg=alpha,
+                        target_deg=target,
+                        dt_s=self.dt_s,
+                        law=law,
+                        dynamics="physical",
+                        plasma_lag_s=lag,
+                        hold_band_deg=self.hold_band_deg,
+                        **_flow(self),
+                    )
 
     def specs(self) -> list[RunSpec]:
-        return [RunSpec(i, case, f"{case.law}, lag {case.lag_s:g} s", 0, history_stride=0)
-                for i, case in enumerate(self._cases())]
+        return [
+            RunSpec(i, case, f"{case.law}, lag {case.lag_s:g} s", 0, history_stride=0)
+            for i, case in enumerate(self._cases())
+        ]
 
 
 def parameters(study) -> dict:
     """The study's defining numbers, JSON-able (recorded in study.json, compared on resume)."""
     values = asdict(study)
     if isinstance(study, SeriesStudy):
-        values["series"] = {"times_s": list(study.series.times_s),
-                            "targets_deg": list(study.series.targets_deg)}
+        values["series"] = {
+            "times_s": list(study.series.times_s),
+            "targets_deg": list(study.series.targets_deg),
+        }
     return json.loads(json.dumps(values))

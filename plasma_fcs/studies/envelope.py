@@ -34,16 +34,16 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.execution.campaign import Execution, run_campaign
+from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
-from plasma_fcs.vehicles import model_data
-from plasma_fcs.execution.campaign import Execution, run_campaign
-from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS, ROLL_AXES, WINGS, Case
-from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS, ROLL_AXES, WINGS, Case
 from plasma_fcs.studies.definitions import parameters as study_parameters
 from plasma_fcs.studies.definitions import parse_range
+from plasma_fcs.vehicles import model_data
 
 #: The graded criteria, in the order of the maps.
 CRITERIA = ("tau_R", "roll_performance", "roll_rate_oscillation", "paper_t63")
@@ -117,31 +117,43 @@ class EnvelopeStudy:
         if not self.airspeeds_m_s or not self.alphas_deg:
             raise InputError("--airspeeds and --alphas need at least one value each")
         if self.dynamics not in DYNAMICS:
-            raise InputError(f"--dynamics must be one of {', '.join(DYNAMICS)}, "
-                             f"got {self.dynamics!r}")
+            raise InputError(
+                f"--dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
+            )
         if self.law not in LAW_NAMES:
             raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         if self.roll_axis not in ROLL_AXES:
-            raise InputError(f"--roll-axis must be one of {', '.join(ROLL_AXES)}, "
-                             f"got {self.roll_axis!r}")
+            raise InputError(
+                f"--roll-axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
+            )
         if self.wing not in WINGS:
             raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
         if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                             f"got {self.plasma_scaling!r}")
+            raise InputError(
+                f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                f"got {self.plasma_scaling!r}"
+            )
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         check_range("--hold", self.hold_s, *HOLD_RANGE_S)
         for speed in self.airspeeds_m_s:
             for alpha in self.alphas_deg:
-                _flagged(lambda: self.case(speed, alpha))
+                _flagged(lambda speed=speed, alpha=alpha: self.case(speed, alpha))
 
     def case(self, airspeed_m_s: float, alpha_deg: float, **changes) -> Case:
         """The closed-loop case at one point (``changes`` override its fields)."""
-        fields = dict(alpha_deg=alpha_deg, target_deg=self.target_deg, airspeed_m_s=airspeed_m_s,
-                      dt_s=self.dt_s, law=self.law, dynamics=self.dynamics,
-                      roll_axis=self.roll_axis, plasma_lag_s=self.plasma_lag_s,
-                      plasma_scaling=self.plasma_scaling, wing=self.wing)
+        fields = dict(
+            alpha_deg=alpha_deg,
+            target_deg=self.target_deg,
+            airspeed_m_s=airspeed_m_s,
+            dt_s=self.dt_s,
+            law=self.law,
+            dynamics=self.dynamics,
+            roll_axis=self.roll_axis,
+            plasma_lag_s=self.plasma_lag_s,
+            plasma_scaling=self.plasma_scaling,
+            wing=self.wing,
+        )
         fields.update(changes)
         return Case(**fields)
 
@@ -151,20 +163,46 @@ class EnvelopeStudy:
 
     def specs(self) -> list[RunSpec]:
         """Run 2 i holds the left bank at point i, run 2 i + 1 flies its closed loop."""
-        grade = partial(grade_run, flight_class=self.flight_class, category=self.category,
-                        speed_range=self.speed_range)
+        grade = partial(
+            grade_run,
+            flight_class=self.flight_class,
+            category=self.category,
+            speed_range=self.speed_range,
+        )
         specs = []
         for i, (speed, alpha) in enumerate(self.points()):
-            specs.append(RunSpec(2 * i, self.case(speed, alpha, duration_s=self.hold_s), "hold",
-                                 i, history_stride=0, hold_command=1.0, evaluate=grade))
-            specs.append(RunSpec(2 * i + 1, self.case(speed, alpha), "closed", i,
-                                 history_stride=0, evaluate=grade))
+            specs.append(
+                RunSpec(
+                    2 * i,
+                    self.case(speed, alpha, duration_s=self.hold_s),
+                    "hold",
+                    i,
+                    history_stride=0,
+                    hold_command=1.0,
+                    evaluate=grade,
+                )
+            )
+            specs.append(
+                RunSpec(
+                    2 * i + 1,
+                    self.case(speed, alpha),
+                    "closed",
+                    i,
+                    history_stride=0,
+                    evaluate=grade,
+                )
+            )
         return specs
 
 
 #: The CLI flag of each Case field the grid sets, for range errors.
-_FLAGS = {"airspeed_m_s": "--airspeeds", "alpha_deg": "--alphas", "target_deg": "--target",
-          "dt_s": "--dt", "plasma_lag_s": "--plasma-lag"}
+_FLAGS = {
+    "airspeed_m_s": "--airspeeds",
+    "alpha_deg": "--alphas",
+    "target_deg": "--target",
+    "dt_s": "--dt",
+    "plasma_lag_s": "--plasma-lag",
+}
 
 
 def _flagged(build) -> None:
@@ -175,7 +213,7 @@ def _flagged(build) -> None:
         message = str(exc)
         for name, flag in _FLAGS.items():
             if message.startswith(name):
-                raise InputError(flag + message[len(name):]) from None
+                raise InputError(flag + message[len(name) :]) from None
         raise
 
 
@@ -188,43 +226,58 @@ def level_code(criterion: fq.Criterion) -> float:
 
 def _criterion_columns(criterion: fq.Criterion) -> dict:
     name = criterion.criterion
-    return {f"{name}_value": math.nan if criterion.value is None else float(criterion.value),
-            f"{name}_level": level_code(criterion), f"{name}_label": criterion.level_label,
-            f"{name}_reason": criterion.reason}
+    return {
+        f"{name}_value": math.nan if criterion.value is None else float(criterion.value),
+        f"{name}_level": level_code(criterion),
+        f"{name}_label": criterion.level_label,
+        f"{name}_reason": criterion.reason,
+    }
 
 
 def _empty_columns(name: str) -> dict:
-    return {f"{name}_value": math.nan, f"{name}_level": math.nan, f"{name}_label": "",
-            f"{name}_reason": ""}
+    return {
+        f"{name}_value": math.nan,
+        f"{name}_level": math.nan,
+        f"{name}_label": "",
+        f"{name}_reason": "",
+    }
 
 
-def grade_run(rig, spec: RunSpec, columns: dict, *, flight_class: str, category: str,
-              speed_range: str | None) -> dict:
+def grade_run(
+    rig, spec: RunSpec, columns: dict, *, flight_class: str, category: str, speed_range: str | None
+) -> dict:
     """The worker's grading of one envelope run (the `RunSpec.evaluate` hook).
 
     The held run is graded by `flying_qualities.evaluate`, the very function behind
     ``plasma-fcs check``; the closed loop by `flying_qualities.paper_t63`. Both kinds return the
     same keys (NaN / "" where a criterion belongs to the other kind).
     """
-    history = pd.DataFrame({k: columns[k] for k in ("time_s", "phi_deg", "p_deg_s", "u",
-                                                    "target_deg")})
+    history = pd.DataFrame(
+        {k: columns[k] for k in ("time_s", "phi_deg", "p_deg_s", "u", "target_deg")}
+    )
     # read the model's numbers at the initial condition, not at the end of the run just flown:
     # qbar (and with it the C_mu factor g) drifts in the last bits as the wing rolls, and a
     # reused rig would otherwise report what its previous run left behind
     rig.start(0.0)
-    out: dict = {"airspeed_m_s": spec.case.airspeed_m_s,
-                 "roll_damping_Nm_s": rig.roll_damping_Nm_s(),
-                 "nominal_moment_Nm": rig.nominal_moment_Nm,
-                 "authority_rad_s2": rig.nominal_authority_rad_s2,
-                 "increment_scale": rig.increment_scale,
-                 "steady_rate_deg_s": math.nan, "bank_at_hold_end_deg": math.nan}
+    out: dict = {
+        "airspeed_m_s": spec.case.airspeed_m_s,
+        "roll_damping_Nm_s": rig.roll_damping_Nm_s(),
+        "nominal_moment_Nm": rig.nominal_moment_Nm,
+        "authority_rad_s2": rig.nominal_authority_rad_s2,
+        "increment_scale": rig.increment_scale,
+        "steady_rate_deg_s": math.nan,
+        "bank_at_hold_end_deg": math.nan,
+    }
     if spec.hold_command is not None:
         # what flying_qualities.evaluate does, with the tau_R fit kept for the steady rate
         milspec.check_class(flight_class, category)
         validated = fq.validate_history(history)
         tau, fit = fq.tau_r(validated, flight_class, category)
-        for c in (tau, fq.roll_performance(validated, flight_class, category, speed_range),
-                  fq.roll_rate_oscillation(validated, category)):
+        for c in (
+            tau,
+            fq.roll_performance(validated, flight_class, category, speed_range),
+            fq.roll_rate_oscillation(validated, category),
+        ):
             out.update(_criterion_columns(c))
         out.update(_empty_columns("paper_t63"))
         phi = fq.unwrapped_phi_deg(validated)
@@ -263,14 +316,16 @@ class EnvelopeResult:
         """Levels of one criterion (or ``"combined"``) as airspeed rows x alpha columns."""
         column = "combined_level" if criterion == "combined" else f"{criterion}_level"
         if column not in self.table.columns:
-            raise InputError(f"criterion must be one of {', '.join(CRITERIA)} or combined, "
-                             f"got {criterion!r}")
+            raise InputError(
+                f"criterion must be one of {', '.join(CRITERIA)} or combined, got {criterion!r}"
+            )
         return self.table.pivot(index="airspeed_m_s", columns="alpha_deg", values=column)
 
     def at(self, airspeed_m_s: float, alpha_deg: float) -> pd.Series:
         """The row of one grid point."""
-        rows = self.table[(self.table["airspeed_m_s"] == airspeed_m_s)
-                          & (self.table["alpha_deg"] == alpha_deg)]
+        rows = self.table[
+            (self.table["airspeed_m_s"] == airspeed_m_s) & (self.table["alpha_deg"] == alpha_deg)
+        ]
         if rows.empty:
             raise InputError(f"({airspeed_m_s:g} m/s, {alpha_deg:g} deg) is not a grid point")
         return rows.iloc[0]
@@ -278,6 +333,7 @@ class EnvelopeResult:
     def figure(self):
         """The Level maps (one panel per criterion and the combined Level), a Figure."""
         from plasma_fcs.plot.envelope import envelope_figure
+
         return envelope_figure(self)
 
 
@@ -313,31 +369,39 @@ def assemble(study: EnvelopeStudy, metrics: pd.DataFrame) -> EnvelopeResult:
             if regime == "autorotation":
                 row[f"{name}_level"] = math.nan
                 row[f"{name}_label"] = "autorotation"
-                row[f"{name}_reason"] = ("not graded: the roll mode diverges (roll damping "
-                                         f"{damping:+.3g} N m s/rad >= 0, the stalled wing "
-                                         "autorotates)")
+                row[f"{name}_reason"] = (
+                    "not graded: the roll mode diverges (roll damping "
+                    f"{damping:+.3g} N m s/rad >= 0, the stalled wing "
+                    "autorotates)"
+                )
         levels = [row[f"{n}_level"] for n in SPEC_CRITERIA]
         if row["paper_t63_level"] == BEYOND_LEVEL_3:
             levels.append(BEYOND_LEVEL_3)
         graded = [v for v in levels if not math.isnan(v)]
         row["combined_level"] = max(graded) if graded else math.nan
-        row["combined_label"] = "autorotation" if regime == "autorotation" else _label(
-            row["combined_level"])
-        row.update({"roll_damping_Nm_s": damping,
-                    "nominal_moment_Nm": float(h["nominal_moment_Nm"]),
-                    "authority_rad_s2": float(h["authority_rad_s2"]),
-                    "increment_scale": float(h["increment_scale"]),
-                    "steady_rate_deg_s": float(h["steady_rate_deg_s"]),
-                    "bank_at_hold_end_deg": float(h["bank_at_hold_end_deg"]),
-                    "closed_loop_arrival_s": float(c["arrival_time_s"]),
-                    "closed_loop_overshoot_pct": float(c["overshoot_pct"])})
+        row["combined_label"] = (
+            "autorotation" if regime == "autorotation" else _label(row["combined_level"])
+        )
+        row.update(
+            {
+                "roll_damping_Nm_s": damping,
+                "nominal_moment_Nm": float(h["nominal_moment_Nm"]),
+                "authority_rad_s2": float(h["authority_rad_s2"]),
+                "increment_scale": float(h["increment_scale"]),
+                "steady_rate_deg_s": float(h["steady_rate_deg_s"]),
+                "bank_at_hold_end_deg": float(h["bank_at_hold_end_deg"]),
+                "closed_loop_arrival_s": float(c["arrival_time_s"]),
+                "closed_loop_overshoot_pct": float(c["overshoot_pct"]),
+            }
+        )
         rows.append(row)
     table = pd.DataFrame(rows)
     return EnvelopeResult(study, table, stall_off, stall_on)
 
 
-def run_envelope(study: EnvelopeStudy, out_dir: Path,
-                 execution: Execution = Execution()) -> EnvelopeResult:
+def run_envelope(
+    study: EnvelopeStudy, out_dir: Path, execution: Execution = Execution()
+) -> EnvelopeResult:
     """Fly the envelope (the missing runs, on resume) through the campaign; return its result."""
     tables = run_campaign(out_dir, study.kind, study_parameters(study), study.specs(), execution)
     return assemble(study, tables["metrics"])
@@ -357,9 +421,19 @@ def write_envelope(result: EnvelopeResult, out_dir: Path) -> dict:
     with OutputFiles(targets) as files:
         result.table.to_csv(files.temporary("envelope.csv"), index=False)
         result.figure().savefig(files.temporary("envelope.png"), format="png", dpi=110)
-        files.temporary("summary.json").write_text(json.dumps(
-            {**summary, "points": json_records(result.table.drop(
-                columns=[f"{n}_reason" for n in CRITERIA]))}, indent=2, allow_nan=False) + "\n")
+        files.temporary("summary.json").write_text(
+            json.dumps(
+                {
+                    **summary,
+                    "points": json_records(
+                        result.table.drop(columns=[f"{n}_reason" for n in CRITERIA])
+                    ),
+                },
+                indent=2,
+                allow_nan=False,
+            )
+            + "\n"
+        )
         files.commit()
     return summary
 
@@ -368,27 +442,51 @@ def summary_of(result: EnvelopeResult) -> dict:
     """Counts of grid points per combined Level and regime, and the study's definition."""
     table = result.table
     study = result.study
-    counts = {label: int((table["combined_label"] == label).sum())
-              for label in ("1", "2", "3", "beyond 3", "-", "autorotation")}
-    per_criterion = {name: {label: int((table[f"{name}_label"] == label).sum())
-                            for label in sorted(set(table[f"{name}_label"]))}
-                     for name in CRITERIA}
-    return {"kind": "envelope", "dynamics": study.dynamics, "law": study.law,
-            "plasma_scaling": study.plasma_scaling, "wing": study.wing,
-            "class": study.flight_class, "category": study.category,
-            "airspeeds_m_s": list(study.airspeeds_m_s), "alphas_deg": list(study.alphas_deg),
-            "points": len(table), "stall_alpha_deg": result.stall_alpha_deg,
-            "stall_alpha_plasma_deg": result.stall_alpha_plasma_deg,
-            "combined_levels": counts, "levels": per_criterion,
-            "regimes": {r: int((table["regime"] == r).sum()) for r in REGIMES}}
+    counts = {
+        label: int((table["combined_label"] == label).sum())
+        for label in ("1", "2", "3", "beyond 3", "-", "autorotation")
+    }
+    per_criterion = {
+        name: {
+            label: int((table[f"{name}_label"] == label).sum())
+            for label in sorted(set(table[f"{name}_label"]))
+        }
+        for name in CRITERIA
+    }
+    return {
+        "kind": "envelope",
+        "dynamics": study.dynamics,
+        "law": study.law,
+        "plasma_scaling": study.plasma_scaling,
+        "wing": study.wing,
+        "class": study.flight_class,
+        "category": study.category,
+        "airspeeds_m_s": list(study.airspeeds_m_s),
+        "alphas_deg": list(study.alphas_deg),
+        "points": len(table),
+        "stall_alpha_deg": result.stall_alpha_deg,
+        "stall_alpha_plasma_deg": result.stall_alpha_plasma_deg,
+        "combined_levels": counts,
+        "levels": per_criterion,
+        "regimes": {r: int((table["regime"] == r).sum()) for r in REGIMES},
+    }
 
 
-def envelope(airspeeds_m_s=parse_range(DEFAULT_AIRSPEEDS, "airspeeds"),
-             alphas_deg=parse_range(DEFAULT_ALPHAS, "alphas"), *, dynamics: str = "paper",
-             law: str = "paper", flight_class: str = "I", category: str = "A",
-             speed_range: str | None = None, hold_s: float = DEFAULT_HOLD_S,
-             plasma_scaling: str = "cmu", wing: str = "ar3",
-             out_dir: Path | None = None, execution: Execution | None = None) -> EnvelopeResult:
+def envelope(
+    airspeeds_m_s=parse_range(DEFAULT_AIRSPEEDS, "airspeeds"),
+    alphas_deg=parse_range(DEFAULT_ALPHAS, "alphas"),
+    *,
+    dynamics: str = "paper",
+    law: str = "paper",
+    flight_class: str = "I",
+    category: str = "A",
+    speed_range: str | None = None,
+    hold_s: float = DEFAULT_HOLD_S,
+    plasma_scaling: str = "cmu",
+    wing: str = "ar3",
+    out_dir: Path | None = None,
+    execution: Execution | None = None,
+) -> EnvelopeResult:
     """Fly and grade the flying-qualities envelope; the Python face of ``plasma-fcs envelope``.
 
     Parameters
@@ -426,10 +524,18 @@ def envelope(airspeeds_m_s=parse_range(DEFAULT_AIRSPEEDS, "airspeeds"),
         airspeeds_m_s = parse_range(airspeeds_m_s, "airspeeds_m_s")
     if isinstance(alphas_deg, str):
         alphas_deg = parse_range(alphas_deg, "alphas_deg")
-    study = EnvelopeStudy(airspeeds_m_s=tuple(airspeeds_m_s), alphas_deg=tuple(alphas_deg),
-                          dynamics=dynamics, law=law, flight_class=flight_class,
-                          category=category, speed_range=speed_range, hold_s=hold_s,
-                          plasma_scaling=plasma_scaling, wing=wing)
+    study = EnvelopeStudy(
+        airspeeds_m_s=tuple(airspeeds_m_s),
+        alphas_deg=tuple(alphas_deg),
+        dynamics=dynamics,
+        law=law,
+        flight_class=flight_class,
+        category=category,
+        speed_range=speed_range,
+        hold_s=hold_s,
+        plasma_scaling=plasma_scaling,
+        wing=wing,
+    )
     execution = execution or Execution(progress=False)
     if out_dir is not None:
         return run_envelope(study, Path(out_dir), execution)
@@ -437,5 +543,12 @@ def envelope(airspeeds_m_s=parse_range(DEFAULT_AIRSPEEDS, "airspeeds"),
         return run_envelope(study, Path(folder) / "envelope", execution)
 
 
-__all__ = ["CRITERIA", "EnvelopeResult", "EnvelopeStudy", "envelope", "run_envelope",
-           "stall_alpha_deg", "write_envelope"]
+__all__ = [
+    "CRITERIA",
+    "EnvelopeResult",
+    "EnvelopeStudy",
+    "envelope",
+    "run_envelope",
+    "stall_alpha_deg",
+    "write_envelope",
+]

@@ -25,10 +25,16 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.errors import InputError, check_range
-from plasma_fcs.runs.gusts import GUST_HISTORY_COLUMNS, HOLD_PEAK_DEG, HOLD_RMS_DEG, GustCase, GustSpec
+from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.outputs import replace_atomically
+from plasma_fcs.runs.gusts import (
+    GUST_HISTORY_COLUMNS,
+    HOLD_PEAK_DEG,
+    HOLD_RMS_DEG,
+    GustCase,
+    GustSpec,
+)
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import LEVELS, Turbulence, parse_turbulence, turbulence_from_w20
 
@@ -61,7 +67,7 @@ class GustStudy:
 
     def __post_init__(self) -> None:
         check_range("--seeds", self.seeds, 1, 100_000)
-        check_range("--seed", self.seed, 0, 2 ** 31 - 2 - self.seeds)
+        check_range("--seed", self.seed, 0, 2**31 - 2 - self.seeds)
         for level in self.levels:
             parse_turbulence(level)
         for w20 in self.limit_grid_kt:
@@ -72,15 +78,33 @@ class GustStudy:
             raise InputError("--law must be a plasma law (none is flown beside it anyway)")
         CommandSeries.parse(self.series, name="--series")
         # one case validates window, dt, airspeed, law and bank
-        GustCase(control=self.law, target_deg=self.bank_deg, window_s=self.window_s,
-                 dt_s=self.dt_s, airspeed_m_s=self.airspeed_m_s)
+        GustCase(
+            control=self.law,
+            target_deg=self.bank_deg,
+            window_s=self.window_s,
+            dt_s=self.dt_s,
+            airspeed_m_s=self.airspeed_m_s,
+        )
 
-    def _case(self, turbulence: Turbulence, k: int, target: float, control: str,
-              series: CommandSeries | None = None) -> GustCase:
-        return GustCase(turbulence=turbulence, seed=self.seed + k, target_deg=target,
-                        control=control, window_s=self.window_s, dt_s=self.dt_s,
-                        airspeed_m_s=self.airspeed_m_s, coordination=self.coordination,
-                        series=series)
+    def _case(
+        self,
+        turbulence: Turbulence,
+        k: int,
+        target: float,
+        control: str,
+        series: CommandSeries | None = None,
+    ) -> GustCase:
+        return GustCase(
+            turbulence=turbulence,
+            seed=self.seed + k,
+            target_deg=target,
+            control=control,
+            window_s=self.window_s,
+            dt_s=self.dt_s,
+            airspeed_m_s=self.airspeed_m_s,
+            coordination=self.coordination,
+            series=series,
+        )
 
     def specs(self) -> list[GustSpec]:
         cases: list[tuple[str, GustCase]] = []
@@ -89,18 +113,35 @@ class GustStudy:
             for target in (0.0, self.bank_deg):
                 for control in (self.law, "none"):
                     for k in range(self.seeds):
-                        cases.append((f"hold {target:g}", self._case(turbulence, k, target,
-                                                                     control)))
+                        cases.append(
+                            (f"hold {target:g}", self._case(turbulence, k, target, control))
+                        )
         for w20 in self.limit_grid_kt:
             for k in range(self.seeds):
                 cases.append(("limit", self._case(turbulence_from_w20(w20), k, 0.0, self.law)))
         series = CommandSeries.parse(self.series, name="--series")
         for k in range(self.seeds):
-            cases.append(("series", self._case(parse_turbulence(self.series_level), k,
-                                               series.targets_deg[0], self.law, series)))
-        return [GustSpec(index=i, case=case, label=label,
-                         history_stride=HISTORY_STRIDE if case.seed == self.seed else 0)
-                for i, (label, case) in enumerate(cases)]
+            cases.append(
+                (
+                    "series",
+                    self._case(
+                        parse_turbulence(self.series_level),
+                        k,
+                        series.targets_deg[0],
+                        self.law,
+                        series,
+                    ),
+                )
+            )
+        return [
+            GustSpec(
+                index=i,
+                case=case,
+                label=label,
+                history_stride=HISTORY_STRIDE if case.seed == self.seed else 0,
+            )
+            for i, (label, case) in enumerate(cases)
+        ]
 
     def parameters(self) -> dict:
         values = asdict(self)
@@ -137,9 +178,12 @@ def hold_table(runs: pd.DataFrame) -> pd.DataFrame:
         rms_error_p90_deg=("rms_error_deg", lambda x: float(np.percentile(x, 90))),
         peak_error_median_deg=("peak_error_deg", "median"),
         peak_error_max_deg=("peak_error_deg", "max"),
-        duty_mean=("duty", "mean"), plasma_energy_mean_J=("plasma_energy_J", "mean"),
-        switches_per_s_mean=("switches_per_s", "mean"), hold_fraction=("holds", "mean"),
-        rms_beta_mean_deg=("rms_beta_deg", "mean"))
+        duty_mean=("duty", "mean"),
+        plasma_energy_mean_J=("plasma_energy_J", "mean"),
+        switches_per_s_mean=("switches_per_s", "mean"),
+        hold_fraction=("holds", "mean"),
+        rms_beta_mean_deg=("rms_beta_deg", "mean"),
+    )
     return table.reset_index()
 
 
@@ -159,23 +203,35 @@ def intensity_limit(runs: pd.DataFrame) -> dict:
     values = np.array(list(per_seed.values()), dtype=float)
     if values.size == 0:
         return {"per_seed_kt": {}, "median_kt": math.nan}
-    return {"per_seed_kt": per_seed, "median_kt": float(np.median(values)),
-            "mean_kt": float(values.mean()), "std_kt": float(values.std(ddof=1))
-            if values.size > 1 else 0.0, "min_kt": float(values.min()),
-            "max_kt": float(values.max()), "p10_kt": float(np.percentile(values, 10)),
-            "p90_kt": float(np.percentile(values, 90)), "seeds": int(values.size)}
+    return {
+        "per_seed_kt": per_seed,
+        "median_kt": float(np.median(values)),
+        "mean_kt": float(values.mean()),
+        "std_kt": float(values.std(ddof=1)) if values.size > 1 else 0.0,
+        "min_kt": float(values.min()),
+        "max_kt": float(values.max()),
+        "p10_kt": float(np.percentile(values, 10)),
+        "p90_kt": float(np.percentile(values, 90)),
+        "seeds": int(values.size),
+    }
 
 
-def run_gust_study(study: GustStudy, out_dir: Path,
-                   execution: Execution = Execution()) -> GustResult:
+def run_gust_study(
+    study: GustStudy, out_dir: Path, execution: Execution = Execution()
+) -> GustResult:
     """Fly the study (the missing runs on resume) and summarise it."""
     tables = run_campaign(out_dir, study.kind, study.parameters(), study.specs(), execution)
     runs = tables["metrics"]
     for column in ("label", "turbulence", "control"):
         runs[column] = runs[column].astype(str)
     runs["holds"] = runs["holds"].astype(bool)
-    return GustResult(study=study, runs=runs, histories=tables.get("history"),
-                      holds=hold_table(runs), limit=intensity_limit(runs))
+    return GustResult(
+        study=study,
+        runs=runs,
+        histories=tables.get("history"),
+        holds=hold_table(runs),
+        limit=intensity_limit(runs),
+    )
 
 
 def verdict(result: GustResult) -> str:
@@ -193,22 +249,35 @@ def verdict(result: GustResult) -> str:
                 fractions.append(fraction)
                 words.append(f"{100 * fraction:.0f} % in {level}")
         what = "wings level" if target == 0 else f"a {target:g} deg bank"
-        parts.append(f"{what} in " + ", ".join(w.split(" in ", 1)[1] + " turbulence: "
-                                                 + w.split(" in ", 1)[0] for w in words))
-    answer = ("does" if fractions and min(fractions) == 1.0 else
-              "does not" if not fractions or max(fractions) == 0.0 else "does not reliably")
+        parts.append(
+            f"{what} in "
+            + ", ".join(
+                w.split(" in ", 1)[1] + " turbulence: " + w.split(" in ", 1)[0] for w in words
+            )
+        )
+    answer = (
+        "does"
+        if fractions and min(fractions) == 1.0
+        else "does not"
+        if not fractions or max(fractions) == 0.0
+        else "does not reliably"
+    )
     limit = result.limit
-    return (f"No: plasma alone ({law} law) {answer} hold this UAV's bank within "
-            f"+-{HOLD_PEAK_DEG:g} deg (RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in "
-            "MIL-F-8785C light, moderate or severe turbulence" if answer != "does" else
-            f"Yes: plasma alone ({law} law) holds this UAV's bank within +-{HOLD_PEAK_DEG:g} deg "
-            f"(RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in MIL-F-8785C light, "
-            "moderate and severe turbulence") + (
+    return (
+        f"No: plasma alone ({law} law) {answer} hold this UAV's bank within "
+        f"+-{HOLD_PEAK_DEG:g} deg (RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in "
+        "MIL-F-8785C light, moderate or severe turbulence"
+        if answer != "does"
+        else f"Yes: plasma alone ({law} law) holds this UAV's bank within +-{HOLD_PEAK_DEG:g} deg "
+        f"(RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in MIL-F-8785C light, "
+        "moderate and severe turbulence"
+    ) + (
         f" (share of {study.seeds} gust fields held: " + "; ".join(parts) + "); it holds wings "
         f"level in every gust field only up to a wind speed at 20 ft of about "
         f"{limit['median_kt']:g} kt (median over {limit.get('seeds', 0)} seeds, range "
         f"{limit.get('min_kt', math.nan):g}-{limit.get('max_kt', math.nan):g} kt), against "
-        f"{LEVELS['light'][0]:g} kt for light turbulence.")
+        f"{LEVELS['light'][0]:g} kt for light turbulence."
+    )
 
 
 def _clean(value):
@@ -231,18 +300,33 @@ def write_gust_outputs(result: GustResult, out_dir: Path) -> dict:
     if result.histories is not None:
         replace_atomically(out_dir / "histories.csv", result.histories.to_csv(index=False))
     series = result.runs[result.runs["label"] == "series"]
-    summary = {"study": "gusts", "parameters": result.study.parameters(),
-               "verdict": verdict(result), "intensity_limit": result.limit,
-               "holds": result.holds.to_dict(orient="records"),
-               "series": {"rms_error_median_deg": float(series["rms_error_deg"].median())
-                          if len(series) else None,
-                          "peak_error_max_deg": float(series["peak_error_deg"].max())
-                          if len(series) else None}}
+    summary = {
+        "study": "gusts",
+        "parameters": result.study.parameters(),
+        "verdict": verdict(result),
+        "intensity_limit": result.limit,
+        "holds": result.holds.to_dict(orient="records"),
+        "series": {
+            "rms_error_median_deg": float(series["rms_error_deg"].median())
+            if len(series)
+            else None,
+            "peak_error_max_deg": float(series["peak_error_deg"].max()) if len(series) else None,
+        },
+    }
     summary = _clean(summary)
-    replace_atomically(out_dir / "summary.json", json.dumps(summary, indent=1,
-                                                            allow_nan=False) + "\n")
+    replace_atomically(
+        out_dir / "summary.json", json.dumps(summary, indent=1, allow_nan=False) + "\n"
+    )
     return summary
 
 
-__all__ = ["GustStudy", "GustResult", "run_gust_study", "write_gust_outputs", "intensity_limit",
-           "hold_table", "verdict", "GUST_HISTORY_COLUMNS"]
+__all__ = [
+    "GustStudy",
+    "GustResult",
+    "run_gust_study",
+    "write_gust_outputs",
+    "intensity_limit",
+    "hold_table",
+    "verdict",
+    "GUST_HISTORY_COLUMNS",
+]

@@ -15,25 +15,40 @@ from dataclasses import dataclass, field, replace
 
 import pandas as pd
 
+from plasma_fcs.errors import InputError
+from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.grading.metrics import minimum_time_damped_s, minimum_time_s
+from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
-from plasma_fcs.errors import InputError
-from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.grading.metrics import minimum_time_damped_s, minimum_time_s
-from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
 from plasma_fcs.studies.definitions import _check_count, _flow, run_sensors
 
-__all__ = ["NOISE", "result_table", "scenario_table", "ScenarioComparisonStudy", "SCENARIOS", "TABLE_COLUMNS", "true_minimum_time_s"]
+__all__ = [
+    "NOISE",
+    "result_table",
+    "scenario_table",
+    "ScenarioComparisonStudy",
+    "SCENARIOS",
+    "TABLE_COLUMNS",
+    "true_minimum_time_s",
+]
 
 #: The scenarios, in table order.
-SCENARIOS = ("nominal", "MC +-20 %", "1 Hz +-20 %", "30 Hz +-20 %", "physical, lag",
-             "sensor noise")
+SCENARIOS = ("nominal", "MC +-20 %", "1 Hz +-20 %", "30 Hz +-20 %", "physical, lag", "sensor noise")
 #: The issue's sensor noise: 0.05 deg on phi, 0.2 deg/s on p.
 NOISE = Sensors(noise_phi_deg=0.05, noise_p_deg_s=0.2)
-TABLE_COLUMNS = ("scenario", "law", "runs", "overshoot_pct", "arrival_over_minimum",
-                 "switch_rate_after_arrival_hz", "error_after_arrival_deg", "plasma_energy_J")
+TABLE_COLUMNS = (
+    "scenario",
+    "law",
+    "runs",
+    "overshoot_pct",
+    "arrival_over_minimum",
+    "switch_rate_after_arrival_hz",
+    "error_after_arrival_deg",
+    "plasma_energy_J",
+)
 
 
 @dataclass(frozen=True)
@@ -68,12 +83,13 @@ class ScenarioComparisonStudy:
     def __post_init__(self) -> None:
         object.__setattr__(self, "laws", tuple(self.laws))
         if not self.laws or any(law not in LAW_NAMES for law in self.laws):
-            raise InputError(f"--laws must name laws among {', '.join(LAW_NAMES)}, "
-                             f"got {', '.join(self.laws) or 'none'}")
+            raise InputError(
+                f"--laws must name laws among {', '.join(LAW_NAMES)}, "
+                f"got {', '.join(self.laws) or 'none'}"
+            )
         _check_count("--runs", self.runs, 1, 100_000)
         _check_count("--seed", self.seed, 0, 2**63 - 1)
-        Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s,
-             **_flow(self))
+        Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s, **_flow(self))
 
     def specs(self) -> list[RunSpec]:
         model = AuthorityModel(spread=0.2)
@@ -83,17 +99,20 @@ class ScenarioComparisonStudy:
             specs.append(RunSpec(len(specs), case, scenario, run, history_stride=0))
 
         for law in self.laws:
-            base = Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s,
-                        law=law, **_flow(self))
+            base = Case(
+                alpha_deg=self.alpha_deg,
+                target_deg=self.target_deg,
+                dt_s=self.dt_s,
+                law=law,
+                **_flow(self),
+            )
             add(base, SCENARIOS[0])
             for run in range(self.runs):
-                add(replace(base, authority=model.draw(self.seed, run)),
-                    SCENARIOS[1], run)
+                add(replace(base, authority=model.draw(self.seed, run)), SCENARIOS[1], run)
             for scenario, freq in ((SCENARIOS[2], 1.0), (SCENARIOS[3], 30.0)):
                 add(replace(base, authority=Authority(1.0, 0.2, freq)), scenario)
             add(replace(base, dynamics="physical"), SCENARIOS[4])
-            add(replace(base, sensors=run_sensors(NOISE, self.seed, len(specs))),
-                SCENARIOS[5])
+            add(replace(base, sensors=run_sensors(NOISE, self.seed, len(specs))), SCENARIOS[5])
         return specs
 
 
@@ -120,26 +139,36 @@ def scenario_table(metrics: pd.DataFrame, authority_rad_s2: float, tau_s: float)
     frame = metrics.copy()
     frame["arrival_over_minimum"] = [
         row["arrival_time_s"] / true_minimum_time_s(row, authority_rad_s2, tau_s)
-        for _, row in frame.iterrows()]
+        for _, row in frame.iterrows()
+    ]
     rows = []
     for (scenario, law), group in frame.groupby(["label", "law"], sort=False):
-        rows.append({"scenario": scenario, "law": law, "runs": len(group),
-                     "overshoot_pct": group["overshoot_pct"].max(),
-                     "arrival_over_minimum": group["arrival_over_minimum"].max(),
-                     "switch_rate_after_arrival_hz": group["switch_rate_after_arrival_hz"].max(),
-                     "error_after_arrival_deg": group["error_after_arrival_deg"].max(),
-                     "plasma_energy_J": group["plasma_energy_J"].mean()})
+        rows.append(
+            {
+                "scenario": scenario,
+                "law": law,
+                "runs": len(group),
+                "overshoot_pct": group["overshoot_pct"].max(),
+                "arrival_over_minimum": group["arrival_over_minimum"].max(),
+                "switch_rate_after_arrival_hz": group["switch_rate_after_arrival_hz"].max(),
+                "error_after_arrival_deg": group["error_after_arrival_deg"].max(),
+                "plasma_energy_J": group["plasma_energy_J"].mean(),
+            }
+        )
     table = pd.DataFrame(rows, columns=list(TABLE_COLUMNS))
     order = {name: i for i, name in enumerate(SCENARIOS)}
     laws = {name: i for i, name in enumerate(LAW_NAMES)}
-    return table.sort_values(by=["scenario", "law"], key=lambda c: c.map(
-        order if c.name == "scenario" else laws)).reset_index(drop=True)
+    return table.sort_values(
+        by=["scenario", "law"], key=lambda c: c.map(order if c.name == "scenario" else laws)
+    ).reset_index(drop=True)
 
 
 def result_table(result) -> pd.DataFrame:
     """The comparison table of a flown `ScenarioComparisonStudy` (its `StudyResult`)."""
     study = result.study
     alpha = study.alpha_deg
-    return scenario_table(result.metrics, nominal_authority_rad_s2(
-        alpha, study.airspeed_m_s, study.plasma_scaling, study.wing),
-        physical_roll_time_constant_s(alpha, study.airspeed_m_s, study.wing))
+    return scenario_table(
+        result.metrics,
+        nominal_authority_rad_s2(alpha, study.airspeed_m_s, study.plasma_scaling, study.wing),
+        physical_roll_time_constant_s(alpha, study.airspeed_m_s, study.wing),
+    )

@@ -11,19 +11,29 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.errors import InputError
+from plasma_fcs.execution.campaign import Execution, run_campaign
+from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S
 from plasma_fcs.grading.metrics import minimum_time_damped_s, response_change
 from plasma_fcs.outputs import OutputFiles
 from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
-from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
 from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
-from plasma_fcs.studies.definitions import parameters
 from plasma_fcs.studies.budget import check_study_budget
+from plasma_fcs.studies.definitions import parameters
 
-__all__ = ["check_output_targets", "HISTORY_FORMATS", "json_records", "KIND_FILES", "run_study", "StudyResult", "summarize", "SUMMARY_METRICS", "write_outputs"]
+__all__ = [
+    "check_output_targets",
+    "HISTORY_FORMATS",
+    "json_records",
+    "KIND_FILES",
+    "run_study",
+    "StudyResult",
+    "summarize",
+    "SUMMARY_METRICS",
+    "write_outputs",
+]
 
 #: Metrics summarised over a Monte Carlo.
 SUMMARY_METRICS = ("t63_s", "arrival_time_s", "overshoot_pct", "switches", "plasma_energy_J")
@@ -38,13 +48,19 @@ def summarize(metrics: pd.DataFrame, columns=SUMMARY_METRICS) -> pd.DataFrame:
         finite = values[np.isfinite(values)]
         stats = {"metric": name, "count": int(finite.size)}
         if finite.size:
-            stats.update(mean=finite.mean(), std=finite.std(ddof=1) if finite.size > 1 else 0.0,
-                         min=finite.min(), max=finite.max(),
-                         p5=np.percentile(finite, 5), p50=np.percentile(finite, 50),
-                         p95=np.percentile(finite, 95))
+            stats.update(
+                mean=finite.mean(),
+                std=finite.std(ddof=1) if finite.size > 1 else 0.0,
+                min=finite.min(),
+                max=finite.max(),
+                p5=np.percentile(finite, 5),
+                p50=np.percentile(finite, 50),
+                p95=np.percentile(finite, 95),
+            )
         rows.append(stats)
-    return pd.DataFrame(rows, columns=["metric", "count", "mean", "std", "min", "max", "p5",
-                                       "p50", "p95"])
+    return pd.DataFrame(
+        rows, columns=["metric", "count", "mean", "std", "min", "max", "p5", "p50", "p95"]
+    )
 
 
 @dataclass(frozen=True)
@@ -88,21 +104,50 @@ class StudyResult:
             t63 = group[group["label"] == "mc"]["t63_s"].to_numpy(dtype=float)
             reached = t63[np.isfinite(t63)]  # a run may never reach 63 % (a very weak moment)
             nominal = group[group["label"] == "nominal"]["t63_s"].to_numpy()
-            stats = ({"t63_mean_s": reached.mean(), "t63_min_s": reached.min(),
-                      "t63_max_s": reached.max(), "t63_p5_s": np.percentile(reached, 5),
-                      "t63_p95_s": np.percentile(reached, 95),
-                      "t63_std_s": reached.std(ddof=1) if reached.size > 1 else 0.0}
-                     if reached.size else dict.fromkeys(("t63_mean_s", "t63_min_s", "t63_max_s",
-                                                         "t63_p5_s", "t63_p95_s", "t63_std_s"),
-                                                        math.nan))
-            rows.append({"alpha_deg": alpha, "target_deg": target, "runs": len(t63),
-                         "runs_not_reaching_63pct": int(len(t63) - reached.size),
-                         "t63_nominal_s": nominal[0] if nominal.size else math.nan, **stats,
-                         "below_level3": bool(reached.size == len(t63) and len(t63) > 0
-                                              and reached.max() < PAPER_LEVEL3_T63_S)})
-        columns = ["alpha_deg", "target_deg", "runs", "runs_not_reaching_63pct", "t63_nominal_s",
-                   "t63_mean_s", "t63_std_s", "t63_min_s", "t63_max_s", "t63_p5_s",
-                   "t63_p95_s", "below_level3"]
+            stats = (
+                {
+                    "t63_mean_s": reached.mean(),
+                    "t63_min_s": reached.min(),
+                    "t63_max_s": reached.max(),
+                    "t63_p5_s": np.percentile(reached, 5),
+                    "t63_p95_s": np.percentile(reached, 95),
+                    "t63_std_s": reached.std(ddof=1) if reached.size > 1 else 0.0,
+                }
+                if reached.size
+                else dict.fromkeys(
+                    ("t63_mean_s", "t63_min_s", "t63_max_s", "t63_p5_s", "t63_p95_s", "t63_std_s"),
+                    math.nan,
+                )
+            )
+            rows.append(
+                {
+                    "alpha_deg": alpha,
+                    "target_deg": target,
+                    "runs": len(t63),
+                    "runs_not_reaching_63pct": int(len(t63) - reached.size),
+                    "t63_nominal_s": nominal[0] if nominal.size else math.nan,
+                    **stats,
+                    "below_level3": bool(
+                        reached.size == len(t63)
+                        and len(t63) > 0
+                        and reached.max() < PAPER_LEVEL3_T63_S
+                    ),
+                }
+            )
+        columns = [
+            "alpha_deg",
+            "target_deg",
+            "runs",
+            "runs_not_reaching_63pct",
+            "t63_nominal_s",
+            "t63_mean_s",
+            "t63_std_s",
+            "t63_min_s",
+            "t63_max_s",
+            "t63_p5_s",
+            "t63_p95_s",
+            "below_level3",
+        ]
         return pd.DataFrame(rows, columns=columns)
 
     def disturbance_table(self) -> pd.DataFrame:
@@ -117,12 +162,18 @@ class StudyResult:
         rows = []
         for _, row in self.metrics[self.metrics["label"] != "nominal"].iterrows():
             change = response_change(nominal, self.history_of(int(row["index"])))
-            rows.append({"freq_hz": row["sine_freq_hz"], "amplitude": row["sine_amplitude"],
-                         "max_dphi_pct": change.max_dphi_pct,
-                         "max_dphase_pct": change.max_dphase_pct,
-                         "arrival_time_s": row["arrival_time_s"],
-                         "arrival_change_s": change.arrival_change_s,
-                         "overshoot_pct": row["overshoot_pct"], "switches": int(row["switches"])})
+            rows.append(
+                {
+                    "freq_hz": row["sine_freq_hz"],
+                    "amplitude": row["sine_amplitude"],
+                    "max_dphi_pct": change.max_dphi_pct,
+                    "max_dphase_pct": change.max_dphase_pct,
+                    "arrival_time_s": row["arrival_time_s"],
+                    "arrival_change_s": change.arrival_change_s,
+                    "overshoot_pct": row["overshoot_pct"],
+                    "switches": int(row["switches"]),
+                }
+            )
         return pd.DataFrame(rows)
 
     def law_table(self) -> pd.DataFrame:
@@ -139,19 +190,32 @@ class StudyResult:
         for _, row in self.metrics.iterrows():
             alpha = float(row["alpha_deg"])
             tau = self.roll_time_constant_s[alpha]
-            linear = (minimum_time_damped_s(math.radians(row["target_deg"]),
-                                            self.authority_rad_s2[alpha], tau)
-                      if 0 < tau < math.inf else math.nan)
+            linear = (
+                minimum_time_damped_s(
+                    math.radians(row["target_deg"]), self.authority_rad_s2[alpha], tau
+                )
+                if 0 < tau < math.inf
+                else math.nan
+            )
             t_min = self.plant_minimum_time[(alpha, abs(float(row["target_deg"])))].time_s
-            rows.append({"alpha_deg": alpha, "target_deg": row["target_deg"], "law": row["law"],
-                         "plasma_lag_s": row["plasma_lag_s"], "tau_R_s": tau,
-                         "minimum_time_s": t_min, "minimum_time_linear_s": linear,
-                         "arrival_time_s": row["arrival_time_s"],
-                         "arrival_over_minimum": row["arrival_time_s"] / t_min,
-                         "overshoot_pct": row["overshoot_pct"], "switches": int(row["switches"]),
-                         "plasma_energy_J": row["plasma_energy_J"],
-                         "switch_rate_after_arrival_hz": row["switch_rate_after_arrival_hz"],
-                         "error_after_arrival_deg": row["error_after_arrival_deg"]})
+            rows.append(
+                {
+                    "alpha_deg": alpha,
+                    "target_deg": row["target_deg"],
+                    "law": row["law"],
+                    "plasma_lag_s": row["plasma_lag_s"],
+                    "tau_R_s": tau,
+                    "minimum_time_s": t_min,
+                    "minimum_time_linear_s": linear,
+                    "arrival_time_s": row["arrival_time_s"],
+                    "arrival_over_minimum": row["arrival_time_s"] / t_min,
+                    "overshoot_pct": row["overshoot_pct"],
+                    "switches": int(row["switches"]),
+                    "plasma_energy_J": row["plasma_energy_J"],
+                    "switch_rate_after_arrival_hz": row["switch_rate_after_arrival_hz"],
+                    "error_after_arrival_deg": row["error_after_arrival_deg"],
+                }
+            )
         return pd.DataFrame(rows)
 
     def history_of(self, index: int) -> pd.DataFrame:
@@ -161,8 +225,14 @@ class StudyResult:
         return self.histories[self.histories["index"] == index].reset_index(drop=True)
 
 
-def run_study(study, out_dir: Path | str | None = None, execution: Execution = Execution(), *,
-              resume: bool | None = None, force: bool | None = None) -> StudyResult:
+def run_study(
+    study,
+    out_dir: Path | str | None = None,
+    execution: Execution = Execution(),
+    *,
+    resume: bool | None = None,
+    force: bool | None = None,
+) -> StudyResult:
     """Fly a study (the missing runs, on resume) and return its result.
 
     Parameters
@@ -202,41 +272,57 @@ def run_study(study, out_dir: Path | str | None = None, execution: Execution = E
     if overrides:
         execution = replace(execution, **overrides)
     specs = study.specs()
-    tables = run_campaign(out_dir, study.kind,
-                          parameters(study), specs, execution)
+    tables = run_campaign(out_dir, study.kind, parameters(study), specs, execution)
     metrics = tables["metrics"]
     metrics["label"] = metrics["label"].astype(str)
     alphas = sorted(set(float(a) for a in metrics["alpha_deg"]))
     speed, scaling, wing = study.airspeed_m_s, study.plasma_scaling, study.wing
-    taus = ({a: physical_roll_time_constant_s(a, speed, wing) for a in alphas}
-            if study.kind == "laws" else {})
+    taus = (
+        {a: physical_roll_time_constant_s(a, speed, wing) for a in alphas}
+        if study.kind == "laws"
+        else {}
+    )
     plant = {}
     if study.kind == "laws":
         for alpha in alphas:
-            rig = Rig(alpha_deg=alpha, airspeed_m_s=speed, dt_s=study.dt_s, dynamics="physical",
-                      plasma_scaling=scaling, wing=wing)
-            for target in sorted({abs(float(t)) for t in
-                                  metrics[metrics["alpha_deg"] == alpha]["target_deg"]}):
+            rig = Rig(
+                alpha_deg=alpha,
+                airspeed_m_s=speed,
+                dt_s=study.dt_s,
+                dynamics="physical",
+                plasma_scaling=scaling,
+                wing=wing,
+            )
+            for target in sorted(
+                {abs(float(t)) for t in metrics[metrics["alpha_deg"] == alpha]["target_deg"]}
+            ):
                 plant[(alpha, target)] = plant_minimum_time(
-                    math.radians(target), alpha_deg=alpha, dynamics="physical", rig=rig)
-    return StudyResult(study=study, metrics=metrics, histories=tables.get("history"),
-                       tracking=tables.get("tracking"),
-                       authority_rad_s2={a: nominal_authority_rad_s2(a, speed, scaling, wing)
-                                         for a in alphas},
-                       roll_time_constant_s=taus, plant_minimum_time=plant)
+                    math.radians(target), alpha_deg=alpha, dynamics="physical", rig=rig
+                )
+    return StudyResult(
+        study=study,
+        metrics=metrics,
+        histories=tables.get("history"),
+        tracking=tables.get("tracking"),
+        authority_rad_s2={a: nominal_authority_rad_s2(a, speed, scaling, wing) for a in alphas},
+        roll_time_constant_s=taus,
+        plant_minimum_time=plant,
+    )
 
 
 def _history_format(requested: str) -> str:
     if requested not in HISTORY_FORMATS:
-        raise InputError(f"--history-format must be one of {', '.join(HISTORY_FORMATS)}, "
-                         f"got {requested!r}")
+        raise InputError(
+            f"--history-format must be one of {', '.join(HISTORY_FORMATS)}, got {requested!r}"
+        )
     if requested != "auto":
         if requested == "parquet":
             try:
                 import pyarrow  # noqa: F401
             except ImportError:
-                raise InputError("--history-format parquet needs pyarrow (pip install pyarrow)"
-                                 ) from None
+                raise InputError(
+                    "--history-format parquet needs pyarrow (pip install pyarrow)"
+                ) from None
         return requested
     try:
         import pyarrow  # noqa: F401
@@ -246,9 +332,14 @@ def _history_format(requested: str) -> str:
 
 
 #: Each study's own table and figure, beside runs.csv, histories.* and summary.json.
-KIND_FILES = {"montecarlo": ("summary.csv", "mc1.png"), "sweep": ("sweep.csv", "mc2.png"),
-              "laws": ("laws.csv", "laws.png"), "disturbance": ("disturbance.csv", "disturbance.png"),
-              "series": ("tracking.csv", "tvphi.png"), "scenarios": ("scenarios.csv", "scenarios.png")}
+KIND_FILES = {
+    "montecarlo": ("summary.csv", "mc1.png"),
+    "sweep": ("sweep.csv", "mc2.png"),
+    "laws": ("laws.csv", "laws.png"),
+    "disturbance": ("disturbance.csv", "disturbance.png"),
+    "series": ("tracking.csv", "tvphi.png"),
+    "scenarios": ("scenarios.csv", "scenarios.png"),
+}
 
 
 def check_output_targets(study, out_dir: Path) -> None:
@@ -256,8 +347,13 @@ def check_output_targets(study, out_dir: Path) -> None:
     non-file) stands in the way of: it would otherwise fail only after every run."""
     from plasma_fcs.outputs import OutputFiles
 
-    names = ("runs.csv", "summary.json", "histories.csv", "histories.parquet",
-             *KIND_FILES[study.kind])
+    names = (
+        "runs.csv",
+        "summary.json",
+        "histories.csv",
+        "histories.parquet",
+        *KIND_FILES[study.kind],
+    )
     try:
         exists = Path(out_dir).is_dir()
     except OSError:  # a name too long: prepare_out_dir says so, naming --out
@@ -304,16 +400,27 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
         targets[figure_name] = out_dir / figure_name
     if study.kind == "montecarlo":
         table = result.summary()
-        summary = {"kind": study.kind, "runs": study.runs, "spread": study.spread,
-                   "seed": study.seed, "nominal": json_records(result.metrics[
-                       result.metrics["label"] == "nominal"].drop(columns=["index", "run"]))[0],
-                   "summary": {r.pop("metric"): r for r in json_records(table)}}
+        summary = {
+            "kind": study.kind,
+            "runs": study.runs,
+            "spread": study.spread,
+            "seed": study.seed,
+            "nominal": json_records(
+                result.metrics[result.metrics["label"] == "nominal"].drop(columns=["index", "run"])
+            )[0],
+            "summary": {r.pop("metric"): r for r in json_records(table)},
+        }
         draw = study_plots.plot_montecarlo
     elif study.kind == "sweep":
         table = result.sweep_table()
-        summary = {"kind": study.kind, "runs_per_point": study.runs, "spread": study.spread,
-                   "seed": study.seed, "level3_t63_s": PAPER_LEVEL3_T63_S,
-                   "points": json_records(table)}
+        summary = {
+            "kind": study.kind,
+            "runs_per_point": study.runs,
+            "spread": study.spread,
+            "seed": study.seed,
+            "level3_t63_s": PAPER_LEVEL3_T63_S,
+            "points": json_records(table),
+        }
         draw = study_plots.plot_sweep
     elif study.kind == "laws":
         table = result.law_table()
@@ -322,28 +429,42 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
     elif study.kind == "scenarios":
         from plasma_fcs.studies import law_scenarios
         from plasma_fcs.studies.law_scenarios import result_table as scenario_table
+
         table = scenario_table(result)
-        summary = {"kind": study.kind, "laws": list(study.laws), "runs": study.runs,
-                   "seed": study.seed, "rows": json_records(table)}
+        summary = {
+            "kind": study.kind,
+            "laws": list(study.laws),
+            "runs": study.runs,
+            "seed": study.seed,
+            "rows": json_records(table),
+        }
 
         def draw(_, table=table):
             return law_scenarios.plot_scenarios(table)
     elif study.kind == "disturbance":
         table = result.disturbance_table()
-        summary = {"kind": study.kind, "amplitude": study.amplitude, "alpha_deg": study.alpha_deg,
-                   "target_deg": study.target_deg, "frequencies": json_records(table)}
+        summary = {
+            "kind": study.kind,
+            "amplitude": study.amplitude,
+            "alpha_deg": study.alpha_deg,
+            "target_deg": study.target_deg,
+            "frequencies": json_records(table),
+        }
         draw = study_plots.plot_disturbance
     else:
         table = result.tracking.merge(result.metrics[["index", "label"]], on="index")
         table = table[["label"] + [c for c in table.columns if c not in ("label", "index")]]
         reached = table[table["reached"].astype(bool)]
-        summary = {"kind": study.kind, "alpha_deg": study.alpha_deg,
-                   "delay_bound_s": PAPER_DELAY_BOUND_S,
-                   "max_abs_delay_s": (float(reached["delay_s"].abs().max()) if len(reached)
-                                       else None),
-                   "all_within_bound": bool(len(reached) and
-                                            (reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all()),
-                   "commands": json_records(table)}
+        summary = {
+            "kind": study.kind,
+            "alpha_deg": study.alpha_deg,
+            "delay_bound_s": PAPER_DELAY_BOUND_S,
+            "max_abs_delay_s": (float(reached["delay_s"].abs().max()) if len(reached) else None),
+            "all_within_bound": bool(
+                len(reached) and (reached["delay_s"].abs() < PAPER_DELAY_BOUND_S).all()
+            ),
+            "commands": json_records(table),
+        }
         draw = study_plots.plot_series
     with OutputFiles(targets) as files:
         result.metrics.to_csv(files.temporary("runs.csv"), index=False)
@@ -357,7 +478,8 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
         if figure_name is not None:
             save_png(draw(result), files.temporary(figure_name))
         files.temporary("summary.json").write_text(
-            json.dumps(summary, indent=2, allow_nan=False) + "\n")
+            json.dumps(summary, indent=2, allow_nan=False) + "\n"
+        )
         files.commit()
     return summary
 

@@ -36,18 +36,34 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.errors import InputError
+from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
-from plasma_fcs.vehicles import model_data
+from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority
 from plasma_fcs.runs.case import CHORD_M, DYNAMICS, PLASMA_SCALINGS, WINGS, Case
-from plasma_fcs.errors import InputError
-from plasma_fcs.fdm.history import history_frame
-from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
+from plasma_fcs.vehicles import model_data
 
-__all__ = ["ACHIEVABLE_DELTA_CZ", "ASSUMED_BODY_FORCE_N_PER_M", "CMU_SATURATION_RATIO", "CRITERIA", "LEVELS", "MAX_MULTIPLIER", "MIN_MULTIPLIER", "MULTIPLIER_RTOL", "size_on_rig", "size_point", "size_run", "SizingProblem", "SizingResult", "STATUSES", "TAU_HOLD_S"]
+__all__ = [
+    "ACHIEVABLE_DELTA_CZ",
+    "ASSUMED_BODY_FORCE_N_PER_M",
+    "CMU_SATURATION_RATIO",
+    "CRITERIA",
+    "LEVELS",
+    "MAX_MULTIPLIER",
+    "MIN_MULTIPLIER",
+    "MULTIPLIER_RTOL",
+    "size_on_rig",
+    "size_point",
+    "size_run",
+    "SizingProblem",
+    "SizingResult",
+    "STATUSES",
+    "TAU_HOLD_S",
+]
 
 CRITERIA = ("roll_performance", "tau_R", "roll_rate_oscillation", "paper_t63")
 LEVELS = (1, 2, 3)
@@ -122,42 +138,63 @@ class SizingProblem:
         if self.wing not in WINGS:
             raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
         if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                             f"got {self.plasma_scaling!r}")
+            raise InputError(
+                f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                f"got {self.plasma_scaling!r}"
+            )
         if isinstance(self.level, bool) or self.level not in LEVELS:
             raise InputError(f"--level must be 1, 2 or 3, got {self.level!r}")
         if self.criterion not in CRITERIA:
-            raise InputError(f"--criterion must be one of {', '.join(CRITERIA)}, "
-                             f"got {self.criterion!r}")
+            raise InputError(
+                f"--criterion must be one of {', '.join(CRITERIA)}, got {self.criterion!r}"
+            )
         if self.criterion == "paper_t63" and self.level != 3:
-            raise InputError("--level: the paper's t63 has only a Level 3 bound (10 s); "
-                             "use --level 3")
+            raise InputError(
+                "--level: the paper's t63 has only a Level 3 bound (10 s); use --level 3"
+            )
         if self.dynamics not in DYNAMICS:
-            raise InputError(f"--dynamics must be one of {', '.join(DYNAMICS)}, "
-                             f"got {self.dynamics!r}")
+            raise InputError(
+                f"--dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
+            )
         if self.law not in LAW_NAMES:
             raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
-        if not (isinstance(self.achievable_delta_cz, (int, float))
-                and math.isfinite(self.achievable_delta_cz) and self.achievable_delta_cz > 0):
-            raise InputError(f"--achievable-delta-cz must be a number > 0, "
-                             f"got {self.achievable_delta_cz!r}")
-        for flag, name in (("--airspeed", "airspeed_m_s"), ("--alpha", "alpha_deg"),
-                           ("--target", "target_deg")):
+        if not (
+            isinstance(self.achievable_delta_cz, (int, float))
+            and math.isfinite(self.achievable_delta_cz)
+            and self.achievable_delta_cz > 0
+        ):
+            raise InputError(
+                f"--achievable-delta-cz must be a number > 0, got {self.achievable_delta_cz!r}"
+            )
+        for flag, name in (
+            ("--airspeed", "airspeed_m_s"),
+            ("--alpha", "alpha_deg"),
+            ("--target", "target_deg"),
+        ):
             try:
                 self.case()
             except InputError as exc:
                 if str(exc).startswith(name):
-                    raise InputError(flag + str(exc)[len(name):]) from None
+                    raise InputError(flag + str(exc)[len(name) :]) from None
                 raise
 
     def case(self, multiplier: float = 1.0, duration_s: float | None = None) -> Case:
-        return Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg,
-                    airspeed_m_s=self.airspeed_m_s, dt_s=self.dt_s, duration_s=duration_s,
-                    law=self.law, authority=Authority(scale=multiplier), dynamics=self.dynamics,
-                    roll_axis=self.roll_axis, plasma_lag_s=self.plasma_lag_s,
-                    plasma_scaling=self.plasma_scaling, wing=self.wing)
+        return Case(
+            alpha_deg=self.alpha_deg,
+            target_deg=self.target_deg,
+            airspeed_m_s=self.airspeed_m_s,
+            dt_s=self.dt_s,
+            duration_s=duration_s,
+            law=self.law,
+            authority=Authority(scale=multiplier),
+            dynamics=self.dynamics,
+            roll_axis=self.roll_axis,
+            plasma_lag_s=self.plasma_lag_s,
+            plasma_scaling=self.plasma_scaling,
+            wing=self.wing,
+        )
 
     def limit(self) -> tuple[float, str, float | None]:
         """(the Level's limit, its sense "max"/"min", the bank change in deg or None).
@@ -236,8 +273,10 @@ class SizingResult:
             if key != "problem":
                 out[key] = value
         out["multiplier_over_achievable"] = self.multiplier / self.achievable_multiplier
-        return {k: (None if isinstance(v, float) and not math.isfinite(v) else v)
-                for k, v in out.items()}
+        return {
+            k: (None if isinstance(v, float) and not math.isfinite(v) else v)
+            for k, v in out.items()
+        }
 
 
 class _Flier:
@@ -310,13 +349,17 @@ def size_on_rig(rig, problem: SizingProblem) -> SizingResult:
     rig.start(0.0)  # the damping probe and model numbers at the initial condition
     if p.dynamics == "physical" and rig.roll_damping_Nm_s() >= 0.0:
         status, k = "autorotation", math.nan
-        how = (f"not sized: the roll mode diverges (roll damping {rig.roll_damping_Nm_s():+.3g} "
-               "N m s/rad >= 0, the stalled wing autorotates), so the roll criteria do not apply")
+        how = (
+            f"not sized: the roll mode diverges (roll damping {rig.roll_damping_Nm_s():+.3g} "
+            "N m s/rad >= 0, the stalled wing autorotates), so the roll criteria do not apply"
+        )
     elif flier.margin(1.0) >= 0.0:
         if flier.margin(MIN_MULTIPLIER) >= 0.0:
             status, k = "already met", MIN_MULTIPLIER
-            how = (f"already met at any authority down to x{MIN_MULTIPLIER:g}: set by the roll "
-                   "dynamics, not by the plasma")
+            how = (
+                f"already met at any authority down to x{MIN_MULTIPLIER:g}: set by the roll "
+                "dynamics, not by the plasma"
+            )
         else:
             status, k = "already met", _root(flier, MIN_MULTIPLIER, 1.0)
             how = f"already met; still met down to x{k:.4g} of today's authority"
@@ -345,25 +388,36 @@ def size_on_rig(rig, problem: SizingProblem) -> SizingResult:
     achievable = p.achievable_delta_cz / dcz_today
     value = lambda c: math.nan if c is None or c.value is None else float(c.value)  # noqa: E731
     return SizingResult(
-        problem=p, status=status, multiplier=k, limit=limit, value_today=value(today),
-        value_at_multiplier=value(at_k), delta_cz_today=dcz_today,
-        delta_cz_required=k * dcz_today, delta_cz_table_required=k * dcz_today / calibration,
-        cmu_today=cmu_today, cmu_required=k * cmu_today,
+        problem=p,
+        status=status,
+        multiplier=k,
+        limit=limit,
+        value_today=value(today),
+        value_at_multiplier=value(at_k),
+        delta_cz_today=dcz_today,
+        delta_cz_required=k * dcz_today,
+        delta_cz_table_required=k * dcz_today / calibration,
+        cmu_today=cmu_today,
+        cmu_required=k * cmu_today,
         cmu_ratio_required=k * rig.cmu_ratio,
-        within_cmu_saturation=bool(math.isfinite(k)
-                                   and k * rig.increment_scale <= CMU_SATURATION_RATIO),
+        within_cmu_saturation=bool(
+            math.isfinite(k) and k * rig.increment_scale <= CMU_SATURATION_RATIO
+        ),
         achievable_multiplier=achievable,
         flights=flier.flights,
         reason=f"Level {p.level} {p.criterion} (limit {limit:g}) at {p.airspeed_m_s:g} m/s, "
-               f"alpha {p.alpha_deg:g} deg, {p.dynamics} dynamics: {how}")
+        f"alpha {p.alpha_deg:g} deg, {p.dynamics} dynamics: {how}",
+    )
 
 
 def _unreachable_reason(flier: _Flier) -> str:
     p = flier.problem
     if p.criterion == "tau_R" and p.dynamics == "paper":
-        return ("no multiplier reaches it: the paper dynamics have no roll damping, so the held-"
-                "command roll rate grows without bound at any authority and no first-order roll "
-                f"mode (tau_R) exists (flown at x1 and x{MAX_MULTIPLIER:g})")
+        return (
+            "no multiplier reaches it: the paper dynamics have no roll damping, so the held-"
+            "command roll rate grows without bound at any authority and no first-order roll "
+            f"mode (tau_R) exists (flown at x1 and x{MAX_MULTIPLIER:g})"
+        )
     if p.criterion == "roll_performance":
         history = flier._hold(MAX_MULTIPLIER, flier.limit + 2 * p.dt_s)
         phi = fq.unwrapped_phi_deg(history)
@@ -375,18 +429,22 @@ def _unreachable_reason(flier: _Flier) -> str:
         outer = 1.0625  # centre of the outermost plasma strip, m (Systems/physical_roll.xml)
         vanish = math.degrees(math.radians(p.alpha_deg) * speed / outer)
         needed = flier.bank / flier.limit
-        return (f"no multiplier up to x{MAX_MULTIPLIER:g} reaches it: at x{MAX_MULTIPLIER:g} the "
-                f"wing banks {reached:.1f} deg in {flier.limit:g} s (the Level needs "
-                f"{flier.bank:g} deg, an average {needed:.1f} deg/s) and its roll rate levels "
-                f"off at {rate:.1f} deg/s (helix angle pb/2U = {helix:.3f} rad): the roll "
-                "damping caps the steady roll rate, and the rising wing's plasma strips lose "
-                "their angle of attack as it rolls (alpha - p y/U), so their lift increment "
-                f"vanishes on the outermost strip at p = alpha U / y = {vanish:.1f} deg/s, "
-                "whatever the authority")
+        return (
+            f"no multiplier up to x{MAX_MULTIPLIER:g} reaches it: at x{MAX_MULTIPLIER:g} the "
+            f"wing banks {reached:.1f} deg in {flier.limit:g} s (the Level needs "
+            f"{flier.bank:g} deg, an average {needed:.1f} deg/s) and its roll rate levels "
+            f"off at {rate:.1f} deg/s (helix angle pb/2U = {helix:.3f} rad): the roll "
+            "damping caps the steady roll rate, and the rising wing's plasma strips lose "
+            "their angle of attack as it rolls (alpha - p y/U), so their lift increment "
+            f"vanishes on the outermost strip at p = alpha U / y = {vanish:.1f} deg/s, "
+            "whatever the authority"
+        )
     c = flier.criterion(MAX_MULTIPLIER)
-    return (f"no multiplier up to x{MAX_MULTIPLIER:g} reaches it: at x{MAX_MULTIPLIER:g} "
-            f"{c.criterion} = {'n/a' if c.value is None else format(c.value, '.4g')} "
-            f"(Level {c.level_label}; {c.reason})")
+    return (
+        f"no multiplier up to x{MAX_MULTIPLIER:g} reaches it: at x{MAX_MULTIPLIER:g} "
+        f"{c.criterion} = {'n/a' if c.value is None else format(c.value, '.4g')} "
+        f"(Level {c.level_label}; {c.reason})"
+    )
 
 
 def size_point(problem: SizingProblem) -> SizingResult:
@@ -397,10 +455,29 @@ def size_point(problem: SizingProblem) -> SizingResult:
 def size_run(rig, spec: RunSpec, columns: dict, *, problem: dict) -> dict:
     """The worker's side of a sizing grid or table (the `RunSpec.evaluate` hook): size the
     problem at the spec's point on the worker's rig; the SizingResult as flat columns."""
-    point = SizingProblem(**{**problem, "airspeed_m_s": spec.case.airspeed_m_s,
-                             "alpha_deg": spec.case.alpha_deg})
+    point = SizingProblem(
+        **{**problem, "airspeed_m_s": spec.case.airspeed_m_s, "alpha_deg": spec.case.alpha_deg}
+    )
     record = size_on_rig(rig, point).to_dict()
-    return {k: (math.nan if v is None else v) for k, v in record.items()
-            if k not in ("level", "criterion", "dynamics", "law", "flight_class", "category",
-                         "speed_range", "target_deg", "dt_s", "roll_axis", "plasma_lag_s",
-                         "achievable_delta_cz", "alpha_deg", "plasma_scaling", "wing")}
+    return {
+        k: (math.nan if v is None else v)
+        for k, v in record.items()
+        if k
+        not in (
+            "level",
+            "criterion",
+            "dynamics",
+            "law",
+            "flight_class",
+            "category",
+            "speed_range",
+            "target_deg",
+            "dt_s",
+            "roll_axis",
+            "plasma_lag_s",
+            "achievable_delta_cz",
+            "alpha_deg",
+            "plasma_scaling",
+            "wing",
+        )
+    }

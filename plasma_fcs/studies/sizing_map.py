@@ -16,13 +16,14 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.errors import InputError
+from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
-from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
 from plasma_fcs.studies.definitions import parse_range
+from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
 
 __all__ = ["run_sizing", "size", "SizingGrid", "SizingStudy"]
+
 
 @dataclass(frozen=True)
 class SizingGrid:
@@ -34,6 +35,7 @@ class SizingGrid:
     def figure(self):
         """The required-multiplier map with iso-lines at x1 and at the achievable increment."""
         from plasma_fcs.plot.envelope import sizing_figure
+
         return sizing_figure(self)
 
 
@@ -64,28 +66,58 @@ class SizingStudy:
         evaluate = partial(size_run, problem=problem)
         # the run itself is one step with the banks off: the sizing flies in the hook, on the
         # worker's cached rig for the point
-        return [RunSpec(i, replace(self.problem, airspeed_m_s=u, alpha_deg=a).case(
-                    duration_s=self.problem.dt_s), "sizing", i, history_stride=0,
-                        hold_command=0.0, evaluate=evaluate)
-                for i, (u, a) in enumerate(self.points())]
+        return [
+            RunSpec(
+                i,
+                replace(self.problem, airspeed_m_s=u, alpha_deg=a).case(
+                    duration_s=self.problem.dt_s
+                ),
+                "sizing",
+                i,
+                history_stride=0,
+                hold_command=0.0,
+                evaluate=evaluate,
+            )
+            for i, (u, a) in enumerate(self.points())
+        ]
 
     def parameters(self) -> dict:
-        return json.loads(json.dumps({"problem": asdict(self.problem),
-                                      "airspeeds_m_s": list(self.airspeeds_m_s),
-                                      "alphas_deg": list(self.alphas_deg)}))
+        return json.loads(
+            json.dumps(
+                {
+                    "problem": asdict(self.problem),
+                    "airspeeds_m_s": list(self.airspeeds_m_s),
+                    "alphas_deg": list(self.alphas_deg),
+                }
+            )
+        )
 
 
-def run_sizing(study: SizingStudy, out_dir: Path, execution: Execution = Execution()
-               ) -> SizingGrid:
+def run_sizing(study: SizingStudy, out_dir: Path, execution: Execution = Execution()) -> SizingGrid:
     """Fly a sizing grid through the campaign (the missing points, on resume)."""
     tables = run_campaign(out_dir, study.kind, study.parameters(), study.specs(), execution)
     metrics = tables["metrics"].sort_values("index").reset_index(drop=True)
     p = study.problem
-    keep = ["airspeed_m_s", "alpha_deg", "status", "multiplier", "limit", "value_today",
-            "value_at_multiplier", "delta_cz_today", "delta_cz_required",
-            "delta_cz_table_required", "cmu_today", "cmu_required", "cmu_ratio_required",
-            "within_cmu_saturation", "achievable_multiplier", "multiplier_over_achievable",
-            "flights", "reason"]
+    keep = [
+        "airspeed_m_s",
+        "alpha_deg",
+        "status",
+        "multiplier",
+        "limit",
+        "value_today",
+        "value_at_multiplier",
+        "delta_cz_today",
+        "delta_cz_required",
+        "delta_cz_table_required",
+        "cmu_today",
+        "cmu_required",
+        "cmu_ratio_required",
+        "within_cmu_saturation",
+        "achievable_multiplier",
+        "multiplier_over_achievable",
+        "flights",
+        "reason",
+    ]
     table = metrics[keep].copy()
     table["within_cmu_saturation"] = table["within_cmu_saturation"].astype(bool)
     table["status"] = table["status"].astype(str)
@@ -96,13 +128,23 @@ def run_sizing(study: SizingStudy, out_dir: Path, execution: Execution = Executi
     return SizingGrid(p, table)
 
 
-def size(level: int = 1, criterion: str = "roll_performance", airspeed_m_s=15.0,
-         alpha_deg=12.0, *, dynamics: str = "physical", law: str = "paper",
-         flight_class: str = "I", category: str = "A", speed_range: str | None = None,
-         achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ, plasma_scaling: str = "cmu",
-         wing: str = "ar3",
-         out_dir: Path | None = None,
-         execution: Execution | None = None) -> SizingGrid:
+def size(
+    level: int = 1,
+    criterion: str = "roll_performance",
+    airspeed_m_s=15.0,
+    alpha_deg=12.0,
+    *,
+    dynamics: str = "physical",
+    law: str = "paper",
+    flight_class: str = "I",
+    category: str = "A",
+    speed_range: str | None = None,
+    achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ,
+    plasma_scaling: str = "cmu",
+    wing: str = "ar3",
+    out_dir: Path | None = None,
+    execution: Execution | None = None,
+) -> SizingGrid:
     """The smallest multiplier on today's plasma authority that reaches a Level; the Python face
     of ``plasma-fcs size``.
 
@@ -153,19 +195,46 @@ def size(level: int = 1, criterion: str = "roll_performance", airspeed_m_s=15.0,
         return tuple(float(v) for v in values)
 
     speeds, alphas = grid(airspeed_m_s, "airspeed_m_s"), grid(alpha_deg, "alpha_deg")
-    problem = SizingProblem(level=level, criterion=criterion, airspeed_m_s=speeds[0],
-                            alpha_deg=alphas[0], dynamics=dynamics, law=law,
-                            flight_class=flight_class, category=category,
-                            speed_range=speed_range, achievable_delta_cz=achievable_delta_cz,
-                            plasma_scaling=plasma_scaling, wing=wing)
+    problem = SizingProblem(
+        level=level,
+        criterion=criterion,
+        airspeed_m_s=speeds[0],
+        alpha_deg=alphas[0],
+        dynamics=dynamics,
+        law=law,
+        flight_class=flight_class,
+        category=category,
+        speed_range=speed_range,
+        achievable_delta_cz=achievable_delta_cz,
+        plasma_scaling=plasma_scaling,
+        wing=wing,
+    )
     if len(speeds) == 1 and len(alphas) == 1 and out_dir is None:
         record = size_point(problem).to_dict()
         row = {k: (math.nan if v is None else v) for k, v in record.items()}
-        columns = ["level", "criterion", "dynamics", "airspeed_m_s", "alpha_deg", "status",
-                   "multiplier", "limit", "value_today", "value_at_multiplier", "delta_cz_today",
-                   "delta_cz_required", "delta_cz_table_required", "cmu_today", "cmu_required",
-                   "cmu_ratio_required", "within_cmu_saturation", "achievable_multiplier",
-                   "multiplier_over_achievable", "flights", "reason"]
+        columns = [
+            "level",
+            "criterion",
+            "dynamics",
+            "airspeed_m_s",
+            "alpha_deg",
+            "status",
+            "multiplier",
+            "limit",
+            "value_today",
+            "value_at_multiplier",
+            "delta_cz_today",
+            "delta_cz_required",
+            "delta_cz_table_required",
+            "cmu_today",
+            "cmu_required",
+            "cmu_ratio_required",
+            "within_cmu_saturation",
+            "achievable_multiplier",
+            "multiplier_over_achievable",
+            "flights",
+            "reason",
+        ]
         return SizingGrid(problem, pd.DataFrame([{c: row[c] for c in columns}]))
     study = SizingStudy(problem, speeds, alphas)
     execution = execution or Execution(progress=False)

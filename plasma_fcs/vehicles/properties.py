@@ -8,7 +8,90 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-__all__ = ["AIRSPEED", "AIRSPEED_REF", "ALL", "ALPHA", "ALPHA_TRIM", "ALTITUDE", "AUTHORITY_SCALE", "AUTOPILOT", "BETA", "CALIBRATION", "CLP", "CMU_RATIO", "CMU_SCALING", "COORDINATION", "DYNAMICS", "ELEVATOR", "ELEVATOR_CMD", "FREE_FLIGHT_RECORDED", "IC_ALPHA", "IC_BETA", "IC_FILE", "IC_GAMMA", "IC_H", "IC_P", "IC_PHI", "IC_THETA", "IC_VT", "INCREMENT_SCALE", "IXX", "LAW_AUTHORITY", "LAW_ENABLED", "LAW_TARGET", "NOISE_P", "NOISE_PHI", "P", "P_SENSED", "PHI", "PHI_SENSED", "PITCH_TRIM_CMD", "PLASMA_CMD", "PLASMA_LAG", "PLASMA_STATE", "Property", "PSI", "Q", "QBAR", "QDOT", "R", "RANDOM_SEED", "RIG_ALPHA", "RIG_ALPHA_EFFECTIVE", "ROLL_AXIS", "ROLL_MOMENT", "RUDDER_CMD", "SENSOR_BITS", "SENSORS_ON", "SIM_TIME", "SINE_AMPLITUDE", "SINE_FREQ", "STRIP_K", "THETA", "THETA_REF", "THROTTLE_CMD", "THROTTLE_TRIM", "TURB_DOWN", "TURB_EAST", "TURB_NORTH", "TURB_P", "TURB_SEED", "TURB_SEVERITY", "TURB_TYPE", "TURB_W20", "TURBULENCE_ALL", "UAV_ALL", "UAV_IC_FILE", "UDOT", "WDOT", "WIND_DOWN", "WIND_EAST", "WIND_NORTH", "WIND_PSI", "WING_AREA", "WING_SPAN"]
+__all__ = [
+    "AIRSPEED",
+    "AIRSPEED_REF",
+    "ALL",
+    "ALPHA",
+    "ALPHA_TRIM",
+    "ALTITUDE",
+    "AUTHORITY_SCALE",
+    "AUTOPILOT",
+    "BETA",
+    "CALIBRATION",
+    "CLP",
+    "CMU_RATIO",
+    "CMU_SCALING",
+    "COORDINATION",
+    "DYNAMICS",
+    "ELEVATOR",
+    "ELEVATOR_CMD",
+    "IC_ALPHA",
+    "IC_BETA",
+    "IC_FILE",
+    "IC_GAMMA",
+    "IC_H",
+    "IC_P",
+    "IC_PHI",
+    "IC_THETA",
+    "IC_VT",
+    "INCREMENT_SCALE",
+    "IXX",
+    "LAW_AUTHORITY",
+    "LAW_ENABLED",
+    "LAW_TARGET",
+    "NOISE_P",
+    "NOISE_PHI",
+    "P",
+    "P_SENSED",
+    "PHI",
+    "PHI_SENSED",
+    "PITCH_TRIM_CMD",
+    "PLASMA_CMD",
+    "PLASMA_LAG",
+    "PLASMA_STATE",
+    "Property",
+    "PSI",
+    "Q",
+    "QBAR",
+    "QDOT",
+    "R",
+    "RANDOM_SEED",
+    "RIG_ALPHA",
+    "RIG_ALPHA_EFFECTIVE",
+    "ROLL_AXIS",
+    "ROLL_MOMENT",
+    "RUDDER_CMD",
+    "SENSOR_BITS",
+    "SENSORS_ON",
+    "SIM_TIME",
+    "SINE_AMPLITUDE",
+    "SINE_FREQ",
+    "STRIP_K",
+    "THETA",
+    "THETA_REF",
+    "THROTTLE_CMD",
+    "THROTTLE_TRIM",
+    "TURB_DOWN",
+    "TURB_EAST",
+    "TURB_NORTH",
+    "TURB_P",
+    "TURB_SEED",
+    "TURB_SEVERITY",
+    "TURB_TYPE",
+    "TURB_W20",
+    "TURBULENCE_ALL",
+    "UAV_ALL",
+    "UAV_IC_FILE",
+    "UDOT",
+    "WDOT",
+    "WIND_DOWN",
+    "WIND_EAST",
+    "WIND_NORTH",
+    "WIND_PSI",
+    "WING_AREA",
+    "WING_SPAN",
+]
 
 
 @dataclass(frozen=True)
@@ -30,24 +113,36 @@ SIM_TIME = Property("simulation/sim-time-sec", "s", "simulation time")
 PLASMA_CMD = Property("fcs/plasma-cmd", "-", "plasma command: -1 right bank, 0 off, +1 left bank")
 PLASMA_STATE = Property("fcs/plasma-state", "-", "plasma state that makes the moment")
 AUTHORITY_SCALE = Property("plasma/authority-scale", "-", "constant scale of the plasma moment")
-SINE_AMPLITUDE = Property("plasma/sine-amplitude", "-", "relative amplitude of the sinusoidal variation")
+SINE_AMPLITUDE = Property(
+    "plasma/sine-amplitude", "-", "relative amplitude of the sinusoidal variation"
+)
 SINE_FREQ = Property("plasma/sine-freq-hz", "Hz", "frequency of the sinusoidal variation")
 # C_mu scaling of the plasma increment with airspeed (plasma_wing.xml, before the axes).
-CMU_SCALING = Property("plasma/cmu-scaling", "-",
-                       "1: plasma increment scaled with C_mu (default); 0: constant coefficient")
+CMU_SCALING = Property(
+    "plasma/cmu-scaling",
+    "-",
+    "1: plasma increment scaled with C_mu (default); 0: constant coefficient",
+)
 CMU_RATIO = Property("aero/plasma/cmu-ratio", "-", "C_mu / C_mu(15 m/s) = qbar_ref / qbar")
-INCREMENT_SCALE = Property("aero/plasma/increment-scale", "-",
-                           "g: factor on every plasma increment (min(C_mu ratio, saturation) or 1)")
+INCREMENT_SCALE = Property(
+    "aero/plasma/increment-scale",
+    "-",
+    "g: factor on every plasma increment (min(C_mu ratio, saturation) or 1)",
+)
 
 # Rig (Systems/roll_rig.xml) and model constants.
 RIG_ALPHA = Property("rig/alpha-deg", "deg", "the case's angle of attack")
-RIG_ALPHA_EFFECTIVE = Property("rig/alpha-effective-deg", "deg",
-                               "angle of attack the wing tables are indexed by")
+RIG_ALPHA_EFFECTIVE = Property(
+    "rig/alpha-effective-deg", "deg", "angle of attack the wing tables are indexed by"
+)
 DYNAMICS = Property("rig/dynamics", "-", "0: the paper's dynamics, 1: physical (strip theory)")
 ROLL_AXIS = Property("rig/roll-axis", "-", "0: roll about the wind axis, 1: about the body axis")
 PLASMA_LAG = Property("plasma/lag-s", "s", "first-order lag of the plasma state (0: none)")
-CLP = Property("aero/coefficient/Clp-nominal", "-",
-               "plasma roll-moment coefficient at the case's alpha, left bank on")
+CLP = Property(
+    "aero/coefficient/Clp-nominal",
+    "-",
+    "plasma roll-moment coefficient at the case's alpha, left bank on",
+)
 STRIP_K = Property("aero/plasma/strip-theory-k", "-", "strip-theory factor k in C_lp = k dC_z")
 CALIBRATION = Property("aero/plasma/calibration-factor", "-", "C_lp calibration over strip theory")
 QBAR = Property("aero/qbar-psf", "lbf/ft^2", "dynamic pressure")
@@ -58,8 +153,11 @@ IXX = Property("inertia/ixx-slugs_ft2", "slug ft^2", "roll moment of inertia")
 # The XML law (Systems/bang_bang_law.xml).
 LAW_ENABLED = Property("law/enabled", "-", "1: the XML law drives the actuator; 0: Python does")
 LAW_TARGET = Property("law/target-deg", "deg", "target bank angle of the XML law")
-LAW_AUTHORITY = Property("law/authority-rad_sec2", "rad/s^2",
-                         "nominal roll acceleration M / I_x from the model's table (both laws)")
+LAW_AUTHORITY = Property(
+    "law/authority-rad_sec2",
+    "rad/s^2",
+    "nominal roll acceleration M / I_x from the model's table (both laws)",
+)
 
 # Sensors (Systems/sensors.xml).
 PHI_SENSED = Property("sensors/phi-rad", "rad", "sensed bank angle (noise, quantisation)")
@@ -79,11 +177,46 @@ IC_P = Property("ic/p-rad_sec", "rad/s", "initial roll rate (roll-damping probe)
 #: The initial-condition file of every run.
 IC_FILE = "rig_wings_level"
 
-ALL = (PHI, P, ROLL_MOMENT, SIM_TIME, PLASMA_CMD, PLASMA_STATE, AUTHORITY_SCALE, SINE_AMPLITUDE,
-       SINE_FREQ, CMU_SCALING, CMU_RATIO, INCREMENT_SCALE, RIG_ALPHA, RIG_ALPHA_EFFECTIVE, DYNAMICS, ROLL_AXIS, PLASMA_LAG, CLP, STRIP_K,
-       CALIBRATION, QBAR, WING_AREA, WING_SPAN, IXX, LAW_ENABLED, LAW_TARGET, LAW_AUTHORITY,
-       IC_VT, IC_ALPHA, IC_THETA, IC_P, PHI_SENSED, P_SENSED, NOISE_PHI, NOISE_P, SENSOR_BITS,
-       SENSORS_ON, RANDOM_SEED)
+ALL = (
+    PHI,
+    P,
+    ROLL_MOMENT,
+    SIM_TIME,
+    PLASMA_CMD,
+    PLASMA_STATE,
+    AUTHORITY_SCALE,
+    SINE_AMPLITUDE,
+    SINE_FREQ,
+    CMU_SCALING,
+    CMU_RATIO,
+    INCREMENT_SCALE,
+    RIG_ALPHA,
+    RIG_ALPHA_EFFECTIVE,
+    DYNAMICS,
+    ROLL_AXIS,
+    PLASMA_LAG,
+    CLP,
+    STRIP_K,
+    CALIBRATION,
+    QBAR,
+    WING_AREA,
+    WING_SPAN,
+    IXX,
+    LAW_ENABLED,
+    LAW_TARGET,
+    LAW_AUTHORITY,
+    IC_VT,
+    IC_ALPHA,
+    IC_THETA,
+    IC_P,
+    PHI_SENSED,
+    P_SENSED,
+    NOISE_PHI,
+    NOISE_P,
+    SENSOR_BITS,
+    SENSORS_ON,
+    RANDOM_SEED,
+)
 
 
 # --- Free flight: the plasma UAV (aircraft/plasma_uav), the rig door's second configuration ------
@@ -112,10 +245,16 @@ IC_GAMMA = Property("ic/gamma-deg", "deg", "initial flight-path angle")
 # Free flight in turbulence (issue 13): JSBSim's MIL-F-8785C turbulence (FGWinds) and the inner
 # loops of aircraft/plasma_uav/Systems/uav_autopilot.xml.
 TURB_TYPE = Property("atmosphere/turb-type", "-", "turbulence model (3: MIL-STD-1797A Dryden)")
-TURB_W20 = Property("atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps", "ft/s",
-                    "wind speed at 20 ft, sets the low-altitude intensity")
-TURB_SEVERITY = Property("atmosphere/turbulence/milspec/severity", "-",
-                         "probability-of-exceedance index, 1..7 (0 disables turbulence)")
+TURB_W20 = Property(
+    "atmosphere/turbulence/milspec/windspeed_at_20ft_AGL-fps",
+    "ft/s",
+    "wind speed at 20 ft, sets the low-altitude intensity",
+)
+TURB_SEVERITY = Property(
+    "atmosphere/turbulence/milspec/severity",
+    "-",
+    "probability-of-exceedance index, 1..7 (0 disables turbulence)",
+)
 TURB_SEED = Property("atmosphere/randomseed", "-", "seed of the turbulence's own generator")
 TURB_NORTH = Property("atmosphere/turb-north-fps", "ft/s", "turbulence velocity, north")
 TURB_EAST = Property("atmosphere/turb-east-fps", "ft/s", "turbulence velocity, east")
@@ -130,18 +269,75 @@ WIND_NORTH = Property("atmosphere/wind-north-fps", "ft/s", "mean wind, north")
 WIND_EAST = Property("atmosphere/wind-east-fps", "ft/s", "mean wind, east")
 WIND_DOWN = Property("atmosphere/wind-down-fps", "ft/s", "mean wind, down")
 WIND_PSI = Property("atmosphere/psiw-rad", "rad", "mean wind azimuth (turns the gust axes)")
-TURBULENCE_ALL = (WIND_NORTH, WIND_EAST, WIND_DOWN, WIND_PSI, TURB_TYPE, TURB_W20, TURB_SEVERITY, TURB_SEED, TURB_NORTH, TURB_EAST, TURB_DOWN,
-                  TURB_P, AUTOPILOT, COORDINATION, THETA_REF, AIRSPEED_REF, THROTTLE_TRIM)
+TURBULENCE_ALL = (
+    WIND_NORTH,
+    WIND_EAST,
+    WIND_DOWN,
+    WIND_PSI,
+    TURB_TYPE,
+    TURB_W20,
+    TURB_SEVERITY,
+    TURB_SEED,
+    TURB_NORTH,
+    TURB_EAST,
+    TURB_DOWN,
+    TURB_P,
+    AUTOPILOT,
+    COORDINATION,
+    THETA_REF,
+    AIRSPEED_REF,
+    THROTTLE_TRIM,
+)
 
 #: The UAV's starting guess of the trim (aircraft/plasma_uav/uav_level_15.xml).
 UAV_IC_FILE = "uav_level_15"
 
-#: Recorded in a free-flight history beside the rig's columns.
-FREE_FLIGHT_RECORDED = (THETA, PSI, BETA, ALPHA, ALTITUDE, AIRSPEED)
-
-UAV_ALL = (PHI, P, ROLL_MOMENT, SIM_TIME, PLASMA_CMD, PLASMA_STATE, AUTHORITY_SCALE,
-           SINE_AMPLITUDE, SINE_FREQ, CMU_SCALING, CMU_RATIO, INCREMENT_SCALE, PLASMA_LAG, QBAR, WING_AREA, WING_SPAN, IXX, LAW_ENABLED,
-           LAW_TARGET, LAW_AUTHORITY, CLP, IC_VT, IC_ALPHA, IC_THETA, IC_P, THETA, PSI, ALPHA,
-           BETA, ALTITUDE, AIRSPEED, Q, R, UDOT, WDOT, QDOT, ELEVATOR_CMD, PITCH_TRIM_CMD,
-           ELEVATOR, RUDDER_CMD, THROTTLE_CMD, ALPHA_TRIM, IC_H, IC_PHI, IC_BETA, IC_GAMMA,
-           *TURBULENCE_ALL)
+UAV_ALL = (
+    PHI,
+    P,
+    ROLL_MOMENT,
+    SIM_TIME,
+    PLASMA_CMD,
+    PLASMA_STATE,
+    AUTHORITY_SCALE,
+    SINE_AMPLITUDE,
+    SINE_FREQ,
+    CMU_SCALING,
+    CMU_RATIO,
+    INCREMENT_SCALE,
+    PLASMA_LAG,
+    QBAR,
+    WING_AREA,
+    WING_SPAN,
+    IXX,
+    LAW_ENABLED,
+    LAW_TARGET,
+    LAW_AUTHORITY,
+    CLP,
+    IC_VT,
+    IC_ALPHA,
+    IC_THETA,
+    IC_P,
+    THETA,
+    PSI,
+    ALPHA,
+    BETA,
+    ALTITUDE,
+    AIRSPEED,
+    Q,
+    R,
+    UDOT,
+    WDOT,
+    QDOT,
+    ELEVATOR_CMD,
+    PITCH_TRIM_CMD,
+    ELEVATOR,
+    RUDDER_CMD,
+    THROTTLE_CMD,
+    ALPHA_TRIM,
+    IC_H,
+    IC_PHI,
+    IC_BETA,
+    IC_GAMMA,
+    *TURBULENCE_ALL,
+)

@@ -11,7 +11,18 @@ from pathlib import Path
 
 from plasma_fcs.errors import JSBSimError
 
-__all__ = ["aircraft_file", "AIRCRAFT_NAME", "AIRCRAFT_OF_WING", "jsbsim_root", "script_file", "script_names", "scripts_dir", "UAV_NAME", "UAV_TAILLESS_NAME", "WINGS"]
+__all__ = [
+    "aircraft_file",
+    "AIRCRAFT_NAME",
+    "AIRCRAFT_OF_WING",
+    "jsbsim_root",
+    "script_file",
+    "script_names",
+    "scripts_dir",
+    "UAV_NAME",
+    "UAV_TAILLESS_NAME",
+    "WINGS",
+]
 
 AIRCRAFT_NAME = "plasma_wing"
 #: The aircraft of each reading of the tunnel data (`plasma_fcs.runs.case.WINGS`): the tunnel's AR-3
