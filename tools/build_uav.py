@@ -28,7 +28,6 @@ import json
 import math
 import os
 import re
-import sys
 import tempfile
 import xml.etree.ElementTree as ET
 from dataclasses import asdict, dataclass
@@ -36,8 +35,8 @@ from pathlib import Path
 
 import numpy as np
 
-sys.path.insert(0, str(Path(__file__).resolve().parent))
-from build_aircraft import INCREMENT_SCALE, cmu_scaling_xml  # noqa: E402 - the rig's own generator
+from aircraft_xml import INCREMENT_SCALE, cmu_scaling_xml
+from rig_wing import CMU_REFERENCE_SPEED_M_S, CMU_SATURATION_RATIO
 
 ROOT = Path(__file__).resolve().parents[1]
 DERIVATIVES_JSON = ROOT / "tools" / "data" / "plasma_uav_derivatives.json"
@@ -480,7 +479,7 @@ def build_xml(data: dict, tail: str = "full") -> dict[str, str]:
         strip_fraction=strip_fraction, calibration=calibration, parasite=PARASITE_CD,
         tail_cla=_fmt(tail_cla), tail_clp=_fmt(tail_clp), cm0=_fmt(cm0),
         nm_per_lbfft=f"{NM_PER_LBFFT:.17g}", cross=cross, notes=notes,
-        cmu_block=cmu_scaling_xml(indent="    "), increment_scale=INCREMENT_SCALE,
+        cmu_block=cmu_scaling_xml(CMU_REFERENCE_SPEED_M_S, CMU_SATURATION_RATIO), increment_scale=INCREMENT_SCALE,
         elevator_max=ELEVATOR_MAX_RAD, rudder_max=RUDDER_MAX_RAD,
         pyavl=data["provenance"]["avl"], asb=data["provenance"]["aerosandbox"],
         lat_source="the full configuration" if tail == "full" else
