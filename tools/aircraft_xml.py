@@ -52,7 +52,8 @@ def fdm_config_head(name: str, created: str, description: str, reference: str) -
     description : str
         Text of ``<description>``; continuation lines carry their own indentation.
     reference : str
-        A second ``<reference .../>`` element after the paper's, at the header's indentation.
+        A second ``<reference .../>`` element after the paper's; its first line is indented
+        here, its continuation lines carry their own indentation.
 
     Returns
     -------

@@ -81,7 +81,8 @@ def main(wing: str = "ar3") -> None:
         amp=amp, centre_off=centre_off, centre_on=centre_on, slope=slope, gain=gain,
         stall_on=STALL_OFF_DEG + STALL_SHIFT_DEG, dcz12=dcz12, clp_strip12=clp_strip12,
         moment_strip12=clp_strip12 * QBAR_PA * AREA_M2 * SPAN_M, moment_r1=moment_r1,
-        clp_r1=clp_r1, calibration=calibration, gain_pct=100 * gain, a_ar3=helmbold(3.0), a_ar10=helmbold(10.0),
+        clp_r1=clp_r1, calibration=calibration, gain_pct=100 * gain, a_ar3=helmbold(3.0),
+        a_ar10=helmbold(10.0),
         dcz_peak_deg=float(alpha[np.argmax(dcz)]), clp20=float(clp[i20]),
         moment20=float(clp[i20]) * QBAR_PA * AREA_M2 * SPAN_M,
     )
