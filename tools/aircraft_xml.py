@@ -17,8 +17,9 @@ from __future__ import annotations
 import math
 from collections.abc import Iterable, Sequence
 
-#: Exact unit factors. JSBSim's own conversion factors are rounded (its KG*M2 factor to 8
-#: digits), so the generators write feet, slug ft^2 and pounds themselves with these.
+#: Exact unit factors. JSBSim's own conversion factors are rounded (its M factor to 8 digits;
+#: 4.05 kg m^2 through its KG*M2 factor loads as 4.04964), so the generators write feet,
+#: slug ft^2 and pounds themselves with these.
 FT = 0.3048  # m per ft, exact
 N_PER_LBF = 4.4482216152605  # exact
 NM_PER_LBFFT = N_PER_LBF * FT
