@@ -52,7 +52,6 @@ class ReportOptions:
     seed: int = 0
     execution: Execution = Execution()
     force: bool = False
-    force: bool = False
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "categories", tuple(self.categories))
