@@ -86,7 +86,7 @@ def _rig(
     roll_axis: str,
     lag_s: float,
     plasma_scaling: str = "cmu",
-    wing: str = "ar3",
+    aircraft=None,
 ):
     # One cache per thread: a Dask worker may run several tasks at once in threads, and a JSBSim
     # FDM (and its logger) must not be shared between them.
@@ -99,7 +99,7 @@ def _rig(
         roll_axis,
         lag_s,
         plasma_scaling,
-        wing,
+        aircraft,
     )
 
 
@@ -113,7 +113,7 @@ def _thread_rig(
     roll_axis: str,
     lag_s: float,
     plasma_scaling: str,
-    wing: str,
+    aircraft,
 ):
     return rig_for(
         Case(
@@ -124,7 +124,7 @@ def _thread_rig(
             roll_axis=roll_axis,
             plasma_lag_s=lag_s,
             plasma_scaling=plasma_scaling,
-            wing=wing,
+            aircraft=aircraft,
         )
     )
 
@@ -144,7 +144,7 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
         case.roll_axis,
         case.lag_s,
         case.plasma_scaling,
-        case.wing,
+        case.aircraft,  # the vehicle's name (or the Vehicle itself): the cache's key
     )
     if spec.hold_command is not None:
         trace = hold_trace(rig, case, spec.hold_command, case.duration_s)

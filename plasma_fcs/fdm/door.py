@@ -34,6 +34,7 @@ from plasma_fcs.fdm.history import Trace
 from plasma_fcs.units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF
 from plasma_fcs.vehicles import properties as props
 from plasma_fcs.vehicles.resources import jsbsim_root
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["Law", "PLASMA_SCALINGS", "sim_time_grid"]
 
@@ -121,8 +122,7 @@ class _Door:
     def _open(
         self,
         *,
-        aircraft: str,
-        ic_file: str,
+        vehicle: Vehicle,
         catalogue: Sequence[props.Property],
         dt_s: float,
         root: Path | None,
@@ -132,7 +132,10 @@ class _Door:
         jsbsim.set_logger(self._logger)
         if not verbose:
             jsbsim.FGJSBBase().debug_lvl = 0  # no banner, no loading chatter
-        self.root = Path(root) if root is not None else jsbsim_root()
+        if root is None:
+            root = vehicle.root if vehicle.root is not None else jsbsim_root()
+        self.root = Path(root)
+        aircraft, ic_file = vehicle.model, vehicle.ic_file
         self.dt_s = dt_s
         self._fdm = jsbsim.FGFDMExec(str(self.root))
         self._fdm.disable_output()

@@ -11,14 +11,15 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from plasma_fcs.errors import InputError, JSBSimError
+from plasma_fcs.errors import JSBSimError
 from plasma_fcs.fdm.door import _check_scaling, _Door
 from plasma_fcs.fdm.history import Trace
 from plasma_fcs.fdm.trim import TrimPoint
 from plasma_fcs.grading.modes import classify
 from plasma_fcs.units import DEG_PER_RAD, M_PER_FT, mps_to_fps
 from plasma_fcs.vehicles import properties as props
-from plasma_fcs.vehicles.resources import UAV_NAME, UAV_TAILLESS_NAME
+from plasma_fcs.vehicles.builtin import choose, plasma_uav
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["FreeFlight"]
 
@@ -50,12 +51,15 @@ class FreeFlight(_Door):
 
     Parameters
     ----------
-    airspeed_m_s : float
-        Trim airspeed, m/s.
+    airspeed_m_s : float, optional
+        Trim airspeed, m/s; default the vehicle's reference airspeed.
     dt_s : float
         JSBSim integration step, s.
-    tail : bool
-        False: the tailless variant (the tail's lateral-directional contribution removed).
+    aircraft : str or Vehicle, optional
+        The free-flight vehicle (`plasma_fcs.vehicles.builtin`); default plasma_uav.
+    tail : bool, optional
+        The old spelling of ``aircraft``: True is plasma_uav, False plasma_uav_tailless (the
+        tail's lateral-directional contribution removed).
     plasma_lag_s : float
         First-order lag of the plasma state, s.
     plasma_scaling : {"cmu", "constant"}
@@ -69,13 +73,15 @@ class FreeFlight(_Door):
 
     Raises
     ------
+    InputError
+        If the vehicle does not fly free, or ``aircraft`` and ``tail`` disagree.
     JSBSimError
         If the model does not load, or the trim does not converge (the message names the
         accelerations that did not and the controls that could not null them).
 
     Examples
     --------
-    >>> uav = FreeFlight(airspeed_m_s=15.0)                      # doctest: +SKIP
+    >>> uav = FreeFlight()                                        # doctest: +SKIP
     >>> round(uav.trim.alpha_deg, 1)                              # doctest: +SKIP
     8.1
     """
@@ -92,21 +98,25 @@ class FreeFlight(_Door):
     def __init__(
         self,
         *,
-        airspeed_m_s: float = 15.0,
+        airspeed_m_s: float | None = None,
         dt_s: float = 0.005,
-        tail: bool = True,
+        aircraft: str | Vehicle | None = None,
+        tail: bool | None = None,
         plasma_lag_s: float = 0.0,
         plasma_scaling: str = "cmu",
         altitude_m: float = 100.0,
         root: Path | None = None,
         verbose: bool = False,
     ) -> None:
+        self.vehicle = choose(aircraft, tail=tail, default=plasma_uav)
+        self.vehicle.check_kind("free_flight", "aircraft")
         _check_scaling(plasma_scaling)
+        if airspeed_m_s is None:
+            airspeed_m_s = self.vehicle.reference_airspeed_m_s
         self.airspeed_m_s = float(airspeed_m_s)
         self.altitude_m = float(altitude_m)
         self._open(
-            aircraft=UAV_NAME if tail else UAV_TAILLESS_NAME,
-            ic_file=props.UAV_IC_FILE,
+            vehicle=self.vehicle,
             catalogue=props.UAV_ALL,
             dt_s=dt_s,
             root=root,
@@ -279,13 +289,13 @@ class FreeFlight(_Door):
         delay_steps: int = 0,
         seed: int = 0,
     ) -> None:
-        """The UAV's laws read the true state: its model carries no sensor system (the rig's
-        Systems/sensors.xml reads the rig's properties); any sensor setting is refused."""
+        """The free-flight laws read the true state: any sensor setting is refused, in the
+        vehicle's words (the UAVs' models carry no sensor system; the rig's Systems/sensors.xml
+        reads the rig's properties)."""
         if noise_phi_rad or noise_p_rad_s or bits or delay_steps:
-            raise InputError(
-                "--sensor-noise, --sensor-delay and --sensor-bits apply to the rig "
-                "only (--vehicle rig)"
-            )
+            self.vehicle.check_supports("sensors")
+            # the free-flight catalogue carries no sensor properties, whatever the vehicle has
+            self.vehicle.refuse("sensors", "flies free, where the laws read the true state")
 
     def residuals(self) -> tuple[float, float, float]:
         """u-dot, w-dot (m/s^2) and q-dot (rad/s^2) of the state `start` puts the UAV in."""

@@ -15,26 +15,33 @@ import threading
 from functools import lru_cache
 
 from plasma_fcs.errors import JSBSimError
+from plasma_fcs.vehicles.builtin import choose
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["ensure_model_loads"]
 
 
-def ensure_model_loads() -> None:
-    """Raise `JSBSimError` if loading the model would crash the process; otherwise return.
+def ensure_model_loads(aircraft: str | Vehicle | None = None) -> None:
+    """Raise `JSBSimError` if loading the rig vehicle's model would crash the process.
 
     Only the main thread of a process checks (forking a thread of a Dask worker is unsafe), once
-    per process; where ``os.fork`` does not exist the check is skipped.
+    per process and vehicle; where ``os.fork`` does not exist the check is skipped.
+
+    Parameters
+    ----------
+    aircraft : str or Vehicle, optional
+        The rig vehicle (`plasma_fcs.vehicles.builtin`); default the paper's rig.
 
     Examples
     --------
     >>> ensure_model_loads()   # the packaged model loads: nothing happens
     """
     if hasattr(os, "fork") and threading.current_thread() is threading.main_thread():
-        _check_once()
+        _check_once(choose(aircraft))
 
 
-@lru_cache(maxsize=1)
-def _check_once() -> None:
+@lru_cache(maxsize=16)
+def _check_once(vehicle: Vehicle) -> None:
     read_fd, write_fd = os.pipe()
     pid = os.fork()
     if pid == 0:  # the child: load the model, say nothing, report by the exit status only
@@ -44,7 +51,12 @@ def _check_once() -> None:
             os.dup2(write_fd, 2)  # JSBSim's dying words go to the parent
             from plasma_fcs.fdm.rig import Rig
 
-            Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001)
+            Rig(
+                alpha_deg=12.0,
+                airspeed_m_s=vehicle.reference_airspeed_m_s,
+                dt_s=0.001,
+                aircraft=vehicle,
+            )
         except BaseException:  # noqa: BLE001 - a Python error is reported by the parent's own load
             code = 3
         os._exit(code)

@@ -8,7 +8,8 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.fdm.door import _check_scaling, _Door
 from plasma_fcs.units import NM_PER_LBFFT, mps_to_fps
 from plasma_fcs.vehicles import properties as props
-from plasma_fcs.vehicles.resources import AIRCRAFT_NAME, AIRCRAFT_OF_WING, WINGS
+from plasma_fcs.vehicles.builtin import choose
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["DAMPING_PROBE_RAD_S", "Rig"]
 
@@ -37,16 +38,21 @@ class Rig(_Door):
     plasma_scaling : {"cmu", "constant"}
         The plasma increment scaled with its momentum coefficient C_mu ~ 1/qbar (the moment then
         stays about constant with airspeed) or held at its 15 m/s coefficient (moment ~ qbar).
-    wing : {"ar3", "ar10"}
-        The tunnel model's AR-3 coefficients as measured (the paper's reading) or converted to the
-        AR-10 simulation wing by Helmbold's slope (aircraft plasma_wing_ar10).
+    aircraft : str or Vehicle, optional
+        The rig vehicle (`plasma_fcs.vehicles.builtin`): default plasma_wing, the tunnel model's
+        AR-3 coefficients as measured (the paper's reading); plasma_wing_ar10 converts them to
+        the AR-10 simulation wing by Helmbold's slope.
+    wing : {"ar3", "ar10"}, optional
+        The old spelling of ``aircraft``: ar3 is plasma_wing, ar10 plasma_wing_ar10.
     root : Path, optional
-        JSBSim root folder holding ``aircraft/``; default: the packaged one.
+        JSBSim root folder holding ``aircraft/``; default: the vehicle's (the packaged one).
     verbose : bool
         Echo JSBSim's own console output to stderr.
 
     Raises
     ------
+    InputError
+        If the vehicle is not a rig vehicle, or ``aircraft`` and ``wing`` disagree.
     JSBSimError
         If the model does not load or JSBSim logs an error.
     """
@@ -61,7 +67,8 @@ class Rig(_Door):
         roll_axis: str = "wind",
         plasma_lag_s: float = 0.0,
         plasma_scaling: str = "cmu",
-        wing: str = "ar3",
+        aircraft: str | Vehicle | None = None,
+        wing: str | None = None,
         root: Path | None = None,
         verbose: bool = False,
     ) -> None:
@@ -70,18 +77,12 @@ class Rig(_Door):
                 f"dynamics must be paper or physical and roll_axis wind or body, got "
                 f"{dynamics!r} and {roll_axis!r}"
             )
-        if wing not in WINGS:
-            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {wing!r}")
+        self.vehicle = choose(aircraft, wing=wing)
+        self.vehicle.check_kind("rig", "aircraft")
         _check_scaling(plasma_scaling)
         self._damping: float | None = None
-        aircraft = AIRCRAFT_OF_WING[wing]
-        # every aircraft flies the initial condition of plasma_wing (the AR-10 one has no copy)
-        ic_file = (
-            props.IC_FILE if aircraft == AIRCRAFT_NAME else f"../{AIRCRAFT_NAME}/{props.IC_FILE}"
-        )
         self._open(
-            aircraft=aircraft,
-            ic_file=ic_file,
+            vehicle=self.vehicle,
             catalogue=props.ALL,
             dt_s=dt_s,
             root=root,

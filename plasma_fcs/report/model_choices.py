@@ -59,7 +59,7 @@ def _row(case: Case) -> dict:
         dt_s=case.dt_s,
         dynamics="physical",
         plasma_scaling=case.plasma_scaling,
-        wing=case.wing,
+        aircraft=case.aircraft,
     )
     rate, t_bank = held_roll(case, rig)
     damping = rig.roll_damping_Nm_s()

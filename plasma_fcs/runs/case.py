@@ -14,7 +14,9 @@ from plasma_fcs.fdm.door import PLASMA_SCALINGS
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority
 from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.vehicles.builtin import BUILTIN, DEFAULT, WING_OF_VEHICLE, choose
 from plasma_fcs.vehicles.resources import WINGS
+from plasma_fcs.vehicles.vehicle import LAG_CONVECTIVE_TIMES, Vehicle
 
 __all__ = [
     "AIRSPEED_RANGE_M_S",
@@ -31,6 +33,7 @@ __all__ = [
     "MIN_ABS_TARGET_DEG",
     "ROLL_AXES",
     "TARGET_RANGE_DEG",
+    "WINGS",
 ]
 
 #: Angle of attack: the plasma moment must be positive (it vanishes at 0 deg and changes sign
@@ -62,14 +65,13 @@ DYNAMICS = ("paper", "physical")
 ROLL_AXES = ("wind", "body")
 #: Plasma on/off lag: 0 (instantaneous, the paper) to 1 s.
 LAG_RANGE_S = (0.0, 1.0)
-#: Default plasma lag of the physical dynamics, in convective times c / U. ASSUMPTION: the paper
-#: gives none. A DBD actuator's body force follows its voltage within a few AC cycles (4.7 kHz:
-#: well under a millisecond); what lags is the flow, the separated shear layer reattaching or
-#: separating again, which takes the order of a few convective times c / U (0.02 s at 15 m/s).
-LAG_CONVECTIVE_TIMES = 2.0
+#: Default plasma lag of the physical dynamics, in convective times c / U
+#: (`plasma_fcs.vehicles.vehicle.LAG_CONVECTIVE_TIMES`, with its reason): the vehicle's
+#: `Vehicle.default_plasma_lag_s`.
 #: Hold band of the "hold" law: (0, 5] deg; default 0.05 deg.
 HOLD_BAND_RANGE_DEG = (0.0, 5.0)
-CHORD_M = 0.3
+#: The paper's chord, m (the default vehicle's; a case's own is ``case.vehicle.chord_m``).
+CHORD_M = DEFAULT.chord_m
 #: The sinusoidal authority is sampled once per step (at mid-step): at least ten steps a period.
 MAX_SINE_CYCLES_PER_STEP = 0.1
 
@@ -84,8 +86,9 @@ class Case:
         Angle of attack, deg, in [1, 30].
     target_deg : float
         Commanded bank angle, deg, in [-90, 90], at least 0.01 deg from 0.
-    airspeed_m_s : float
-        Freestream speed, m/s, in [5, 40].
+    airspeed_m_s : float or None
+        Freestream speed, m/s, in [5, 40]; None (default): the vehicle's reference airspeed
+        (15 m/s on every built-in). A float after construction.
     dt_s : float
         JSBSim step and law period, s, in (0, 0.05].
     duration_s : float or None
@@ -100,30 +103,40 @@ class Case:
     roll_axis : {"wind", "body"}
         Roll about the freestream (alpha constant, the paper) or the body axis (alpha into beta).
     plasma_lag_s : float or None
-        First-order plasma lag, s, in [0, 1]; None: 0 for the paper dynamics, 2 c / U (0.04 s at
-        15 m/s) for the physical ones.
+        First-order plasma lag, s, in [0, 1]; None: 0 for the paper dynamics, the vehicle's 2 c / U
+        (0.04 s at 15 m/s) for the physical ones.
     hold_band_deg : float
         Half-width of the hold law's band, deg, in (0, 5].
     plasma_scaling : {"cmu", "constant"}
         The plasma increment against airspeed: scaled with C_mu (default; the moment stays about
         constant) or the 15 m/s coefficient held (moment ~ qbar). The same at 15 m/s.
+    wing : {"ar3", "ar10"} or None
+        The old spelling of ``aircraft``: the tunnel data as measured on the AR-3 model (ar3,
+        plasma_wing) or converted to the AR-10 simulation wing by Helmbold's slope (ar10,
+        plasma_wing_ar10). After construction: the vehicle's reading (`WING_OF_VEHICLE`).
     sensors : Sensors
         What the law reads (`plasma_fcs.runs.sensors`); default: the true state.
-    wing : {"ar3", "ar10"}
-        The tunnel data as measured on the AR-3 model (default, the paper's reading) or converted
-        to the AR-10 simulation wing by Helmbold's slope.
-    sensors : Sensors
-        What the law reads (`plasma_fcs.runs.sensors`); default: the true state.
+    aircraft : str or Vehicle or None
+        The vehicle (`plasma_fcs.vehicles.builtin`); None (default): from ``wing``, else the
+        paper's rig, plasma_wing. After construction: a built-in's name, or the `Vehicle`.
+
+    Raises
+    ------
+    InputError
+        For a value out of its range (the message names the field and the range), or
+        ``aircraft`` and ``wing`` naming different vehicles.
 
     Examples
     --------
     >>> Case(alpha_deg=12.0, target_deg=10.0).dt_s
     0.001
+    >>> Case(aircraft="plasma_wing_ar10") == Case(wing="ar10")
+    True
     """
 
     alpha_deg: float = 12.0
     target_deg: float = 10.0
-    airspeed_m_s: float = 15.0
+    airspeed_m_s: float | None = None
     dt_s: float = 0.001
     duration_s: float | None = None
     law: str = "paper"
@@ -133,10 +146,18 @@ class Case:
     plasma_lag_s: float | None = None
     hold_band_deg: float = 0.05
     plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    wing: str | None = None
     sensors: Sensors = Sensors()
+    aircraft: str | Vehicle | None = None
 
     def __post_init__(self) -> None:
+        chosen = choose(self.aircraft, wing=self.wing)
+        # one spelling after construction, whichever was given: equal cases compare equal
+        builtin = BUILTIN.get(chosen.name) == chosen
+        object.__setattr__(self, "aircraft", chosen.name if builtin else chosen)
+        object.__setattr__(self, "wing", WING_OF_VEHICLE.get(chosen.name) if builtin else None)
+        if self.airspeed_m_s is None:
+            object.__setattr__(self, "airspeed_m_s", chosen.reference_airspeed_m_s)
         check_range("alpha_deg", self.alpha_deg, *ALPHA_RANGE_DEG)
         check_range("target_deg", self.target_deg, *TARGET_RANGE_DEG)
         if abs(float(self.target_deg)) < MIN_ABS_TARGET_DEG:
@@ -180,8 +201,6 @@ class Case:
                 f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
                 f"got {self.plasma_scaling!r}"
             )
-        if self.wing not in WINGS:
-            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
         if not isinstance(self.sensors, Sensors):
             raise InputError("sensors must be a Sensors")
 
@@ -191,10 +210,15 @@ class Case:
         if self.plasma_lag_s is not None:
             return float(self.plasma_lag_s)
         return (
-            LAG_CONVECTIVE_TIMES * CHORD_M / self.airspeed_m_s
+            self.vehicle.default_plasma_lag_s(self.airspeed_m_s)
             if self.dynamics == "physical"
             else 0.0
         )
+
+    @property
+    def vehicle(self) -> Vehicle:
+        """The vehicle the case flies."""
+        return choose(self.aircraft)
 
     @property
     def target_rad(self) -> float:

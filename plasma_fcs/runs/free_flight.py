@@ -32,6 +32,8 @@ from plasma_fcs.grading.modes import (
     response_roots,
 )
 from plasma_fcs.units import DEG_PER_RAD
+from plasma_fcs.vehicles.builtin import choose, plasma_uav
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "AIRSPEED_RANGE_M_S",
@@ -101,25 +103,41 @@ class ModesCheck:
         }
 
 
-def uav(airspeed_m_s: float = 15.0, *, tail: bool = True, verbose: bool = False) -> FreeFlight:
-    """A trimmed UAV at ``airspeed_m_s`` (validated; a trim failure raises `JSBSimError`)."""
+def uav(
+    airspeed_m_s: float | None = None,
+    *,
+    aircraft: str | Vehicle | None = None,
+    tail: bool | None = None,
+    verbose: bool = False,
+) -> FreeFlight:
+    """A trimmed free-flight vehicle (default plasma_uav; ``tail=False``: the old spelling of
+    plasma_uav_tailless) at ``airspeed_m_s`` (default the vehicle's reference airspeed;
+    validated; a trim failure raises `JSBSimError`)."""
+    chosen = choose(aircraft, tail=tail, default=plasma_uav)
+    chosen.check_kind("free_flight", "aircraft")
+    if airspeed_m_s is None:
+        airspeed_m_s = chosen.reference_airspeed_m_s
     check_range("airspeed_m_s", airspeed_m_s, *AIRSPEED_RANGE_M_S)
-    return FreeFlight(airspeed_m_s=airspeed_m_s, dt_s=FREE_FLIGHT_DT_S, tail=tail, verbose=verbose)
+    return FreeFlight(
+        airspeed_m_s=airspeed_m_s, dt_s=FREE_FLIGHT_DT_S, aircraft=chosen, verbose=verbose
+    )
 
 
-def trim_sweep(speeds_m_s, *, verbose: bool = False) -> pd.DataFrame:
+def trim_sweep(
+    speeds_m_s, *, aircraft: str | Vehicle | None = None, verbose: bool = False
+) -> pd.DataFrame:
     """Trim at each speed: one row per speed; a speed that does not trim has NaNs and the reason.
 
     Examples
     --------
-    >>> table = trim_sweep([10.0, 15.0])                         # doctest: +SKIP
+    >>> table = trim_sweep([10.0, 15])                           # doctest: +SKIP
     >>> list(table["trimmed"])                                    # doctest: +SKIP
     [False, True]
     """
     rows = []
     for v in speeds_m_s:
         try:
-            row = uav(float(v), verbose=verbose).trim.to_dict()
+            row = uav(float(v), aircraft=aircraft, verbose=verbose).trim.to_dict()
             row["trimmed"], row["reason"] = True, ""
         except JSBSimError as exc:
             row = {"airspeed_m_s": float(v), "trimmed": False, "reason": str(exc)}
@@ -190,17 +208,21 @@ def fitted_lateral(vehicle: FreeFlight) -> tuple[Oscillation, float]:
 
 
 def modes_check(
-    airspeed_m_s: float = 15.0, *, tail: bool = True, verbose: bool = False
+    airspeed_m_s: float | None = None,
+    *,
+    aircraft: str | Vehicle | None = None,
+    tail: bool | None = None,
+    verbose: bool = False,
 ) -> ModesCheck:
     """Linearised modes at ``airspeed_m_s`` with their nonlinear cross-checks.
 
     Examples
     --------
-    >>> check = modes_check(15.0)                                 # doctest: +SKIP
+    >>> check = modes_check()                                     # doctest: +SKIP
     >>> round(check.linear.roll_tau_s, 2), round(check.fitted_roll_tau_s, 2)  # doctest: +SKIP
     (0.19, 0.18)
     """
-    vehicle = uav(airspeed_m_s, tail=tail, verbose=verbose)
+    vehicle = uav(airspeed_m_s, aircraft=aircraft, tail=tail, verbose=verbose)
     linear = linear_modes(vehicle)
     dutch, spiral = fitted_lateral(vehicle)
     return ModesCheck(

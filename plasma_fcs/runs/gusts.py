@@ -39,6 +39,7 @@ from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import NONE, Turbulence
 from plasma_fcs.units import RAD_PER_DEG
+from plasma_fcs.vehicles.builtin import plasma_uav
 
 __all__ = [
     "CONTROLS",
@@ -121,7 +122,7 @@ class GustCase:
     control: str = "compensated"
     window_s: float = 60.0
     dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
+    airspeed_m_s: float = plasma_uav.reference_airspeed_m_s
     coordination: bool = True
     series: CommandSeries | None = None
     lead_in_s: float = LEAD_IN_S

@@ -31,6 +31,7 @@ from scipy.optimize import brentq
 
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.metrics import minimum_time_damped_s
+from plasma_fcs.vehicles.builtin import DEFAULT
 
 __all__ = ["BRAKE_TAU_LIMIT", "plant_minimum_time", "PlantMinimumTime", "SWITCH_XTOL_S"]
 
@@ -74,7 +75,7 @@ def plant_minimum_time(
     change_rad: float,
     *,
     alpha_deg: float,
-    airspeed_m_s: float = 15.0,
+    airspeed_m_s: float = DEFAULT.reference_airspeed_m_s,
     plasma_scaling: str = "cmu",
     dynamics: str = "physical",
     dt_s: float = 0.001,

@@ -21,6 +21,9 @@ from plasma_fcs.laws.compensated import compensated_law
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
 from plasma_fcs.runs.series import CommandSeries, series_duration_s, tracking
+from plasma_fcs.vehicles.builtin import DEFAULT
+from plasma_fcs.vehicles.resources import vehicle_of
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "apply_authority",
@@ -262,7 +265,7 @@ def run_rows(
 
 def rig_for(case: Case, *, verbose: bool = False) -> Rig:
     """A fresh rig for the case's angle of attack, airspeed and step."""
-    ensure_model_loads()  # a JSBSim crash becomes an error, not an abort (model_check.py)
+    ensure_model_loads(case.aircraft)  # a JSBSim crash becomes an error, not an abort
     return Rig(
         alpha_deg=case.alpha_deg,
         airspeed_m_s=case.airspeed_m_s,
@@ -271,7 +274,7 @@ def rig_for(case: Case, *, verbose: bool = False) -> Rig:
         roll_axis=case.roll_axis,
         plasma_lag_s=case.lag_s,
         plasma_scaling=case.plasma_scaling,
-        wing=case.wing,
+        aircraft=case.aircraft,
         verbose=verbose,
     )
 
@@ -299,7 +302,7 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
             dt_s=case.dt_s,
             dynamics="physical",
             plasma_scaling=case.plasma_scaling,
-            wing=case.wing,
+            aircraft=case.aircraft,
         )
         t_min = plant_minimum_time(case.target_rad, alpha_deg=case.alpha_deg, rig=plant).time_s
     return RunResult(
@@ -353,27 +356,37 @@ def simulate_series(
 
 @lru_cache(maxsize=256)  # a model constant at each alpha: loading a rig for it costs 25 ms
 def nominal_authority_rad_s2(
-    alpha_deg: float, airspeed_m_s: float = 15.0, plasma_scaling: str = "cmu", wing: str = "ar3"
+    alpha_deg: float,
+    airspeed_m_s: float = DEFAULT.reference_airspeed_m_s,
+    plasma_scaling: str = "cmu",
+    aircraft: str | Vehicle = DEFAULT.name,
 ) -> float:
-    """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model)."""
+    """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model of
+    the rig vehicle ``aircraft``: a built-in name, an old wing reading "ar3"/"ar10", a Vehicle)."""
     return Rig(
         alpha_deg=alpha_deg,
         airspeed_m_s=airspeed_m_s,
         dt_s=0.001,
         plasma_scaling=plasma_scaling,
-        wing=wing,
+        aircraft=vehicle_of(aircraft),
     ).nominal_authority_rad_s2
 
 
 @lru_cache(maxsize=256)
 def physical_roll_time_constant_s(
-    alpha_deg: float, airspeed_m_s: float = 15.0, wing: str = "ar3"
+    alpha_deg: float,
+    airspeed_m_s: float = DEFAULT.reference_airspeed_m_s,
+    aircraft: str | Vehicle = DEFAULT.name,
 ) -> float:
     """The physical model's roll-mode time constant I_x / (-L_p) at ``alpha_deg``, s (negative:
     a divergent roll mode, the stalled wing autorotates). The plasma-off damping: the same for
     either plasma scaling."""
     return Rig(
-        alpha_deg=alpha_deg, airspeed_m_s=airspeed_m_s, dt_s=0.001, dynamics="physical", wing=wing
+        alpha_deg=alpha_deg,
+        airspeed_m_s=airspeed_m_s,
+        dt_s=0.001,
+        dynamics="physical",
+        aircraft=vehicle_of(aircraft),
     ).roll_time_constant_s()
 
 

@@ -17,8 +17,10 @@ from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading.metrics import minimum_time_damped_s, step_metrics
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import RunResult, fly_trace
+from plasma_fcs.vehicles.builtin import plasma_uav
+from plasma_fcs.vehicles.vehicle import Vehicle
 
-__all__ = ["free_flight_case", "simulate_uav"]
+__all__ = ["free_flight_case", "free_flight_vehicle", "simulate_uav"]
 
 
 def free_flight_case(case: Case) -> Case:
@@ -26,10 +28,18 @@ def free_flight_case(case: Case) -> Case:
     return dataclasses.replace(case, dynamics="physical", roll_axis="wind")
 
 
+def free_flight_vehicle(case: Case) -> Vehicle:
+    """The vehicle a free-flight run of ``case`` flies: the case's own when it flies free; a rig
+    case (the default `Case`, plasma_wing) flies the plasma UAV, as it always did."""
+    chosen = case.vehicle
+    return chosen if chosen.kind == "free_flight" else plasma_uav
+
+
 def simulate_uav(
     case: Case, *, verbose: bool = False, turbulence=None, seed: int = 0, coordination: bool = True
 ) -> RunResult:
-    """Fly ``case`` on the trimmed UAV and return its `RunResult`.
+    """Fly ``case`` on its trimmed free-flight vehicle (`free_flight_vehicle`) and return its
+    `RunResult`.
 
     The history has the rig's columns (alpha_deg is the UAV's own angle of attack, recorded) and
     theta_deg, psi_deg, beta_deg, altitude_m, airspeed_m_s.
@@ -47,6 +57,7 @@ def simulate_uav(
     """
     case = free_flight_case(case)
     vehicle = FreeFlight(
+        aircraft=free_flight_vehicle(case),
         airspeed_m_s=case.airspeed_m_s,
         dt_s=case.dt_s,
         plasma_lag_s=case.lag_s,

@@ -33,14 +33,14 @@ __all__ = ["check_study_budget"]
 
 @lru_cache(maxsize=4096)
 def _authority(case_key: tuple) -> float:
-    alpha_deg, airspeed_m_s, plasma_scaling, wing = case_key
-    return nominal_authority_rad_s2(alpha_deg, airspeed_m_s, plasma_scaling, wing)
+    alpha_deg, airspeed_m_s, plasma_scaling, aircraft = case_key
+    return nominal_authority_rad_s2(alpha_deg, airspeed_m_s, plasma_scaling, aircraft)
 
 
 @lru_cache(maxsize=4096)
 def _tau(case_key: tuple) -> float:
-    alpha_deg, airspeed_m_s, _, wing = case_key
-    return physical_roll_time_constant_s(alpha_deg, airspeed_m_s, wing)
+    alpha_deg, airspeed_m_s, _, aircraft = case_key
+    return physical_roll_time_constant_s(alpha_deg, airspeed_m_s, aircraft)
 
 
 def _groups(study):
@@ -119,7 +119,7 @@ def check_study_budget(study) -> None:
     ensure_model_loads()  # the bounds load the model: a JSBSim crash must be an error first
     total_steps, total_runs, kept = 0.0, 0, 0.0
     for count, case, series, stride in _groups(study):
-        key = (case.alpha_deg, case.airspeed_m_s, case.plasma_scaling, case.wing)
+        key = (case.alpha_deg, case.airspeed_m_s, case.plasma_scaling, case.aircraft)
         authority = _authority(key)
         tau = _tau(key) if case.dynamics == "physical" else math.inf
         weak = (

@@ -8,7 +8,9 @@ from functools import lru_cache
 
 import numpy as np
 
-from plasma_fcs.vehicles.resources import AIRCRAFT_OF_WING, aircraft_file
+from plasma_fcs.vehicles.builtin import DEFAULT
+from plasma_fcs.vehicles.resources import aircraft_file, vehicle_of
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["CALIBRATION", "CLP", "constant", "CZ_OFF", "CZ_ON", "STRIP_K", "table"]
 
@@ -19,20 +21,22 @@ STRIP_K = "aero/plasma/strip-theory-k"
 CALIBRATION = "aero/plasma/calibration-factor"
 
 
-@lru_cache(maxsize=len(AIRCRAFT_OF_WING))
-def _functions(wing: str = "ar3") -> dict:
-    root = ET.parse(aircraft_file(wing)).getroot()
+@lru_cache(maxsize=16)
+def _functions(vehicle: Vehicle) -> dict:
+    root = ET.parse(aircraft_file(vehicle)).getroot()
     return {f.get("name"): f for f in root.iter("function")}
 
 
-def table(name: str, wing: str = "ar3") -> tuple[np.ndarray, np.ndarray]:
+def table(name: str, aircraft: str | Vehicle = DEFAULT.name) -> tuple[np.ndarray, np.ndarray]:
     """Breakpoints (alpha, deg) and values of the 1-D table of the named aerodynamics function
-    (of the AR-3 reading's aircraft, or of ``wing``'s)."""
-    data = _functions(wing)[name].find("table/tableData").text
+    of a vehicle's aircraft (default the paper's rig; ``aircraft`` a built-in name, an old wing
+    reading ``"ar3"``/``"ar10"``, or a `Vehicle`)."""
+    data = _functions(vehicle_of(aircraft))[name].find("table/tableData").text
     rows = np.array([[float(x) for x in line.split()] for line in data.strip().splitlines()])
     return rows[:, 0], rows[:, 1]
 
 
-def constant(name: str, wing: str = "ar3") -> float:
-    """The <value> of the named constant function (e.g. the calibration factor)."""
-    return float(_functions(wing)[name].find("value").text)
+def constant(name: str, aircraft: str | Vehicle = DEFAULT.name) -> float:
+    """The <value> of the named constant function (e.g. the calibration factor) of a vehicle's
+    aircraft (``aircraft`` as in `table`)."""
+    return float(_functions(vehicle_of(aircraft))[name].find("value").text)
