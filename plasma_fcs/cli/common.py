@@ -6,7 +6,6 @@ import argparse
 
 __all__ = [
     "add_airspeed_flags",
-    "add_wing_flag",
     "airspeed_from_flags",
     "EXIT_INTERRUPTED",
     "EXIT_OK",
@@ -83,20 +82,6 @@ def add_airspeed_flags(parser) -> None:
         help="plasma authority against airspeed: cmu scales the increment with "
         "the actuator's momentum coefficient (moment about constant, "
         "default); constant keeps the 15 m/s coefficient (moment ~ U^2)",
-    )
-
-
-def add_wing_flag(parser) -> None:
-    """--wing: which reading of the tunnel data the aircraft uses."""
-    from plasma_fcs.runs.case import WINGS
-
-    parser.add_argument(
-        "--wing",
-        default="ar3",
-        choices=WINGS,
-        help="ar3: the AR-3 tunnel model's coefficients as measured, the paper's "
-        "reading (default); ar10: converted to the AR-10 simulation wing by "
-        "Helmbold's slope (5.16 /rad, roll damping 1.5 times stronger)",
     )
 
 

@@ -11,11 +11,11 @@ __all__ = ["add_envelope_commands"]
 
 
 def _add_common(parser, dynamics_default: str) -> None:
-    from plasma_fcs.cli.common import add_wing_flag
+    from plasma_fcs.cli.aircraft import add_rig_aircraft_flags
     from plasma_fcs.laws.bang_bang import LAW_NAMES
     from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS
 
-    add_wing_flag(parser)
+    add_rig_aircraft_flags(parser)
     parser.add_argument(
         "--plasma-scaling",
         default="cmu",

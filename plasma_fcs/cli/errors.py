@@ -69,6 +69,15 @@ _WORDS = {
     "workers": "--workers",
     "scheduler": "--scheduler",
     "wing": "--wing",
+    "aircraft": "--aircraft",
+}
+#: Keywords a vehicle's refusal starts with (``"sensors: the vehicle 'plasma_uav' has no sensor
+#: system"``, `plasma_fcs.vehicles.vehicle.Vehicle.check_supports`): the flags that set them.
+_REFUSED = {
+    "sensors": "--sensor-noise, --sensor-delay and --sensor-bits",
+    "aircraft": "--aircraft",
+    "roll_axis": "--roll-axis",
+    "tail": "--aircraft",
 }
 #: Per command: where the same quantity has another flag.
 _BY_COMMAND = {
@@ -104,7 +113,12 @@ def flag_wording(message: str, command: str) -> str:
     --------
     >>> flag_wording("dt_s must be in (0, 0.05], got 0.1", "simulate")
     '--dt must be in (0, 0.05], got 0.1'
+    >>> flag_wording("sensors: the vehicle 'plasma_uav' has no sensor system", "simulate")
+    "--sensor-noise, --sensor-delay and --sensor-bits: the vehicle 'plasma_uav' has no sensor system"
     """
+    subject, colon, rest = message.partition(": the vehicle ")
+    if colon and subject in _REFUSED:
+        message = f"{_REFUSED[subject]}{colon}{rest}"
     table = {**_COMMON, **_BY_COMMAND.get(command, {})}
     for key in sorted(table, key=len, reverse=True):  # longest first: "authority sine frequency"
         message = re.sub(rf"(?<![\w.-]){re.escape(key)}(?![\w])", table[key], message)

@@ -25,6 +25,18 @@ def _add_airspeed(parser) -> None:
     )
 
 
+def _add_free_flight_aircraft(parser) -> None:
+    from plasma_fcs.cli.aircraft import add_aircraft_flag
+    from plasma_fcs.vehicles.builtin import plasma_uav
+
+    add_aircraft_flag(parser, kinds=("free_flight",), default=plasma_uav)
+
+
+def _label(aircraft: str) -> str:
+    """How the output names the vehicle: the plasma UAV as it always did, others by name."""
+    return "plasma UAV" if aircraft == "plasma_uav" else aircraft
+
+
 def _airspeed(value: float, flag: str = "--airspeed") -> float:
     from plasma_fcs.errors import check_range
     from plasma_fcs.runs.free_flight import AIRSPEED_RANGE_M_S
@@ -58,6 +70,7 @@ def add_free_flight_commands(sub) -> None:
         "print alpha, theta, elevator, throttle and the residual accelerations.",
     )
     _add_airspeed(trim)
+    _add_free_flight_aircraft(trim)
     trim.add_argument(
         "--sweep",
         default=None,
@@ -82,6 +95,7 @@ def add_free_flight_commands(sub) -> None:
         "roll: a rudder doublet) and the MIL-F-8785C Levels, Class I.",
     )
     _add_airspeed(modes)
+    _add_free_flight_aircraft(modes)
     modes.add_argument("--json", action="store_true", help="print the result as JSON")
     modes.add_argument("--verbose", action="store_true", help="show JSBSim's own console output")
     modes.set_defaults(handler=_modes)
@@ -95,11 +109,13 @@ def _trim(args: argparse.Namespace) -> int:
     if args.plot is not None and not args.plot.lower().endswith(".png"):
         raise InputError(f"--plot must name a .png file, got {args.plot!r}")
     if args.sweep is None:
-        point = uav(_airspeed(args.airspeed), verbose=args.verbose).trim
+        point = uav(_airspeed(args.airspeed), aircraft=args.aircraft, verbose=args.verbose).trim
         if args.json:
             print(json.dumps(point.to_dict(), allow_nan=False))
             return EXIT_OK
-        print(f"plasma UAV trimmed in level flight at {point.airspeed_m_s:.3f} m/s (FGTrim):")
+        print(
+            f"{_label(args.aircraft)} trimmed in level flight at {point.airspeed_m_s:.3f} m/s (FGTrim):"
+        )
         print(
             f"  alpha     {point.alpha_deg:9.4f} deg\n  theta     {point.theta_deg:9.4f} deg\n"
             f"  elevator  {point.elevator_deg:9.4f} deg (+ trailing edge down)\n"
@@ -112,7 +128,7 @@ def _trim(args: argparse.Namespace) -> int:
 
     speeds = _sweep_speeds(args.sweep)
     with OutputFiles({"--plot": args.plot}) as files:
-        table = trim_sweep(speeds, verbose=args.verbose)
+        table = trim_sweep(speeds, aircraft=args.aircraft, verbose=args.verbose)
         if args.plot:
             from plasma_fcs.plot.free_flight import plot_trim_envelope
             from plasma_fcs.plot.runs import save_png
@@ -142,7 +158,7 @@ def _modes(args: argparse.Namespace) -> int:
     from plasma_fcs.grading.milspec import CATEGORIES
     from plasma_fcs.runs.free_flight import grade_modes, modes_check
 
-    check = modes_check(_airspeed(args.airspeed), verbose=args.verbose)
+    check = modes_check(_airspeed(args.airspeed), aircraft=args.aircraft, verbose=args.verbose)
     grades = [
         dict(c.to_dict(), category=cat, level=c.level_label)
         for cat in CATEGORIES
@@ -154,7 +170,7 @@ def _modes(args: argparse.Namespace) -> int:
     lin, t = check.linear, check.trim
     dr, fit = lin.dutch_roll, check.fitted_dutch_roll
     print(
-        f"plasma UAV at {t.airspeed_m_s:.2f} m/s, alpha {t.alpha_deg:.3f} deg "
+        f"{_label(args.aircraft)} at {t.airspeed_m_s:.2f} m/s, alpha {t.alpha_deg:.3f} deg "
         "(FGLinearization at the FGTrim state; nonlinear fits in brackets)"
     )
     print(f"  roll subsidence  tau_R = {lin.roll_tau_s:.4f} s  [{check.fitted_roll_tau_s:.4f} s]")
@@ -197,7 +213,8 @@ def check_uav(args: argparse.Namespace) -> int:
     categories = CATEGORIES if args.category == "all" else (args.category,)
     for category in categories:
         check_class(args.flight_class, category)
-    table = grade_free_flight(uav(_airspeed(args.airspeed)), args.flight_class, categories)
+    vehicle = uav(_airspeed(args.airspeed), aircraft=args.aircraft)
+    table = grade_free_flight(vehicle, args.flight_class, categories)
     if args.json:
         print(
             json.dumps(
@@ -214,7 +231,8 @@ def check_uav(args: argparse.Namespace) -> int:
         return EXIT_OK
     print(
         f"MIL-F-8785C lateral-directional criteria, Class {args.flight_class}, Category "
-        f"{', '.join(categories)}: the plasma UAV in free flight at {args.airspeed:g} m/s"
+        f"{', '.join(categories)}: the {_label(args.aircraft)} in free flight at "
+        f"{args.airspeed:g} m/s"
     )
     for row in table.to_dict("records"):
         value = (

@@ -126,6 +126,15 @@ def _add_check(sub) -> None:
         metavar="FILE.csv",
         help="the time history (required unless --vehicle uav)",
     )
+    from plasma_fcs.cli.aircraft import add_aircraft_flag
+
+    add_aircraft_flag(
+        parser,
+        kinds=("free_flight",),
+        default=None,
+        help_text="instead of a history: grade this free-flight vehicle (plasma_uav or "
+        "plasma_uav_tailless) as --vehicle uav does",
+    )
     parser.add_argument(
         "--vehicle",
         default=None,
@@ -337,4 +346,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     args = parser.parse_args(argv)
     # A kill is an interrupt: unwinding removes the reserved temporary outputs (outputs.py).
     install_stop_signals()
-    return exit_unless_stuck(guarded(args.command, lambda: args.handler(args)))
+    return exit_unless_stuck(guarded(args.command, lambda: _run(args)))
+
+
+def _run(args: argparse.Namespace) -> int:
+    from plasma_fcs.cli.aircraft import resolve_aircraft
+
+    resolve_aircraft(args)  # --aircraft and its aliases, once, before the command
+    return args.handler(args)

@@ -6,12 +6,12 @@ import argparse
 import math
 
 from plasma_fcs import json_out
+from plasma_fcs.cli.aircraft import add_aircraft_flag, add_vehicle_alias, add_wing_alias
 from plasma_fcs.cli.common import (
     EXIT_OK,
     _float,
     _int,
     add_airspeed_flags,
-    add_wing_flag,
     airspeed_from_flags,
 )
 from plasma_fcs.errors import InputError
@@ -28,13 +28,17 @@ def _add_simulate(sub) -> None:
         description="Fly one roll from wings level at rest on the JSBSim roll rig, with the "
         "paper's bang-bang law in the loop.",
     )
-    parser.add_argument(
-        "--vehicle",
-        default="rig",
-        choices=("rig", "uav"),
-        help="rig: the wing on its roll rig (default); uav: the plasma UAV in "
-        "6-DOF free flight from level trim at --airspeed (physical dynamics; "
-        "--alpha, --dynamics and --roll-axis do not apply)",
+    add_aircraft_flag(
+        parser,
+        help_text="the vehicle: plasma_wing (the paper's rig, default), plasma_wing_ar10 (the "
+        "rig, AR-10 reading), plasma_uav or plasma_uav_tailless (6-DOF free flight from level "
+        "trim at --airspeed: physical dynamics; --alpha, --dynamics and --roll-axis do not "
+        "apply); docs/vehicles.md",
+    )
+    add_vehicle_alias(
+        parser,
+        help_text="the old spelling of --aircraft: rig, the wing on its roll rig (default); "
+        "uav, the plasma UAV in 6-DOF free flight (plasma_uav)",
     )
     from plasma_fcs.cli.gusts import add_turbulence_flags
 
@@ -70,7 +74,7 @@ def _add_simulate(sub) -> None:
         help=f"JSBSim step, s, in (0, {DT_RANGE_S[1]:g}] (default 0.001)",
     )
     add_airspeed_flags(parser)
-    add_wing_flag(parser)
+    add_wing_alias(parser)
     _add_dynamics_flags(parser)
     parser.add_argument(
         "--authority-scale",
@@ -186,11 +190,6 @@ def _simulate(args: argparse.Namespace) -> int:
     if args.vehicle == "uav":
         if args.roll_axis != "wind":
             raise InputError("--roll-axis applies to --vehicle rig only (free flight rolls freely)")
-        if args.wing != "ar3":
-            raise InputError(
-                "--wing applies to --vehicle rig only (the UAV's wing is the AR-3 "
-                "reading, tools/build_uav.py)"
-            )
         from plasma_fcs.runs.simulate_free_flight import free_flight_case, simulate_uav
 
         case = free_flight_case(_case_from_flags(Case, args))
@@ -321,7 +320,7 @@ def _case_from_flags(case_type, args: argparse.Namespace):
             hold_band_deg=args.hold_band,
             airspeed_m_s=airspeed_from_flags(args),
             plasma_scaling=args.plasma_scaling,
-            wing=args.wing,
+            aircraft=args.aircraft,
             sensors=sensors,
         )
     except InputError as exc:

@@ -3,12 +3,12 @@
 from __future__ import annotations
 
 from plasma_fcs import json_out
+from plasma_fcs.cli.aircraft import add_rig_aircraft_flags
 from plasma_fcs.cli.common import (
     EXIT_OK,
     _float,
     _int,
     add_airspeed_flags,
-    add_wing_flag,
     airspeed_from_flags,
 )
 
@@ -72,7 +72,7 @@ def _study_parser(sub, name: str, help_text: str, description: str):
         help="JSBSim step, s, in (0, 0.05] (default 0.001)",
     )
     add_airspeed_flags(parser)
-    add_wing_flag(parser)
+    add_rig_aircraft_flags(parser)
     return parser
 
 

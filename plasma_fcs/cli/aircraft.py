@@ -1,0 +1,155 @@
+"""``--aircraft``: the one flag that chooses a vehicle, and its two old spellings.
+
+``--aircraft NAME`` takes a built-in vehicle's name (`plasma_fcs.vehicles.builtin.NAMES`, as
+far as the command flies that kind of vehicle). The flags of before stay as aliases:
+
+* ``--vehicle rig|uav`` names the kind: ``rig`` the roll rig (plasma_wing, or plasma_wing_ar10
+  with ``--wing ar10``), ``uav`` free flight (plasma_uav);
+* ``--wing ar3|ar10`` names the rig's reading of the tunnel data: ``ar10`` is plasma_wing_ar10,
+  ``ar3`` the reading every other built-in flies (plasma_wing when nothing else is given).
+
+Flags that name different vehicles are refused, in one line naming both (exit status 2). The
+parser declares the aliases without defaults so that a flag given can be told from one left out;
+`resolve_aircraft` (called once by `plasma_fcs.cli.main` before a command runs) then writes the
+chosen vehicle's name into ``args.aircraft`` and its old spellings into ``args.vehicle`` and
+``args.wing``, so that a command reads whichever it needs.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from plasma_fcs.errors import InputError
+from plasma_fcs.vehicles import builtin
+from plasma_fcs.vehicles.vehicle import KINDS, Vehicle
+
+__all__ = [
+    "add_aircraft_flag",
+    "add_rig_aircraft_flags",
+    "add_vehicle_alias",
+    "add_wing_alias",
+    "resolve_aircraft",
+]
+
+#: The kind of vehicle each ``--vehicle`` choice names.
+_KIND_OF_ALIAS = {"rig": "rig", "uav": "free_flight"}
+#: The attribute where the parser keeps the kinds and the default of this command's --aircraft.
+_SPEC = "_aircraft_spec"
+
+
+def add_aircraft_flag(
+    parser: argparse.ArgumentParser,
+    *,
+    kinds: tuple[str, ...] = KINDS,
+    default: Vehicle | None = builtin.DEFAULT,
+    help_text: str | None = None,
+) -> None:
+    """Declare ``--aircraft`` on ``parser``: the built-ins of ``kinds``; ``default`` if none is
+    given (None: no vehicle unless a flag names one)."""
+    names = tuple(n for n, v in builtin.BUILTIN.items() if v.kind in kinds)
+    said = "" if default is None else f" (default {default.name})"
+    parser.add_argument(
+        "--aircraft",
+        default=None,
+        choices=names,
+        help=help_text or f"the vehicle: {', '.join(names)}{said}; docs/vehicles.md",
+    )
+    parser.set_defaults(**{_SPEC: (tuple(kinds), None if default is None else default.name)})
+
+
+def add_vehicle_alias(parser: argparse.ArgumentParser, choices=tuple(_KIND_OF_ALIAS), help_text=""):
+    """Declare the old ``--vehicle`` (an alias of ``--aircraft``, no default of its own)."""
+    parser.add_argument("--vehicle", default=None, choices=choices, help=help_text)
+
+
+def add_wing_alias(parser: argparse.ArgumentParser) -> None:
+    """Declare the old ``--wing`` (an alias of ``--aircraft``, no default of its own)."""
+    parser.add_argument(
+        "--wing",
+        default=None,
+        choices=tuple(builtin.WING_ALIASES),
+        help="the old spelling of --aircraft for the rig: ar3, the AR-3 tunnel model's "
+        "coefficients as measured, the paper's reading (plasma_wing, default); ar10: "
+        "converted to the AR-10 simulation wing by Helmbold's slope (5.16 /rad, roll damping "
+        "1.5 times stronger; plasma_wing_ar10)",
+    )
+
+
+def add_rig_aircraft_flags(parser: argparse.ArgumentParser) -> None:
+    """``--aircraft`` among the rig vehicles, and its old spelling ``--wing`` (the studies,
+    ``envelope`` and ``size``: they fly the rig)."""
+    add_aircraft_flag(parser, kinds=("rig",))
+    add_wing_alias(parser)
+
+
+def _chosen(
+    args: argparse.Namespace, kinds: tuple[str, ...], default: str | None
+) -> Vehicle | None:
+    aircraft = getattr(args, "aircraft", None)
+    alias = getattr(args, "vehicle", None)
+    wing = getattr(args, "wing", None)
+    chosen = builtin.vehicle(aircraft) if aircraft is not None else None
+    said = f"--aircraft {aircraft}"
+    if alias is not None:
+        kind = _KIND_OF_ALIAS[alias]
+        if chosen is None:
+            chosen = builtin.BUILTIN[builtin.VEHICLE_ALIASES[alias]]
+            said = f"--vehicle {alias}"
+            if wing is not None and kind == "rig":  # --vehicle rig --wing ar10: the AR-10 rig
+                chosen = builtin.BUILTIN[builtin.WING_ALIASES[wing]]
+        elif chosen.kind != kind:
+            flies = "flies on the roll rig" if chosen.kind == "rig" else "flies free"
+            means = "is the roll rig" if kind == "rig" else "is free flight"
+            raise InputError(
+                f"{said} and --vehicle {alias} contradict each other: {chosen.name} {flies}, "
+                f"--vehicle {alias} {means}"
+            )
+    if wing is not None:
+        if chosen is None:
+            chosen = builtin.BUILTIN[builtin.WING_ALIASES[wing]]
+        elif builtin.WING_OF_VEHICLE.get(chosen.name) != wing:
+            raise InputError(
+                f"{said} and --wing {wing} contradict each other: --wing {wing} is "
+                f"{builtin.WING_ALIASES[wing]}, not {chosen.name}"
+            )
+    if chosen is None:
+        if default is None:
+            return None
+        chosen = builtin.vehicle(default)
+    if chosen.kind not in kinds:
+        raise InputError(
+            f"{said}: this command flies {' or '.join(k.replace('_', ' ') for k in kinds)} "
+            f"vehicles, and {chosen.name} flies {chosen.kind.replace('_', ' ')}"
+        )
+    return chosen
+
+
+def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
+    """The vehicle the flags choose (None for a command without ``--aircraft``, or without a
+    default vehicle when no flag names one).
+
+    Writes its name into ``args.aircraft`` and its old spellings into ``args.vehicle`` (rig or
+    uav) and ``args.wing`` (ar3 or ar10), where the command has those flags.
+
+    Raises
+    ------
+    InputError
+        For flags that name different vehicles, one line naming both flags.
+
+    Examples
+    --------
+    >>> from plasma_fcs.cli.main import build_parser
+    >>> args = build_parser().parse_args(["simulate", "--wing", "ar10"])
+    >>> resolve_aircraft(args).name, args.aircraft, args.vehicle
+    ('plasma_wing_ar10', 'plasma_wing_ar10', 'rig')
+    """
+    spec = getattr(args, _SPEC, None)
+    chosen = None if spec is None else _chosen(args, *spec)
+    if chosen is None:
+        return None
+    args.aircraft = chosen.name
+    if hasattr(args, "vehicle"):
+        args.vehicle = "rig" if chosen.kind == "rig" else "uav"
+    if hasattr(args, "wing"):
+        args.wing = builtin.WING_OF_VEHICLE[chosen.name]
+    return chosen
