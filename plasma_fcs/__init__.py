@@ -24,14 +24,27 @@ The flying-qualities envelope and actuator sizing return DataFrames (``.table``)
 >>> from plasma_fcs import envelope, size                       # doctest: +SKIP
 >>> envelope("10:20:5", "4:12:4", dynamics="physical").table    # doctest: +SKIP
 >>> size(level=1, criterion="roll_performance").table           # doctest: +SKIP
+
+The vehicle is a value (`Vehicle`; the built-in four by name, `vehicle`), and the free-flight
+ones trim and linearise:
+
+>>> from plasma_fcs import vehicle, trim, modes, grade_modes
+>>> vehicle("plasma_uav_tailless").tail
+False
+>>> round(trim("plasma_uav").alpha_deg, 1)
+8.1
+>>> grade_modes(modes("plasma_uav"), "I", "B")[0].criterion
+'tau_R'
 """
 
 from plasma_fcs.errors import InputError, JSBSimError, PlasmaFcsError
 from plasma_fcs.execution.campaign import Execution, Interrupted
 from plasma_fcs.grading.flying_qualities import Criterion, evaluate
 from plasma_fcs.grading.metrics import StepMetrics, step_metrics
+from plasma_fcs.grading.modes import Modes, Oscillation
 from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.free_flight import grade_modes, modes, trim
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.simulate import (
     RunResult,
@@ -50,6 +63,8 @@ from plasma_fcs.studies.definitions import (
 from plasma_fcs.studies.envelope import envelope
 from plasma_fcs.studies.results import StudyResult, run_study, write_outputs
 from plasma_fcs.studies.sizing_map import size
+from plasma_fcs.vehicles.builtin import vehicle
+from plasma_fcs.vehicles.vehicle import Vehicle
 from plasma_fcs.version import VERSION as __version__
 
 __all__ = [
@@ -64,7 +79,9 @@ __all__ = [
     "Interrupted",
     "JSBSimError",
     "LawComparisonStudy",
+    "Modes",
     "MonteCarloStudy",
+    "Oscillation",
     "PlasmaFcsError",
     "RunResult",
     "SeriesResult",
@@ -72,14 +89,19 @@ __all__ = [
     "StepMetrics",
     "StudyResult",
     "SweepStudy",
+    "Vehicle",
     "envelope",
     "evaluate",
+    "grade_modes",
+    "modes",
     "run_study",
     "simulate",
     "simulate_hold",
     "simulate_series",
     "size",
     "step_metrics",
+    "trim",
+    "vehicle",
     "write_outputs",
     "__version__",
 ]

@@ -35,7 +35,15 @@ LATERAL_STATES = ("Beta", "Phi", "P", "R")
 
 @dataclass(frozen=True)
 class Oscillation:
-    """A complex pair s = -zeta omega +- i omega sqrt(1 - zeta^2)."""
+    """A complex pair s = -zeta omega +- i omega sqrt(1 - zeta^2): damping ratio ``zeta`` and
+    undamped natural frequency ``omega_rad_s``, rad/s.
+
+    Examples
+    --------
+    >>> dutch = Oscillation.from_root(complex(-0.5, 3.0))
+    >>> round(dutch.zeta, 3), round(dutch.omega_rad_s, 3), round(dutch.zeta_omega_rad_s, 3)
+    (0.164, 3.041, 0.5)
+    """
 
     zeta: float
     omega_rad_s: float
@@ -65,6 +73,13 @@ class Modes:
     short_period, phugoid : Oscillation or None
         None where the pair has split into real roots.
     lateral_roots, longitudinal_roots : tuple of complex
+
+    Examples
+    --------
+    >>> m = Modes(roll_tau_s=0.19, spiral_root_1_s=-0.02, dutch_roll=Oscillation(0.2, 3.0),
+    ...           short_period=None, phugoid=None, lateral_roots=(), longitudinal_roots=())
+    >>> round(m.spiral_time_to_half_s, 1), m.spiral_time_to_double_s
+    (34.7, inf)
     """
 
     roll_tau_s: float

@@ -47,12 +47,14 @@ __all__ = [
     "grade_modes",
     "held_roll_history",
     "linear_modes",
+    "modes",
     "modes_check",
     "ModesCheck",
     "ROLL_FIT_SAMPLE_S",
     "ROLL_FREE_FIT_S",
     "ROLL_HOLD_FIT_S",
     "ROLL_HOLD_S",
+    "trim",
     "trim_sweep",
     "uav",
 ]
@@ -121,6 +123,78 @@ def uav(
     return FreeFlight(
         airspeed_m_s=airspeed_m_s, dt_s=FREE_FLIGHT_DT_S, aircraft=chosen, verbose=verbose
     )
+
+
+def trim(
+    aircraft: str | Vehicle | None = None,
+    airspeed_m_s: float | None = None,
+    *,
+    verbose: bool = False,
+) -> TrimPoint:
+    """JSBSim's level-flight trim (FGTrim, longitudinal) of a free-flight vehicle.
+
+    Parameters
+    ----------
+    aircraft : str or Vehicle, optional
+        A free-flight vehicle (`plasma_fcs.vehicles.builtin`: plasma_uav, the default, or
+        plasma_uav_tailless) or its name.
+    airspeed_m_s : float, optional
+        Trim airspeed, m/s, in [5, 40]; default the vehicle's reference airspeed.
+    verbose : bool
+        Echo JSBSim's console output.
+
+    Returns
+    -------
+    TrimPoint
+        Alpha, theta, elevator, throttle and the residual accelerations.
+
+    Raises
+    ------
+    InputError
+        For a vehicle that does not fly free or an airspeed out of range.
+    JSBSimError
+        If the trim does not converge (the message names what did not).
+
+    Examples
+    --------
+    >>> point = trim("plasma_uav")
+    >>> round(point.alpha_deg, 1), round(point.airspeed_m_s, 6)
+    (8.1, 15.0)
+    """
+    return uav(airspeed_m_s, aircraft=aircraft, verbose=verbose).trim
+
+
+def modes(
+    aircraft: str | Vehicle | None = None,
+    airspeed_m_s: float | None = None,
+    *,
+    verbose: bool = False,
+) -> Modes:
+    """The classical modes of a free-flight vehicle from JSBSim's linearisation at its trim.
+
+    The nonlinear cross-checks of the same modes (Prony fits of flown responses) are
+    `modes_check`'s; the MIL-F-8785C Levels of these are `grade_modes`'.
+
+    Parameters
+    ----------
+    aircraft : str or Vehicle, optional
+        A free-flight vehicle or its name (default plasma_uav).
+    airspeed_m_s : float, optional
+        Trim airspeed, m/s, in [5, 40]; default the vehicle's reference airspeed.
+    verbose : bool
+        Echo JSBSim's console output.
+
+    Returns
+    -------
+    Modes
+
+    Examples
+    --------
+    >>> m = modes("plasma_uav")
+    >>> round(float(m.roll_tau_s), 2), m.dutch_roll is not None
+    (0.19, True)
+    """
+    return linear_modes(uav(airspeed_m_s, aircraft=aircraft, verbose=verbose))
 
 
 def trim_sweep(
@@ -260,7 +334,30 @@ def _criterion(
 
 
 def grade_modes(modes: Modes, flight_class: str, category: str) -> list[Criterion]:
-    """MIL-F-8785C Levels of the linearised lateral-directional modes (Tables VII, VIII, VI)."""
+    """MIL-F-8785C Levels of the linearised lateral-directional modes (Tables VII, VIII, VI).
+
+    Parameters
+    ----------
+    modes : Modes
+        The modes (`modes`, or any linearisation's, `plasma_fcs.grading.modes.classify`).
+    flight_class : str
+        MIL-F-8785C aircraft class, "I" to "IV".
+    category : str
+        Flight phase category, "A", "B" or "C".
+
+    Returns
+    -------
+    list of Criterion
+        tau_R, the spiral, the Dutch roll's zeta, zeta omega and omega, and the roll-spiral
+        oscillation (not evaluated: two real roots).
+
+    Examples
+    --------
+    >>> m = Modes(roll_tau_s=0.19, spiral_root_1_s=-0.02, dutch_roll=Oscillation(0.2, 3.0),
+    ...           short_period=None, phugoid=None, lateral_roots=(), longitudinal_roots=())
+    >>> [(c.criterion, c.level) for c in grade_modes(m, "I", "B")][:2]
+    [('tau_R', 1), ('spiral_time_to_double', 1)]
+    """
     out = [
         _criterion(
             "tau_R",
