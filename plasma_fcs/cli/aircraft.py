@@ -129,7 +129,9 @@ def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
     default vehicle when no flag names one).
 
     Writes its name into ``args.aircraft`` and its old spellings into ``args.vehicle`` (rig or
-    uav) and ``args.wing`` (ar3 or ar10), where the command has those flags.
+    uav) and ``args.wing`` (ar3 or ar10), where the command has those flags, and its reference
+    airspeed into ``args.airspeed`` where ``--airspeed`` was left out (the default vehicle's
+    on a command that names none).
 
     Raises
     ------
@@ -145,6 +147,8 @@ def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
     """
     spec = getattr(args, _SPEC, None)
     chosen = None if spec is None else _chosen(args, *spec)
+    if getattr(args, "airspeed", False) is None:  # --airspeed's default is the vehicle's
+        args.airspeed = (chosen or builtin.DEFAULT).reference_airspeed_m_s
     if chosen is None:
         return None
     args.aircraft = chosen.name

@@ -71,7 +71,7 @@ def add_airspeed_flags(parser) -> None:
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
         help=f"freestream speed, m/s, in [{low:g}, {high:g}] (default 15, the paper's)",
     )

@@ -143,7 +143,7 @@ def add_envelope_commands(sub) -> None:
     size.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
         help="airspeed of a single point, m/s (default 15)",
     )

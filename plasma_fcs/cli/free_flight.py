@@ -19,7 +19,7 @@ def _add_airspeed(parser) -> None:
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
         help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default 15)",
     )

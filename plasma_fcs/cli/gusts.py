@@ -63,6 +63,7 @@ def turbulence_from_flags(args) -> dict:
 def add_gust_command(sub) -> None:
     from plasma_fcs.runs.gusts import CONTROLS
     from plasma_fcs.studies.gusts import FREE_FLIGHT_SERIES, LIMIT_GRID_KT
+    from plasma_fcs.vehicles.builtin import plasma_uav
 
     parser = sub.add_parser(
         "gusts",
@@ -139,7 +140,7 @@ def add_gust_command(sub) -> None:
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=plasma_uav.reference_airspeed_m_s,
         metavar="M_S",
         help="trim airspeed, m/s (default 15)",
     )

@@ -147,7 +147,7 @@ def _add_check(sub) -> None:
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
         help="with --vehicle uav: the trim airspeed, m/s (default 15)",
     )
