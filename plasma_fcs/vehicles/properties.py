@@ -28,7 +28,6 @@ __all__ = [
     "ELEVATOR_CMD",
     "IC_ALPHA",
     "IC_BETA",
-    "IC_FILE",
     "IC_GAMMA",
     "IC_H",
     "IC_P",
@@ -82,7 +81,6 @@ __all__ = [
     "TURB_W20",
     "TURBULENCE_ALL",
     "UAV_ALL",
-    "UAV_IC_FILE",
     "UDOT",
     "WDOT",
     "WIND_DOWN",
@@ -173,9 +171,6 @@ IC_VT = Property("ic/vt-fps", "ft/s", "initial true airspeed")
 IC_ALPHA = Property("ic/alpha-deg", "deg", "initial JSBSim angle of attack (body-axis roll)")
 IC_THETA = Property("ic/theta-deg", "deg", "initial pitch angle (body-axis roll: = alpha)")
 IC_P = Property("ic/p-rad_sec", "rad/s", "initial roll rate (roll-damping probe)")
-
-#: The initial-condition file of every run.
-IC_FILE = "rig_wings_level"
 
 ALL = (
     PHI,
@@ -288,9 +283,6 @@ TURBULENCE_ALL = (
     AIRSPEED_REF,
     THROTTLE_TRIM,
 )
-
-#: The UAV's starting guess of the trim (aircraft/plasma_uav/uav_level_15.xml).
-UAV_IC_FILE = "uav_level_15"
 
 UAV_ALL = (
     PHI,
