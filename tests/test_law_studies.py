@@ -121,7 +121,7 @@ def test_compare_scenarios_tabulates_every_law_on_every_case(tmp_path):
 
 
 def test_scenario_study_validates_its_parameters():
-    with pytest.raises(ValueError, match="--laws"):
+    with pytest.raises(ValueError, match="^laws must"):
         ScenarioComparisonStudy(laws=("paper", "nope"))
-    with pytest.raises(ValueError, match="--runs"):
+    with pytest.raises(ValueError, match="^runs must"):
         ScenarioComparisonStudy(runs=0)

@@ -69,9 +69,9 @@ def test_roll_performance_tables(cls, cat, speed, bank, limits, table):
 
 
 def test_speed_range_is_required_where_the_table_has_one():
-    with pytest.raises(InputError, match="--speed-range"):
+    with pytest.raises(InputError, match="needs speed_range"):
         milspec.roll_performance("III", "A")
-    with pytest.raises(InputError, match="--speed-range"):
+    with pytest.raises(InputError, match="needs speed_range"):
         milspec.roll_performance("IV", "B", "X")
 
 

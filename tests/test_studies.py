@@ -201,13 +201,13 @@ def test_outputs_are_written_whole(tmp_path):
 @pytest.mark.parametrize(
     ("make", "needle"),
     [
-        (lambda: MonteCarloStudy(runs=0), "--runs"),
-        (lambda: MonteCarloStudy(runs=-5), "--runs"),
+        (lambda: MonteCarloStudy(runs=0), "^runs must"),
+        (lambda: MonteCarloStudy(runs=-5), "^runs must"),
         (lambda: MonteCarloStudy(spread=1.0), "spread"),
         (lambda: MonteCarloStudy(spread=-0.1), "spread"),
-        (lambda: MonteCarloStudy(seed=-1), "--seed"),
-        (lambda: DisturbanceStudy(freqs_hz=(0.0,)), "--freq"),
-        (lambda: DisturbanceStudy(amplitude=1.5), "--amplitude"),
+        (lambda: MonteCarloStudy(seed=-1), "^seed must"),
+        (lambda: DisturbanceStudy(freqs_hz=(0.0,)), "^freqs_hz must"),
+        (lambda: DisturbanceStudy(amplitude=1.5), "^amplitude must"),
         (lambda: parse_range("10:5:1", "--targets"), "--targets"),
         (lambda: parse_range("1:x:1", "--alphas"), "--alphas"),
         (lambda: parse_range("1:10:0", "--alphas"), "STEP > 0"),

@@ -53,16 +53,41 @@ _COMMON = {
     "scheduler_timeout_s": "--scheduler-timeout",
     "airspeed_m_s": "--airspeed",
     "plasma_scaling": "--plasma-scaling",
+    "airspeeds_m_s": "--airspeeds",
+    "roll_axis": "--roll-axis",
+    "hold_s": "--hold",
+    "limit_grid_kt": "--limit-grid",
+    "achievable_delta_cz": "--achievable-delta-cz",
+    "history_format='parquet'": "--history-format parquet",
+    "history_format": "--history-format",
+    "level=3": "--level 3",
+    # the sensors (plasma_fcs.runs.sensors)
+    "noise_phi_deg": "--sensor-noise PHI_DEG",
+    "noise_p_deg_s": "--sensor-noise P_DEG_S",
+    "delay_s": "--sensor-delay",
+    "sensor noise": "--sensor-noise",
+    "sensors apply to the rig only, not to free flight": "--sensor-noise, --sensor-delay and "
+    "--sensor-bits apply to the rig only (--vehicle rig)",
     # the Python API's wording of a study folder (plasma_fcs.execution.campaign)
+    "run the study again with resume=True": "run the same command with --resume",
     "resume=True": "--resume",
     "force=True": "--force",
     "out_dir": "--out",
+    "output_dir": "--out",
 }
 #: Keywords that are also plain words ("20 runs are saved"): replaced only as the subject of a
-#: complaint ("spread must be ...").
+#: complaint ("spread must be ...", or "scheduler: ..." opening the message).
 _WORDS = {
     "runs": "--runs",
     "seed": "--seed",
+    "seeds": "--seeds",
+    "law": "--law",
+    "laws": "--laws",
+    "dynamics": "--dynamics",
+    "level": "--level",
+    "criterion": "--criterion",
+    "bits": "--sensor-bits",
+    "turbulence": "--turbulence",
     "spread": "--spread",
     "amplitude": "--amplitude",
     "category": "--category",
@@ -87,6 +112,7 @@ _BY_COMMAND = {
         "sine amplitude": "--amplitude",
     },
     "sweep": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
+    "envelope": {"airspeed_m_s": "--airspeeds", "alpha_deg": "--alphas"},
     "compare": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "series": {
         "authority sine frequency": "--freq",
@@ -111,6 +137,7 @@ def flag_wording(message: str, command: str) -> str:
     for key, flag in _WORDS.items():
         message = re.sub(rf"(?<![\w.-]){key}(?= (?:must|needs|gives)\b)", flag, message)
         message = re.sub(rf"(?<=lower |raise ){key}(?![\w-])", flag, message)
+        message = re.sub(rf"^{key}(?=:)", flag, message)
     # "--authority-scale: --authority-scale must ..." after a prefix the CLI already added
     return re.sub(r"(--[\w-]+)(?: [A-Z]+)?: \1(?![\w-])", r"\1", message)
 

@@ -4,6 +4,7 @@ from __future__ import annotations
 
 import argparse
 import math
+import re
 
 from plasma_fcs import json_out
 from plasma_fcs.cli.common import (
@@ -300,7 +301,7 @@ def _sensors_from_flags(args: argparse.Namespace):
             seed=getattr(args, "sensor_seed", 0),
         )
     except InputError as exc:
-        raise InputError(str(exc).replace("--seed", "--sensor-seed")) from None
+        raise InputError(re.sub(r"^seed\b", "--sensor-seed", str(exc))) from None
 
 
 def _case_from_flags(case_type, args: argparse.Namespace):

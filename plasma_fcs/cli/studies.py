@@ -2,6 +2,8 @@
 
 from __future__ import annotations
 
+import re
+
 from plasma_fcs import json_out
 from plasma_fcs.cli.common import (
     EXIT_OK,
@@ -150,7 +152,7 @@ def _law_kwargs(args) -> dict:
             seed=args.sensor_seed,
         )
     except InputError as exc:
-        raise InputError(str(exc).replace("--seed", "--sensor-seed")) from None
+        raise InputError(re.sub(r"^seed\b", "--sensor-seed", str(exc))) from None
     return {"law": args.law, "sensors": sensors}
 
 

@@ -296,7 +296,7 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
         where = "kept nowhere (no out_dir)" if out_dir is None else f"saved in {out_dir}"
         raise type(exc)(
             f"{exc}; {saved()} of {len(specs)} runs are {where}; once the cause is "
-            "fixed, run the same command with --resume to finish"
+            "fixed, run the study again with resume=True to finish"
         ) from None
     finally:
         signal.signal(signal.SIGTERM, previous)
@@ -318,7 +318,7 @@ def _study_lock(out_dir: Path):
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             raise InputError(
-                f"--out {str(out_dir)!r} is in use by another plasma-fcs run of "
+                f"out_dir {str(out_dir)!r} is in use by another plasma-fcs run of "
                 "this study; wait for it to end (or stop it) and run again"
             ) from None
         yield

@@ -67,12 +67,12 @@ def parse_address(address: str) -> tuple[str, str, int]:
     text = str(address)
     if text.startswith("tls://"):
         raise InputError(
-            f"--scheduler: tls:// needs a TLS security configuration, which "
+            f"scheduler: tls:// needs a TLS security configuration, which "
             f"plasma-fcs does not take; give {_FORM}"
         )
     match = _ADDRESS.match(text)
     if not match or not 1 <= int(match["port"]) <= 65535:
-        raise InputError(f"--scheduler must be {_FORM}, got {text!r}")
+        raise InputError(f"scheduler must be {_FORM}, got {text!r}")
     host = match["host"].strip("[]")
     return f"tcp://{match['host']}:{int(match['port'])}", host, int(match["port"])
 
@@ -87,18 +87,18 @@ def _probe_socket(host: str, port: int, timeout_s: float, address: str) -> None:
                 first = sock.recv(1)
             except TimeoutError:
                 raise InputError(
-                    f"--scheduler: {address!r} accepts connections but does not "
+                    f"scheduler: {address!r} accepts connections but does not "
                     f"answer like a Dask scheduler within {timeout_s:g} s (a "
                     "dashboard or HTTP port?); give the scheduler's own port"
                 ) from None
             if not first:
                 raise InputError(
-                    f"--scheduler: {address!r} closed the connection at once; it is "
+                    f"scheduler: {address!r} closed the connection at once; it is "
                     "not a Dask scheduler"
                 )
     except OSError as exc:
         reason = exc.strerror or str(exc) or type(exc).__name__
-        raise InputError(f"--scheduler: cannot reach {address!r} ({reason})") from None
+        raise InputError(f"scheduler: cannot reach {address!r} ({reason})") from None
 
 
 def connect(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S):
@@ -116,7 +116,7 @@ def connect(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S):
         from distributed import Client
     except ImportError:
         raise InputError(
-            "--scheduler needs dask.distributed: pip install 'plasma-fcs[cluster]'"
+            "scheduler needs dask.distributed: pip install 'plasma-fcs[cluster]'"
         ) from None
     url, host, port = parse_address(address)
     _probe_socket(host, port, timeout_s, address)
@@ -125,31 +125,31 @@ def connect(address: str, timeout_s: float = SCHEDULER_TIMEOUT_S):
         client = Client(url, timeout=timeout_s, set_as_default=False)
     except Exception as exc:  # noqa: BLE001 - OSError, TimeoutError, CommClosedError, ...
         _restore_logs()
-        raise InputError(f"--scheduler: cannot connect to {address!r} ({_reason(exc)})") from None
+        raise InputError(f"scheduler: cannot connect to {address!r} ({_reason(exc)})") from None
     try:
         try:
             client.wait_for_workers(1, timeout=timeout_s)
         except Exception:  # noqa: BLE001 - TimeoutError, and whatever a dying scheduler gives
             raise EnvironmentFailure(
-                f"--scheduler: {address!r} has no workers after "
+                f"scheduler: {address!r} has no workers after "
                 f"{timeout_s:g} s; start one (dask worker {url}) or raise "
-                "--scheduler-timeout"
+                "scheduler_timeout_s"
             ) from None
         try:
             client.submit(exec, _PROBE, {}, pure=False).result(timeout=timeout_s)
         except PlasmaFcsError as exc:
             raise type(exc)(
-                f"--scheduler: a worker of {address!r} cannot load the model: {exc}"
+                f"scheduler: a worker of {address!r} cannot load the model: {exc}"
             ) from None
         except ImportError as exc:
             raise EnvironmentFailure(
-                f"--scheduler: a worker of {address!r} cannot import "
+                f"scheduler: a worker of {address!r} cannot import "
                 f"plasma_fcs ({_reason(exc)}); install plasma-fcs where "
                 "the workers run"
             ) from None
         except Exception as exc:  # noqa: BLE001
             raise EnvironmentFailure(
-                f"--scheduler: a worker of {address!r} did not fly a test "
+                f"scheduler: a worker of {address!r} did not fly a test "
                 f"run within {timeout_s:g} s ({_reason(exc)})"
             ) from None
     except BaseException:

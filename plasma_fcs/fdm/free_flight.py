@@ -282,10 +282,7 @@ class FreeFlight(_Door):
         """The UAV's laws read the true state: its model carries no sensor system (the rig's
         Systems/sensors.xml reads the rig's properties); any sensor setting is refused."""
         if noise_phi_rad or noise_p_rad_s or bits or delay_steps:
-            raise InputError(
-                "--sensor-noise, --sensor-delay and --sensor-bits apply to the rig "
-                "only (--vehicle rig)"
-            )
+            raise InputError("sensors apply to the rig only, not to free flight")
 
     def residuals(self) -> tuple[float, float, float]:
         """u-dot, w-dot (m/s^2) and q-dot (rad/s^2) of the state `start` puts the UAV in."""

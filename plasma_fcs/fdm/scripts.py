@@ -62,7 +62,7 @@ def run_script(
             staging_dir = tempfile.TemporaryDirectory(prefix=".plasma-fcs-", dir=output_dir)
         except OSError as exc:
             raise InputError(
-                f"--out: cannot write to {str(output_dir)!r} ({exc.strerror})"
+                f"output_dir: cannot write to {str(output_dir)!r} ({exc.strerror})"
             ) from None
         with staging_dir as staging:
             fdm = jsbsim.FGFDMExec(str(root if root is not None else jsbsim_root()))

@@ -73,9 +73,9 @@ class Requirement:
 def check_class(flight_class: str, category: str) -> None:
     """Raise `InputError` unless the Class and Category are known."""
     if flight_class not in CLASSES:
-        raise InputError(f"--class must be one of {', '.join(CLASSES)}, got {flight_class!r}")
+        raise InputError(f"flight_class must be one of {', '.join(CLASSES)}, got {flight_class!r}")
     if category not in CATEGORIES:
-        raise InputError(f"--category must be one of {', '.join(CATEGORIES)}, got {category!r}")
+        raise InputError(f"category must be one of {', '.join(CATEGORIES)}, got {category!r}")
 
 
 # --- 3.3.1.2, Table VII (p. 23): maximum roll-mode time constant, s -------------------------
@@ -148,14 +148,14 @@ def check_speed_range(flight_class: str, categories, speed_range: str | None) ->
     used = flight_class in SPEED_RANGES and any(c in ("A", "B") for c in categories)
     if not used:
         raise InputError(
-            f"--speed-range applies only to Class III and IV in Categories A and "
+            f"speed_range applies only to Class III and IV in Categories A and "
             f"B; Class {flight_class} Category {', '.join(categories)} takes none, "
             f"got {speed_range!r}"
         )
     allowed = SPEED_RANGES[flight_class]
     if speed_range not in allowed:
         raise InputError(
-            f"--speed-range for Class {flight_class} must be one of "
+            f"speed_range for Class {flight_class} must be one of "
             f"{', '.join(allowed)}; got {speed_range!r}"
         )
 
@@ -181,7 +181,7 @@ def roll_performance(
         if speed_range not in allowed:
             got = "none given" if speed_range is None else f"got {speed_range!r}"
             raise InputError(
-                f"Class {flight_class} Category {category} needs --speed-range, one "
+                f"Class {flight_class} Category {category} needs speed_range, one "
                 f"of {', '.join(allowed)}; {got}"
             )
         key = speed_range

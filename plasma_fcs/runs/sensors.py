@@ -73,21 +73,21 @@ class Sensors:
     seed: int = 0
 
     def __post_init__(self) -> None:
-        check_range("--sensor-noise PHI_DEG", self.noise_phi_deg, *NOISE_PHI_RANGE_DEG)
-        check_range("--sensor-noise P_DEG_S", self.noise_p_deg_s, *NOISE_P_RANGE_DEG_S)
-        check_range("--sensor-delay", self.delay_s, *DELAY_RANGE_S)
+        check_range("noise_phi_deg", self.noise_phi_deg, *NOISE_PHI_RANGE_DEG)
+        check_range("noise_p_deg_s", self.noise_p_deg_s, *NOISE_P_RANGE_DEG_S)
+        check_range("delay_s", self.delay_s, *DELAY_RANGE_S)
         if (
             isinstance(self.bits, bool)
             or not isinstance(self.bits, int)
             or not (self.bits == 0 or 4 <= self.bits <= BITS_RANGE[1])
         ):
-            raise InputError(f"--sensor-bits must be 0 or an integer in [4, 32], got {self.bits!r}")
+            raise InputError(f"bits must be 0 or an integer in [4, 32], got {self.bits!r}")
         if (
             isinstance(self.seed, bool)
             or not isinstance(self.seed, int)
             or not (0 <= self.seed <= 2**31 - 1)
         ):
-            raise InputError(f"--seed must be an integer in [0, 2147483647], got {self.seed!r}")
+            raise InputError(f"seed must be an integer in [0, 2147483647], got {self.seed!r}")
 
     @property
     def active(self) -> bool:
@@ -118,6 +118,6 @@ def parse_noise(text: str) -> tuple[float, float]:
         phi, p = (float(x) for x in parts)
     except ValueError:
         raise InputError(
-            f"--sensor-noise must be PHI_DEG:P_DEG_S (two numbers), got {text!r}"
+            f"sensor noise must be PHI_DEG:P_DEG_S (two numbers), got {text!r}"
         ) from None
     return phi, p

@@ -157,7 +157,7 @@ def parse_turbulence(text: str) -> Turbulence:
         value = math.nan
     if not math.isfinite(value) or not W20_RANGE_KT[0] <= value <= W20_RANGE_KT[1]:
         raise InputError(
-            f"--turbulence must be none, light, moderate, severe or a wind speed at "
+            f"turbulence must be none, light, moderate, severe or a wind speed at "
             f"20 ft in kt in [0, 90], got {text!r}"
         )
     return turbulence_from_w20(value)

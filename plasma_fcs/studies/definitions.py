@@ -78,7 +78,7 @@ def parse_range(text: str, name: str) -> tuple[float, ...]:
 
 def _check_law(study) -> None:
     if study.law not in LAW_NAMES:
-        raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {study.law!r}")
+        raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {study.law!r}")
     if not isinstance(study.sensors, Sensors):
         raise InputError("sensors must be a Sensors")
 
@@ -111,7 +111,7 @@ def _freeze_lines(study) -> None:
     object.__setattr__(study, "targets_deg", tuple(float(x) for x in study.targets_deg))
     object.__setattr__(study, "alphas_deg", tuple(float(x) for x in study.alphas_deg))
     if not study.targets_deg and not study.alphas_deg:
-        raise InputError("--targets and --alphas cannot both be empty")
+        raise InputError("targets_deg and alphas_deg cannot both be empty")
 
 
 def _line_points(study) -> list[tuple[float, float]]:
@@ -168,9 +168,9 @@ class MonteCarloStudy:
 
     def __post_init__(self) -> None:
         _check_law(self)
-        _check_count("--runs", self.runs, 1, MAX_RUNS)
-        _check_count("--seed", self.seed, 0, 2**63 - 1)
-        _check_count("--history-stride", self.history_stride, 0, 1_000_000)
+        _check_count("runs", self.runs, 1, MAX_RUNS)
+        _check_count("seed", self.seed, 0, 2**63 - 1)
+        _check_count("history_stride", self.history_stride, 0, 1_000_000)
         AuthorityModel(spread=self.spread)
         self.case()
 
@@ -240,8 +240,8 @@ class SweepStudy:
     def __post_init__(self) -> None:
         _check_law(self)
         _freeze_lines(self)
-        _check_count("--runs", self.runs, 1, MAX_RUNS)
-        _check_count("--seed", self.seed, 0, 2**63 - 1)
+        _check_count("runs", self.runs, 1, MAX_RUNS)
+        _check_count("seed", self.seed, 0, 2**63 - 1)
         AuthorityModel(spread=self.spread)
         for alpha, target in self.points():
             Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s, **_flow(self))
@@ -326,10 +326,10 @@ class DisturbanceStudy:
         _check_law(self)
         object.__setattr__(self, "freqs_hz", tuple(float(f) for f in self.freqs_hz))
         if not self.freqs_hz:
-            raise InputError("--freq needs at least one frequency")
+            raise InputError("freqs_hz needs at least one frequency")
         for f in self.freqs_hz:
-            check_range("--freq", f, 0.0, 1000.0, low_open=True)
-        check_range("--amplitude", self.amplitude, 0.0, 1.0, low_open=True, high_open=True)
+            check_range("freqs_hz", f, 0.0, 1000.0, low_open=True)
+        check_range("amplitude", self.amplitude, 0.0, 1.0, low_open=True, high_open=True)
         Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s, **_flow(self))
 
     def specs(self) -> list[RunSpec]:
@@ -375,8 +375,8 @@ class SeriesStudy:
 
     def __post_init__(self) -> None:
         _check_law(self)
-        check_range("--amplitude", self.amplitude, 0.0, 1.0, high_open=True)
-        check_range("--freq", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
+        check_range("amplitude", self.amplitude, 0.0, 1.0, high_open=True)
+        check_range("freq_hz", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
         Case(
             alpha_deg=self.alpha_deg,
             target_deg=self.series.targets_deg[0],

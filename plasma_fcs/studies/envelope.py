@@ -115,30 +115,30 @@ class EnvelopeStudy:
         object.__setattr__(self, "airspeeds_m_s", tuple(float(x) for x in self.airspeeds_m_s))
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
-            raise InputError("--airspeeds and --alphas need at least one value each")
+            raise InputError("airspeeds_m_s and alphas_deg need at least one value each")
         if self.dynamics not in DYNAMICS:
             raise InputError(
-                f"--dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
+                f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
             )
         if self.law not in LAW_NAMES:
-            raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         if self.roll_axis not in ROLL_AXES:
             raise InputError(
-                f"--roll-axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
+                f"roll_axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
             )
         if self.wing not in WINGS:
-            raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
+            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
         if self.plasma_scaling not in PLASMA_SCALINGS:
             raise InputError(
-                f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
                 f"got {self.plasma_scaling!r}"
             )
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
-        check_range("--hold", self.hold_s, *HOLD_RANGE_S)
+        check_range("hold_s", self.hold_s, *HOLD_RANGE_S)
         for speed in self.airspeeds_m_s:
             for alpha in self.alphas_deg:
-                _flagged(lambda speed=speed, alpha=alpha: self.case(speed, alpha))
+                self.case(speed, alpha)
 
     def case(self, airspeed_m_s: float, alpha_deg: float, **changes) -> Case:
         """The closed-loop case at one point (``changes`` override its fields)."""
@@ -193,28 +193,6 @@ class EnvelopeStudy:
                 )
             )
         return specs
-
-
-#: The CLI flag of each Case field the grid sets, for range errors.
-_FLAGS = {
-    "airspeed_m_s": "--airspeeds",
-    "alpha_deg": "--alphas",
-    "target_deg": "--target",
-    "dt_s": "--dt",
-    "plasma_lag_s": "--plasma-lag",
-}
-
-
-def _flagged(build) -> None:
-    """Build a case; name the CLI flag, not the Case field, in a range error."""
-    try:
-        build()
-    except InputError as exc:
-        message = str(exc)
-        for name, flag in _FLAGS.items():
-            if message.startswith(name):
-                raise InputError(flag + message[len(name) :]) from None
-        raise
 
 
 def level_code(criterion: fq.Criterion) -> float:

@@ -66,16 +66,16 @@ class GustStudy:
     coordination: bool = True
 
     def __post_init__(self) -> None:
-        check_range("--seeds", self.seeds, 1, 100_000)
-        check_range("--seed", self.seed, 0, 2**31 - 2 - self.seeds)
+        check_range("seeds", self.seeds, 1, 100_000)
+        check_range("seed", self.seed, 0, 2**31 - 2 - self.seeds)
         for level in self.levels:
             parse_turbulence(level)
         for w20 in self.limit_grid_kt:
             turbulence_from_w20(w20)
         if list(self.limit_grid_kt) != sorted(set(self.limit_grid_kt)):
-            raise InputError("--limit-grid must be strictly increasing")
+            raise InputError("limit_grid_kt must be strictly increasing")
         if self.law == "none":
-            raise InputError("--law must be a plasma law (none is flown beside it anyway)")
+            raise InputError("law must be a plasma law (none is flown beside it anyway)")
         CommandSeries.parse(self.series, name="--series")
         # one case validates window, dt, airspeed, law and bank
         GustCase(

@@ -84,11 +84,11 @@ class ScenarioComparisonStudy:
         object.__setattr__(self, "laws", tuple(self.laws))
         if not self.laws or any(law not in LAW_NAMES for law in self.laws):
             raise InputError(
-                f"--laws must name laws among {', '.join(LAW_NAMES)}, "
+                f"laws must name laws among {', '.join(LAW_NAMES)}, "
                 f"got {', '.join(self.laws) or 'none'}"
             )
-        _check_count("--runs", self.runs, 1, 100_000)
-        _check_count("--seed", self.seed, 0, 2**63 - 1)
+        _check_count("runs", self.runs, 1, 100_000)
+        _check_count("seed", self.seed, 0, 2**63 - 1)
         Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s, **_flow(self))
 
     def specs(self) -> list[RunSpec]:

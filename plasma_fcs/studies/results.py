@@ -313,7 +313,7 @@ def run_study(
 def _history_format(requested: str) -> str:
     if requested not in HISTORY_FORMATS:
         raise InputError(
-            f"--history-format must be one of {', '.join(HISTORY_FORMATS)}, got {requested!r}"
+            f"history_format must be one of {', '.join(HISTORY_FORMATS)}, got {requested!r}"
         )
     if requested != "auto":
         if requested == "parquet":
@@ -321,7 +321,7 @@ def _history_format(requested: str) -> str:
                 import pyarrow  # noqa: F401
             except ImportError:
                 raise InputError(
-                    "--history-format parquet needs pyarrow (pip install pyarrow)"
+                    "history_format='parquet' needs pyarrow (pip install pyarrow)"
                 ) from None
         return requested
     try:

@@ -136,28 +136,26 @@ class SizingProblem:
 
     def __post_init__(self) -> None:
         if self.wing not in WINGS:
-            raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
+            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
         if self.plasma_scaling not in PLASMA_SCALINGS:
             raise InputError(
-                f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
+                f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
                 f"got {self.plasma_scaling!r}"
             )
         if isinstance(self.level, bool) or self.level not in LEVELS:
-            raise InputError(f"--level must be 1, 2 or 3, got {self.level!r}")
+            raise InputError(f"level must be 1, 2 or 3, got {self.level!r}")
         if self.criterion not in CRITERIA:
             raise InputError(
-                f"--criterion must be one of {', '.join(CRITERIA)}, got {self.criterion!r}"
+                f"criterion must be one of {', '.join(CRITERIA)}, got {self.criterion!r}"
             )
         if self.criterion == "paper_t63" and self.level != 3:
-            raise InputError(
-                "--level: the paper's t63 has only a Level 3 bound (10 s); use --level 3"
-            )
+            raise InputError("level: the paper's t63 has only a Level 3 bound (10 s); use level=3")
         if self.dynamics not in DYNAMICS:
             raise InputError(
-                f"--dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
+                f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
             )
         if self.law not in LAW_NAMES:
-            raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         if not (
@@ -166,19 +164,9 @@ class SizingProblem:
             and self.achievable_delta_cz > 0
         ):
             raise InputError(
-                f"--achievable-delta-cz must be a number > 0, got {self.achievable_delta_cz!r}"
+                f"achievable_delta_cz must be a number > 0, got {self.achievable_delta_cz!r}"
             )
-        for flag, name in (
-            ("--airspeed", "airspeed_m_s"),
-            ("--alpha", "alpha_deg"),
-            ("--target", "target_deg"),
-        ):
-            try:
-                self.case()
-            except InputError as exc:
-                if str(exc).startswith(name):
-                    raise InputError(flag + str(exc)[len(name) :]) from None
-                raise
+        self.case()
 
     def case(self, multiplier: float = 1.0, duration_s: float | None = None) -> Case:
         return Case(

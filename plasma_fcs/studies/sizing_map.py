@@ -52,7 +52,7 @@ class SizingStudy:
         object.__setattr__(self, "airspeeds_m_s", tuple(float(x) for x in self.airspeeds_m_s))
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
-            raise InputError("--airspeeds and --alphas need at least one value each")
+            raise InputError("airspeeds_m_s and alphas_deg need at least one value each")
         for speed in self.airspeeds_m_s:
             replace(self.problem, airspeed_m_s=speed)
         for alpha in self.alphas_deg:
