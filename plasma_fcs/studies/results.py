@@ -427,7 +427,7 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
         summary = {"kind": study.kind, "laws": list(study.laws), "runs": json_records(table)}
         draw = study_plots.plot_laws
     elif study.kind == "scenarios":
-        from plasma_fcs.studies import law_scenarios
+        from plasma_fcs.plot.scenarios import plot_scenarios
         from plasma_fcs.studies.law_scenarios import result_table as scenario_table
 
         table = scenario_table(result)
@@ -440,7 +440,7 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
         }
 
         def draw(_, table=table):
-            return law_scenarios.plot_scenarios(table)
+            return plot_scenarios(table)
     elif study.kind == "disturbance":
         table = result.disturbance_table()
         summary = {
