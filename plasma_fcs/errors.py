@@ -11,7 +11,14 @@ from __future__ import annotations
 
 import math
 
-__all__ = ["check_range", "EnvironmentFailure", "InputError", "JSBSimError", "PlasmaFcsError"]
+__all__ = [
+    "check_choice",
+    "check_range",
+    "EnvironmentFailure",
+    "InputError",
+    "JSBSimError",
+    "PlasmaFcsError",
+]
 
 
 class PlasmaFcsError(Exception):
@@ -71,3 +78,33 @@ def check_range(
     if not ok:
         raise InputError(f"{name} must be in {interval}, got {value!r}")
     return number
+
+
+def check_choice(name: str, value, choices):
+    """Return ``value`` if it is one of ``choices``, else raise `InputError` naming them.
+
+    Parameters
+    ----------
+    name : str
+        The parameter's keyword (e.g. ``"wing"``); the CLI names its flag instead.
+    value
+        The value to check.
+    choices : sequence
+        The allowed values, in the order the message lists them.
+
+    Examples
+    --------
+    >>> check_choice("wing", "ar10", ("ar3", "ar10"))
+    'ar10'
+    >>> check_choice("wing", "ar7", ("ar3", "ar10"))
+    Traceback (most recent call last):
+    ...
+    plasma_fcs.errors.InputError: wing must be one of ar3, ar10, got 'ar7'
+    """
+    try:
+        known = value in choices
+    except TypeError:  # an unhashable value and a set of choices
+        known = False
+    if not known:
+        raise InputError(f"{name} must be one of {', '.join(map(str, choices))}, got {value!r}")
+    return value

@@ -23,7 +23,7 @@ from plasma_fcs.cli.free_flight import add_free_flight_commands
 from plasma_fcs.cli.gusts import add_gust_command
 from plasma_fcs.cli.simulate import _add_simulate
 from plasma_fcs.cli.studies import add_scheduler_timeout, add_study_commands
-from plasma_fcs.errors import InputError
+from plasma_fcs.errors import InputError, check_choice
 
 __all__ = ["build_parser", "main"]
 
@@ -77,11 +77,7 @@ def _categories(category: str) -> tuple[str, ...]:
 
     if category == "all":
         return CATEGORIES
-    if category not in CATEGORIES:
-        raise InputError(
-            f"--category must be one of {', '.join(CATEGORIES)}, all; got {category!r}"
-        )
-    return (category,)
+    return (check_choice("--category", category, (*CATEGORIES, "all")),)
 
 
 def _add_class_flags(parser, category_default: str) -> None:

@@ -15,7 +15,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass
 
-from plasma_fcs.errors import InputError
+from plasma_fcs.errors import InputError, check_choice
 
 __all__ = [
     "CATEGORIES",
@@ -72,10 +72,8 @@ class Requirement:
 
 def check_class(flight_class: str, category: str) -> None:
     """Raise `InputError` unless the Class and Category are known."""
-    if flight_class not in CLASSES:
-        raise InputError(f"flight_class must be one of {', '.join(CLASSES)}, got {flight_class!r}")
-    if category not in CATEGORIES:
-        raise InputError(f"category must be one of {', '.join(CATEGORIES)}, got {category!r}")
+    check_choice("flight_class", flight_class, CLASSES)
+    check_choice("category", category, CATEGORIES)
 
 
 # --- 3.3.1.2, Table VII (p. 23): maximum roll-mode time constant, s -------------------------
@@ -152,12 +150,7 @@ def check_speed_range(flight_class: str, categories, speed_range: str | None) ->
             f"B; Class {flight_class} Category {', '.join(categories)} takes none, "
             f"got {speed_range!r}"
         )
-    allowed = SPEED_RANGES[flight_class]
-    if speed_range not in allowed:
-        raise InputError(
-            f"speed_range for Class {flight_class} must be one of "
-            f"{', '.join(allowed)}; got {speed_range!r}"
-        )
+    check_choice(f"speed_range for Class {flight_class}", speed_range, SPEED_RANGES[flight_class])
 
 
 def roll_performance(

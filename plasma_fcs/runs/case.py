@@ -9,7 +9,7 @@ from __future__ import annotations
 import math
 from dataclasses import dataclass
 
-from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.errors import InputError, check_choice, check_range
 from plasma_fcs.fdm.door import PLASMA_SCALINGS
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority
@@ -153,8 +153,7 @@ class Case:
                     f"duration_s must be at least one step, dt_s = {self.dt_s:g} s; "
                     f"got {self.duration_s:g} s"
                 )
-        if self.law not in LAW_NAMES:
-            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+        check_choice("law", self.law, LAW_NAMES)
         if not isinstance(self.authority, Authority):
             raise InputError("authority must be an Authority")
         if self.authority.sine_freq_hz * self.dt_s > MAX_SINE_CYCLES_PER_STEP:
@@ -164,24 +163,13 @@ class Case:
                 f"{MAX_SINE_CYCLES_PER_STEP / self.dt_s:g} Hz at dt_s = {self.dt_s:g} s "
                 f"(ten steps per period), got {self.authority.sine_freq_hz:g} Hz"
             )
-        if self.dynamics not in DYNAMICS:
-            raise InputError(
-                f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
-            )
-        if self.roll_axis not in ROLL_AXES:
-            raise InputError(
-                f"roll_axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
-            )
+        check_choice("dynamics", self.dynamics, DYNAMICS)
+        check_choice("roll_axis", self.roll_axis, ROLL_AXES)
         if self.plasma_lag_s is not None:
             check_range("plasma_lag_s", self.plasma_lag_s, *LAG_RANGE_S)
         check_range("hold_band_deg", self.hold_band_deg, *HOLD_BAND_RANGE_DEG, low_open=True)
-        if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(
-                f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                f"got {self.plasma_scaling!r}"
-            )
-        if self.wing not in WINGS:
-            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
+        check_choice("plasma_scaling", self.plasma_scaling, PLASMA_SCALINGS)
+        check_choice("wing", self.wing, WINGS)
         if not isinstance(self.sensors, Sensors):
             raise InputError("sensors must be a Sensors")
 

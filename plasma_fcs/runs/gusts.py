@@ -32,7 +32,7 @@ from functools import lru_cache
 
 import numpy as np
 
-from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.errors import InputError, check_choice, check_range
 from plasma_fcs.fdm.history import history_columns
 from plasma_fcs.grading.metrics import PLASMA_POWER_W
 from plasma_fcs.runs.case import Case
@@ -129,8 +129,7 @@ class GustCase:
     def __post_init__(self) -> None:
         if not isinstance(self.turbulence, Turbulence):
             raise InputError("turbulence must be a Turbulence (plasma_fcs.runs.turbulence)")
-        if self.control not in CONTROLS:
-            raise InputError(f"control must be one of {', '.join(CONTROLS)}, got {self.control!r}")
+        check_choice("control", self.control, CONTROLS)
         check_range("seed", self.seed, 0, 2**31 - 2)
         check_range("target_deg", self.target_deg, *GUST_TARGET_RANGE_DEG)
         check_range("window_s", self.window_s, *WINDOW_RANGE_S)

@@ -15,7 +15,7 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.errors import InputError, check_choice, check_range
 from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority, AuthorityModel
@@ -77,8 +77,7 @@ def parse_range(text: str, name: str) -> tuple[float, ...]:
 
 
 def _check_law(study) -> None:
-    if study.law not in LAW_NAMES:
-        raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {study.law!r}")
+    check_choice("law", study.law, LAW_NAMES)
     if not isinstance(study.sensors, Sensors):
         raise InputError("sensors must be a Sensors")
 

@@ -34,7 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.errors import InputError, check_choice, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.grading import flying_qualities as fq
@@ -116,23 +116,11 @@ class EnvelopeStudy:
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
             raise InputError("airspeeds_m_s and alphas_deg need at least one value each")
-        if self.dynamics not in DYNAMICS:
-            raise InputError(
-                f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
-            )
-        if self.law not in LAW_NAMES:
-            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
-        if self.roll_axis not in ROLL_AXES:
-            raise InputError(
-                f"roll_axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
-            )
-        if self.wing not in WINGS:
-            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
-        if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(
-                f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                f"got {self.plasma_scaling!r}"
-            )
+        check_choice("dynamics", self.dynamics, DYNAMICS)
+        check_choice("law", self.law, LAW_NAMES)
+        check_choice("roll_axis", self.roll_axis, ROLL_AXES)
+        check_choice("wing", self.wing, WINGS)
+        check_choice("plasma_scaling", self.plasma_scaling, PLASMA_SCALINGS)
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         check_range("hold_s", self.hold_s, *HOLD_RANGE_S)

@@ -11,7 +11,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.errors import InputError
+from plasma_fcs.errors import InputError, check_choice
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S
@@ -311,10 +311,7 @@ def run_study(
 
 
 def _history_format(requested: str) -> str:
-    if requested not in HISTORY_FORMATS:
-        raise InputError(
-            f"history_format must be one of {', '.join(HISTORY_FORMATS)}, got {requested!r}"
-        )
+    check_choice("history_format", requested, HISTORY_FORMATS)
     if requested != "auto":
         if requested == "parquet":
             try:

@@ -36,7 +36,7 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.errors import InputError
+from plasma_fcs.errors import InputError, check_choice
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading import flying_qualities as fq
@@ -135,27 +135,15 @@ class SizingProblem:
     wing: str = "ar3"
 
     def __post_init__(self) -> None:
-        if self.wing not in WINGS:
-            raise InputError(f"wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
-        if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(
-                f"plasma_scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                f"got {self.plasma_scaling!r}"
-            )
+        check_choice("wing", self.wing, WINGS)
+        check_choice("plasma_scaling", self.plasma_scaling, PLASMA_SCALINGS)
         if isinstance(self.level, bool) or self.level not in LEVELS:
             raise InputError(f"level must be 1, 2 or 3, got {self.level!r}")
-        if self.criterion not in CRITERIA:
-            raise InputError(
-                f"criterion must be one of {', '.join(CRITERIA)}, got {self.criterion!r}"
-            )
+        check_choice("criterion", self.criterion, CRITERIA)
         if self.criterion == "paper_t63" and self.level != 3:
             raise InputError("level: the paper's t63 has only a Level 3 bound (10 s); use level=3")
-        if self.dynamics not in DYNAMICS:
-            raise InputError(
-                f"dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
-            )
-        if self.law not in LAW_NAMES:
-            raise InputError(f"law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+        check_choice("dynamics", self.dynamics, DYNAMICS)
+        check_choice("law", self.law, LAW_NAMES)
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         if not (
