@@ -15,13 +15,13 @@ from dataclasses import asdict, dataclass, field, replace
 
 import numpy as np
 
-from plasma_fcs.errors import InputError, check_choice, check_range
+from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
-from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
+from plasma_fcs.studies.flight import check_flight, flight, flight_field
 
 __all__ = [
     "DisturbanceStudy",
@@ -74,12 +74,6 @@ def parse_range(text: str, name: str) -> tuple[float, ...]:
 
 
 # --- study descriptions -------------------------------------------------------------------
-
-
-def _check_law(study) -> None:
-    check_choice("law", study.law, LAW_NAMES)
-    if not isinstance(study.sensors, Sensors):
-        raise InputError("sensors must be a Sensors")
 
 
 def run_sensors(sensors: Sensors, seed: int, index: int) -> Sensors:
@@ -154,35 +148,27 @@ class MonteCarloStudy:
     runs: int = 100
     spread: float = 0.2
     seed: int = 0
-    alpha_deg: float = 12.0
-    target_deg: float = 10.0
-    dt_s: float = 0.001
+    alpha_deg: float = flight_field("alpha_deg")
+    target_deg: float = flight_field("target_deg")
+    dt_s: float = flight_field("dt_s")
     history_stride: int = 10
-    airspeed_m_s: float = 15.0
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
-    law: str = "paper"
-    sensors: Sensors = Sensors()
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
+    law: str = flight_field("law")
+    sensors: Sensors = flight_field("sensors")
     kind: str = field(default="montecarlo", init=False)
 
     def __post_init__(self) -> None:
-        _check_law(self)
+        check_flight(self)
         _check_count("runs", self.runs, 1, MAX_RUNS)
         _check_count("seed", self.seed, 0, 2**63 - 1)
         _check_count("history_stride", self.history_stride, 0, 1_000_000)
         AuthorityModel(spread=self.spread)
-        self.case()
 
     def case(self, authority: Authority = Authority(), index: int = 0) -> Case:
-        return Case(
-            alpha_deg=self.alpha_deg,
-            target_deg=self.target_deg,
-            dt_s=self.dt_s,
-            authority=authority,
-            law=self.law,
-            sensors=run_sensors(self.sensors, self.seed, index),
-            **_flow(self),
-        )
+        sensors = run_sensors(self.sensors, self.seed, index)
+        return Case(**flight(self, authority=authority, sensors=sensors))
 
     def specs(self) -> list[RunSpec]:
         model = AuthorityModel(spread=self.spread)
@@ -226,24 +212,24 @@ class SweepStudy:
     runs: int = 100
     spread: float = 0.2
     seed: int = 0
-    target_alpha_deg: float = 12.0
-    alpha_target_deg: float = 10.0
-    dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
-    law: str = "paper"
-    sensors: Sensors = Sensors()
+    target_alpha_deg: float = flight_field("alpha_deg")
+    alpha_target_deg: float = flight_field("target_deg")
+    dt_s: float = flight_field("dt_s")
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
+    law: str = flight_field("law")
+    sensors: Sensors = flight_field("sensors")
     kind: str = field(default="sweep", init=False)
 
     def __post_init__(self) -> None:
-        _check_law(self)
+        check_flight(self)
         _freeze_lines(self)
         _check_count("runs", self.runs, 1, MAX_RUNS)
         _check_count("seed", self.seed, 0, 2**63 - 1)
         AuthorityModel(spread=self.spread)
         for alpha, target in self.points():
-            Case(alpha_deg=alpha, target_deg=target, dt_s=self.dt_s, **_flow(self))
+            check_flight(self, alpha_deg=alpha, target_deg=target)
 
     def points(self) -> list[tuple[float, float]]:
         """Unique (alpha, target) points: the target line first, then the alpha line."""
@@ -258,12 +244,12 @@ class SweepStudy:
                 RunSpec(
                     index,
                     Case(
-                        alpha_deg=alpha,
-                        target_deg=target,
-                        dt_s=self.dt_s,
-                        law=self.law,
-                        sensors=run_sensors(self.sensors, self.seed, index),
-                        **_flow(self),
+                        **flight(
+                            self,
+                            alpha_deg=alpha,
+                            target_deg=target,
+                            sensors=run_sensors(self.sensors, self.seed, index),
+                        )
                     ),
                     "nominal",
                     NOMINAL_RUN,
@@ -276,13 +262,13 @@ class SweepStudy:
                     RunSpec(
                         index,
                         Case(
-                            alpha_deg=alpha,
-                            target_deg=target,
-                            dt_s=self.dt_s,
-                            authority=model.draw(self.seed, index),
-                            law=self.law,
-                            sensors=run_sensors(self.sensors, self.seed, index),
-                            **_flow(self),
+                            **flight(
+                                self,
+                                alpha_deg=alpha,
+                                target_deg=target,
+                                authority=model.draw(self.seed, index),
+                                sensors=run_sensors(self.sensors, self.seed, index),
+                            )
                         ),
                         "mc",
                         run,
@@ -311,37 +297,29 @@ class DisturbanceStudy:
 
     freqs_hz: tuple[float, ...] = (1.0, 30.0)
     amplitude: float = 0.2
-    alpha_deg: float = 12.0
-    target_deg: float = 10.0
-    dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
-    law: str = "paper"
-    sensors: Sensors = Sensors()
+    alpha_deg: float = flight_field("alpha_deg")
+    target_deg: float = flight_field("target_deg")
+    dt_s: float = flight_field("dt_s")
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
+    law: str = flight_field("law")
+    sensors: Sensors = flight_field("sensors")
     kind: str = field(default="disturbance", init=False)
 
     def __post_init__(self) -> None:
-        _check_law(self)
+        check_flight(self)
         object.__setattr__(self, "freqs_hz", tuple(float(f) for f in self.freqs_hz))
         if not self.freqs_hz:
             raise InputError("freqs_hz needs at least one frequency")
         for f in self.freqs_hz:
             check_range("freqs_hz", f, 0.0, 1000.0, low_open=True)
         check_range("amplitude", self.amplitude, 0.0, 1.0, low_open=True, high_open=True)
-        Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s, **_flow(self))
 
     def specs(self) -> list[RunSpec]:
         # every run gets the nominal case's default length (a unit scale; the sine alone does not
         # lengthen it), so all share one time grid
-        nominal = Case(
-            alpha_deg=self.alpha_deg,
-            target_deg=self.target_deg,
-            dt_s=self.dt_s,
-            law=self.law,
-            sensors=self.sensors,
-            **_flow(self),
-        )
+        nominal = Case(**flight(self))
         specs = [RunSpec(0, nominal, "nominal", NOMINAL_RUN)]
         for i, f in enumerate(self.freqs_hz):
             case = replace(nominal, authority=Authority(1.0, self.amplitude, f))
@@ -363,35 +341,22 @@ class SeriesStudy:
     series: CommandSeries
     amplitude: float = 0.2
     freq_hz: float = 1.0
-    alpha_deg: float = 12.0
-    dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
-    law: str = "paper"
-    sensors: Sensors = Sensors()
+    alpha_deg: float = flight_field("alpha_deg")
+    dt_s: float = flight_field("dt_s")
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
+    law: str = flight_field("law")
+    sensors: Sensors = flight_field("sensors")
     kind: str = field(default="series", init=False)
 
     def __post_init__(self) -> None:
-        _check_law(self)
+        check_flight(self, target_deg=self.series.targets_deg[0])
         check_range("amplitude", self.amplitude, 0.0, 1.0, high_open=True)
         check_range("freq_hz", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
-        Case(
-            alpha_deg=self.alpha_deg,
-            target_deg=self.series.targets_deg[0],
-            dt_s=self.dt_s,
-            **_flow(self),
-        )
 
     def specs(self) -> list[RunSpec]:
-        base = Case(
-            alpha_deg=self.alpha_deg,
-            target_deg=self.series.targets_deg[0],
-            dt_s=self.dt_s,
-            law=self.law,
-            sensors=self.sensors,
-            **_flow(self),
-        )
+        base = Case(**flight(self, target_deg=self.series.targets_deg[0]))
         specs = [RunSpec(0, base, "nominal", NOMINAL_RUN, series=self.series)]
         if self.amplitude > 0:
             perturbed = replace(base, authority=Authority(1.0, self.amplitude, self.freq_hz))
@@ -431,13 +396,13 @@ class LawComparisonStudy:
     alphas_deg: tuple[float, ...] = tuple(float(x) for x in range(4, 25, 2))
     laws: tuple[str, ...] = ("paper", "damped", "hold")
     lags_s: tuple[float | None, ...] = (0.0, None)
-    target_alpha_deg: float = 12.0
-    alpha_target_deg: float = 10.0
-    hold_band_deg: float = 0.05
-    dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    target_alpha_deg: float = flight_field("alpha_deg")
+    alpha_target_deg: float = flight_field("target_deg")
+    hold_band_deg: float = flight_field("hold_band_deg")
+    dt_s: float = flight_field("dt_s")
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
     kind: str = field(default="laws", init=False)
 
     def __post_init__(self) -> None:
@@ -455,14 +420,14 @@ class LawComparisonStudy:
             for law in self.laws:
                 for lag in self.lags_s:
                     yield Case(
-                        alpha_deg=alpha,
-                        target_deg=target,
-                        dt_s=self.dt_s,
-                        law=law,
-                        dynamics="physical",
-                        plasma_lag_s=lag,
-                        hold_band_deg=self.hold_band_deg,
-                        **_flow(self),
+                        **flight(
+                            self,
+                            alpha_deg=alpha,
+                            target_deg=target,
+                            law=law,
+                            dynamics="physical",
+                            plasma_lag_s=lag,
+                        )
                     )
 
     def specs(self) -> list[RunSpec]:

@@ -34,15 +34,15 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.errors import InputError, check_choice, check_range
+from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
-from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS, ROLL_AXES, WINGS, Case
+from plasma_fcs.runs.case import Case
 from plasma_fcs.studies.definitions import parameters as study_parameters
 from plasma_fcs.studies.definitions import parse_range
+from plasma_fcs.studies.flight import check_flight, flight_field
 from plasma_fcs.vehicles import model_data
 
 #: The graded criteria, in the order of the maps.
@@ -97,18 +97,18 @@ class EnvelopeStudy:
 
     airspeeds_m_s: tuple[float, ...] = parse_range(DEFAULT_AIRSPEEDS, "--airspeeds")
     alphas_deg: tuple[float, ...] = parse_range(DEFAULT_ALPHAS, "--alphas")
-    dynamics: str = "paper"
-    law: str = "paper"
+    dynamics: str = flight_field("dynamics")
+    law: str = flight_field("law")
     flight_class: str = "I"
     category: str = "A"
     speed_range: str | None = None
-    target_deg: float = 10.0
+    target_deg: float = flight_field("target_deg")
     hold_s: float = DEFAULT_HOLD_S
-    dt_s: float = 0.001
-    roll_axis: str = "wind"
-    plasma_lag_s: float | None = None
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    dt_s: float = flight_field("dt_s")
+    roll_axis: str = flight_field("roll_axis")
+    plasma_lag_s: float | None = flight_field("plasma_lag_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
     kind: str = field(default="envelope", init=False)
 
     def __post_init__(self) -> None:
@@ -116,11 +116,7 @@ class EnvelopeStudy:
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
             raise InputError("airspeeds_m_s and alphas_deg need at least one value each")
-        check_choice("dynamics", self.dynamics, DYNAMICS)
-        check_choice("law", self.law, LAW_NAMES)
-        check_choice("roll_axis", self.roll_axis, ROLL_AXES)
-        check_choice("wing", self.wing, WINGS)
-        check_choice("plasma_scaling", self.plasma_scaling, PLASMA_SCALINGS)
+        check_flight(self)
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         check_range("hold_s", self.hold_s, *HOLD_RANGE_S)

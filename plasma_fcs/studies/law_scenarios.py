@@ -23,7 +23,8 @@ from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
-from plasma_fcs.studies.definitions import _check_count, _flow, run_sensors
+from plasma_fcs.studies.definitions import _check_count, run_sensors
+from plasma_fcs.studies.flight import check_flight, flight, flight_field
 
 __all__ = [
     "NOISE",
@@ -72,12 +73,12 @@ class ScenarioComparisonStudy:
     laws: tuple[str, ...] = LAW_NAMES
     runs: int = 100
     seed: int = 0
-    alpha_deg: float = 12.0
-    target_deg: float = 10.0
-    dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    alpha_deg: float = flight_field("alpha_deg")
+    target_deg: float = flight_field("target_deg")
+    dt_s: float = flight_field("dt_s")
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
     kind: str = field(default="scenarios", init=False)
 
     def __post_init__(self) -> None:
@@ -89,7 +90,7 @@ class ScenarioComparisonStudy:
             )
         _check_count("runs", self.runs, 1, 100_000)
         _check_count("seed", self.seed, 0, 2**63 - 1)
-        Case(alpha_deg=self.alpha_deg, target_deg=self.target_deg, dt_s=self.dt_s, **_flow(self))
+        check_flight(self)
 
     def specs(self) -> list[RunSpec]:
         model = AuthorityModel(spread=0.2)
@@ -99,13 +100,7 @@ class ScenarioComparisonStudy:
             specs.append(RunSpec(len(specs), case, scenario, run, history_stride=0))
 
         for law in self.laws:
-            base = Case(
-                alpha_deg=self.alpha_deg,
-                target_deg=self.target_deg,
-                dt_s=self.dt_s,
-                law=law,
-                **_flow(self),
-            )
+            base = Case(**flight(self, law=law))
             add(base, SCENARIOS[0])
             for run in range(self.runs):
                 add(replace(base, authority=model.draw(self.seed, run)), SCENARIOS[1], run)

@@ -41,10 +41,10 @@ from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
-from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority
-from plasma_fcs.runs.case import CHORD_M, DYNAMICS, PLASMA_SCALINGS, WINGS, Case
+from plasma_fcs.runs.case import CHORD_M, Case
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
+from plasma_fcs.studies.flight import check_flight, flight_field
 from plasma_fcs.vehicles import model_data
 
 __all__ = [
@@ -119,31 +119,28 @@ class SizingProblem:
 
     level: int = 1
     criterion: str = "roll_performance"
-    airspeed_m_s: float = 15.0
-    alpha_deg: float = 12.0
-    dynamics: str = "physical"
-    law: str = "paper"
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    alpha_deg: float = flight_field("alpha_deg")
+    dynamics: str = flight_field("dynamics", "physical")
+    law: str = flight_field("law")
     flight_class: str = "I"
     category: str = "A"
     speed_range: str | None = None
-    target_deg: float = 10.0
-    dt_s: float = 0.001
-    roll_axis: str = "wind"
-    plasma_lag_s: float | None = None
+    target_deg: float = flight_field("target_deg")
+    dt_s: float = flight_field("dt_s")
+    roll_axis: str = flight_field("roll_axis")
+    plasma_lag_s: float | None = flight_field("plasma_lag_s")
     achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
 
     def __post_init__(self) -> None:
-        check_choice("wing", self.wing, WINGS)
-        check_choice("plasma_scaling", self.plasma_scaling, PLASMA_SCALINGS)
+        check_flight(self)
         if isinstance(self.level, bool) or self.level not in LEVELS:
             raise InputError(f"level must be 1, 2 or 3, got {self.level!r}")
         check_choice("criterion", self.criterion, CRITERIA)
         if self.criterion == "paper_t63" and self.level != 3:
             raise InputError("level: the paper's t63 has only a Level 3 bound (10 s); use level=3")
-        check_choice("dynamics", self.dynamics, DYNAMICS)
-        check_choice("law", self.law, LAW_NAMES)
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         if not (
