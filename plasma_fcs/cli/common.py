@@ -1,13 +1,18 @@
-"""Shared pieces of the command line: the one-line-error parser, number parsing, exit codes."""
+"""Shared pieces of the command line: the one-line-error parser, number parsing, exit codes,
+and the flags' defaults read from the dataclasses that own them (`default_of`)."""
 
 from __future__ import annotations
 
 import argparse
+import dataclasses
 
 __all__ = [
     "add_airspeed_flags",
     "add_wing_flag",
     "airspeed_from_flags",
+    "default_of",
+    "range_text",
+    "shown",
     "EXIT_INTERRUPTED",
     "EXIT_OK",
     "EXIT_USAGE",
@@ -16,6 +21,55 @@ __all__ = [
 EXIT_OK = 0
 EXIT_USAGE = 2
 EXIT_INTERRUPTED = 130
+
+
+def default_of(cls, name: str):
+    """The default of field ``name`` of dataclass ``cls``: a flag's default is said there, once.
+
+    Examples
+    --------
+    >>> from plasma_fcs.runs.case import Case
+    >>> default_of(Case, "alpha_deg")
+    12.0
+    """
+    for f in dataclasses.fields(cls):
+        if f.name == name:
+            if f.default is not dataclasses.MISSING:
+                return f.default
+            if f.default_factory is not dataclasses.MISSING:
+                return f.default_factory()
+            raise ValueError(f"{cls.__name__}.{name} has no default")
+    raise ValueError(f"{cls.__name__} has no field {name!r}")
+
+
+def shown(value) -> str:
+    """A default as help shows it: numbers in their shortest form (12, 0.001), sequences
+    space-separated.
+
+    >>> shown(12.0), shown((1.0, 30.0)), shown("paper")
+    ('12', '1 30', 'paper')
+    """
+    if isinstance(value, (list, tuple)):
+        return " ".join(shown(v) for v in value)
+    if isinstance(value, float):
+        return f"{value:g}"
+    return str(value)
+
+
+def range_text(values) -> str:
+    """Evenly spaced values as the START:STOP:STEP text that
+    `plasma_fcs.studies.definitions.parse_range` reads back (one value: itself).
+
+    >>> range_text((4.0, 6.0, 8.0))
+    '4:8:2'
+    """
+    values = tuple(float(v) for v in values)
+    if len(values) == 1:
+        return f"{values[0]:g}"
+    step = round(values[1] - values[0], 10)
+    if step <= 0 or any(round(b - a, 10) != step for a, b in zip(values, values[1:], strict=False)):
+        raise ValueError(f"not evenly spaced: {values}")
+    return f"{values[0]:g}:{values[-1]:g}:{step:g}"
 
 
 class _DefaultsFormatter(argparse.HelpFormatter):
@@ -29,12 +83,7 @@ class _DefaultsFormatter(argparse.HelpFormatter):
             or not action.option_strings
         ):
             return text
-        default = (
-            " ".join(str(v) for v in action.default)
-            if isinstance(action.default, (list, tuple))
-            else action.default
-        )
-        return f"{text} (default: {default})"
+        return f"{text} (default: {shown(action.default)})"
 
 
 class _Parser(argparse.ArgumentParser):
@@ -66,19 +115,20 @@ def _int(text: str) -> int:
 
 def add_airspeed_flags(parser) -> None:
     """--airspeed and --plasma-scaling: the freestream of a run or of every run of a study."""
-    from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S, PLASMA_SCALINGS
+    from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S, PLASMA_SCALINGS, Case
 
     low, high = AIRSPEED_RANGE_M_S
+    airspeed = default_of(Case, "airspeed_m_s")
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=airspeed,
         metavar="M_S",
-        help=f"freestream speed, m/s, in [{low:g}, {high:g}] (default 15, the paper's)",
+        help=f"freestream speed, m/s, in [{low:g}, {high:g}] (default {airspeed:g}, the paper's)",
     )
     parser.add_argument(
         "--plasma-scaling",
-        default="cmu",
+        default=default_of(Case, "plasma_scaling"),
         choices=PLASMA_SCALINGS,
         help="plasma authority against airspeed: cmu scales the increment with "
         "the actuator's momentum coefficient (moment about constant, "
@@ -88,11 +138,11 @@ def add_airspeed_flags(parser) -> None:
 
 def add_wing_flag(parser) -> None:
     """--wing: which reading of the tunnel data the aircraft uses."""
-    from plasma_fcs.runs.case import WINGS
+    from plasma_fcs.runs.case import WINGS, Case
 
     parser.add_argument(
         "--wing",
-        default="ar3",
+        default=default_of(Case, "wing"),
         choices=WINGS,
         help="ar3: the AR-3 tunnel model's coefficients as measured, the paper's "
         "reading (default); ar10: converted to the AR-10 simulation wing by "

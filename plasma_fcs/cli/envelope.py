@@ -5,20 +5,22 @@ from __future__ import annotations
 import json
 import math
 
-from plasma_fcs.cli.common import EXIT_OK, _float, _int
+from plasma_fcs.cli.common import EXIT_OK, _float, _int, default_of, shown
 
 __all__ = ["add_envelope_commands"]
 
 
-def _add_common(parser, dynamics_default: str) -> None:
+def _add_common(parser, study: type) -> None:
+    """The flags envelope and size share; ``study``: the dataclass whose defaults they show."""
     from plasma_fcs.cli.common import add_wing_flag
     from plasma_fcs.laws.bang_bang import LAW_NAMES
     from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS
 
+    dynamics_default = default_of(study, "dynamics")
     add_wing_flag(parser)
     parser.add_argument(
         "--plasma-scaling",
-        default="cmu",
+        default=default_of(study, "plasma_scaling"),
         choices=PLASMA_SCALINGS,
         help="plasma authority against airspeed: cmu scales the increment with "
         "the actuator's momentum coefficient (moment about constant, "
@@ -33,22 +35,22 @@ def _add_common(parser, dynamics_default: str) -> None:
     )
     parser.add_argument(
         "--law",
-        default="paper",
+        default=default_of(study, "law"),
         choices=LAW_NAMES,
-        help="closed-loop law (t63): paper, damped or hold (default paper)",
+        help=f"closed-loop law (t63): paper, damped or hold (default {default_of(study, 'law')})",
     )
     parser.add_argument(
         "--class",
         dest="flight_class",
-        default="I",
+        default=default_of(study, "flight_class"),
         metavar="CLASS",
-        help="MIL-F-8785C airplane Class (default I)",
+        help=f"MIL-F-8785C airplane Class (default {default_of(study, 'flight_class')})",
     )
     parser.add_argument(
         "--category",
-        default="A",
+        default=default_of(study, "category"),
         metavar="CAT",
-        help="Flight Phase Category, A, B or C (default A)",
+        help=f"Flight Phase Category, A, B or C (default {default_of(study, 'category')})",
     )
     parser.add_argument(
         "--speed-range",
@@ -83,7 +85,12 @@ def _add_common(parser, dynamics_default: str) -> None:
 
 def add_envelope_commands(sub) -> None:
     """Register ``envelope`` and ``size`` on the CLI's sub-parsers."""
-    from plasma_fcs.studies.envelope import DEFAULT_AIRSPEEDS, DEFAULT_ALPHAS, DEFAULT_HOLD_S
+    from plasma_fcs.studies.envelope import (
+        DEFAULT_AIRSPEEDS,
+        DEFAULT_ALPHAS,
+        EnvelopeStudy,
+    )
+    from plasma_fcs.studies.sizing import SizingProblem
 
     env = sub.add_parser(
         "envelope",
@@ -110,19 +117,27 @@ def add_envelope_commands(sub) -> None:
     env.add_argument(
         "--target",
         type=_float,
-        default=10.0,
+        default=default_of(EnvelopeStudy, "target_deg"),
         metavar="DEG",
-        help="closed-loop command for t63, deg (default 10)",
+        help="closed-loop command for t63, deg "
+        f"(default {shown(default_of(EnvelopeStudy, 'target_deg'))})",
     )
     env.add_argument(
         "--hold",
         type=_float,
-        default=DEFAULT_HOLD_S,
+        default=default_of(EnvelopeStudy, "hold_s"),
         metavar="S",
-        help=f"held-command length, s, in [0.5, 120] (default {DEFAULT_HOLD_S:g})",
+        help="held-command length, s, in [0.5, 120] "
+        f"(default {shown(default_of(EnvelopeStudy, 'hold_s'))})",
     )
-    env.add_argument("--dt", type=_float, default=0.001, metavar="S", help="JSBSim step, s")
-    _add_common(env, "paper")
+    env.add_argument(
+        "--dt",
+        type=_float,
+        default=default_of(EnvelopeStudy, "dt_s"),
+        metavar="S",
+        help="JSBSim step, s",
+    )
+    _add_common(env, EnvelopeStudy)
     env.set_defaults(handler=_envelope)
 
     size = sub.add_parser(
@@ -134,25 +149,29 @@ def add_envelope_commands(sub) -> None:
         "means, or why no multiplier reaches it. With --airspeeds/--alphas, a map "
         "over the grid (OUT/sizing.csv, OUT/sizing.png).",
     )
-    size.add_argument("--level", type=_int, default=1, metavar="N", help="1, 2 or 3 (default 1)")
+    level = default_of(SizingProblem, "level")
+    size.add_argument(
+        "--level", type=_int, default=level, metavar="N", help=f"1, 2 or 3 (default {level})"
+    )
     size.add_argument(
         "--criterion",
-        default="roll_performance",
+        default=default_of(SizingProblem, "criterion"),
         help="roll_performance (default), tau_R, roll_rate_oscillation or paper_t63 (Level 3 only)",
     )
+    airspeed, alpha = (default_of(SizingProblem, f) for f in ("airspeed_m_s", "alpha_deg"))
     size.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=airspeed,
         metavar="M_S",
-        help="airspeed of a single point, m/s (default 15)",
+        help=f"airspeed of a single point, m/s (default {shown(airspeed)})",
     )
     size.add_argument(
         "--alpha",
         type=_float,
-        default=12.0,
+        default=alpha,
         metavar="DEG",
-        help="angle of attack of a single point, deg (default 12)",
+        help=f"angle of attack of a single point, deg (default {shown(alpha)})",
     )
     size.add_argument(
         "--airspeeds",
@@ -180,7 +199,7 @@ def add_envelope_commands(sub) -> None:
         metavar="DIR",
         help="output folder of a grid (required with --airspeeds/--alphas)",
     )
-    _add_common(size, "physical")
+    _add_common(size, SizingProblem)
     size.set_defaults(handler=_size)
 
 

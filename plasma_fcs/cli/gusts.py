@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from plasma_fcs.cli.common import EXIT_OK, _float, _int
+from plasma_fcs.cli.common import EXIT_OK, _float, _int, default_of, shown
 from plasma_fcs.errors import InputError
 
 __all__ = ["add_gust_command", "add_turbulence_flags", "turbulence_from_flags"]
@@ -62,7 +62,12 @@ def turbulence_from_flags(args) -> dict:
 
 def add_gust_command(sub) -> None:
     from plasma_fcs.runs.gusts import CONTROLS
-    from plasma_fcs.studies.gusts import FREE_FLIGHT_SERIES, LIMIT_GRID_KT
+    from plasma_fcs.studies.gusts import GustStudy
+
+    def default(name):
+        return default_of(GustStudy, name)
+
+    levels = ",".join(default("levels"))
 
     parser = sub.add_parser(
         "gusts",
@@ -80,68 +85,79 @@ def add_gust_command(sub) -> None:
     )
     parser.add_argument(
         "--turbulence",
-        default="light,moderate,severe",
+        default=levels,
         metavar="LEVELS",
         help="intensities of the holds, comma-separated: light, moderate, severe "
-        "or W20 in kt (default light,moderate,severe)",
+        f"or W20 in kt (default {levels})",
     )
     parser.add_argument(
         "--law",
-        default="compensated",
+        default=default("law"),
         choices=CONTROLS[:-1],
-        help="the plasma law (default compensated); no roll control is flown beside it",
+        help=f"the plasma law (default {default('law')}); no roll control is flown beside it",
     )
     parser.add_argument(
         "--bank",
         type=_float,
-        default=20.0,
+        default=default("bank_deg"),
         metavar="DEG",
-        help="bank angle of the bank hold, deg, in [-45, 45] (default 20)",
+        help=f"bank angle of the bank hold, deg, in [-45, 45] (default {shown(default('bank_deg'))})",
     )
     parser.add_argument(
-        "--seeds", type=_int, default=10, metavar="N", help="gust fields per point (default 10)"
+        "--seeds",
+        type=_int,
+        default=default("seeds"),
+        metavar="N",
+        help=f"gust fields per point (default {default('seeds')})",
     )
     parser.add_argument(
-        "--seed", type=_int, default=0, metavar="K", help="first gust field (default 0)"
+        "--seed",
+        type=_int,
+        default=default("seed"),
+        metavar="K",
+        help=f"first gust field (default {default('seed')})",
     )
     parser.add_argument(
         "--limit-grid",
-        default=",".join(f"{w:g}" for w in LIMIT_GRID_KT),
+        default=",".join(f"{w:g}" for w in default("limit_grid_kt")),
         metavar="KT,KT,...",
         help="wind speeds at 20 ft of the limit search, kt",
     )
     parser.add_argument(
         "--series",
-        default=FREE_FLIGHT_SERIES,
+        default=default("series"),
         metavar="T:DEG,...",
-        help=f"command series flown in gusts (default {FREE_FLIGHT_SERIES})",
+        help=f"command series flown in gusts (default {default('series')})",
     )
     parser.add_argument(
         "--series-turbulence",
-        default="light",
+        default=default("series_level"),
         metavar="LEVEL",
-        help="intensity of the series (default light)",
+        help=f"intensity of the series (default {default('series_level')})",
     )
     parser.add_argument(
         "--window",
         type=_float,
-        default=60.0,
+        default=default("window_s"),
         metavar="S",
-        help="evaluation window after a 10 s lead-in, s (default 60)",
+        help=f"evaluation window after a 10 s lead-in, s (default {shown(default('window_s'))})",
     )
+    coordination = "on" if default("coordination") else "off"
     parser.add_argument(
         "--coordination",
-        default="on",
+        default=coordination,
         metavar="on|off",
-        help="rudder turn coordinator (default on)",
+        help=f"rudder turn coordinator (default {coordination})",
     )
-    parser.add_argument("--dt", type=_float, default=0.001, metavar="S", help="JSBSim step, s")
+    parser.add_argument(
+        "--dt", type=_float, default=default("dt_s"), metavar="S", help="JSBSim step, s"
+    )
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=15.0,
+        default=default("airspeed_m_s"),
         metavar="M_S",
-        help="trim airspeed, m/s (default 15)",
+        help=f"trim airspeed, m/s (default {shown(default('airspeed_m_s'))})",
     )
     parser.add_argument(
         "--workers",

@@ -14,6 +14,8 @@ from plasma_fcs.cli.common import (
     add_airspeed_flags,
     add_wing_flag,
     airspeed_from_flags,
+    default_of,
+    shown,
 )
 from plasma_fcs.errors import InputError
 
@@ -21,7 +23,11 @@ __all__ = []
 
 
 def _add_simulate(sub) -> None:
-    from plasma_fcs.runs.case import ALPHA_RANGE_DEG, DT_RANGE_S, TARGET_RANGE_DEG
+    from plasma_fcs.runs.authority import Authority
+    from plasma_fcs.runs.case import ALPHA_RANGE_DEG, DT_RANGE_S, TARGET_RANGE_DEG, Case
+
+    alpha, target, dt = (default_of(Case, name) for name in ("alpha_deg", "target_deg", "dt_s"))
+    scale = default_of(Authority, "scale")
 
     parser = sub.add_parser(
         "simulate",
@@ -43,18 +49,18 @@ def _add_simulate(sub) -> None:
     parser.add_argument(
         "--alpha",
         type=_float,
-        default=12.0,
+        default=alpha,
         metavar="DEG",
         help=f"angle of attack, deg, in [{ALPHA_RANGE_DEG[0]:g}, "
-        f"{ALPHA_RANGE_DEG[1]:g}] (default 12)",
+        f"{ALPHA_RANGE_DEG[1]:g}] (default {alpha:g})",
     )
     parser.add_argument(
         "--target",
         type=_float,
-        default=10.0,
+        default=target,
         metavar="DEG",
         help=f"target bank angle, deg, in [{TARGET_RANGE_DEG[0]:g}, "
-        f"{TARGET_RANGE_DEG[1]:g}], not 0 (default 10)",
+        f"{TARGET_RANGE_DEG[1]:g}], not 0 (default {target:g})",
     )
     parser.add_argument(
         "--duration",
@@ -66,9 +72,9 @@ def _add_simulate(sub) -> None:
     parser.add_argument(
         "--dt",
         type=_float,
-        default=0.001,
+        default=dt,
         metavar="S",
-        help=f"JSBSim step, s, in (0, {DT_RANGE_S[1]:g}] (default 0.001)",
+        help=f"JSBSim step, s, in (0, {DT_RANGE_S[1]:g}] (default {dt:g})",
     )
     add_airspeed_flags(parser)
     add_wing_flag(parser)
@@ -76,10 +82,10 @@ def _add_simulate(sub) -> None:
     parser.add_argument(
         "--authority-scale",
         type=_float,
-        default=1.0,
+        default=scale,
         metavar="X",
         help="true plasma moment = X times nominal, X in (0, 1000] (the law still "
-        "assumes nominal; default 1)",
+        f"assumes nominal; default {scale:g})",
     )
     parser.add_argument(
         "--authority-sine",
@@ -102,18 +108,19 @@ def _add_simulate(sub) -> None:
 
 def _add_dynamics_flags(parser) -> None:
     from plasma_fcs.laws.bang_bang import LAW_NAMES
-    from plasma_fcs.runs.case import DYNAMICS, ROLL_AXES
+    from plasma_fcs.runs.case import DYNAMICS, ROLL_AXES, Case
+    from plasma_fcs.runs.sensors import Sensors
 
     parser.add_argument(
         "--dynamics",
-        default="paper",
+        default=default_of(Case, "dynamics"),
         choices=DYNAMICS,
         help="paper: phi'' = +-M/I_x, no roll damping (default); physical: strip "
         "theory with roll damping and plasma lag",
     )
     parser.add_argument(
         "--roll-axis",
-        default="wind",
+        default=default_of(Case, "roll_axis"),
         choices=ROLL_AXES,
         help="roll about the freestream, alpha constant (default), or about the "
         "body x-axis, alpha trading into sideslip",
@@ -128,7 +135,7 @@ def _add_dynamics_flags(parser) -> None:
     )
     parser.add_argument(
         "--law",
-        default="paper",
+        default=default_of(Case, "law"),
         choices=LAW_NAMES,
         help="paper: the paper's bang-bang law (default); damped: time-optimal for "
         "the damped roll; hold: the paper's law with a hold band; "
@@ -145,30 +152,32 @@ def _add_dynamics_flags(parser) -> None:
     parser.add_argument(
         "--sensor-delay",
         type=_float,
-        default=0.0,
+        default=default_of(Sensors, "delay_s"),
         metavar="S",
-        help="sensor delay, s, in [0, 1], whole steps (default 0)",
+        help="sensor delay, s, in [0, 1], whole steps "
+        f"(default {shown(default_of(Sensors, 'delay_s'))})",
     )
     parser.add_argument(
         "--sensor-bits",
         type=_int,
-        default=0,
+        default=default_of(Sensors, "bits"),
         metavar="N",
         help="sensor quantisation bits, 0 (none, default) or in [4, 32]",
     )
     parser.add_argument(
         "--sensor-seed",
         type=_int,
-        default=0,
+        default=default_of(Sensors, "seed"),
         metavar="N",
-        help="seed of the sensor noise, in [0, 2147483647] (default 0)",
+        help=f"seed of the sensor noise, in [0, 2147483647] (default {default_of(Sensors, 'seed')})",
     )
     parser.add_argument(
         "--hold-band",
         type=_float,
-        default=0.05,
+        default=default_of(Case, "hold_band_deg"),
         metavar="DEG",
-        help="half-width of the hold law's band, deg, in (0, 5] (default 0.05)",
+        help="half-width of the hold law's band, deg, in (0, 5] "
+        f"(default {shown(default_of(Case, 'hold_band_deg'))})",
     )
 
 

@@ -12,7 +12,20 @@ from plasma_fcs.cli.common import (
     add_airspeed_flags,
     add_wing_flag,
     airspeed_from_flags,
+    default_of,
+    range_text,
+    shown,
 )
+from plasma_fcs.cli.study_text import describe
+from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.studies.definitions import (
+    DisturbanceStudy,
+    LawComparisonStudy,
+    MonteCarloStudy,
+    SeriesStudy,
+    SweepStudy,
+)
+from plasma_fcs.studies.law_scenarios import ScenarioComparisonStudy
 
 __all__ = ["add_scheduler_timeout", "add_study_commands"]
 
@@ -28,7 +41,9 @@ def _history_flag(parser) -> None:
     )
 
 
-def _study_parser(sub, name: str, help_text: str, description: str):
+def _study_parser(sub, name: str, help_text: str, description: str, study: type):
+    """A study command's parser with the flags every study has; ``study``: the dataclass whose
+    defaults its flags show."""
     parser = sub.add_parser(name, help=help_text, description=description)
     parser.add_argument(
         "--out",
@@ -69,9 +84,9 @@ def _study_parser(sub, name: str, help_text: str, description: str):
     parser.add_argument(
         "--dt",
         type=_float,
-        default=0.001,
+        default=default_of(study, "dt_s"),
         metavar="S",
-        help="JSBSim step, s, in (0, 0.05] (default 0.001)",
+        help=f"JSBSim step, s, in (0, 0.05] (default {shown(default_of(study, 'dt_s'))})",
     )
     add_airspeed_flags(parser)
     add_wing_flag(parser)
@@ -101,12 +116,13 @@ def _flow(args) -> dict:
     }
 
 
-def _add_law_flags(parser) -> None:
+def _add_law_flags(parser, study: type) -> None:
     """--law and the sensor flags, as on simulate."""
     from plasma_fcs.laws.bang_bang import LAW_NAMES
 
+    law = default_of(study, "law")
     parser.add_argument(
-        "--law", default="paper", choices=LAW_NAMES, help="the law flown (default paper)"
+        "--law", default=law, choices=LAW_NAMES, help=f"the law flown (default {law})"
     )
     parser.add_argument(
         "--sensor-noise",
@@ -118,23 +134,23 @@ def _add_law_flags(parser) -> None:
     parser.add_argument(
         "--sensor-delay",
         type=_float,
-        default=0.0,
+        default=default_of(Sensors, "delay_s"),
         metavar="S",
-        help="sensor delay, s, in [0, 1] (default 0)",
+        help=f"sensor delay, s, in [0, 1] (default {shown(default_of(Sensors, 'delay_s'))})",
     )
     parser.add_argument(
         "--sensor-bits",
         type=_int,
-        default=0,
+        default=default_of(Sensors, "bits"),
         metavar="N",
         help="sensor quantisation bits, 0 (none) or in [4, 32]",
     )
     parser.add_argument(
         "--sensor-seed",
         type=_int,
-        default=0,
+        default=default_of(Sensors, "seed"),
         metavar="N",
-        help="seed of the sensor noise, in [0, 2147483647] (default 0)",
+        help=f"seed of the sensor noise, in [0, 2147483647] (default {default_of(Sensors, 'seed')})",
     )
 
 
@@ -156,6 +172,47 @@ def _law_kwargs(args) -> dict:
     return {"law": args.law, "sensors": sensors}
 
 
+def _add_point_flags(parser, study: type) -> None:
+    """--alpha (and --target, where the study has one): the point every run flies."""
+    alpha = default_of(study, "alpha_deg")
+    parser.add_argument(
+        "--alpha",
+        type=_float,
+        default=alpha,
+        metavar="DEG",
+        help=f"angle of attack, deg (default {shown(alpha)})",
+    )
+    if any(f == "target_deg" for f in study.__dataclass_fields__):
+        target = default_of(study, "target_deg")
+        parser.add_argument(
+            "--target",
+            type=_float,
+            default=target,
+            metavar="DEG",
+            help=f"target bank angle, deg (default {shown(target)})",
+        )
+
+
+def _add_line_flags(parser, study: type) -> None:
+    """--targets and --alphas of a two-line study (sweep, compare)."""
+    alpha = shown(default_of(study, "target_alpha_deg"))
+    target = shown(default_of(study, "alpha_target_deg"))
+    targets = range_text(default_of(study, "targets_deg"))
+    alphas = range_text(default_of(study, "alphas_deg"))
+    parser.add_argument(
+        "--targets",
+        default=targets,
+        metavar="START:STOP:STEP",
+        help=f"targets at alpha = {alpha} deg, deg (default {targets})",
+    )
+    parser.add_argument(
+        "--alphas",
+        default=alphas,
+        metavar="START:STOP:STEP",
+        help=f"angles of attack for a {target} deg target, deg (default {alphas})",
+    )
+
+
 def add_study_commands(sub) -> None:
     mc = _study_parser(
         sub,
@@ -163,53 +220,46 @@ def add_study_commands(sub) -> None:
         "R2: Monte Carlo over the plasma moment",
         "Fly the nominal roll N times with the true plasma moment drawn uniformly "
         "in [1 - S, 1 + S] x nominal (the law assumes nominal).",
+        MonteCarloStudy,
     )
+
+    def mc_default(name):
+        return default_of(MonteCarloStudy, name)
+
     mc.add_argument(
         "--runs",
         type=_int,
-        default=100,
+        default=mc_default("runs"),
         metavar="N",
         help="random runs, in [1, 1e7]; a nominal run is flown besides, and the "
-        "progress counts it (default 100)",
+        f"progress counts it (default {mc_default('runs')})",
     )
     mc.add_argument(
         "--spread",
         type=_float,
-        default=0.2,
+        default=mc_default("spread"),
         metavar="S",
-        help="moment drawn in [1 - S, 1 + S] x nominal, S in [0, 1) (default 0.2)",
+        help=f"moment drawn in [1 - S, 1 + S] x nominal, S in [0, 1) "
+        f"(default {shown(mc_default('spread'))})",
     )
     mc.add_argument(
         "--seed",
         type=_int,
-        default=0,
+        default=mc_default("seed"),
         metavar="K",
-        help="seed, >= 0; run i draws from (K, i) (default 0)",
+        help=f"seed, >= 0; run i draws from (K, i) (default {mc_default('seed')})",
     )
-    mc.add_argument(
-        "--alpha",
-        type=_float,
-        default=12.0,
-        metavar="DEG",
-        help="angle of attack, deg (default 12)",
-    )
-    mc.add_argument(
-        "--target",
-        type=_float,
-        default=10.0,
-        metavar="DEG",
-        help="target bank angle, deg (default 10)",
-    )
+    _add_point_flags(mc, MonteCarloStudy)
     _history_flag(mc)
     mc.add_argument(
         "--history-stride",
         type=_int,
-        default=10,
+        default=mc_default("history_stride"),
         metavar="N",
         help="keep every N-th history sample in the histories file (0: none; "
-        "default 10, i.e. 100 Hz at dt = 1 ms)",
+        f"default {mc_default('history_stride')}, i.e. 100 Hz at dt = 1 ms)",
     )
-    _add_law_flags(mc)
+    _add_law_flags(mc, MonteCarloStudy)
     mc.set_defaults(handler=_montecarlo)
 
     sweep = _study_parser(
@@ -218,35 +268,33 @@ def add_study_commands(sub) -> None:
         "R3: t63 against target and angle of attack",
         "Monte Carlo t63 (the paper's 'roll-mode time constant') for targets at "
         "alpha = 12 deg and for a 10 deg target over alpha (Fig. MC2).",
+        SweepStudy,
     )
-    sweep.add_argument(
-        "--targets",
-        default="10:90:10",
-        metavar="START:STOP:STEP",
-        help="targets at alpha = 12 deg, deg (default 10:90:10)",
-    )
-    sweep.add_argument(
-        "--alphas",
-        default="4:24:2",
-        metavar="START:STOP:STEP",
-        help="angles of attack for a 10 deg target, deg (default 4:24:2)",
-    )
+    _add_line_flags(sweep, SweepStudy)
     sweep.add_argument(
         "--runs",
         type=_int,
-        default=100,
+        default=default_of(SweepStudy, "runs"),
         metavar="N",
-        help="random runs per point; each point flies a nominal run besides (default 100)",
+        help="random runs per point; each point flies a nominal run besides "
+        f"(default {default_of(SweepStudy, 'runs')})",
     )
     sweep.add_argument(
         "--spread",
         type=_float,
-        default=0.2,
+        default=default_of(SweepStudy, "spread"),
         metavar="S",
-        help="moment drawn in [1 - S, 1 + S] x nominal, S in [0, 1) (default 0.2)",
+        help="moment drawn in [1 - S, 1 + S] x nominal, S in [0, 1) "
+        f"(default {shown(default_of(SweepStudy, 'spread'))})",
     )
-    sweep.add_argument("--seed", type=_int, default=0, metavar="K", help="seed, >= 0 (default 0)")
-    _add_law_flags(sweep)
+    sweep.add_argument(
+        "--seed",
+        type=_int,
+        default=default_of(SweepStudy, "seed"),
+        metavar="K",
+        help=f"seed, >= 0 (default {default_of(SweepStudy, 'seed')})",
+    )
+    _add_law_flags(sweep, SweepStudy)
     sweep.set_defaults(handler=_sweep)
 
     dist = _study_parser(
@@ -255,34 +303,28 @@ def add_study_commands(sub) -> None:
         "R4: sinusoidal variation of the plasma moment",
         "Fly the nominal roll with the true moment varied as 1 + A sin(2 pi f t) "
         "and compare with the nominal run.",
+        DisturbanceStudy,
     )
+    freqs = list(default_of(DisturbanceStudy, "freqs_hz"))
     dist.add_argument(
         "--freq",
         type=_float,
         nargs="+",
-        default=[1.0, 30.0],
+        default=freqs,
         metavar="HZ",
-        help="frequencies, Hz (default 1 30)",
+        help=f"frequencies, Hz (default {shown(freqs)})",
     )
+    amplitude = default_of(DisturbanceStudy, "amplitude")
     dist.add_argument(
-        "--amplitude", type=_float, default=0.2, metavar="A", help="A in (0, 1) (default 0.2)"
-    )
-    dist.add_argument(
-        "--alpha",
+        "--amplitude",
         type=_float,
-        default=12.0,
-        metavar="DEG",
-        help="angle of attack, deg (default 12)",
+        default=amplitude,
+        metavar="A",
+        help=f"A in (0, 1) (default {shown(amplitude)})",
     )
-    dist.add_argument(
-        "--target",
-        type=_float,
-        default=10.0,
-        metavar="DEG",
-        help="target bank angle, deg (default 10)",
-    )
+    _add_point_flags(dist, DisturbanceStudy)
     _history_flag(dist)
-    _add_law_flags(dist)
+    _add_law_flags(dist, DisturbanceStudy)
     dist.set_defaults(handler=_disturbance)
 
     series = _study_parser(
@@ -291,6 +333,7 @@ def add_study_commands(sub) -> None:
         "R5: a series of roll commands",
         "Fly a series of roll commands, nominal and with a sinusoidal variation "
         "of the moment, and report each command's tracking delay.",
+        SeriesStudy,
     )
     series.add_argument(
         "--commands",
@@ -301,26 +344,22 @@ def add_study_commands(sub) -> None:
     series.add_argument(
         "--amplitude",
         type=_float,
-        default=0.2,
+        default=default_of(SeriesStudy, "amplitude"),
         metavar="A",
-        help="variation amplitude for the perturbed run, in [0, 1) (0: nominal only; default 0.2)",
+        help="variation amplitude for the perturbed run, in [0, 1) (0: nominal only; "
+        f"default {shown(default_of(SeriesStudy, 'amplitude'))})",
     )
     series.add_argument(
         "--freq",
         type=_float,
-        default=1.0,
+        default=default_of(SeriesStudy, "freq_hz"),
         metavar="HZ",
-        help="variation frequency, Hz, in (0, 1000] (default 1)",
+        help="variation frequency, Hz, in (0, 1000] "
+        f"(default {shown(default_of(SeriesStudy, 'freq_hz'))})",
     )
-    series.add_argument(
-        "--alpha",
-        type=_float,
-        default=12.0,
-        metavar="DEG",
-        help="angle of attack, deg (default 12)",
-    )
+    _add_point_flags(series, SeriesStudy)
     _history_flag(series)
-    _add_law_flags(series)
+    _add_law_flags(series, SeriesStudy)
     series.set_defaults(handler=_series)
     _add_compare(sub)
 
@@ -333,25 +372,16 @@ def _add_compare(sub) -> None:
         "Fly each law (paper, damped, hold) on the physical dynamics, with "
         "the plasma lag at 0 and at its default, and compare arrival time "
         "with the plant's own minimum time (found numerically on JSBSim).",
+        LawComparisonStudy,
     )
-    compare.add_argument(
-        "--targets",
-        default="10:90:10",
-        metavar="START:STOP:STEP",
-        help="targets at alpha = 12 deg, deg (default 10:90:10)",
-    )
-    compare.add_argument(
-        "--alphas",
-        default="4:24:2",
-        metavar="START:STOP:STEP",
-        help="angles of attack for a 10 deg target, deg (default 4:24:2)",
-    )
+    _add_line_flags(compare, LawComparisonStudy)
+    band = default_of(LawComparisonStudy, "hold_band_deg")
     compare.add_argument(
         "--hold-band",
         type=_float,
-        default=0.05,
+        default=band,
         metavar="DEG",
-        help="the hold law's band, deg (default 0.05)",
+        help=f"the hold law's band, deg (default {shown(band)})",
     )
     compare.add_argument(
         "--scenarios",
@@ -363,16 +393,18 @@ def _add_compare(sub) -> None:
     compare.add_argument(
         "--runs",
         type=_int,
-        default=100,
+        default=default_of(ScenarioComparisonStudy, "runs"),
         metavar="N",
-        help="with --scenarios: Monte Carlo runs per law (default 100)",
+        help="with --scenarios: Monte Carlo runs per law "
+        f"(default {default_of(ScenarioComparisonStudy, 'runs')})",
     )
     compare.add_argument(
         "--seed",
         type=_int,
-        default=0,
+        default=default_of(ScenarioComparisonStudy, "seed"),
         metavar="K",
-        help="with --scenarios: seed of the draws and the noise (default 0)",
+        help="with --scenarios: seed of the draws and the noise "
+        f"(default {default_of(ScenarioComparisonStudy, 'seed')})",
     )
     compare.set_defaults(handler=_compare)
 
@@ -495,104 +527,6 @@ def _run_study(args, study) -> int:
     if args.json:
         print(json_out.dumps(summary))
     else:
-        print(_describe(summary))
+        print(describe(summary))
         print(f"written to {args.out}")
     return EXIT_OK
-
-
-def _num(value, spec: str = ".3f", width: int = 0) -> str:
-    """A number for a summary line; '-' for a missing one (NaN and infinities are None in JSON)."""
-    text = "-" if value is None else format(value, spec)
-    return f"{text:>{width}s}" if width else text
-
-
-def _describe(summary: dict) -> str:
-    """A short human-readable account of a study summary."""
-    kind = summary["kind"]
-    if kind == "montecarlo":
-        lines = [
-            f"Monte Carlo: {summary['runs']} runs, spread {summary['spread']:g}, "
-            f"seed {summary['seed']}"
-        ]
-        lines.append(
-            f"  {'metric':16s} {'nominal':>9s} {'mean':>9s} {'std':>9s} {'min':>9s} "
-            f"{'p95':>9s} {'max':>9s}"
-        )
-        for name, stats in summary["summary"].items():
-            nominal = summary["nominal"][name]
-            cells = [nominal] + [stats.get(k) for k in ("mean", "std", "min", "p95", "max")]
-            lines.append(f"  {name:16s} " + " ".join(_num(v, ".4g", 9) for v in cells))
-        return "\n".join(lines)
-    if kind == "sweep":
-        lines = [
-            f"t63 (paper's roll-mode time constant), {summary['runs_per_point']} runs per "
-            f"point; MIL-F-8785C Level 3 bound {summary['level3_t63_s']:g} s",
-            f"  {'alpha':>6s} {'target':>7s} {'mean':>8s} {'min':>8s} {'max':>8s}  < 10 s",
-        ]
-        for p in summary["points"]:
-            lines.append(
-                f"  {p['alpha_deg']:6g} {p['target_deg']:7g} {_num(p['t63_mean_s'], '.3f', 8)} "
-                f"{_num(p['t63_min_s'], '.3f', 8)} {_num(p['t63_max_s'], '.3f', 8)}  "
-                f"{'yes' if p['below_level3'] else 'NO'}"
-            )
-        return "\n".join(lines)
-    if kind == "scenarios":
-        lines = [
-            f"every law on the same cases (worst run; {summary['runs']} Monte Carlo runs)",
-            f"  {'scenario':14s} {'law':>11s} {'overshoot %':>11s} {'arr/T_min':>9s} "
-            f"{'sw/s after':>10s} {'err deg':>8s} {'energy J':>9s}",
-        ]
-        for r in summary["rows"]:
-            lines.append(
-                f"  {r['scenario']:14s} {r['law']:>11s} "
-                f"{_num(r['overshoot_pct'], '.4f', 11)} "
-                f"{_num(r['arrival_over_minimum'], '.4f', 9)} "
-                f"{_num(r['switch_rate_after_arrival_hz'], '.2f', 10)} "
-                f"{_num(r['error_after_arrival_deg'], '.4f', 8)} "
-                f"{_num(r['plasma_energy_J'], '.1f', 9)}"
-            )
-        return "\n".join(lines)
-    if kind == "laws":
-        lines = [
-            "laws on the physical dynamics: arrival / minimum time (T_min of the plant, found "
-            "numerically on JSBSim; '-' where the plant cannot stop)",
-            f"  {'alpha':>6s} {'target':>7s} {'law':>7s} {'lag s':>6s} {'T_min s':>8s} "
-            f"{'arr/T_min':>9s} {'sw/s after':>10s} {'err deg':>8s}",
-        ]
-        for r in summary["runs"]:
-            cells = [
-                r["minimum_time_s"],
-                r["arrival_over_minimum"],
-                r["switch_rate_after_arrival_hz"],
-                r["error_after_arrival_deg"],
-            ]
-            shown = [_num(v) for v in cells]
-            lines.append(
-                f"  {r['alpha_deg']:6g} {r['target_deg']:7g} {r['law']:>7s} "
-                f"{r['plasma_lag_s']:6.3f} {shown[0]:>8s} {shown[1]:>9s} {shown[2]:>10s} "
-                f"{shown[3]:>8s}"
-            )
-        return "\n".join(lines)
-    if kind == "disturbance":
-        lines = [
-            f"+-{100 * summary['amplitude']:g} % sinusoidal plasma moment against nominal",
-            f"  {'f [Hz]':>7s} {'max dphi %':>11s} {'phase %':>8s} {'d arrival s':>12s}",
-        ]
-        for f in summary["frequencies"]:
-            lines.append(
-                f"  {f['freq_hz']:7g} {_num(f['max_dphi_pct'], '.3f', 11)} "
-                f"{_num(f['max_dphase_pct'], '.3f', 8)} "
-                f"{_num(f['arrival_change_s'], '.4f', 12)}"
-            )
-        return "\n".join(lines)
-    lines = [
-        f"tracking delay (excess over the time-optimal response), bound "
-        f"{summary['delay_bound_s']:g} s: max |delay| = {_num(summary['max_abs_delay_s'])} s"
-    ]
-    for c in summary["commands"]:
-        delay = "superseded" if c["delay_s"] is None else f"{c['delay_s']:+.3f} s"
-        lines.append(
-            f"  {c['label']:18s} t = {c['command_time_s']:6g} s -> "
-            f"{c['target_deg']:6g} deg: {delay}"
-        )
-    return "\n".join(lines)
