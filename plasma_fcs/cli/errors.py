@@ -88,6 +88,7 @@ _WORDS = {
     "criterion": "--criterion",
     "bits": "--sensor-bits",
     "turbulence": "--turbulence",
+    "series": "--series",
     "spread": "--spread",
     "amplitude": "--amplitude",
     "category": "--category",

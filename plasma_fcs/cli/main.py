@@ -167,7 +167,7 @@ def _check(args: argparse.Namespace) -> int:
     if args.history is None:
         raise InputError("--history FILE.csv is required (or --vehicle uav)")
     check_speed_range(args.flight_class, categories, args.speed_range)
-    frame = read_history(args.history)  # local, bounded, only the needed columns
+    frame = read_history(args.history, "--history")  # local, bounded, only the needed columns
     with np.errstate(all="ignore"):  # crafted data may overflow: the criteria say so, not numpy
         results = {
             category: evaluate(frame, args.flight_class, category, args.speed_range)

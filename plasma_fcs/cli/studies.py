@@ -491,7 +491,7 @@ def _series(args):
     return _run_study(
         args,
         SeriesStudy(
-            CommandSeries.parse(args.commands),
+            CommandSeries.parse(args.commands, name="--commands"),
             amplitude=args.amplitude,
             freq_hz=args.freq,
             alpha_deg=args.alpha,

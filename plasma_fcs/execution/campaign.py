@@ -142,7 +142,7 @@ def chunk_size_for(n_runs: int) -> int:
     return max(1, min(MAX_CHUNK_RUNS, math.ceil(n_runs / CHUNKS_PER_STUDY)))
 
 
-def prepare_out_dir(out_dir: Path, name: str = "--out") -> Path:
+def prepare_out_dir(out_dir: Path, name: str = "out_dir") -> Path:
     """Create the output folder if needed (its parent must exist); return it."""
     if str(out_dir) == "":
         raise InputError(f"{name} must name a folder, got ''")

@@ -78,7 +78,7 @@ def _opener(path: Path, name: str):
     return COMPRESSIONS.get(suffix, open)
 
 
-def read_history(source: str, name: str = "--history") -> pd.DataFrame:
+def read_history(source: str, name: str = "source") -> pd.DataFrame:
     """Read the needed columns of a local CSV history (maybe compressed), within the bounds.
 
     Raises

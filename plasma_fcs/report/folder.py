@@ -75,7 +75,7 @@ def claim_report_folder(
         else sorted(created)
     )
     replace_atomically(
-        out_dir / RECORD, json.dumps({"studies": record}, indent=2) + "\n", name="--out"
+        out_dir / RECORD, json.dumps({"studies": record}, indent=2) + "\n", name="out_dir"
     )
     work.mkdir(exist_ok=True)
     return out_dir, work

@@ -92,7 +92,7 @@ class CommandSeries:
             raise InputError("each command must change the target (the first must not be 0)")
 
     @classmethod
-    def parse(cls, text: str, *, name: str = "--commands") -> CommandSeries:
+    def parse(cls, text: str, *, name: str = "series") -> CommandSeries:
         """Parse ``"T0:X0,T1:X1,..."`` (seconds : degrees)."""
         times, targets = [], []
         for item in str(text).split(","):

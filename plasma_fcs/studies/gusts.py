@@ -76,7 +76,7 @@ class GustStudy:
             raise InputError("limit_grid_kt must be strictly increasing")
         if self.law == "none":
             raise InputError("law must be a plasma law (none is flown beside it anyway)")
-        CommandSeries.parse(self.series, name="--series")
+        CommandSeries.parse(self.series)
         # one case validates window, dt, airspeed, law and bank
         GustCase(
             control=self.law,
@@ -119,7 +119,7 @@ class GustStudy:
         for w20 in self.limit_grid_kt:
             for k in range(self.seeds):
                 cases.append(("limit", self._case(turbulence_from_w20(w20), k, 0.0, self.law)))
-        series = CommandSeries.parse(self.series, name="--series")
+        series = CommandSeries.parse(self.series)
         for k in range(self.seeds):
             cases.append(
                 (
