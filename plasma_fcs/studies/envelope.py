@@ -39,10 +39,10 @@ from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
-from plasma_fcs.laws.bang_bang import LAW_NAMES
-from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS, ROLL_AXES, WINGS, Case
+from plasma_fcs.runs.case import Case
 from plasma_fcs.studies.definitions import parameters as study_parameters
 from plasma_fcs.studies.definitions import parse_range
+from plasma_fcs.studies.flight import check_flight, flight_field
 from plasma_fcs.vehicles import model_data
 
 #: The graded criteria, in the order of the maps.
@@ -97,48 +97,32 @@ class EnvelopeStudy:
 
     airspeeds_m_s: tuple[float, ...] = parse_range(DEFAULT_AIRSPEEDS, "--airspeeds")
     alphas_deg: tuple[float, ...] = parse_range(DEFAULT_ALPHAS, "--alphas")
-    dynamics: str = "paper"
-    law: str = "paper"
+    dynamics: str = flight_field("dynamics")
+    law: str = flight_field("law")
     flight_class: str = "I"
     category: str = "A"
     speed_range: str | None = None
-    target_deg: float = 10.0
+    target_deg: float = flight_field("target_deg")
     hold_s: float = DEFAULT_HOLD_S
-    dt_s: float = 0.001
-    roll_axis: str = "wind"
-    plasma_lag_s: float | None = None
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    dt_s: float = flight_field("dt_s")
+    roll_axis: str = flight_field("roll_axis")
+    plasma_lag_s: float | None = flight_field("plasma_lag_s")
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
     kind: str = field(default="envelope", init=False)
 
     def __post_init__(self) -> None:
         object.__setattr__(self, "airspeeds_m_s", tuple(float(x) for x in self.airspeeds_m_s))
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
-            raise InputError("--airspeeds and --alphas need at least one value each")
-        if self.dynamics not in DYNAMICS:
-            raise InputError(
-                f"--dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
-            )
-        if self.law not in LAW_NAMES:
-            raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
-        if self.roll_axis not in ROLL_AXES:
-            raise InputError(
-                f"--roll-axis must be one of {', '.join(ROLL_AXES)}, got {self.roll_axis!r}"
-            )
-        if self.wing not in WINGS:
-            raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
-        if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(
-                f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                f"got {self.plasma_scaling!r}"
-            )
+            raise InputError("airspeeds_m_s and alphas_deg need at least one value each")
+        check_flight(self)
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
-        check_range("--hold", self.hold_s, *HOLD_RANGE_S)
+        check_range("hold_s", self.hold_s, *HOLD_RANGE_S)
         for speed in self.airspeeds_m_s:
             for alpha in self.alphas_deg:
-                _flagged(lambda speed=speed, alpha=alpha: self.case(speed, alpha))
+                self.case(speed, alpha)
 
     def case(self, airspeed_m_s: float, alpha_deg: float, **changes) -> Case:
         """The closed-loop case at one point (``changes`` override its fields)."""
@@ -193,28 +177,6 @@ class EnvelopeStudy:
                 )
             )
         return specs
-
-
-#: The CLI flag of each Case field the grid sets, for range errors.
-_FLAGS = {
-    "airspeed_m_s": "--airspeeds",
-    "alpha_deg": "--alphas",
-    "target_deg": "--target",
-    "dt_s": "--dt",
-    "plasma_lag_s": "--plasma-lag",
-}
-
-
-def _flagged(build) -> None:
-    """Build a case; name the CLI flag, not the Case field, in a range error."""
-    try:
-        build()
-    except InputError as exc:
-        message = str(exc)
-        for name, flag in _FLAGS.items():
-            if message.startswith(name):
-                raise InputError(flag + message[len(name) :]) from None
-        raise
 
 
 def level_code(criterion: fq.Criterion) -> float:

@@ -36,15 +36,15 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.errors import InputError
+from plasma_fcs.errors import InputError, check_choice
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
-from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority
-from plasma_fcs.runs.case import CHORD_M, DYNAMICS, PLASMA_SCALINGS, WINGS, Case
+from plasma_fcs.runs.case import CHORD_M, Case
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
+from plasma_fcs.studies.flight import check_flight, flight_field
 from plasma_fcs.vehicles import model_data
 
 __all__ = [
@@ -119,45 +119,28 @@ class SizingProblem:
 
     level: int = 1
     criterion: str = "roll_performance"
-    airspeed_m_s: float = 15.0
-    alpha_deg: float = 12.0
-    dynamics: str = "physical"
-    law: str = "paper"
+    airspeed_m_s: float = flight_field("airspeed_m_s")
+    alpha_deg: float = flight_field("alpha_deg")
+    dynamics: str = flight_field("dynamics", "physical")
+    law: str = flight_field("law")
     flight_class: str = "I"
     category: str = "A"
     speed_range: str | None = None
-    target_deg: float = 10.0
-    dt_s: float = 0.001
-    roll_axis: str = "wind"
-    plasma_lag_s: float | None = None
+    target_deg: float = flight_field("target_deg")
+    dt_s: float = flight_field("dt_s")
+    roll_axis: str = flight_field("roll_axis")
+    plasma_lag_s: float | None = flight_field("plasma_lag_s")
     achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ
-    plasma_scaling: str = "cmu"
-    wing: str = "ar3"
+    plasma_scaling: str = flight_field("plasma_scaling")
+    wing: str = flight_field("wing")
 
     def __post_init__(self) -> None:
-        if self.wing not in WINGS:
-            raise InputError(f"--wing must be one of {', '.join(WINGS)}, got {self.wing!r}")
-        if self.plasma_scaling not in PLASMA_SCALINGS:
-            raise InputError(
-                f"--plasma-scaling must be one of {', '.join(PLASMA_SCALINGS)}, "
-                f"got {self.plasma_scaling!r}"
-            )
+        check_flight(self)
         if isinstance(self.level, bool) or self.level not in LEVELS:
-            raise InputError(f"--level must be 1, 2 or 3, got {self.level!r}")
-        if self.criterion not in CRITERIA:
-            raise InputError(
-                f"--criterion must be one of {', '.join(CRITERIA)}, got {self.criterion!r}"
-            )
+            raise InputError(f"level must be 1, 2 or 3, got {self.level!r}")
+        check_choice("criterion", self.criterion, CRITERIA)
         if self.criterion == "paper_t63" and self.level != 3:
-            raise InputError(
-                "--level: the paper's t63 has only a Level 3 bound (10 s); use --level 3"
-            )
-        if self.dynamics not in DYNAMICS:
-            raise InputError(
-                f"--dynamics must be one of {', '.join(DYNAMICS)}, got {self.dynamics!r}"
-            )
-        if self.law not in LAW_NAMES:
-            raise InputError(f"--law must be one of {', '.join(LAW_NAMES)}, got {self.law!r}")
+            raise InputError("level: the paper's t63 has only a Level 3 bound (10 s); use level=3")
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         if not (
@@ -166,19 +149,9 @@ class SizingProblem:
             and self.achievable_delta_cz > 0
         ):
             raise InputError(
-                f"--achievable-delta-cz must be a number > 0, got {self.achievable_delta_cz!r}"
+                f"achievable_delta_cz must be a number > 0, got {self.achievable_delta_cz!r}"
             )
-        for flag, name in (
-            ("--airspeed", "airspeed_m_s"),
-            ("--alpha", "alpha_deg"),
-            ("--target", "target_deg"),
-        ):
-            try:
-                self.case()
-            except InputError as exc:
-                if str(exc).startswith(name):
-                    raise InputError(flag + str(exc)[len(name) :]) from None
-                raise
+        self.case()
 
     def case(self, multiplier: float = 1.0, duration_s: float | None = None) -> Case:
         return Case(
