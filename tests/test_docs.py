@@ -55,7 +55,7 @@ README_MAX_LINES = 200
 
 MODULES = sorted(
     m.name
-    for m in pkgutil.iter_modules(plasma_fcs.__path__, "plasma_fcs.")
+    for m in pkgutil.walk_packages(plasma_fcs.__path__, "plasma_fcs.")
     if m.name != "plasma_fcs.__main__"
 )
 #: Top-level names that are made, not called: results and errors (their makers have examples).

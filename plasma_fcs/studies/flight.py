@@ -2,8 +2,8 @@
 
 Every study flies `Case`s, and most fix some of a case's fields for all their runs (``alpha_deg``,
 ``airspeed_m_s``, ``dt_s``, ``dynamics``, ``law``, ``wing``, ...). A study declares each such
-field with `flight_field`, whose default is the `Case` field's default (so a default changed in
-`Case` changes in every study); `flight` gives the `Case` keywords a study fixes, and
+field with `flight_field`, whose default is the value that field takes in a default `Case` (so a
+default changed in `Case`, or in the default vehicle, changes in every study); `flight` gives the `Case` keywords a study fixes, and
 `check_flight` validates them by building the case, with `Case`'s own checks and messages.
 
 Examples
@@ -35,7 +35,10 @@ __all__ = ["check_flight", "FLIGHT_FIELDS", "flight", "flight_field"]
 FLIGHT_FIELDS = tuple(
     f.name for f in dataclasses.fields(Case) if f.name not in ("duration_s", "authority")
 )
-_DEFAULTS = {f.name: f.default for f in dataclasses.fields(Case)}
+#: The value each field takes in a default `Case`: where `Case` leaves a field to the vehicle
+#: (``airspeed_m_s``: its reference airspeed; ``wing``: its reading), the default vehicle's.
+_DEFAULT_CASE = Case()
+_DEFAULTS = {name: getattr(_DEFAULT_CASE, name) for name in FLIGHT_FIELDS}
 
 
 def flight_field(name: str, default=dataclasses.MISSING):
