@@ -25,6 +25,7 @@ from plasma_fcs.report.render import Section
 from plasma_fcs.runs import free_flight
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate import simulate_hold
+from plasma_fcs.vehicles.builtin import plasma_uav
 
 __all__ = [
     "AIRSPEED_M_S",
@@ -36,8 +37,8 @@ __all__ = [
 
 #: The trim envelope's airspeeds, m/s.
 ENVELOPE_M_S = tuple(np.arange(10.0, 30.0 + 1e-9, 2.0))
-#: Airspeed of the modes and the held roll, m/s (the paper's).
-AIRSPEED_M_S = 15.0
+#: Airspeed of the modes and the held roll, m/s: the UAV's reference airspeed (the paper's).
+AIRSPEED_M_S = plasma_uav.reference_airspeed_m_s
 
 
 @dataclass(frozen=True)

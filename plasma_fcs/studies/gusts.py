@@ -37,6 +37,7 @@ from plasma_fcs.runs.gusts import (
 )
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import LEVELS, Turbulence, parse_turbulence, turbulence_from_w20
+from plasma_fcs.vehicles.builtin import plasma_uav
 
 #: Default intensity grid of the limit search, kt (below light: light already defeats plasma).
 LIMIT_GRID_KT = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0)
@@ -62,7 +63,7 @@ class GustStudy:
     series_level: str = "light"
     window_s: float = 60.0
     dt_s: float = 0.001
-    airspeed_m_s: float = 15.0
+    airspeed_m_s: float = plasma_uav.reference_airspeed_m_s
     coordination: bool = True
 
     def __post_init__(self) -> None:

@@ -21,6 +21,7 @@ from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.studies.definitions import parse_range
 from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
+from plasma_fcs.vehicles.builtin import plasma_wing
 
 __all__ = ["run_sizing", "size", "SizingGrid", "SizingStudy"]
 
@@ -131,7 +132,7 @@ def run_sizing(study: SizingStudy, out_dir: Path, execution: Execution = Executi
 def size(
     level: int = 1,
     criterion: str = "roll_performance",
-    airspeed_m_s=15.0,
+    airspeed_m_s=plasma_wing.reference_airspeed_m_s,
     alpha_deg=12.0,
     *,
     dynamics: str = "physical",
