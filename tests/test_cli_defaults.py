@@ -196,6 +196,10 @@ COMMANDS = {
 }
 
 
+#: Flags whose parser default is None: the chosen aircraft's reference airspeed and reading.
+LEFT_TO_THE_AIRCRAFT = {"airspeed": "airspeed_m_s", "wing": "wing"}
+
+
 def _default(cls, name):
     (field,) = [f for f in dataclasses.fields(cls) if f.name == name]
     return field.default
@@ -208,6 +212,10 @@ def test_every_flag_defaults_to_its_dataclass_field(command):
     wrong = {}
     for dest, (cls, name, *convert) in flags.items():
         value = getattr(args, dest)
+        if value is None and dest in LEFT_TO_THE_AIRCRAFT and _default(cls, name) is not None:
+            # the flag leaves it to the aircraft (cli/aircraft.py): the field's default must be
+            # what the default aircraft flies
+            value = getattr(Case(), LEFT_TO_THE_AIRCRAFT[dest])
         if convert:
             value = convert[0](value)
         if value != _default(cls, name):
