@@ -10,6 +10,7 @@ __all__ = [
     "add_airspeed_flags",
     "airspeed_from_flags",
     "default_of",
+    "given",
     "range_text",
     "shown",
     "EXIT_INTERRUPTED",
@@ -85,13 +86,41 @@ class _DefaultsFormatter(argparse.HelpFormatter):
         return f"{text} (default: {shown(action.default)})"
 
 
+#: The attribute of the parsed namespace holding the dests of the flags the user gave.
+_GIVEN = "_given_flags"
+
+
+def given(args: argparse.Namespace, dest: str) -> bool:
+    """Whether the user gave the flag stored in ``dest`` (as opposed to leaving its default):
+    a flag that does not apply is refused only when given.
+
+    >>> from plasma_fcs.cli.main import build_parser
+    >>> args = build_parser().parse_args(["simulate", "--alpha=12"])
+    >>> given(args, "alpha"), given(args, "target")
+    (True, False)
+    """
+    return dest in getattr(args, _GIVEN, ())
+
+
 class _Parser(argparse.ArgumentParser):
-    """An argparse parser whose errors are one line (no usage dump) and exit status 2, and whose
-    help shows every default."""
+    """An argparse parser whose errors are one line (no usage dump) and exit status 2, whose
+    help shows every default, and which records the flags given (`given`)."""
 
     def __init__(self, *args, **kwargs):
         kwargs.setdefault("formatter_class", _DefaultsFormatter)
         super().__init__(*args, **kwargs)
+
+    def parse_known_args(self, args=None, namespace=None):
+        self._seen = set()
+        namespace, rest = super().parse_known_args(args, namespace)
+        setattr(namespace, _GIVEN, frozenset(getattr(namespace, _GIVEN, frozenset()) | self._seen))
+        return namespace, rest
+
+    def _get_values(self, action, arg_strings):
+        # argparse calls this for every argument on the command line, and never for a default
+        if action.option_strings:
+            getattr(self, "_seen", set()).add(action.dest)
+        return super()._get_values(action, arg_strings)
 
     def error(self, message: str):  # noqa: D401 - argparse's signature
         self.exit(EXIT_USAGE, f"{self.prog}: error: {message}\n")

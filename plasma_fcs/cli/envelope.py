@@ -254,11 +254,13 @@ def _envelope(args) -> int:
 
 
 def _size(args) -> int:
+    from plasma_fcs.cli.applies import check_size
     from plasma_fcs.errors import InputError
     from plasma_fcs.studies.definitions import parse_range
     from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point
     from plasma_fcs.studies.sizing_map import SizingStudy, run_sizing
 
+    check_size(args)
     achievable = (
         ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None else args.achievable_delta_cz
     )

@@ -96,6 +96,7 @@ _WORDS = {
     "scheduler": "--scheduler",
     "wing": "--wing",
     "aircraft": "--aircraft",
+    "coordination": "--coordination",
 }
 #: Keywords a vehicle's refusal starts with (``"sensors: the vehicle 'plasma_uav' has no sensor
 #: system"``, `plasma_fcs.vehicles.vehicle.Vehicle.check_supports`): the flags that set them.

@@ -205,6 +205,9 @@ def _simulate(args: argparse.Namespace) -> int:
         case = free_flight_case(_case_from_flags(Case, args))
     else:
         case = _case_from_flags(Case, args)
+    from plasma_fcs.cli.applies import check_simulate
+
+    check_simulate(args, turbulence["turbulence"].active)  # after the ranges: those come first
     _check_png("--plot", args.plot)
     with OutputFiles({"--out": args.out, "--plot": args.plot}) as files:
         result = (
@@ -301,7 +304,7 @@ def _sensors_from_flags(args: argparse.Namespace):
         else parse_noise(args.sensor_noise)
     )
     try:
-        return Sensors(
+        sensors = Sensors(
             noise_phi_deg=phi,
             noise_p_deg_s=p,
             delay_s=getattr(args, "sensor_delay", 0.0),
@@ -310,6 +313,10 @@ def _sensors_from_flags(args: argparse.Namespace):
         )
     except InputError as exc:
         raise InputError(re.sub(r"^seed\b", "--sensor-seed", str(exc))) from None
+    from plasma_fcs.cli.applies import check_sensor_seed
+
+    check_sensor_seed(args, sensors)
+    return sensors
 
 
 def _case_from_flags(case_type, args: argparse.Namespace):

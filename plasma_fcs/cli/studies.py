@@ -169,6 +169,9 @@ def _law_kwargs(args) -> dict:
         )
     except InputError as exc:
         raise InputError(re.sub(r"^seed\b", "--sensor-seed", str(exc))) from None
+    from plasma_fcs.cli.applies import check_sensor_seed
+
+    check_sensor_seed(args, sensors)
     return {"law": args.law, "sensors": sensors}
 
 
@@ -410,13 +413,16 @@ def _add_compare(sub) -> None:
 
 
 def _compare(args):
+    from plasma_fcs.cli.applies import check_compare
     from plasma_fcs.studies.definitions import LawComparisonStudy, parse_range
 
+    check_compare(args)
     if args.scenarios:
         from plasma_fcs.studies.law_scenarios import ScenarioComparisonStudy
 
         return _run_study(
-            args, ScenarioComparisonStudy(runs=args.runs, seed=args.seed, dt_s=args.dt)
+            args,
+            ScenarioComparisonStudy(runs=args.runs, seed=args.seed, dt_s=args.dt, **_flow(args)),
         )
     return _run_study(
         args,

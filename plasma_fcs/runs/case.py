@@ -33,6 +33,7 @@ __all__ = [
     "MIN_ABS_TARGET_DEG",
     "ROLL_AXES",
     "TARGET_RANGE_DEG",
+    "WHOLE_STEP_TOLERANCE",
     "WINGS",
 ]
 
@@ -46,6 +47,10 @@ TARGET_RANGE_DEG = (-90.0, 90.0)
 #: arrival band is 0.1 % of it), and below 0.01 deg (a 1e-5 deg band) they drown in the
 #: integration's rounding; a target of 1e-310 deg made them infinite.
 MIN_ABS_TARGET_DEG = 0.01
+#: How far from a whole number of steps a sensor delay may be, in steps: the delay is flown in
+#: whole steps (`Sensors.delay_steps`), and decimal delays and steps (0.003 / 0.001) are not
+#: exact in binary floating point, by far less than this.
+WHOLE_STEP_TOLERANCE = 1e-6
 #: The paper's case is 15 m/s and the tables are the 15 m/s tunnel data; the plasma increment
 #: follows the airspeed through its C_mu (`plasma_scaling`), saturating below 7.5 m/s. Outside
 #: 5-40 m/s the Reynolds number (1e5-8e5 on the 0.3 m chord) leaves the tunnel data's regime.
@@ -192,6 +197,12 @@ class Case:
         check_choice("plasma_scaling", self.plasma_scaling, PLASMA_SCALINGS)
         if not isinstance(self.sensors, Sensors):
             raise InputError("sensors must be a Sensors")
+        steps = self.sensors.delay_s / self.dt_s
+        if abs(steps - round(steps)) > WHOLE_STEP_TOLERANCE:
+            raise InputError(
+                f"delay_s must be a whole number of steps of dt_s = {self.dt_s:g} s, got "
+                f"{self.sensors.delay_s:g} s ({steps:g} steps)"
+            )
 
     @property
     def lag_s(self) -> float:

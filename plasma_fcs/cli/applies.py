@@ -1,0 +1,97 @@
+"""Flags that do not apply are refused, never ignored.
+
+A flag the user gave (`plasma_fcs.cli.common.given`) that would change nothing is refused with
+its reason, in one line (exit status 2): a rig-only setting on a free-flight vehicle (asked of
+the vehicle, `plasma_fcs.vehicles.vehicle.Vehicle.check_kind`), a seed of something not
+flown, a setting of a law not chosen. A flag left at its default is never refused.
+"""
+
+from __future__ import annotations
+
+import argparse
+
+from plasma_fcs.cli.common import given
+from plasma_fcs.errors import InputError
+from plasma_fcs.vehicles import builtin
+
+__all__ = ["check_compare", "check_sensor_seed", "check_simulate", "check_size"]
+
+
+def _vehicle(args: argparse.Namespace):
+    return builtin.vehicle(args.aircraft)
+
+
+def check_simulate(args: argparse.Namespace, turbulence_active: bool) -> None:
+    """Refuse the ``simulate`` flags given that the run would ignore.
+
+    Raises
+    ------
+    InputError
+        Naming the flag and why it does not apply.
+    """
+    vehicle = _vehicle(args)
+    if vehicle.kind == "free_flight":
+        # free flight trims its own angle of attack and flies the physical dynamics
+        if given(args, "alpha"):
+            vehicle.refuse("alpha_deg", "flies free (it trims its own angle of attack)")
+        if given(args, "dynamics") and args.dynamics != "physical":
+            vehicle.refuse("dynamics", "flies free (free flight is the physical dynamics)")
+    if given(args, "coordination"):
+        vehicle.check_kind("free_flight", "coordination")
+        if not turbulence_active:
+            raise InputError(
+                "--coordination needs --turbulence (the turn coordinator flies only with the "
+                "turbulence's inner loops)"
+            )
+    if given(args, "turbulence_seed") and not turbulence_active:
+        raise InputError("--turbulence-seed needs --turbulence (it chooses the gust field)")
+    if given(args, "hold_band") and args.law != "hold":
+        raise InputError(
+            f"--hold-band applies to --law hold only (the {args.law} law has no hold band)"
+        )
+
+
+def check_sensor_seed(args: argparse.Namespace, sensors) -> None:
+    """Refuse ``--sensor-seed`` given without sensor noise (it seeds only the noise)."""
+    if given(args, "sensor_seed") and not (sensors.noise_phi_deg or sensors.noise_p_deg_s):
+        raise InputError("--sensor-seed needs --sensor-noise (it seeds the sensor noise)")
+
+
+def check_size(args: argparse.Namespace) -> None:
+    """Refuse ``size`` flags given that the command would ignore: a single point's --airspeed or
+    --alpha beside a grid, and --out without a grid (a single point writes nothing)."""
+    grid = args.airspeeds is not None or args.alphas is not None
+    if grid:
+        for dest, flag, axis in (
+            ("airspeed", "--airspeed", "--airspeeds"),
+            ("alpha", "--alpha", "--alphas"),
+        ):
+            if given(args, dest):
+                raise InputError(
+                    f"{flag} sets a single point and does not apply to a grid "
+                    f"(--airspeeds/--alphas); give the grid's {axis} instead"
+                )
+    elif given(args, "out"):
+        raise InputError(
+            "--out applies to a grid only (--airspeeds/--alphas); a single point writes nothing"
+        )
+
+
+#: ``compare`` flags that only one of its two studies reads: the laws' line (--targets, --alphas,
+#: --hold-band) or the scenario comparison (--scenarios: --runs, --seed).
+_LINE_ONLY = {"targets": "--targets", "alphas": "--alphas", "hold_band": "--hold-band"}
+_SCENARIOS_ONLY = {"runs": "--runs", "seed": "--seed"}
+
+
+def check_compare(args: argparse.Namespace) -> None:
+    """Refuse the ``compare`` flags given that the chosen study does not read."""
+    if args.scenarios:
+        for dest, flag in _LINE_ONLY.items():
+            if given(args, dest):
+                raise InputError(
+                    f"{flag} does not apply to --scenarios (the scenarios fly their own cases)"
+                )
+    else:
+        for dest, flag in _SCENARIOS_ONLY.items():
+            if given(args, dest):
+                raise InputError(f"{flag} applies to --scenarios only")
