@@ -37,7 +37,12 @@ REFUSED = {
         (["--airspeed", "20", "--airspeeds", "10:20:10"], "--airspeed"),
         (["--alpha", "8", "--alphas", "4:8:4"], "--alpha"),
     ],
-    "size-point": [(["--out", "s2"], "--out")],
+    "size-point": [
+        (["--out", "s2"], "--out"),
+        (["--resume"], "--resume"),
+        (["--force"], "--force"),
+        (["--workers", "2"], "--workers"),
+    ],
     "compare": [
         (["--scenarios", "--targets", "10"], "--targets"),
         (["--scenarios", "--alphas", "12"], "--alphas"),

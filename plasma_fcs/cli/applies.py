@@ -71,10 +71,13 @@ def check_size(args: argparse.Namespace) -> None:
                     f"{flag} sets a single point and does not apply to a grid "
                     f"(--airspeeds/--alphas); give the grid's {axis} instead"
                 )
-    elif given(args, "out"):
-        raise InputError(
-            "--out applies to a grid only (--airspeeds/--alphas); a single point writes nothing"
-        )
+    else:
+        for dest in ("out", "resume", "force", "workers", "scheduler"):
+            if given(args, dest):
+                raise InputError(
+                    f"--{dest} applies to a grid only (--airspeeds/--alphas); a single point "
+                    "writes nothing and flies in this process"
+                )
 
 
 #: ``compare`` flags that only one of its two studies reads: the laws' line (--targets, --alphas,

@@ -77,6 +77,11 @@ def _add_common(parser, study: type) -> None:
         help="continue the study in --out, flying only the missing points",
     )
     parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the study already in --out (its finished points are deleted)",
+    )
+    parser.add_argument(
         "--json",
         action="store_true",
         help="print the summary as one JSON object (and no progress line)",
@@ -210,6 +215,7 @@ def _execution(args):
         workers=args.workers,
         scheduler=args.scheduler,
         resume=args.resume,
+        force=args.force,
         progress=False if args.json else None,
     )
 

@@ -177,6 +177,11 @@ def add_gust_command(sub) -> None:
         action="store_true",
         help="continue the study in --out, flying only the missing runs",
     )
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the study already in --out (its finished runs are deleted)",
+    )
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(handler=_gusts)
 
@@ -225,6 +230,7 @@ def _gusts(args) -> int:
         workers=args.workers,
         scheduler=args.scheduler,
         resume=args.resume,
+        force=args.force,
         progress=False if args.json else None,
     )
     result = run_gust_study(study, args.out, execution)
