@@ -64,7 +64,8 @@ def _add_simulate(sub) -> None:
         default=target,
         metavar="DEG",
         help=f"target bank angle, deg, in [{TARGET_RANGE_DEG[0]:g}, "
-        f"{TARGET_RANGE_DEG[1]:g}], not 0 (default {target:g})",
+        f"{TARGET_RANGE_DEG[1]:g}], not 0 but in turbulence (a wings-level hold; "
+        f"default {target:g})",
     )
     parser.add_argument(
         "--duration",
@@ -197,6 +198,8 @@ def _simulate(args: argparse.Namespace) -> int:
     from plasma_fcs.runs.simulate import simulate
 
     turbulence = turbulence_from_flags(args)
+    if args.vehicle == "uav" and turbulence["turbulence"].active and args.target == 0:
+        return _simulate_hold(args, turbulence)
     if args.vehicle == "uav":
         if args.roll_axis != "wind":
             raise InputError("--roll-axis applies to --vehicle rig only (free flight rolls freely)")
@@ -263,6 +266,70 @@ def _simulate(args: argparse.Namespace) -> int:
                 "n/a" if value is None else (f"{value:.4f}" if isinstance(value, float) else value)
             )
             print(f"  {key:18s} {shown}")
+    return EXIT_OK
+
+
+#: Flags a hold at 0 deg in turbulence does not read: it flies the gust study's run
+#: (`plasma_fcs.runs.gusts.GustCase`), the plasma UAV with its default plasma lag and the law's
+#: default band, at the nominal authority.
+_NOT_IN_A_HOLD = ("authority_scale", "authority_sine", "plasma_lag", "hold_band", "sensor_seed")
+
+
+def _simulate_hold(args: argparse.Namespace, turbulence: dict) -> int:
+    """``simulate --vehicle uav --turbulence LEVEL --target 0``: a wings-level hold in
+    turbulence (not a roll: there is nothing to roll to), graded by the hold's metrics (RMS and
+    peak bank error, over the whole run: no lead-in is left out)."""
+    import dataclasses
+
+    import pandas as pd
+
+    from plasma_fcs.cli.applies import check_simulate
+    from plasma_fcs.cli.common import given
+    from plasma_fcs.outputs import OutputFiles
+    from plasma_fcs.runs.gusts import GustCase, fly_gust
+
+    check_simulate(args, True)
+    if args.aircraft != "plasma_uav":
+        raise InputError(
+            f"--target 0 (a hold in turbulence) flies the plasma UAV only, not {args.aircraft}"
+        )
+    for dest in _NOT_IN_A_HOLD:
+        if given(args, dest):
+            flag = "--" + dest.replace("_", "-")
+            raise InputError(f"{flag} does not apply to a hold at --target 0 in turbulence")
+    if args.plot is not None:
+        raise InputError("--plot draws a roll; a hold at --target 0 has none (use --out)")
+    duration = 60.0 if args.duration is None else args.duration
+    try:
+        case = GustCase(
+            turbulence=turbulence["turbulence"],
+            seed=turbulence["seed"],
+            target_deg=0.0,
+            control=args.law,
+            window_s=duration,
+            dt_s=args.dt,
+            airspeed_m_s=airspeed_from_flags(args),
+            coordination=turbulence["coordination"],
+            lead_in_s=0.0,
+        )
+    except InputError as exc:
+        raise InputError(str(exc).replace("window_s", "--duration")) from None
+    with OutputFiles({"--out": args.out}) as files:
+        run = fly_gust(case)
+        if args.out:
+            pd.DataFrame(run.columns).to_csv(files.temporary("--out"), index=False)
+        files.commit()
+    metrics = dataclasses.asdict(run.metrics)
+    if args.json:
+        print(json_out.dumps(metrics))
+        return EXIT_OK
+    print(
+        f"wings-level hold in {case.turbulence.name} turbulence (gust field {case.seed}) for "
+        f"{duration:g} s, free flight from level trim at {case.airspeed_m_s:g} m/s, "
+        f"dt = {case.dt_s:g} s, {case.control} law"
+    )
+    for key, value in metrics.items():
+        print(f"  {key:20s} {value:.4f}" if isinstance(value, float) else f"  {key:20s} {value}")
     return EXIT_OK
 
 
