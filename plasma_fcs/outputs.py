@@ -172,6 +172,12 @@ class OutputFiles:
                     continue
                 if str(target) == "":
                     raise InputError(f"{name} must name a file, got ''")
+                text = os.fspath(target)
+                if text.endswith(("/", os.sep)) or os.path.basename(text) in (".", ".."):
+                    # pathlib drops a trailing '/' ('dir/' -> 'dir'): refuse before it does
+                    raise InputError(
+                        f"{name} must be a file path, got {text!r}, which names a folder"
+                    )
                 shown = Path(target)
                 final, streaming = self._classify(name, shown)
                 key = os.path.realpath(final)
