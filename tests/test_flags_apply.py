@@ -4,6 +4,7 @@ not refused."""
 
 from __future__ import annotations
 
+import re
 import subprocess
 import sys
 from pathlib import Path
@@ -89,6 +90,11 @@ def test_a_flag_that_does_not_apply_is_refused(tmp_path, command, arguments, fla
         or "whole" in lines[0]
     )
     assert list(tmp_path.iterdir()) == [], "nothing is written"
+    (sub,) = build_parser()._subparsers._group_actions
+    name = _command_line(command, arguments, "o")[0]
+    flags = {s for action in sub.choices[name]._actions for s in action.option_strings}
+    named = set(re.findall(r"(?<![\w-])--[a-z][\w-]*", lines[0]))
+    assert named <= flags, (sorted(named - flags), lines[0])  # advice the command can take
 
 
 def test_every_refusing_command_is_a_real_command():
