@@ -77,6 +77,11 @@ def _add_common(parser, study: type) -> None:
         help="continue the study in --out, flying only the missing points",
     )
     parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the study already in --out (its finished points are deleted)",
+    )
+    parser.add_argument(
         "--json",
         action="store_true",
         help="print the summary as one JSON object (and no progress line)",
@@ -210,6 +215,7 @@ def _execution(args):
         workers=args.workers,
         scheduler=args.scheduler,
         resume=args.resume,
+        force=args.force,
         progress=False if args.json else None,
     )
 
@@ -254,11 +260,13 @@ def _envelope(args) -> int:
 
 
 def _size(args) -> int:
+    from plasma_fcs.cli.applies import check_size
     from plasma_fcs.errors import InputError
     from plasma_fcs.studies.definitions import parse_range
     from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point
     from plasma_fcs.studies.sizing_map import SizingStudy, run_sizing
 
+    check_size(args)
     achievable = (
         ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None else args.achievable_delta_cz
     )
