@@ -135,8 +135,14 @@ def validate_history(frame: pd.DataFrame, source: str = "history") -> pd.DataFra
     ------
     InputError
         Missing columns, non-numeric or non-finite values, fewer than 3 rows, or a time column
-        that does not increase.
+        that does not increase; not a DataFrame, nor a run result with one as ``history``.
     """
+    if not isinstance(frame, pd.DataFrame):  # a run result stands for its history
+        frame = getattr(frame, "history", frame)
+    if not isinstance(frame, pd.DataFrame):
+        raise InputError(
+            f"{source} must be a pandas DataFrame or a run result, got {type(frame).__name__}"
+        )
     missing = [c for c in REQUIRED_COLUMNS if c not in frame.columns]
     if missing:
         raise InputError(
@@ -557,9 +563,10 @@ def evaluate(
 
     Parameters
     ----------
-    history : pandas.DataFrame
+    history : pandas.DataFrame or run result
         Columns ``time_s, phi_deg, p_deg_s, u`` (and ``target_deg`` for paper_t63): a
-        plasma-fcs history, a JSBSim script CSV or any roll record.
+        plasma-fcs history, a JSBSim script CSV or any roll record; a run's result (the
+        `plasma_fcs.runs.simulate.RunResult` of ``simulate``) stands for its ``history``.
     flight_class, category : str
         MIL-F-8785C Class (I, II-L, II-C, III, IV) and Flight Phase Category (A, B, C).
     speed_range : str or None
