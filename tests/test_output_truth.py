@@ -8,6 +8,11 @@ import pytest
 from plasma_fcs import evaluate, simulate
 from plasma_fcs.errors import InputError
 from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.simulate_free_flight import simulate_uav
+from plasma_fcs.runs.turbulence import parse_turbulence
+
+#: The gust columns a turbulent free-flight history carries (issue 23, item 14).
+GUST_COLUMNS = ("u_gust_m_s", "v_gust_m_s", "w_gust_m_s", "p_gust_rad_s")
 
 
 def test_evaluate_takes_a_run_result_for_its_history():
@@ -28,3 +33,15 @@ def test_evaluate_refuses_category_all_in_keyword_wording():
         evaluate(history, "I", "all")
     assert str(caught.value).startswith("category must be one of A, B, C")
     assert "--" not in str(caught.value)
+
+
+def test_a_turbulent_free_flight_history_carries_the_gusts_a_still_one_does_not():
+    case = Case(target_deg=10.0, duration_s=2.0)
+    still = simulate_uav(case).history
+    gusty = simulate_uav(case, turbulence=parse_turbulence("moderate"), seed=3).history
+    assert not set(GUST_COLUMNS) & set(still.columns)
+    assert list(gusty.columns) == list(still.columns) + list(GUST_COLUMNS)
+    for column in GUST_COLUMNS:
+        assert gusty[column].abs().max() > 0.0, column  # the gusts blow
+    # the rig's history is unchanged: no gust column there
+    assert not set(GUST_COLUMNS) & set(simulate(Case()).history.columns)

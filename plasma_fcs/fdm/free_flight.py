@@ -94,6 +94,15 @@ class FreeFlight(_Door):
         (props.ALTITUDE, "altitude_m", 1.0),
         (props.AIRSPEED, "airspeed_m_s", M_PER_FT),
     )
+    #: Recorded beside `_recorded` while turbulence is on (`set_turbulence`): the gust velocity
+    #: north, east and down (u, v, w, as `record_gusts` names them) and the body roll gust, so
+    #: that a history shows the gusts it flew through. Off, the history and the loop stay bare.
+    _gust_recorded = (
+        (props.TURB_NORTH, "u_gust_m_s", M_PER_FT),
+        (props.TURB_EAST, "v_gust_m_s", M_PER_FT),
+        (props.TURB_DOWN, "w_gust_m_s", M_PER_FT),
+        (props.TURB_P, "p_gust_rad_s", 1.0),
+    )
 
     def __init__(
         self,
@@ -182,6 +191,8 @@ class FreeFlight(_Door):
         probability-of-exceedance index (0: no turbulence) and its own generator seeded with
         ``seed`` at every start (atmosphere/randomseed), so that a seed is a gust field."""
         self._turbulence = (float(w20_fps), int(severity), int(seed))
+        base = type(self)._recorded
+        self._recorded = base + self._gust_recorded if int(severity) else base
 
     _initial_phi_deg = 0.0
 

@@ -42,7 +42,8 @@ def simulate_uav(
     `RunResult`.
 
     The history has the rig's columns (alpha_deg is the UAV's own angle of attack, recorded) and
-    theta_deg, psi_deg, beta_deg, altitude_m, airspeed_m_s.
+    theta_deg, psi_deg, beta_deg, altitude_m, airspeed_m_s; in turbulence also the gusts,
+    u_gust_m_s, v_gust_m_s, w_gust_m_s (north, east, down) and p_gust_rad_s (body roll).
 
     With a ``turbulence`` (`plasma_fcs.runs.turbulence.Turbulence`, active) the UAV flies in JSBSim's
     MIL-F-8785C gusts of field ``seed`` with its inner loops on (pitch and airspeed holds, and the
