@@ -3,10 +3,14 @@
 
 from __future__ import annotations
 
+import subprocess
+import sys
+
 import pytest
 
 from plasma_fcs import evaluate, simulate
 from plasma_fcs.errors import InputError
+from plasma_fcs.grading.metrics import ARRIVAL_BAND, SETTLING_BAND
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.simulate_free_flight import simulate_uav
 from plasma_fcs.runs.turbulence import parse_turbulence
@@ -45,3 +49,23 @@ def test_a_turbulent_free_flight_history_carries_the_gusts_a_still_one_does_not(
         assert gusty[column].abs().max() > 0.0, column  # the gusts blow
     # the rig's history is unchanged: no gust column there
     assert not set(GUST_COLUMNS) & set(simulate(Case()).history.columns)
+
+
+def plasma_fcs(*args: str, cwd) -> subprocess.CompletedProcess:
+    """The CLI as a user runs it, in its own process."""
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        capture_output=True,
+        text=True,
+        cwd=cwd,
+        timeout=600,
+    )
+
+
+def test_simulate_names_the_settling_and_arrival_bands(tmp_path):
+    run = plasma_fcs("simulate", "--alpha", "12", "--target", "10", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    lines = {line.split()[0]: line for line in run.stdout.splitlines() if line.startswith("  ")}
+    assert f"within {ARRIVAL_BAND * 100:g} % of the commanded change" in lines["arrival_time_s"]
+    assert f"within {SETTLING_BAND * 100:g} % of it" in lines["settling_time_s"]
+    assert "(" not in lines["overshoot_pct"]  # only the two banded times carry a note

@@ -18,6 +18,7 @@ from plasma_fcs.cli.common import (
     shown,
 )
 from plasma_fcs.errors import InputError
+from plasma_fcs.grading.metrics import ARRIVAL_BAND, SETTLING_BAND
 
 __all__ = []
 
@@ -259,8 +260,16 @@ def _simulate(args: argparse.Namespace) -> int:
             shown = (
                 "n/a" if value is None else (f"{value:.4f}" if isinstance(value, float) else value)
             )
-            print(f"  {key:18s} {shown}")
+            note = _METRIC_NOTES.get(key)
+            print(f"  {key:18s} {shown}" + (f"  ({note})" if note else ""))
     return EXIT_OK
+
+
+#: The two times whose bands differ, said beside them: settling can come before arrival.
+_METRIC_NOTES = {
+    "arrival_time_s": f"first within {ARRIVAL_BAND * 100:g} % of the commanded change",
+    "settling_time_s": f"within {SETTLING_BAND * 100:g} % of it from then on",
+}
 
 
 _FLAG_OF_FIELD = {
