@@ -3,6 +3,7 @@
 
 from __future__ import annotations
 
+import json
 import subprocess
 import sys
 
@@ -69,3 +70,26 @@ def test_simulate_names_the_settling_and_arrival_bands(tmp_path):
     assert f"within {ARRIVAL_BAND * 100:g} % of the commanded change" in lines["arrival_time_s"]
     assert f"within {SETTLING_BAND * 100:g} % of it" in lines["settling_time_s"]
     assert "(" not in lines["overshoot_pct"]  # only the two banded times carry a note
+
+
+def small_gusts(tmp_path, *levels: str, json_out: bool = True) -> subprocess.CompletedProcess:
+    """A gust study small enough for a test (1 seed, 2 s windows at 500 Hz, one limit point)."""
+    args = ["gusts", "--out", str(tmp_path / "g"), "--turbulence", ",".join(levels)]
+    args += ["--seeds", "1", "--window", "2", "--limit-grid", "2", "--dt", "0.002"]
+    args += ["--series", "0:5", "--workers", "1"] + (["--json"] if json_out else [])
+    run = plasma_fcs(*args, cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    return run
+
+
+def test_the_gust_verdict_claims_only_the_level_flown(tmp_path):
+    verdict = json.loads(small_gusts(tmp_path, "light").stdout)["verdict"]
+    assert "MIL-F-8785C light turbulence" in verdict
+    assert "moderate" not in verdict and "severe" not in verdict
+
+
+def test_the_gust_verdict_in_still_air_says_still_air_and_lists_its_shares(tmp_path):
+    verdict = json.loads(small_gusts(tmp_path, "0").stdout)["verdict"]
+    assert verdict.startswith("Yes: ")  # plasma holds in still air: no claim of failing a level
+    assert "in still air (share of 1 gust field held: wings level in still air: 100 %" in verdict
+    assert "light, moderate" not in verdict and "held: )" not in verdict

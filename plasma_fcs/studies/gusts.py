@@ -235,27 +235,37 @@ def run_gust_study(
     )
 
 
+def _level_words(name: str, w20_kt: float) -> str:
+    """How the verdict names one flown intensity: a MIL-F-8785C level, still air or a W20."""
+    if w20_kt == 0.0:
+        return "still air"
+    return f"{name} turbulence" if name in LEVELS else f"{w20_kt:g} kt turbulence"
+
+
+def _listed(words: list[str], conjunction: str) -> str:
+    """``a, b or c`` (``and`` with ``conjunction="and"``)."""
+    return ", ".join(words[:-1]) + f" {conjunction} " + words[-1] if len(words) > 1 else words[0]
+
+
 def verdict(result: GustResult) -> str:
-    """The report's first sentence: does plasma alone hold the bank in light, moderate, severe?"""
+    """The report's first sentence: does plasma alone hold the bank in the intensities flown
+    (light, moderate, severe by default)? It names only the intensities the study flew."""
     holds, study = result.holds, result.study
     law = study.law
-    rows = holds[(holds["control"] == law) & holds["turbulence"].isin(list(LEVELS))]
+    rows = holds[holds["control"] == law]
+    flown = rows.drop_duplicates("turbulence").sort_values("w20_kt", kind="stable")
+    flown = list(zip(flown["turbulence"], flown["w20_kt"]))
     parts, fractions = [], []
     for target in sorted(set(rows["target_deg"])):
         words = []
-        for level in LEVELS:
+        for level, w20 in flown:
             row = rows[(rows["turbulence"] == level) & (rows["target_deg"] == target)]
             if len(row):
                 fraction = float(row["hold_fraction"].iloc[0])
                 fractions.append(fraction)
-                words.append(f"{100 * fraction:.0f} % in {level}")
+                words.append(f"{_level_words(level, w20)}: {100 * fraction:.0f} %")
         what = "wings level" if target == 0 else f"a {target:g} deg bank"
-        parts.append(
-            f"{what} in "
-            + ", ".join(
-                w.split(" in ", 1)[1] + " turbulence: " + w.split(" in ", 1)[0] for w in words
-            )
-        )
+        parts.append(f"{what} in " + ", ".join(words))
     answer = (
         "does"
         if fractions and min(fractions) == 1.0
@@ -263,17 +273,32 @@ def verdict(result: GustResult) -> str:
         if not fractions or max(fractions) == 0.0
         else "does not reliably"
     )
+
+    def where(conjunction: str) -> str:
+        named = [level for level, w20 in flown if level in LEVELS and w20 > 0.0]
+        others = [_level_words(level, w20) for level, w20 in flown if level not in named]
+        groups = ([f"MIL-F-8785C {_listed(named, conjunction)} turbulence"] if named else []) + [
+            words for words in dict.fromkeys(others)
+        ]
+        return _listed(groups, conjunction) if groups else "no turbulence flown"
+
     limit = result.limit
     return (
         f"No: plasma alone ({law} law) {answer} hold this UAV's bank within "
         f"+-{HOLD_PEAK_DEG:g} deg (RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in "
-        "MIL-F-8785C light, moderate or severe turbulence"
+        + where("or")
         if answer != "does"
         else f"Yes: plasma alone ({law} law) holds this UAV's bank within +-{HOLD_PEAK_DEG:g} deg "
-        f"(RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in MIL-F-8785C light, "
-        "moderate and severe turbulence"
+        f"(RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in " + where("and")
     ) + (
-        f" (share of {study.seeds} gust fields held: " + "; ".join(parts) + "); it holds wings "
+        (
+            f" (share of {study.seeds} gust field{'s' if study.seeds != 1 else ''} held: "
+            + "; ".join(parts)
+            + ")"
+            if parts
+            else ""
+        )
+        + "; it holds wings "
         f"level in every gust field only up to a wind speed at 20 ft of about "
         f"{limit['median_kt']:g} kt (median over {limit.get('seeds', 0)} seeds, range "
         f"{limit.get('min_kt', math.nan):g}-{limit.get('max_kt', math.nan):g} kt), against "
