@@ -93,3 +93,18 @@ def test_the_gust_verdict_in_still_air_says_still_air_and_lists_its_shares(tmp_p
     assert verdict.startswith("Yes: ")  # plasma holds in still air: no claim of failing a level
     assert "in still air (share of 1 gust field held: wings level in still air: 100 %" in verdict
     assert "light, moderate" not in verdict and "held: )" not in verdict
+
+
+def test_gusts_prints_its_answer_the_limit_and_the_series(tmp_path):
+    out = small_gusts(tmp_path, "light", json_out=False).stdout
+    summary = json.loads((tmp_path / "g" / "summary.json").read_text())
+    assert out.startswith(summary["verdict"])
+    limit = summary["intensity_limit"]
+    assert (
+        f"intensity limit: wings level held in every gust field up to W20 {limit['median_kt']:g} kt"
+        in out
+    )
+    series = summary["series"]
+    assert (
+        f"series 0:5 in light turbulence: RMS error {series['rms_error_median_deg']:.2f} deg" in out
+    )

@@ -242,5 +242,18 @@ def _gusts(args) -> int:
                 f"{row['plasma_energy_mean_J']:.0f} J, {row['switches_per_s_mean']:.1f} "
                 f"switches/s, {100 * row['hold_fraction']:.0f} % hold"
             )
+        limit, series = summary["intensity_limit"], summary["series"]
+        if limit.get("seeds"):
+            print(
+                f"intensity limit: wings level held in every gust field up to W20 "
+                f"{limit['median_kt']:g} kt (median over {limit['seeds']} seeds, "
+                f"{limit['min_kt']:g}-{limit['max_kt']:g} kt)"
+            )
+        if series["rms_error_median_deg"] is not None:
+            print(
+                f"series {args.series} in {args.series_turbulence} turbulence: RMS error "
+                f"{series['rms_error_median_deg']:.2f} deg (median), peak "
+                f"{series['peak_error_max_deg']:.2f} deg (max)"
+            )
         print(f"written to {args.out}")
     return EXIT_OK
