@@ -108,3 +108,13 @@ def test_gusts_prints_its_answer_the_limit_and_the_series(tmp_path):
     assert (
         f"series 0:5 in light turbulence: RMS error {series['rms_error_median_deg']:.2f} deg" in out
     )
+
+
+def test_a_trim_that_fails_says_what_to_change(tmp_path):
+    run = plasma_fcs("trim", "--airspeed", "9", cwd=tmp_path)
+    assert run.returncode == 2
+    assert run.stderr.count("\n") == 1 and "Traceback" not in run.stderr
+    assert run.stderr.rstrip().endswith("try a higher --airspeed")
+    sweep = plasma_fcs("trim", "--sweep", "8:9:1", cwd=tmp_path)
+    assert sweep.returncode == 0, sweep.stderr
+    assert sweep.stdout.count("try a higher airspeed\n") == 2 and "airspeed_m_s" not in sweep.stdout

@@ -150,7 +150,8 @@ def _trim(args: argparse.Namespace) -> int:
                 f"{abs(row['wdot_m_s2']):9.1e} {abs(row['qdot_rad_s2']):9.1e}"
             )
         else:
-            print(f"{row['airspeed_m_s']:6.1f}  no trim: {row['reason']}")
+            reason = row["reason"].replace("airspeed_m_s", "airspeed")  # no flag: a sweep's point
+            print(f"{row['airspeed_m_s']:6.1f}  no trim: {reason}")
     return EXIT_OK
 
 

@@ -38,6 +38,13 @@ _DOOR_SETTINGS = (
 
 #: FGTrim's longitudinal axes: the acceleration each control nulls.
 _TRIM_AXES = {"udot": "throttle", "wdot": "angle of attack", "qdot": "pitch trim (elevator)"}
+#: What to change when an axis does not trim: too slow, the wing cannot carry the weight (wdot);
+#: too fast, the engine cannot balance the drag (udot); the elevator's range is the speed's too.
+_TRIM_HINTS = {
+    "wdot": "the wing cannot carry the weight at this speed: try a higher airspeed_m_s",
+    "udot": "the thrust cannot balance the drag at this speed: try a lower airspeed_m_s",
+    "qdot": "the elevator cannot balance the pitching moment here: try another airspeed_m_s",
+}
 
 
 class FreeFlight(_Door):
@@ -163,9 +170,11 @@ class FreeFlight(_Door):
                 if state in detail
             ]
             what = ", ".join(controls) if controls else "the longitudinal accelerations"
+            hints = [hint for state, hint in _TRIM_HINTS.items() if state in detail]
+            hint = "; ".join(hints) or "try another airspeed_m_s"
             raise JSBSimError(
                 f"trim at {self.airspeed_m_s:g} m/s did not converge: could not "
-                f"null {what} (FGTrim: {detail})"
+                f"null {what} (FGTrim: {detail}); {hint}"
             ) from None
         point = TrimPoint(
             airspeed_m_s=self._get(props.AIRSPEED) * M_PER_FT,
