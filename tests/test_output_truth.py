@@ -118,3 +118,11 @@ def test_a_trim_that_fails_says_what_to_change(tmp_path):
     sweep = plasma_fcs("trim", "--sweep", "8:9:1", cwd=tmp_path)
     assert sweep.returncode == 0, sweep.stderr
     assert sweep.stdout.count("try a higher airspeed\n") == 2 and "airspeed_m_s" not in sweep.stdout
+
+
+def test_trim_sweep_plot_with_no_trimmed_point_is_refused_in_one_line(tmp_path):
+    run = plasma_fcs("trim", "--sweep", "5:7:1", "--plot", "x.png", cwd=tmp_path)
+    assert run.returncode == 2
+    assert run.stderr.count("\n") == 1 and "Traceback" not in run.stderr
+    assert "no airspeed of --sweep 5:7:1 trims" in run.stderr
+    assert not (tmp_path / "x.png").exists()

@@ -129,6 +129,11 @@ def _trim(args: argparse.Namespace) -> int:
     speeds = _sweep_speeds(args.sweep)
     with OutputFiles({"--plot": args.plot}) as files:
         table = trim_sweep(speeds, aircraft=args.aircraft, verbose=args.verbose)
+        if args.plot and not table["trimmed"].any():
+            raise InputError(
+                f"--plot: no airspeed of --sweep {args.sweep} trims, so there is no envelope to "
+                "draw; sweep faster airspeeds (trim without --plot says why each point fails)"
+            )
         if args.plot:
             from plasma_fcs.plot.free_flight import plot_trim_envelope
             from plasma_fcs.plot.runs import save_png
