@@ -126,3 +126,10 @@ def test_trim_sweep_plot_with_no_trimmed_point_is_refused_in_one_line(tmp_path):
     assert run.stderr.count("\n") == 1 and "Traceback" not in run.stderr
     assert "no airspeed of --sweep 5:7:1 trims" in run.stderr
     assert not (tmp_path / "x.png").exists()
+
+
+def test_trim_sweep_plot_says_the_figure_was_written(tmp_path):
+    run = plasma_fcs("trim", "--sweep", "14:15:1", "--plot", "env.png", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.splitlines()[-1] == "trim envelope figure written to env.png"
+    assert (tmp_path / "env.png").stat().st_size > 0

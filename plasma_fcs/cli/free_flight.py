@@ -157,6 +157,8 @@ def _trim(args: argparse.Namespace) -> int:
         else:
             reason = row["reason"].replace("airspeed_m_s", "airspeed")  # no flag: a sweep's point
             print(f"{row['airspeed_m_s']:6.1f}  no trim: {reason}")
+    if args.plot:
+        print(f"trim envelope figure written to {args.plot}")
     return EXIT_OK
 
 
