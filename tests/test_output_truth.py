@@ -133,3 +133,34 @@ def test_trim_sweep_plot_says_the_figure_was_written(tmp_path):
     assert run.returncode == 0, run.stderr
     assert run.stdout.splitlines()[-1] == "trim envelope figure written to env.png"
     assert (tmp_path / "env.png").stat().st_size > 0
+
+
+@pytest.mark.parametrize(
+    ("rows", "needle"),
+    [
+        (
+            "0,0,0,1,0\n1,1,x,1,0\n2,2,2,1,0\n",
+            "--history 'h.csv': p_deg_s has a non-numeric value 'x' in row 2",
+        ),
+        (
+            "0,0,0,1,0\n1,1,1,1,0\n2,,2,1,0\n",
+            "--history 'h.csv': phi_deg has an empty, NaN or infinite value in row 3",
+        ),
+        (
+            "0,0,0,1,0\n1,1,1,1,\n2,2,2,1,0\n",
+            "--history 'h.csv': target_deg has an empty, NaN or infinite value in row 2",
+        ),
+        (
+            "0,0,0,1,0\n1,1,1,1,0\n1,2,2,1,0\n",
+            "--history 'h.csv': time_s must increase strictly; row 3 (1) does not follow row 2 (1)",
+        ),
+    ],
+)
+def test_check_names_the_file_the_bad_column_and_its_row_and_no_flag_it_lacks(
+    tmp_path, rows, needle
+):
+    (tmp_path / "h.csv").write_text("time_s,phi_deg,p_deg_s,u,target_deg\n" + rows)
+    run = plasma_fcs("check", "--history", "h.csv", cwd=tmp_path)
+    assert run.returncode == 2
+    assert run.stderr.count("\n") == 1 and needle in run.stderr, run.stderr
+    assert "--target" not in run.stderr

@@ -123,6 +123,8 @@ _BY_COMMAND = {
     },
     "sweep": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "envelope": {"airspeed_m_s": "--airspeeds", "alpha_deg": "--alphas"},
+    # check reads a history: its messages name the file's columns, which are no flags of check
+    "check": {"target_deg": "target_deg", "alpha_deg": "alpha_deg"},
     "compare": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "series": {
         "authority sine frequency": "--freq",

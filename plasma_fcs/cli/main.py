@@ -161,7 +161,7 @@ def _check(args: argparse.Namespace) -> int:
     import numpy as np
 
     from plasma_fcs.grading.flying_qualities import evaluate
-    from plasma_fcs.grading.history_file import read_history
+    from plasma_fcs.grading.history_file import read_history, validate_history
     from plasma_fcs.grading.milspec import check_class, check_speed_range
 
     if args.vehicle == "uav":
@@ -177,6 +177,7 @@ def _check(args: argparse.Namespace) -> int:
         raise InputError("--history FILE.csv is required (or --vehicle uav)")
     check_speed_range(args.flight_class, categories, args.speed_range)
     frame = read_history(args.history, "--history")  # local, bounded, only the needed columns
+    frame = validate_history(frame, f"--history {args.history!r}")  # the file in any refusal
     with np.errstate(all="ignore"):  # crafted data may overflow: the criteria say so, not numpy
         results = {
             category: evaluate(frame, args.flight_class, category, args.speed_range)

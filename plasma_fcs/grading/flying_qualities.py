@@ -28,8 +28,8 @@ from dataclasses import asdict, dataclass, field
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.errors import InputError
 from plasma_fcs.grading import milspec
+from plasma_fcs.grading.history_file import REQUIRED_COLUMNS, validate_history
 from plasma_fcs.grading.metrics import T63_FRACTION, first_crossing_time
 
 __all__ = [
@@ -54,7 +54,6 @@ __all__ = [
     "validate_history",
 ]
 
-REQUIRED_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "u")
 #: A fitted tau this many times longer than the held segment cannot be told from a ramp.
 UNBOUNDED_TAU_FACTOR = 20.0
 #: Block widening of the fit's decimated record (`decimate_log`): each block spans 1 % of the time
@@ -126,41 +125,6 @@ class RateFit:
     gain_deg_s: float
     r_squared: float
     unbounded: bool
-
-
-def validate_history(frame: pd.DataFrame, source: str = "history") -> pd.DataFrame:
-    """Check that a history has usable columns; return it with float columns.
-
-    Raises
-    ------
-    InputError
-        Missing columns, non-numeric or non-finite values, fewer than 3 rows, or a time column
-        that does not increase; not a DataFrame, nor a run result with one as ``history``.
-    """
-    if not isinstance(frame, pd.DataFrame):  # a run result stands for its history
-        frame = getattr(frame, "history", frame)
-    if not isinstance(frame, pd.DataFrame):
-        raise InputError(
-            f"{source} must be a pandas DataFrame or a run result, got {type(frame).__name__}"
-        )
-    missing = [c for c in REQUIRED_COLUMNS if c not in frame.columns]
-    if missing:
-        raise InputError(
-            f"{source} lacks the column(s) {', '.join(missing)}; it needs "
-            f"{', '.join(REQUIRED_COLUMNS)}"
-        )
-    columns = list(REQUIRED_COLUMNS) + (["target_deg"] if "target_deg" in frame.columns else [])
-    try:
-        data = frame[columns].astype(float)
-    except (TypeError, ValueError):
-        raise InputError(f"{source} has non-numeric values in {', '.join(columns)}") from None
-    if not np.isfinite(data.to_numpy()).all():
-        raise InputError(f"{source} has empty, NaN or infinite values in {', '.join(columns)}")
-    if len(data) < 3:
-        raise InputError(f"{source} needs at least 3 rows, has {len(data)}")
-    if not (np.diff(data["time_s"].to_numpy()) > 0).all():
-        raise InputError(f"{source}: time_s must increase strictly")
-    return data.reset_index(drop=True)
 
 
 def unwrapped_phi_deg(history: pd.DataFrame) -> np.ndarray:

@@ -1,4 +1,5 @@
-"""Reading a time history for ``plasma-fcs check``: local files only, bounded, needed columns only.
+"""Reading a time history for ``plasma-fcs check`` (local files only, bounded, needed columns
+only), and `validate_history`, the check every criterion makes of a history's columns.
 
 What is read, and how much:
 
@@ -20,10 +21,10 @@ import re
 import zlib
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from plasma_fcs.errors import InputError
-from plasma_fcs.grading.flying_qualities import REQUIRED_COLUMNS
 
 __all__ = [
     "COMPRESSIONS",
@@ -33,6 +34,8 @@ __all__ = [
     "OPTIONAL_COLUMNS",
     "read_history",
     "REFUSED_SUFFIXES",
+    "REQUIRED_COLUMNS",
+    "validate_history",
 ]
 
 COMPRESSIONS = {".gz": gzip.open, ".bz2": bz2.open, ".xz": lzma.open}
@@ -52,6 +55,8 @@ REFUSED_SUFFIXES = (
     ".snappy",
     ".7z",
 )
+#: The columns every roll criterion reads (`plasma_fcs.grading.flying_qualities`).
+REQUIRED_COLUMNS = ("time_s", "phi_deg", "p_deg_s", "u")
 MAX_HEADER_BYTES = 1 << 20
 MAX_COLUMNS = 1000
 MAX_ROWS = 20_000_000
@@ -85,7 +90,8 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
     ------
     InputError
         A URL, a missing or unreadable file, an unsupported compression, a header beyond the
-        bounds, too many rows, or data pandas cannot parse; the message names ``name``.
+        bounds, too many rows, or data pandas cannot parse; the message names ``name`` and the
+        file. (`validate_history` then checks the values, naming the column and row at fault.)
     """
     text = str(source)
     if _URL.match(text):
@@ -118,7 +124,7 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
             missing = [c for c in REQUIRED_COLUMNS if c not in columns]
             if missing:
                 raise InputError(
-                    f"{name} lacks the column(s) {', '.join(missing)}; it needs "
+                    f"{name} {text!r} lacks the column(s) {', '.join(missing)}; it needs "
                     f"{', '.join(REQUIRED_COLUMNS)}"
                 )
             wanted = [c for c in (*REQUIRED_COLUMNS, *OPTIONAL_COLUMNS) if c in columns]
@@ -141,3 +147,51 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
             "read; give a shorter or resampled history"
         )
     return frame
+
+
+def _numeric_column(values: pd.Series, column: str, source: str) -> np.ndarray:
+    """One column as finite floats, or an error naming it and its first bad row (from 1)."""
+    numbers = pd.to_numeric(values, errors="coerce").to_numpy(dtype=float, na_value=np.nan)
+    bad = np.flatnonzero(~np.isfinite(numbers))
+    if bad.size:
+        row, value = int(bad[0]), values.iloc[int(bad[0])]
+        blank = pd.isna(value) or isinstance(value, (int, float, np.number))
+        what = "an empty, NaN or infinite value" if blank else f"a non-numeric value {value!r}"
+        raise InputError(f"{source}: {column} has {what} in row {row + 1}")
+    return numbers
+
+
+def validate_history(frame: pd.DataFrame, source: str = "history") -> pd.DataFrame:
+    """Check that a history has usable columns; return it with float columns.
+
+    Raises
+    ------
+    InputError
+        Missing columns, non-numeric or non-finite values (naming the column and the first
+        bad row, counted from 1 after the header), fewer than 3 rows, or a time column
+        that does not increase; not a DataFrame, nor a run result with one as ``history``.
+    """
+    if not isinstance(frame, pd.DataFrame):  # a run result stands for its history
+        frame = getattr(frame, "history", frame)
+    if not isinstance(frame, pd.DataFrame):
+        raise InputError(
+            f"{source} must be a pandas DataFrame or a run result, got {type(frame).__name__}"
+        )
+    missing = [c for c in REQUIRED_COLUMNS if c not in frame.columns]
+    if missing:
+        raise InputError(
+            f"{source} lacks the column(s) {', '.join(missing)}; it needs "
+            f"{', '.join(REQUIRED_COLUMNS)}"
+        )
+    columns = list(REQUIRED_COLUMNS) + (["target_deg"] if "target_deg" in frame.columns else [])
+    data = pd.DataFrame({c: _numeric_column(frame[c], c, source) for c in columns})
+    if len(data) < 3:
+        raise InputError(f"{source} needs at least 3 rows, has {len(data)}")
+    time = data["time_s"].to_numpy()
+    if not (np.diff(time) > 0).all():
+        k = int(np.flatnonzero(np.diff(time) <= 0)[0]) + 1
+        raise InputError(
+            f"{source}: time_s must increase strictly; row {k + 1} ({time[k]:g}) does not "
+            f"follow row {k} ({time[k - 1]:g})"
+        )
+    return data.reset_index(drop=True)
