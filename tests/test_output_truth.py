@@ -164,3 +164,21 @@ def test_check_names_the_file_the_bad_column_and_its_row_and_no_flag_it_lacks(
     assert run.returncode == 2
     assert run.stderr.count("\n") == 1 and needle in run.stderr, run.stderr
     assert "--target" not in run.stderr
+
+
+def test_check_reads_past_bytes_that_are_not_utf8_in_a_column_it_does_not_use(tmp_path):
+    body = b"0,0,0,1,a\n0.1,1,1,1,caf\xe9\n0.2,2,2,1,c\n0.3,3,3,1,d\n"
+    (tmp_path / "h.csv").write_bytes(b"time_s,phi_deg,p_deg_s,u,n\xe9te\n" + body)
+    run = plasma_fcs("check", "--history", "h.csv", "--json", cwd=tmp_path)
+    assert run.returncode == 0, run.stderr
+    assert len(json.loads(run.stdout)) == 4
+
+
+def test_check_refuses_a_byte_that_is_not_utf8_in_a_column_it_uses_with_its_row(tmp_path):
+    (tmp_path / "h.csv").write_bytes(
+        b"time_s,phi_deg,p_deg_s,u\n0,0,0,1\n0.1,1,\xe9,1\n0.2,2,2,1\n"
+    )
+    run = plasma_fcs("check", "--history", "h.csv", cwd=tmp_path)
+    assert run.returncode == 2 and run.stderr.count("\n") == 1, run.stderr
+    assert "--history 'h.csv': p_deg_s has a non-numeric value" in run.stderr
+    assert run.stderr.rstrip().endswith("in row 2")

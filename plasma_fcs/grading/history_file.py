@@ -8,7 +8,9 @@ What is read, and how much:
   (``.zst``, ``.zip``, ``.tar``, ...) are refused by name;
 * a header line of at most `MAX_HEADER_BYTES` and `MAX_COLUMNS` columns;
 * only the columns the criteria use (``time_s, phi_deg, p_deg_s, u`` and ``target_deg``);
-* at most `MAX_ROWS` rows (20 million, about 0.8 GB of float columns).
+* at most `MAX_ROWS` rows (20 million, about 0.8 GB of float columns);
+* bytes that are not UTF-8 are replaced, not refused: in a column not read they do no harm, in
+  a column read they are a non-numeric value, refused with its row by `validate_history`.
 """
 
 from __future__ import annotations
@@ -114,7 +116,7 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
                     f"{name}: the header of {text!r} is longer than "
                     f"{MAX_HEADER_BYTES:,} bytes; at most {MAX_COLUMNS} columns"
                 )
-            header = next(csv.reader([head.decode("utf-8-sig")]), [])
+            header = next(csv.reader([head.decode("utf-8-sig", errors="replace")]), [])
             if len(header) > MAX_COLUMNS:
                 raise InputError(
                     f"{name}: {text!r} has {len(header):,} columns, more than the "
@@ -134,6 +136,7 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
                 usecols=lambda c: c.strip() in wanted,
                 nrows=MAX_ROWS + 1,
                 skipinitialspace=True,
+                encoding_errors="replace",
             )
     except InputError:
         raise
