@@ -129,6 +129,11 @@ def _trim(args: argparse.Namespace) -> int:
     speeds = _sweep_speeds(args.sweep)
     with OutputFiles({"--plot": args.plot}) as files:
         table = trim_sweep(speeds, aircraft=args.aircraft, verbose=args.verbose)
+        if args.plot and not table["trimmed"].any():
+            raise InputError(
+                f"--plot: no airspeed of --sweep {args.sweep} trims, so there is no envelope to "
+                "draw; sweep faster airspeeds (trim without --plot says why each point fails)"
+            )
         if args.plot:
             from plasma_fcs.plot.free_flight import plot_trim_envelope
             from plasma_fcs.plot.runs import save_png
@@ -150,7 +155,10 @@ def _trim(args: argparse.Namespace) -> int:
                 f"{abs(row['wdot_m_s2']):9.1e} {abs(row['qdot_rad_s2']):9.1e}"
             )
         else:
-            print(f"{row['airspeed_m_s']:6.1f}  no trim: {row['reason']}")
+            reason = row["reason"].replace("airspeed_m_s", "airspeed")  # no flag: a sweep's point
+            print(f"{row['airspeed_m_s']:6.1f}  no trim: {reason}")
+    if args.plot:
+        print(f"trim envelope figure written to {args.plot}")
     return EXIT_OK
 
 

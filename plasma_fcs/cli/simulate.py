@@ -18,6 +18,7 @@ from plasma_fcs.cli.common import (
     shown,
 )
 from plasma_fcs.errors import InputError
+from plasma_fcs.grading.metrics import ARRIVAL_BAND, SETTLING_BAND
 
 __all__ = []
 
@@ -265,7 +266,8 @@ def _simulate(args: argparse.Namespace) -> int:
             shown = (
                 "n/a" if value is None else (f"{value:.4f}" if isinstance(value, float) else value)
             )
-            print(f"  {key:18s} {shown}")
+            note = _METRIC_NOTES.get(key)
+            print(f"  {key:18s} {shown}" + (f"  ({note})" if note else ""))
     return EXIT_OK
 
 
@@ -331,6 +333,13 @@ def _simulate_hold(args: argparse.Namespace, turbulence: dict) -> int:
     for key, value in metrics.items():
         print(f"  {key:20s} {value:.4f}" if isinstance(value, float) else f"  {key:20s} {value}")
     return EXIT_OK
+
+
+#: The two times whose bands differ, said beside them: settling can come before arrival.
+_METRIC_NOTES = {
+    "arrival_time_s": f"first within {ARRIVAL_BAND * 100:g} % of the commanded change",
+    "settling_time_s": f"within {SETTLING_BAND * 100:g} % of it from then on",
+}
 
 
 _FLAG_OF_FIELD = {
