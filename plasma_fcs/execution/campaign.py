@@ -42,6 +42,7 @@ __all__ = [
     "CHUNKS",
     "CHUNKS_PER_STUDY",
     "Execution",
+    "folder_lock",
     "FORMAT_VERSION",
     "Interrupted",
     "MANIFEST",
@@ -223,8 +224,8 @@ def _run(out_dir, kind, parameters, specs, execution, client) -> dict[str, pd.Da
         "format_version": FORMAT_VERSION,
     }
     manifest = json.loads(json.dumps(manifest))  # the form it takes on disk
-    _check_manifest(out_dir, manifest, execution.resume, execution.force)
-    with _study_lock(out_dir):  # one flight per study folder at a time
+    with folder_lock(out_dir):  # one flight per study folder at a time, before any file changes
+        _check_manifest(out_dir, manifest, execution.resume, execution.force)
         return _fly(out_dir, kind, specs, chunks, execution, client)
 
 
@@ -305,23 +306,39 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
 
 
 @contextlib.contextmanager
-def _study_lock(out_dir: Path):
-    """Hold a lock on the study's manifest, or refuse: two processes must not fly the same
-    chunks. The manifest is written once, before, and never replaced, so its lock holds."""
+def folder_lock(folder: Path, name: str = "out_dir", what: str = "this study"):
+    """Hold an exclusive lock on ``folder`` itself, or refuse: two processes must not write the
+    same study (or report) at once.
+
+    The lock sits on the folder, not on a file in it, so that ``force=True`` (which replaces the
+    manifest and the chunks) can neither remove it nor get past it: it is taken before anything
+    in the folder is read, deleted or written, and it leaves no file behind.
+
+    Raises
+    ------
+    InputError
+        If another process holds the lock.
+    """
     try:
         import fcntl
     except ImportError:  # not POSIX: no lock
         yield
         return
-    with open(out_dir / MANIFEST, "rb") as handle:
+    try:
+        handle = os.open(folder, os.O_RDONLY)
+    except OSError as exc:
+        raise os_error(describe_path(name, folder), exc) from None
+    try:
         try:
             fcntl.flock(handle, fcntl.LOCK_EX | fcntl.LOCK_NB)
         except BlockingIOError:
             raise InputError(
-                f"out_dir {str(out_dir)!r} is in use by another plasma-fcs run of "
-                "this study; wait for it to end (or stop it) and run again"
+                f"{name} {str(folder)!r} is in use by another plasma-fcs run of {what}; wait "
+                "for it to end (or stop it) and run again"
             ) from None
         yield
+    finally:
+        os.close(handle)
 
 
 def _chunk_problem(path: Path, n_runs: int) -> str | None:

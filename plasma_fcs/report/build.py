@@ -23,6 +23,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.execution.campaign import folder_lock, prepare_out_dir
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.plot.runs import save_png
 from plasma_fcs.report import laws as report_laws
@@ -150,6 +151,12 @@ def build_report(
     """
     for study in _studies(options).values():  # every study's cost, before anything is written
         check_study_budget(study)
+    folder = prepare_out_dir(out_dir)  # "" refused, not read as "."
+    with folder_lock(folder, what="this report"):  # before --force removes anything
+        return _build(folder, options, extra_sections)
+
+
+def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     out_dir, work = claim_report_folder(
         out_dir,
         [*_studies(options), *OTHER_STUDY_FOLDERS],
