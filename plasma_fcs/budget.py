@@ -76,7 +76,9 @@ def run_steps(duration_s: float, dt_s: float, *, advice: str | None = None) -> i
     return max(1, int(round(steps)))
 
 
-def check_study(total_steps: float, n_runs: int, kept_rows: float, *, advice: str) -> None:
+def check_study(
+    total_steps: float, n_runs: int, kept_rows: float, *, advice: str, at_least: bool = False
+) -> None:
     """Refuse a study whose steps or estimated memory exceed the bounds.
 
     Parameters
@@ -89,11 +91,15 @@ def check_study(total_steps: float, n_runs: int, kept_rows: float, *, advice: st
         History rows kept in the study's output over all runs.
     advice : str
         What to change, in keyword names (e.g. ``"lower runs or raise dt_s"``).
+    at_least : bool
+        ``total_steps`` is a lower bound (the study's runs end when their search does): the
+        message says "at least".
     """
     memory = n_runs * (SPEC_BYTES + METRICS_ROW_BYTES) + kept_rows * HISTORY_ROW_BYTES
     if total_steps > MAX_STUDY_STEPS:
         raise InputError(
-            f"the study would fly {n_runs:,} runs and {total_steps:.3g} steps, more "
+            f"the study would fly {n_runs:,} runs and {'at least ' if at_least else ''}"
+            f"{total_steps:.3g} steps, more "
             f"than the {MAX_STUDY_STEPS:.0e} a study may take (about an hour on two "
             f"cores); {advice}"
         )

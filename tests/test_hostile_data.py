@@ -13,6 +13,7 @@ import sys
 import time
 from pathlib import Path
 
+import pytest
 from test_hostile import cli, one_line_error
 
 #: How long a first run may take to hold its folder's lock on a loaded machine, s.
@@ -80,3 +81,37 @@ def test_report_force_on_a_report_being_written_is_refused(tmp_path):
     finally:
         _stop(first)
     assert json.loads((tmp_path / "A" / ".plasma-fcs-report.json").read_text())["studies"]
+
+
+# --- item 3: every range flag through one parser, every study-like command through the budget --
+
+#: (arguments, what the line must say): each refused before anything flies or is written.
+UNBOUNDED = [
+    (["trim", "--sweep", "10:30:1e-300"], "at most 1000"),
+    (["trim", "--sweep", "10:inf:1"], "finite"),
+    (["trim", "--sweep=-inf:30:1"], "finite"),
+    (["trim", "--sweep", "30:10:1"], "START <= STOP"),
+    (["trim", "--sweep", "10:30:0"], "STEP > 0"),
+    (["trim", "--sweep", "10:30:-1"], "STEP > 0"),
+    (["trim", "--sweep", "10:10.00000000001:1e-12"], "too fine"),
+    (["envelope", "--out", "o", "--airspeeds=-1e308:1e308:1"], "at most 1000"),
+    (["envelope", "--out", "o", "--alphas", "nan"], "finite"),
+    (["envelope", "--out", "o", "--airspeeds", "5:39.965:0.035", "--alphas", "1:29.971:0.029"],
+     "2,000,000 runs"),
+    (["envelope", "--out", "o", "--workers", "100000"], "--workers must be an integer in [1, "),
+    (["montecarlo", "--out", "o", "--runs", "2", "--workers", "100000"], "--workers"),
+    (["gusts", "--out", "o", "--seeds", "100000"], "2,300,000 runs"),
+    (["gusts", "--out", "o", "--seeds", "100", "--window", "3600"], "8.3e+09 steps"),
+    (["size", "--airspeeds=-1e308:1e308:1", "--out", "s"], "at most 1000"),
+    (["size", "--airspeeds", "5:39.965:0.035", "--alphas", "1:29.971:0.029", "--out", "s"],
+     "1,000,000 runs"),
+]  # fmt: skip
+
+
+@pytest.mark.parametrize(("args", "said"), UNBOUNDED, ids=[" ".join(a) for a, _ in UNBOUNDED])
+def test_unbounded_ranges_and_studies_are_refused_before_anything_flies(tmp_path, args, said):
+    run = cli(*args, cwd=tmp_path, timeout=120)  # before: OverflowError, or flying for hours
+    line = one_line_error(run, 2)
+    assert said in line, line
+    assert "OverflowError" not in run.stderr
+    assert list(tmp_path.iterdir()) == []

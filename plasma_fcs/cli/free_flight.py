@@ -45,16 +45,11 @@ def _airspeed(value: float, flag: str = "--airspeed") -> float:
 
 
 def _sweep_speeds(text: str) -> list[float]:
-    parts = text.split(":")
-    try:
-        low, high, step = (float(x) for x in parts)
-    except ValueError:
-        raise InputError(
-            f"--sweep must be LOW:HIGH:STEP in m/s, e.g. 10:30:2; got {text!r}"
-        ) from None
-    if not (step > 0 and high >= low):
-        raise InputError(f"--sweep must have STEP > 0 and HIGH >= LOW, got {text!r}")
-    speeds = [low + i * step for i in range(int(math.floor((high - low) / step + 1e-9)) + 1)]
+    from plasma_fcs.studies.definitions import parse_range
+
+    if len(str(text).split(":")) != 3:
+        raise InputError(f"--sweep must be LOW:HIGH:STEP in m/s, e.g. 10:30:2; got {text!r}")
+    speeds = list(parse_range(text, "--sweep"))  # the one range parser: bounded, finite
     for v in speeds:
         _airspeed(v, "--sweep")
     return speeds

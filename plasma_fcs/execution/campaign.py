@@ -47,6 +47,7 @@ __all__ = [
     "Interrupted",
     "MANIFEST",
     "MAX_CHUNK_RUNS",
+    "MAX_WORKERS",
     "POLL_S",
     "PR_SET_PDEATHSIG",
     "prepare_out_dir",
@@ -62,6 +63,9 @@ FORMAT_VERSION = 1
 #: the per-chunk cost (inter-process transfer, one file) stays small against the runs.
 CHUNKS_PER_STUDY = 50
 MAX_CHUNK_RUNS = 500
+#: Worker processes a campaign may ask for: each is a process with its own JSBSim and model, and
+#: a study has about `CHUNKS_PER_STUDY` chunks to share out, so more only costs memory.
+MAX_WORKERS = 256
 
 
 @dataclass(frozen=True)
@@ -105,9 +109,15 @@ class Execution:
 
     def __post_init__(self) -> None:
         if self.workers is not None and (
-            isinstance(self.workers, bool) or not isinstance(self.workers, int) or self.workers < 1
+            isinstance(self.workers, bool)
+            or not isinstance(self.workers, int)
+            or not 1 <= self.workers <= MAX_WORKERS
         ):
-            raise InputError(f"workers must be an integer >= 1 or None, got {self.workers!r}")
+            raise InputError(
+                f"workers must be an integer in [1, {MAX_WORKERS}] or None, got "
+                f"{self.workers!r} (each worker is a process with its own JSBSim, and a study "
+                f"has about {CHUNKS_PER_STUDY} chunks to share out)"
+            )
         if self.resume and self.force:
             raise InputError(
                 "resume=True and force=True exclude each other: continue the study "

@@ -27,6 +27,7 @@ __all__ = [
     "DisturbanceStudy",
     "LawComparisonStudy",
     "MAX_RUNS",
+    "MAX_RANGE_POINTS",
     "MonteCarloStudy",
     "parameters",
     "parse_range",
@@ -35,6 +36,8 @@ __all__ = [
     "SweepStudy",
 ]
 MAX_RUNS = 10_000_000
+#: Values a range flag may give (each axis of a grid): more is a typo, not a study.
+MAX_RANGE_POINTS = 1000
 
 
 def _check_count(name: str, value: int, low: int, high: int) -> int:
@@ -47,13 +50,21 @@ def _check_count(name: str, value: int, low: int, high: int) -> int:
     return int(value)
 
 
-def parse_range(text: str, name: str) -> tuple[float, ...]:
+def parse_range(text: str, name: str, max_points: int = MAX_RANGE_POINTS) -> tuple[float, ...]:
     """Parse ``START:STOP:STEP`` (inclusive) or a single value into a tuple of floats.
+
+    The one parser of every range flag: it refuses non-finite values, a zero or negative step, a
+    reversed range, a step too fine to tell the values apart, and more than ``max_points``
+    values, counting them before any is made.
 
     Examples
     --------
     >>> parse_range("10:30:10", "--targets")
     (10.0, 20.0, 30.0)
+    >>> parse_range("10:inf:1", "airspeeds_m_s")
+    Traceback (most recent call last):
+    ...
+    plasma_fcs.errors.InputError: airspeeds_m_s must be finite numbers START:STOP:STEP or a number, got '10:inf:1'
     """
     parts = str(text).split(":")
     try:
@@ -62,15 +73,24 @@ def parse_range(text: str, name: str) -> tuple[float, ...]:
         raise InputError(f"{name} must be START:STOP:STEP or a number, got {text!r}") from None
     if len(numbers) == 1:
         numbers = [numbers[0], numbers[0], 1.0]
-    if len(numbers) != 3 or not all(math.isfinite(x) for x in numbers):
+    if len(numbers) != 3:
         raise InputError(f"{name} must be START:STOP:STEP or a number, got {text!r}")
+    if not all(math.isfinite(x) for x in numbers):
+        raise InputError(f"{name} must be finite numbers START:STOP:STEP or a number, got {text!r}")
     start, stop, step = numbers
     if step <= 0 or stop < start:
         raise InputError(f"{name} needs STEP > 0 and START <= STOP, got {text!r}")
-    count = int(math.floor((stop - start) / step + 1e-9)) + 1
-    if count > 1000:
-        raise InputError(f"{name} gives {count} values; at most 1000")
-    return tuple(round(start + i * step, 10) for i in range(count))
+    span = (stop - start) / step  # may overflow to inf (-1e308:1e308:1): a float, never an int
+    if not span < max_points or math.floor(span + 1e-9) + 1 > max_points:
+        raise InputError(
+            f"{name} gives {span + 1:.3g} values ({text!r}); at most {max_points}: "
+            "raise STEP or narrow the range"
+        )
+    count = int(math.floor(span + 1e-9)) + 1
+    values = tuple(round(start + i * step, 10) for i in range(count))
+    if len(set(values)) != count:
+        raise InputError(f"{name}: STEP {step:g} is too fine to tell the values apart ({text!r})")
+    return values
 
 
 # --- study descriptions -------------------------------------------------------------------

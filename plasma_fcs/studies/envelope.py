@@ -34,6 +34,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.budget import check_study
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
@@ -56,6 +57,9 @@ REGIMES = ("attached", "stall", "autorotation")
 #: Class III Category C), and 30 roll-mode time constants of the damped wing (0.2 s) for the fit.
 DEFAULT_HOLD_S = 6.0
 HOLD_RANGE_S = (0.5, 120.0)
+#: The shortest closed loop a point flies, s: its default length is 2 T* + 1 s (a lower bound
+#: for the budget, which must not fly anything to know the cost).
+CLOSED_LOOP_MIN_S = 1.0
 #: The default grid of ``plasma-fcs envelope`` (the issue's).
 DEFAULT_AIRSPEEDS = "8:30:2"
 DEFAULT_ALPHAS = "2:16:1"
@@ -120,9 +124,23 @@ class EnvelopeStudy:
         milspec.check_class(self.flight_class, self.category)
         milspec.roll_performance(self.flight_class, self.category, self.speed_range)
         check_range("hold_s", self.hold_s, *HOLD_RANGE_S)
+        runs, steps = self.cost()  # before a case is made at each point
+        check_study(
+            steps,
+            runs,
+            0,
+            advice="fewer airspeeds_m_s or alphas_deg, shorten hold_s, or raise dt_s",
+            at_least=True,
+        )
         for speed in self.airspeeds_m_s:
             for alpha in self.alphas_deg:
                 self.case(speed, alpha)
+
+    def cost(self) -> tuple[int, float]:
+        """Runs and a lower bound on their steps: a hold of ``hold_s`` and a closed loop of at
+        least `CLOSED_LOOP_MIN_S` at every point."""
+        points = len(self.airspeeds_m_s) * len(self.alphas_deg)
+        return 2 * points, points * (self.hold_s + CLOSED_LOOP_MIN_S) / self.dt_s
 
     def case(self, airspeed_m_s: float, alpha_deg: float, **changes) -> Case:
         """The closed-loop case at one point (``changes`` override its fields)."""

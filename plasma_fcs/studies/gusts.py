@@ -25,6 +25,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.budget import check_study
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.outputs import replace_atomically
@@ -79,12 +80,21 @@ class GustStudy:
             raise InputError("law must be a plasma law (none is flown beside it anyway)")
         CommandSeries.parse(self.series)
         # one case validates window, dt, airspeed, law and bank
-        GustCase(
+        case = GustCase(
             control=self.law,
             target_deg=self.bank_deg,
             window_s=self.window_s,
             dt_s=self.dt_s,
             airspeed_m_s=self.airspeed_m_s,
+        )
+        # the cost, from the counts alone, before a run is described: every run flies the same
+        # lead-in and window; seed 0 of each group keeps every HISTORY_STRIDE-th row
+        groups = 4 * len(self.levels) + len(self.limit_grid_kt) + 1
+        check_study(
+            groups * self.seeds * case.n_steps,
+            groups * self.seeds,
+            groups * math.ceil((case.n_steps + 1) / HISTORY_STRIDE),
+            advice="lower seeds, shorten window_s, raise dt_s, or fewer turbulence levels or limit_grid_kt",
         )
 
     def _case(

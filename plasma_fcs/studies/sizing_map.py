@@ -16,6 +16,7 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.budget import check_study
 from plasma_fcs.errors import InputError
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
@@ -23,7 +24,12 @@ from plasma_fcs.studies.definitions import parse_range
 from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
 from plasma_fcs.vehicles.builtin import plasma_wing
 
-__all__ = ["run_sizing", "size", "SizingGrid", "SizingStudy"]
+__all__ = ["POINT_STEPS", "run_sizing", "size", "SizingGrid", "SizingStudy"]
+
+
+#: What one grid point costs the budget, in steps of the closed loop: its root search flies a
+#: few holds, 0.25-0.4 s a point on one core (measured), at about 160 000 steps a second.
+POINT_STEPS = 40_000
 
 
 @dataclass(frozen=True)
@@ -54,6 +60,13 @@ class SizingStudy:
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
             raise InputError("airspeeds_m_s and alphas_deg need at least one value each")
+        points = len(self.airspeeds_m_s) * len(self.alphas_deg)
+        check_study(  # before a point is described
+            points * POINT_STEPS,
+            points,
+            0,
+            advice="fewer airspeeds_m_s or alphas_deg",
+        )
         for speed in self.airspeeds_m_s:
             replace(self.problem, airspeed_m_s=speed)
         for alpha in self.alphas_deg:
