@@ -115,3 +115,14 @@ def test_unbounded_ranges_and_studies_are_refused_before_anything_flies(tmp_path
     assert said in line, line
     assert "OverflowError" not in run.stderr
     assert list(tmp_path.iterdir()) == []
+
+
+# --- item 4 (first half): an empty turbulence list is refused ------------------------------
+
+
+@pytest.mark.parametrize("levels", ["", ",,,", " , "])
+def test_gusts_with_an_empty_turbulence_list_is_refused(tmp_path, levels):
+    run = cli("gusts", "--turbulence", levels, "--out", "o", cwd=tmp_path, timeout=120)
+    line = one_line_error(run, 2)  # before the fix: it flew the limit search and the series
+    assert "--turbulence must name at least one" in line
+    assert list(tmp_path.iterdir()) == []

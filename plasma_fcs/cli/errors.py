@@ -123,6 +123,7 @@ _BY_COMMAND = {
     },
     "sweep": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "envelope": {"airspeed_m_s": "--airspeeds", "alpha_deg": "--alphas"},
+    "gusts": {"levels": "--turbulence"},
     "compare": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "series": {
         "authority sine frequency": "--freq",

@@ -69,6 +69,11 @@ class GustStudy:
 
     def __post_init__(self) -> None:
         check_range("seeds", self.seeds, 1, 100_000)
+        if not self.levels:  # an empty list would fly the limit search and the series alone
+            raise InputError(
+                "levels must name at least one turbulence level (light, moderate, severe, or "
+                "W20 in kt), got none"
+            )
         check_range("seed", self.seed, 0, 2**31 - 2 - self.seeds)
         for level in self.levels:
             parse_turbulence(level)
@@ -94,7 +99,7 @@ class GustStudy:
             groups * self.seeds * case.n_steps,
             groups * self.seeds,
             groups * math.ceil((case.n_steps + 1) / HISTORY_STRIDE),
-            advice="lower seeds, shorten window_s, raise dt_s, or fewer turbulence levels or limit_grid_kt",
+            advice="lower seeds, shorten window_s, raise dt_s, or fewer levels or limit_grid_kt",
         )
 
     def _case(
