@@ -7,6 +7,7 @@ checks the rule of issue 15: one line, exit 2, no traceback, nothing left behind
 from __future__ import annotations
 
 import json
+import os
 import signal
 import subprocess
 import sys
@@ -126,3 +127,52 @@ def test_gusts_with_an_empty_turbulence_list_is_refused(tmp_path, levels):
     line = one_line_error(run, 2)  # before the fix: it flew the limit search and the series
     assert "--turbulence must name at least one" in line
     assert list(tmp_path.iterdir()) == []
+
+
+# --- item 2: check --history is bounded in memory: a NUL byte or an over-long line, by number ---
+
+HEADER = "time_s,phi_deg,p_deg_s,u\n"
+ROWS = "".join(f"{i * 0.001:.3f},{i * 0.01:.3f},1.0,1\n" for i in range(200))
+TWO_ROWS = "".join(ROWS.splitlines(keepends=True)[:2])
+#: A sparse file's size, bytes: 64 MiB of NUL bytes that take no disk and, read whole, would
+#: take pandas hundreds of MB (the issue's 2 GB file took 19 GB).
+SPARSE_BYTES = 64 * 2**20
+
+
+def test_check_refuses_a_sparse_file_of_nul_bytes_at_its_first_line(tmp_path):
+    path = tmp_path / "sparse.csv"
+    path.write_text(HEADER + TWO_ROWS)  # a valid header and two rows, then NUL bytes
+    os.truncate(path, SPARSE_BYTES)
+    with open(path, "a") as handle:
+        handle.write("\n" + ROWS)  # and a valid tail
+    started = time.monotonic()
+    run = cli("check", "--history", "sparse.csv", cwd=tmp_path, timeout=120)
+    line = one_line_error(run, 2)  # before the fix: pandas read the whole file into memory
+    assert "'sparse.csv': line 4 holds a NUL byte" in line, line
+    assert time.monotonic() - started < 60
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["sparse.csv"]
+
+
+def test_check_refuses_a_line_longer_than_the_header_limit_by_number(tmp_path):
+    from plasma_fcs.grading.history_file import MAX_LINE_BYTES
+
+    (tmp_path / "long.csv").write_text(HEADER + TWO_ROWS + "1" * (MAX_LINE_BYTES + 1) + "\n")
+    run = cli("check", "--history", "long.csv", cwd=tmp_path, timeout=120)
+    line = one_line_error(run, 2)
+    assert f"line 4 is longer than {MAX_LINE_BYTES:,} bytes" in line, line
+
+
+def test_read_history_refuses_nul_and_long_lines_in_any_block(tmp_path, monkeypatch):
+    from plasma_fcs.errors import InputError
+    from plasma_fcs.grading import history_file
+
+    monkeypatch.setattr(history_file, "MAX_LINE_BYTES", 100)
+    monkeypatch.setattr(history_file, "_BLOCK_BYTES", 64)  # lines across blocks
+    (tmp_path / "ok.csv").write_text(HEADER + ROWS)
+    assert len(history_file.read_history(str(tmp_path / "ok.csv"))) == 200
+    (tmp_path / "nul.csv").write_text(HEADER + ROWS + "0.2,\0,1,1\n")
+    with pytest.raises(InputError, match="line 202 holds a NUL byte"):
+        history_file.read_history(str(tmp_path / "nul.csv"))
+    (tmp_path / "long.csv").write_text(HEADER + ROWS + "9" * 101 + "\n" + ROWS)
+    with pytest.raises(InputError, match="line 202 is longer than 100 bytes"):
+        history_file.read_history(str(tmp_path / "long.csv"))

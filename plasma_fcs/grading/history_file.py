@@ -7,7 +7,10 @@ What is read, and how much:
   (``.zst``, ``.zip``, ``.tar``, ...) are refused by name;
 * a header line of at most `MAX_HEADER_BYTES` and `MAX_COLUMNS` columns;
 * only the columns the criteria use (``time_s, phi_deg, p_deg_s, u`` and ``target_deg``);
-* at most `MAX_ROWS` rows (20 million, about 0.8 GB of float columns).
+* at most `MAX_ROWS` rows (20 million, about 0.8 GB of float columns);
+* lines of at most `MAX_LINE_BYTES` (the header's limit) and no NUL byte, checked block by block
+  as pandas reads (`_CheckedLines`), so a file of gigabytes on one line, or a sparse file of NUL
+  bytes, is refused at its first bad line, by number, after reading a block of it.
 """
 
 from __future__ import annotations
@@ -15,6 +18,7 @@ from __future__ import annotations
 import bz2
 import csv
 import gzip
+import io
 import lzma
 import re
 import zlib
@@ -29,6 +33,7 @@ __all__ = [
     "COMPRESSIONS",
     "MAX_COLUMNS",
     "MAX_HEADER_BYTES",
+    "MAX_LINE_BYTES",
     "MAX_ROWS",
     "OPTIONAL_COLUMNS",
     "read_history",
@@ -54,6 +59,12 @@ REFUSED_SUFFIXES = (
 )
 MAX_HEADER_BYTES = 1 << 20
 MAX_COLUMNS = 1000
+#: Longest line, bytes: the header's limit (a data row is shorter than its header, give or take
+#: the digits of its numbers; 1 MiB is thousands of times a history row).
+MAX_LINE_BYTES = MAX_HEADER_BYTES
+#: Bytes checked at a time (smaller than MAX_LINE_BYTES, so a line can only be too long across
+#: blocks, and only the line in progress needs to be carried from one block to the next).
+_BLOCK_BYTES = 1 << 16
 MAX_ROWS = 20_000_000
 OPTIONAL_COLUMNS = ("target_deg",)
 _URL = re.compile(r"^[A-Za-z][A-Za-z0-9+.-]*://")
@@ -76,6 +87,56 @@ def _opener(path: Path, name: str):
             f"compressed as {', '.join(COMPRESSIONS)}"
         )
     return COMPRESSIONS.get(suffix, open)
+
+
+class _CheckedLines(io.RawIOBase):
+    """A binary stream that refuses, with the line number, a NUL byte or a line longer than
+    `MAX_LINE_BYTES`, as the bytes are read (pandas reads it block by block)."""
+
+    def __init__(self, raw, what: str) -> None:
+        super().__init__()
+        self._raw = raw
+        self._what = what
+        self._line = 1  # the line in progress, counted from 1 (the header)
+        self._run = 0  # its bytes so far
+
+    def readable(self) -> bool:
+        return True
+
+    def readinto(self, buffer) -> int:
+        data = self._raw.read(min(len(buffer), _BLOCK_BYTES))
+        if not data:
+            return 0
+        self._check(data)
+        buffer[: len(data)] = data
+        return len(data)
+
+    def _check(self, data: bytes) -> None:
+        nul = data.find(b"\0")
+        clean = data if nul < 0 else data[:nul]
+        first = clean.find(b"\n")
+        if first < 0:  # the line in progress goes on
+            longest, self._run = self._run + len(clean), self._run + len(clean)
+            newlines = 0
+        else:  # blocks are shorter than the limit: only the first and last pieces can be long
+            longest = self._run + first
+            newlines = clean.count(b"\n")
+            self._run = len(clean) - clean.rfind(b"\n") - 1
+        if longest > MAX_LINE_BYTES:
+            raise InputError(
+                f"{self._what}: line {self._line:,} is longer than {MAX_LINE_BYTES:,} bytes, "
+                "the most a line may hold"
+            )
+        if self._run > MAX_LINE_BYTES:
+            raise InputError(
+                f"{self._what}: line {self._line + newlines:,} is longer than "
+                f"{MAX_LINE_BYTES:,} bytes, the most a line may hold"
+            )
+        self._line += newlines
+        if nul >= 0:
+            raise InputError(
+                f"{self._what}: line {self._line:,} holds a NUL byte; a history is text"
+            )
 
 
 def read_history(source: str, name: str = "source") -> pd.DataFrame:
@@ -101,6 +162,8 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
     try:
         with opener(path, "rb") as handle:
             head = handle.readline(MAX_HEADER_BYTES + 1)
+            if b"\0" in head:
+                raise InputError(f"{name} {text!r}: line 1 holds a NUL byte; a history is text")
             if not head.strip():
                 raise InputError(f"{name}: cannot read {text!r} as CSV (it is empty)")
             if len(head) > MAX_HEADER_BYTES:
@@ -124,7 +187,7 @@ def read_history(source: str, name: str = "source") -> pd.DataFrame:
             wanted = [c for c in (*REQUIRED_COLUMNS, *OPTIONAL_COLUMNS) if c in columns]
             handle.seek(0)
             frame = pd.read_csv(
-                handle,
+                io.BufferedReader(_CheckedLines(handle, f"{name} {text!r}")),
                 usecols=lambda c: c.strip() in wanted,
                 nrows=MAX_ROWS + 1,
                 skipinitialspace=True,
