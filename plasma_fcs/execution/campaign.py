@@ -21,6 +21,7 @@ import os
 import shutil
 import signal
 import sys
+import time
 from collections.abc import Callable, Sequence
 from concurrent.futures import FIRST_COMPLETED, ProcessPoolExecutor, wait
 from concurrent.futures.process import BrokenProcessPool
@@ -530,8 +531,19 @@ def _run_local(
     executor.shutdown(wait=True)
 
 
+#: How long to wait for a dead worker's exit status, s: the pool sees the death when its pipe
+#: closes, which the kernel does before the process's exit status can be collected.
+LOST_EXIT_WAIT_S = 2.0
+
+
 def _lost_message(processes, flying: list[list[RunSpec]]) -> str:
-    codes = [p.exitcode for p in processes if p.exitcode not in (None, 0, -signal.SIGTERM)]
+    def dead() -> list[int]:
+        return [p.exitcode for p in processes if p.exitcode not in (None, 0, -signal.SIGTERM)]
+
+    deadline = time.monotonic() + LOST_EXIT_WAIT_S
+    while not dead() and time.monotonic() < deadline:
+        time.sleep(0.01)
+    codes = dead()
     how = ""
     if codes and codes[0] < 0:
         try:
