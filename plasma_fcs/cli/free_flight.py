@@ -21,7 +21,7 @@ def _add_airspeed(parser) -> None:
         type=_float,
         default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
-        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default 15)",
+        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default: the aircraft's reference airspeed)",
     )
 
 

@@ -145,7 +145,7 @@ def _add_check(sub) -> None:
         type=_float,
         default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
-        help="with --vehicle uav: the trim airspeed, m/s (default 15)",
+        help="with a free-flight aircraft: the trim airspeed, m/s (default: its reference airspeed)",
     )
     _add_class_flags(parser, category_default="A")
     parser.add_argument(
