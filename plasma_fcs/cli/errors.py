@@ -96,6 +96,7 @@ _WORDS = {
     "scheduler": "--scheduler",
     "wing": "--wing",
     "aircraft": "--aircraft",
+    "coordination": "--coordination",
 }
 #: Keywords a vehicle's refusal starts with (``"sensors: the vehicle 'plasma_uav' has no sensor
 #: system"``, `plasma_fcs.vehicles.vehicle.Vehicle.check_supports`): the flags that set them.
@@ -123,6 +124,9 @@ _BY_COMMAND = {
     },
     "sweep": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "envelope": {"airspeed_m_s": "--airspeeds", "alpha_deg": "--alphas"},
+    # check reads a history: its messages name the file's columns, which are no flags of check
+    "check": {"target_deg": "target_deg", "alpha_deg": "alpha_deg"},
+    "gusts": {"levels": "--turbulence"},
     "compare": {"alpha_deg": "each --alphas value", "target_deg": "each --targets value"},
     "series": {
         "authority sine frequency": "--freq",

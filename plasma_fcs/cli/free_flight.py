@@ -21,7 +21,7 @@ def _add_airspeed(parser) -> None:
         type=_float,
         default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
-        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default 15)",
+        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default: the aircraft's reference airspeed)",
     )
 
 
@@ -45,16 +45,11 @@ def _airspeed(value: float, flag: str = "--airspeed") -> float:
 
 
 def _sweep_speeds(text: str) -> list[float]:
-    parts = text.split(":")
-    try:
-        low, high, step = (float(x) for x in parts)
-    except ValueError:
-        raise InputError(
-            f"--sweep must be LOW:HIGH:STEP in m/s, e.g. 10:30:2; got {text!r}"
-        ) from None
-    if not (step > 0 and high >= low):
-        raise InputError(f"--sweep must have STEP > 0 and HIGH >= LOW, got {text!r}")
-    speeds = [low + i * step for i in range(int(math.floor((high - low) / step + 1e-9)) + 1)]
+    from plasma_fcs.studies.definitions import parse_range
+
+    if len(str(text).split(":")) != 3:
+        raise InputError(f"--sweep must be LOW:HIGH:STEP in m/s, e.g. 10:30:2; got {text!r}")
+    speeds = list(parse_range(text, "--sweep"))  # the one range parser: bounded, finite
     for v in speeds:
         _airspeed(v, "--sweep")
     return speeds
@@ -129,6 +124,11 @@ def _trim(args: argparse.Namespace) -> int:
     speeds = _sweep_speeds(args.sweep)
     with OutputFiles({"--plot": args.plot}) as files:
         table = trim_sweep(speeds, aircraft=args.aircraft, verbose=args.verbose)
+        if args.plot and not table["trimmed"].any():
+            raise InputError(
+                f"--plot: no airspeed of --sweep {args.sweep} trims, so there is no envelope to "
+                "draw; sweep faster airspeeds (trim without --plot says why each point fails)"
+            )
         if args.plot:
             from plasma_fcs.plot.free_flight import plot_trim_envelope
             from plasma_fcs.plot.runs import save_png
@@ -150,7 +150,10 @@ def _trim(args: argparse.Namespace) -> int:
                 f"{abs(row['wdot_m_s2']):9.1e} {abs(row['qdot_rad_s2']):9.1e}"
             )
         else:
-            print(f"{row['airspeed_m_s']:6.1f}  no trim: {row['reason']}")
+            reason = row["reason"].replace("airspeed_m_s", "airspeed")  # no flag: a sweep's point
+            print(f"{row['airspeed_m_s']:6.1f}  no trim: {reason}")
+    if args.plot:
+        print(f"trim envelope figure written to {args.plot}")
     return EXIT_OK
 
 

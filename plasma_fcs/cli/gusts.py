@@ -177,6 +177,11 @@ def add_gust_command(sub) -> None:
         action="store_true",
         help="continue the study in --out, flying only the missing runs",
     )
+    parser.add_argument(
+        "--force",
+        action="store_true",
+        help="replace the study already in --out (its finished runs are deleted)",
+    )
     parser.add_argument("--json", action="store_true", help="print the summary as JSON")
     parser.set_defaults(handler=_gusts)
 
@@ -225,6 +230,7 @@ def _gusts(args) -> int:
         workers=args.workers,
         scheduler=args.scheduler,
         resume=args.resume,
+        force=args.force,
         progress=False if args.json else None,
     )
     result = run_gust_study(study, args.out, execution)
@@ -241,6 +247,19 @@ def _gusts(args) -> int:
                 f"peak {row['peak_error_median_deg']:.2f} deg, duty {row['duty_mean']:.2f}, "
                 f"{row['plasma_energy_mean_J']:.0f} J, {row['switches_per_s_mean']:.1f} "
                 f"switches/s, {100 * row['hold_fraction']:.0f} % hold"
+            )
+        limit, series = summary["intensity_limit"], summary["series"]
+        if limit.get("seeds"):
+            print(
+                f"intensity limit: wings level held in every gust field up to W20 "
+                f"{limit['median_kt']:g} kt (median over {limit['seeds']} seeds, "
+                f"{limit['min_kt']:g}-{limit['max_kt']:g} kt)"
+            )
+        if series["rms_error_median_deg"] is not None:
+            print(
+                f"series {args.series} in {args.series_turbulence} turbulence: RMS error "
+                f"{series['rms_error_median_deg']:.2f} deg (median), peak "
+                f"{series['peak_error_max_deg']:.2f} deg (max)"
             )
         print(f"written to {args.out}")
     return EXIT_OK

@@ -38,6 +38,13 @@ _DOOR_SETTINGS = (
 
 #: FGTrim's longitudinal axes: the acceleration each control nulls.
 _TRIM_AXES = {"udot": "throttle", "wdot": "angle of attack", "qdot": "pitch trim (elevator)"}
+#: What to change when an axis does not trim: too slow, the wing cannot carry the weight (wdot);
+#: too fast, the engine cannot balance the drag (udot); the elevator's range is the speed's too.
+_TRIM_HINTS = {
+    "wdot": "the wing cannot carry the weight at this speed: try a higher airspeed_m_s",
+    "udot": "the thrust cannot balance the drag at this speed: try a lower airspeed_m_s",
+    "qdot": "the elevator cannot balance the pitching moment here: try another airspeed_m_s",
+}
 
 
 class FreeFlight(_Door):
@@ -93,6 +100,15 @@ class FreeFlight(_Door):
         (props.ALPHA, "alpha_deg", DEG_PER_RAD),
         (props.ALTITUDE, "altitude_m", 1.0),
         (props.AIRSPEED, "airspeed_m_s", M_PER_FT),
+    )
+    #: Recorded beside `_recorded` while turbulence is on (`set_turbulence`): the gust velocity
+    #: north, east and down (u, v, w, as `record_gusts` names them) and the body roll gust, so
+    #: that a history shows the gusts it flew through. Off, the history and the loop stay bare.
+    _gust_recorded = (
+        (props.TURB_NORTH, "u_gust_m_s", M_PER_FT),
+        (props.TURB_EAST, "v_gust_m_s", M_PER_FT),
+        (props.TURB_DOWN, "w_gust_m_s", M_PER_FT),
+        (props.TURB_P, "p_gust_rad_s", 1.0),
     )
 
     def __init__(
@@ -154,9 +170,11 @@ class FreeFlight(_Door):
                 if state in detail
             ]
             what = ", ".join(controls) if controls else "the longitudinal accelerations"
+            hints = [hint for state, hint in _TRIM_HINTS.items() if state in detail]
+            hint = "; ".join(hints) or "try another airspeed_m_s"
             raise JSBSimError(
                 f"trim at {self.airspeed_m_s:g} m/s did not converge: could not "
-                f"null {what} (FGTrim: {detail})"
+                f"null {what} (FGTrim: {detail}); {hint}"
             ) from None
         point = TrimPoint(
             airspeed_m_s=self._get(props.AIRSPEED) * M_PER_FT,
@@ -182,6 +200,8 @@ class FreeFlight(_Door):
         probability-of-exceedance index (0: no turbulence) and its own generator seeded with
         ``seed`` at every start (atmosphere/randomseed), so that a seed is a gust field."""
         self._turbulence = (float(w20_fps), int(severity), int(seed))
+        base = type(self)._recorded
+        self._recorded = base + self._gust_recorded if int(severity) else base
 
     _initial_phi_deg = 0.0
 
