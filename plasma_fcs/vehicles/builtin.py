@@ -13,6 +13,8 @@ data taken at 15 m/s; the AR-10 reading and the UAV share that wing (aircraft XM
 
 from __future__ import annotations
 
+from dataclasses import replace
+
 from plasma_fcs.errors import InputError
 from plasma_fcs.vehicles.vehicle import Vehicle
 
@@ -55,17 +57,10 @@ plasma_wing = Vehicle(
 )
 #: The same rig with the tunnel data converted to the AR-10 simulation wing by Helmbold's slope
 #: (tools/build_aircraft.py); it flies plasma_wing's systems and initial condition.
-plasma_wing_ar10 = Vehicle(
+plasma_wing_ar10 = replace(
+    plasma_wing,
     name="plasma_wing_ar10",
     model="plasma_wing_ar10",
-    initial_condition="plasma_wing/rig_wings_level",
-    kind="rig",
-    reference_airspeed_m_s=REFERENCE_AIRSPEED_M_S,
-    span_m=_SPAN_M,
-    chord_m=_CHORD_M,
-    plasma=True,
-    sensors=True,
-    tail=False,
     description="the roll rig with the tunnel data converted to AR 10 (Helmbold)",
 )
 #: The plasma UAV in 6-DOF free flight (tools/build_uav.py): boom, horizontal tail with
@@ -84,16 +79,11 @@ plasma_uav = Vehicle(
     description="the plasma UAV in 6-DOF free flight",
 )
 #: The same UAV with its tail's lateral-directional contribution removed.
-plasma_uav_tailless = Vehicle(
+plasma_uav_tailless = replace(
+    plasma_uav,
     name="plasma_uav_tailless",
     model="plasma_uav_tailless",
     initial_condition="plasma_uav_tailless/uav_level_15",
-    kind="free_flight",
-    reference_airspeed_m_s=REFERENCE_AIRSPEED_M_S,
-    span_m=_SPAN_M,
-    chord_m=_CHORD_M,
-    plasma=True,
-    sensors=False,
     tail=False,
     description="the plasma UAV without its tail's lateral-directional part",
 )
