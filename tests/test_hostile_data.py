@@ -145,11 +145,11 @@ def test_check_refuses_a_sparse_file_of_nul_bytes_at_its_first_line(tmp_path):
     os.truncate(path, SPARSE_BYTES)
     with open(path, "a") as handle:
         handle.write("\n" + ROWS)  # and a valid tail
-    started = time.monotonic()
+    # the refusal at line 4 (not at the tail) is what shows the file was not read whole; the
+    # timeout only guards against a hang (no wall time is asserted: these machines are shared)
     run = cli("check", "--history", "sparse.csv", cwd=tmp_path, timeout=120)
     line = one_line_error(run, 2)  # before the fix: pandas read the whole file into memory
     assert "'sparse.csv': line 4 holds a NUL byte" in line, line
-    assert time.monotonic() - started < 60
     assert sorted(p.name for p in tmp_path.iterdir()) == ["sparse.csv"]
 
 
