@@ -12,6 +12,7 @@ import jsbsim
 import numpy as np
 
 from plasma_fcs.errors import JSBSimError
+from plasma_fcs.fdm.aircraft_flight import open_aircraft, restart_aircraft, trim_aircraft
 from plasma_fcs.fdm.door import _check_scaling, _Door
 from plasma_fcs.fdm.history import Trace
 from plasma_fcs.fdm.trim import TrimPoint
@@ -19,6 +20,7 @@ from plasma_fcs.grading.modes import classify
 from plasma_fcs.units import DEG_PER_RAD, M_PER_FT, mps_to_fps
 from plasma_fcs.vehicles import properties as props
 from plasma_fcs.vehicles.builtin import choose, plasma_uav
+from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
 from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["FreeFlight"]
@@ -131,13 +133,19 @@ class FreeFlight(_Door):
             airspeed_m_s = self.vehicle.reference_airspeed_m_s
         self.airspeed_m_s = float(airspeed_m_s)
         self.altitude_m = float(altitude_m)
-        self._open(
-            vehicle=self.vehicle,
-            catalogue=props.UAV_ALL,
-            dt_s=dt_s,
-            root=root,
-            verbose=verbose,
-        )
+        #: A JSBSim aircraft with plasma retrofitted trims and restarts as a real aircraft
+        #: (`plasma_fcs.fdm.aircraft_flight`); None for the project's own UAVs.
+        self._aircraft = None
+        if isinstance(self.vehicle, JSBSimVehicle):
+            self._aircraft = open_aircraft(self, self.vehicle, props.UAV_ALL, dt_s, verbose)
+        else:
+            self._open(
+                vehicle=self.vehicle,
+                catalogue=props.UAV_ALL,
+                dt_s=dt_s,
+                root=root,
+                verbose=verbose,
+            )
         self._set(props.IC_VT, mps_to_fps(airspeed_m_s))
         self._set(props.IC_H, altitude_m / M_PER_FT)
         self._set(props.PLASMA_LAG, plasma_lag_s)
@@ -148,6 +156,8 @@ class FreeFlight(_Door):
         self.start(0.0)
 
     def _trim(self) -> TrimPoint:
+        if self._aircraft is not None:
+            return trim_aircraft(self, self._aircraft, _DOOR_SETTINGS)
         jsbsim.set_logger(self._logger)
         self._set(props.PLASMA_CMD, 0.0)
         self._fdm.set_sim_time(0.0)
@@ -221,7 +231,10 @@ class FreeFlight(_Door):
         trim = self.trim
         w20_fps, severity, seed = self._turbulence
         enabled, coordination = self._autopilot
-        if severity or enabled:
+        if self._aircraft is not None:
+            # the trim redone, engines included (it re-initialises the models, as below)
+            restart_aircraft(self, self._aircraft, _DOOR_SETTINGS, self._initial_phi_deg)
+        elif severity or enabled:
             # run_ic alone keeps the models' memories (FGWinds' gust filters, the loops'
             # integrators) from the run before: the same seed would not give the same gusts.
             # Re-initialise the models first (no run_ic: that is the door's, below).
@@ -244,6 +257,10 @@ class FreeFlight(_Door):
         self._set(props.THETA_REF, math.radians(trim.theta_deg))
         self._set(props.AIRSPEED_REF, mps_to_fps(trim.airspeed_m_s))
         self._set(props.THROTTLE_TRIM, trim.throttle)
+        if self._aircraft is not None:  # its initial condition and controls are the trim's
+            super().start(command)
+            self._zero_mean_wind(severity or enabled)
+            return
         self._set(props.IC_VT, mps_to_fps(trim.airspeed_m_s))
         self._set(props.IC_ALPHA, trim.alpha_deg)
         self._set(props.IC_THETA, trim.theta_deg)
@@ -255,7 +272,10 @@ class FreeFlight(_Door):
         self._set(props.ELEVATOR_CMD, 0.0)
         self._set(props.RUDDER_CMD, 0.0)
         super().start(command)
-        if severity or enabled:
+        self._zero_mean_wind(severity or enabled)
+
+    def _zero_mean_wind(self, needed) -> None:
+        if needed:
             # still air under the gusts: the initial condition derives its wind from its
             # velocities (+-1e-14 ft/s, either sign), and FGWinds turns the gust axes by that
             # wind's azimuth (a tiny negative north wind flips u and v): zero the mean wind and
@@ -329,6 +349,10 @@ class FreeFlight(_Door):
     def roll_time_constant_s(self) -> float:
         """Roll-subsidence time constant of JSBSim's linearisation at trim, s (the damped law's
         tau; the rig's counterpart is I_x / -L_p)."""
+        if self._aircraft is not None:  # an aircraft's own (a glider's by central differences)
+            system, names = self._aircraft.state_space()
+            self.start(0.0)
+            return classify(system, names).roll_tau_s
         system, names = self.state_space()
         return classify(system, names).roll_tau_s
 

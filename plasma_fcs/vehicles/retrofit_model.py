@@ -1,0 +1,221 @@
+"""The plasma roll moment a retrofit adds to a JSBSim aircraft: the model, its numbers, its XML.
+
+**The model** (every step an ASSUMPTION, written into the generated XML as well):
+
+1. The banks act on the wing's section at the aircraft's reference chord c (``<metrics>
+   chord``): the wing is taken as rectangular over the banks (taper and sweep ignored).
+2. A bank's section lift increment follows issue 21's C_mu model (`plasma_fcs.vehicles.dbd`,
+   plasma_wing.xml's C_mu scaling): linear in the momentum coefficient C_mu = F' / (qbar c) up to
+   a saturation at four times the data's C_mu,
+
+       dC_l = a dalpha_ref min(C_mu / C_mu,ref, 4),
+
+   where the only measured increment is the paper's: C_z 0.705 -> 0.73 at alpha 12 deg on the
+   AR-3 tunnel model (0.9 m x 0.3 m, 15 m/s), at the C_mu of its actuator,
+   C_mu,ref = 1.14 N/m / (137.8 Pa x 0.3 m) = 2.76 % (the body force estimated in
+   `plasma_fcs.vehicles.dbd`, the 19 electrodes counted as adding). That increment is carried
+   over as an equivalent change of angle of attack, dalpha_ref = dC_z / a_tunnel (a_tunnel the
+   tunnel model's own slope, Helmbold at A = 3: 3.37 /rad; 0.43 deg), and turned into lift by
+   THE AIRCRAFT'S OWN lift-curve slope a (read from its C_L-alpha table, `lift_slope`): a wing
+   with a steeper lift curve gets more lift from the same flow change.
+3. Strip theory over the bank, one side firing: the rolling moment is
+   L = qbar c dC_l (y_o^2 - y_i^2) / 2 summed over the banks (the increment uniform over the
+   bank; no spanwise relief of the load, which lifting line would add at the banks' ends, so
+   this is the favourable side).
+4. In the linear range (every airspeed a light aircraft flies) qbar cancels:
+   L = a (dalpha_ref / C_mu,ref) F' sum (y_o^2 - y_i^2) / 2: body force times a lever arm times
+   a lift-per-thrust gain. The plasma adds no drag, no lift change of the whole wing (the two
+   sides' increments are not both on) and no yaw.
+
+The XML carries the same property names as the plasma UAV (`plasma_fcs.vehicles.properties`),
+so that the rig's laws and the free-flight door fly it: ``aero/coefficient/Clp-nominal`` (the
+roll coefficient of the left bank at C_mu,ref), ``aero/plasma/cmu-ratio`` (C_mu / C_mu,ref) and
+``aero/plasma/increment-scale`` (g = min(ratio, 4), or 1 with plasma/cmu-scaling 0).
+"""
+
+from __future__ import annotations
+
+import math
+import xml.etree.ElementTree as ET
+from dataclasses import dataclass
+
+from plasma_fcs.vehicles.actuator import PlasmaActuator
+from plasma_fcs.vehicles.dbd import AIR_DENSITY_KG_M3, PAPER_BODY_FORCE_N_PER_M
+from plasma_fcs.vehicles.paper_tunnel import (
+    CMU_SATURATION_RATIO,
+    CZ_OFF_FACT,
+    CZ_ON_FACT,
+    TUNNEL_ASPECT,
+    TUNNEL_SPEED_M_S,
+    helmbold,
+)
+
+__all__ = [
+    "CMU_REF",
+    "DALPHA_REF_RAD",
+    "LiftSlope",
+    "lift_slope",
+    "PlasmaModel",
+    "plasma_model",
+    "TUNNEL_CHORD_M",
+]
+
+#: The paper's tunnel model chord, m (0.9 m x 0.3 m).
+TUNNEL_CHORD_M = 0.3
+#: C_mu of the paper's increment: its actuator's estimated body force over qbar c at 15 m/s.
+CMU_REF = PAPER_BODY_FORCE_N_PER_M / (
+    0.5 * AIR_DENSITY_KG_M3 * TUNNEL_SPEED_M_S**2 * TUNNEL_CHORD_M
+)
+#: The paper's one measured increment as an angle of attack, rad: dC_z / a(AR 3).
+DALPHA_REF_RAD = (CZ_ON_FACT - CZ_OFF_FACT) / helmbold(TUNNEL_ASPECT)
+#: The attached range a lift slope is fitted over, rad (-4 to 8 deg): below every light
+#: aircraft's and jet's stall, above its zero-lift angle's neighbourhood.
+SLOPE_RANGE_RAD = (math.radians(-4.0), math.radians(8.0))
+_ALPHA_PROPS = {"aero/alpha-rad": 1.0, "aero/alpha-deg": math.pi / 180.0}
+PA_PER_PSF = 47.88025898033584
+
+
+@dataclass(frozen=True)
+class LiftSlope:
+    """The aircraft's lift-curve slope and where it came from.
+
+    Attributes
+    ----------
+    per_rad : float
+        dC_L / dalpha, 1/rad.
+    source : str
+        The table read (function name and the points used), or the estimate made.
+    """
+
+    per_rad: float
+    source: str
+
+
+def _table_points(table: ET.Element) -> list[tuple[float, float]] | None:
+    """(alpha rad, value) of a table whose row variable is alpha (first column if 2-D)."""
+    variables = table.findall("independentVar")
+    if not variables:
+        return None
+    row = next((v for v in variables if (v.get("lookup") or "row") == "row"), variables[0])
+    factor = _ALPHA_PROPS.get((row.text or "").strip())
+    data = table.find("tableData")
+    if factor is None or data is None or data.text is None:
+        return None
+    lines = [line.split() for line in data.text.strip().splitlines() if line.split()]
+    if len(variables) > 1:
+        lines = lines[1:]  # the column breakpoints
+    try:
+        return [(float(cells[0]) * factor, float(cells[1])) for cells in lines if len(cells) >= 2]
+    except ValueError:
+        return None
+
+
+def lift_slope(tree: ET.Element, span_m: float, area_m2: float) -> LiftSlope:
+    """The aircraft's lift slope: a least-squares line through its C_L-alpha table's points in
+    `SLOPE_RANGE_RAD`, the first ``LIFT`` axis function whose table is indexed by the angle of
+    attack (the wing-body lift; the other terms, flaps or elevator, add to it); else Helmbold's
+    estimate at its aspect ratio b^2 / S with a thin-airfoil section slope 2 pi (stated).
+
+    Examples
+    --------
+    >>> tree = ET.fromstring('<fdm_config><aerodynamics><axis name="LIFT"><function name="CL">'
+    ...     '<table><independentVar>aero/alpha-rad</independentVar><tableData> -0.1 -0.3 '
+    ...     '0.0 0.2 0.1 0.7 0.4 1.0</tableData></table></function></axis></aerodynamics>'
+    ...     '</fdm_config>')
+    >>> round(lift_slope(tree, 10.0, 16.0).per_rad, 6)
+    5.0
+    """
+    for axis in tree.iter("axis"):
+        if (axis.get("name") or "").upper() != "LIFT":
+            continue
+        for function in axis.iter("function"):
+            for table in function.iter("table"):
+                points = _table_points(table)
+                if not points:
+                    continue
+                inside = [(x, y) for x, y in points if SLOPE_RANGE_RAD[0] <= x <= SLOPE_RANGE_RAD[1]]
+                if len(inside) < 2:
+                    continue
+                n = len(inside)
+                mx = sum(x for x, _ in inside) / n
+                my = sum(y for _, y in inside) / n
+                sxx = sum((x - mx) ** 2 for x, _ in inside)
+                if sxx <= 0:
+                    continue
+                slope = sum((x - mx) * (y - my) for x, y in inside) / sxx
+                if slope > 0:
+                    name = function.get("name") or "a LIFT function"
+                    return LiftSlope(
+                        slope,
+                        f"read from its {name} table: a least-squares line through its {n} "
+                        f"points between {math.degrees(SLOPE_RANGE_RAD[0]):g} and "
+                        f"{math.degrees(SLOPE_RANGE_RAD[1]):g} deg of alpha",
+                    )
+    aspect = span_m**2 / area_m2
+    return LiftSlope(
+        helmbold(aspect, 2.0 * math.pi),
+        f"ESTIMATED (no C_L-alpha table could be read): Helmbold at its aspect ratio "
+        f"b^2/S = {aspect:.3g} with a thin-airfoil section slope of 2 pi /rad",
+    )
+
+
+@dataclass(frozen=True)
+class PlasmaModel:
+    """The numbers of a retrofit's plasma moment (see the module docstring).
+
+    Attributes
+    ----------
+    actuator : PlasmaActuator
+        The banks.
+    span_m, chord_m, area_m2 : float
+        The aircraft's reference span, chord (m) and area (m^2), from its ``<metrics>``.
+    slope : LiftSlope
+        Its lift-curve slope.
+    """
+
+    actuator: PlasmaActuator
+    span_m: float
+    chord_m: float
+    area_m2: float
+    slope: LiftSlope
+
+    @property
+    def arm_m2(self) -> float:
+        """sum over one side's banks of (y_o^2 - y_i^2) / 2, m^2: a uniform strip load's first
+        moment per unit load per metre."""
+        return sum((b.outer_m**2 - b.inner_m**2) / 2.0 for b in self.actuator.banks)
+
+    @property
+    def clp_nominal(self) -> float:
+        """Roll coefficient of one side firing at C_mu,ref: c a dalpha_ref arm / (S b)."""
+        return (
+            self.chord_m
+            * self.slope.per_rad
+            * DALPHA_REF_RAD
+            * self.arm_m2
+            / (self.area_m2 * self.span_m)
+        )
+
+    @property
+    def qbar_ref_Pa(self) -> float:
+        """Dynamic pressure at which the banks' C_mu is C_mu,ref, Pa: F' / (c C_mu,ref)."""
+        return self.actuator.body_force_N_per_m / (self.chord_m * CMU_REF)
+
+    def moment_Nm(self, qbar_Pa: float, cmu_scaling: bool = True) -> float:
+        """Rolling moment of one side firing at ``qbar_Pa``, N m (authority scale 1)."""
+        g = min(self.qbar_ref_Pa / qbar_Pa, CMU_SATURATION_RATIO) if cmu_scaling else 1.0
+        return self.clp_nominal * qbar_Pa * self.area_m2 * self.span_m * g
+
+    @property
+    def linear_moment_Nm(self) -> float:
+        """The moment in the linear range, N m: a (dalpha_ref / C_mu,ref) F' arm, any airspeed."""
+        return (
+            self.slope.per_rad * DALPHA_REF_RAD / CMU_REF
+        ) * self.actuator.body_force_N_per_m * self.arm_m2
+
+
+def plasma_model(
+    actuator: PlasmaActuator, span_m: float, chord_m: float, area_m2: float, tree: ET.Element
+) -> PlasmaModel:
+    """The retrofit's model for an aircraft of these ``<metrics>`` and this XML ``tree``."""
+    return PlasmaModel(actuator, span_m, chord_m, area_m2, lift_slope(tree, span_m, area_m2))
