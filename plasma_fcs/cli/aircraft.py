@@ -70,6 +70,16 @@ def add_aircraft_flag(
         or f"the vehicle: {', '.join(names)}{said}, or an airframe description FILE.toml "
         f"(docs/airframes.md){more}",
     )
+    parser.add_argument(
+        "--plasma",
+        dest="plasma_file",
+        default=None,
+        metavar="FILE.toml",
+        help="retrofit the plasma banks of FILE.toml onto the JSBSim aircraft --aircraft names "
+        "(a name the jsbsim package ships or a folder; a copy is flown, the aircraft's files "
+        "are never touched); refused on a vehicle that has banks of its own; "
+        "docs/plasma-retrofit.md",
+    )
     parser.set_defaults(
         **{_SPEC: (tuple(kinds), None if default is None else default.name, jsbsim_aircraft)}
     )
@@ -140,7 +150,11 @@ def _chosen(
                 )
             chosen = vehicle_of(aircraft)
         else:
-            chosen = _named(aircraft, kinds, jsbsim_aircraft, toml=not builtin_only)
+            # --plasma retrofits onto a JSBSim aircraft, whichever vehicles the command flies
+            retrofitting = getattr(args, "plasma_file", None) is not None
+            chosen = _named(
+                aircraft, kinds, jsbsim_aircraft or retrofitting, toml=not builtin_only
+            )
     said = f"--aircraft {aircraft}"
     if alias is not None:
         kind = _KIND_OF_ALIAS[alias]
@@ -166,14 +180,40 @@ def _chosen(
             )
     if chosen is None:
         if default is None:
+            if getattr(args, "plasma_file", None) is not None:
+                raise InputError(
+                    "--plasma: it retrofits banks onto the JSBSim aircraft --aircraft names, "
+                    "and none is named"
+                )
             return None
         chosen = builtin.vehicle(default)
+    chosen = _retrofitted(args, chosen, said if aircraft is not None else None)
     if chosen.kind not in kinds:
         raise InputError(
             f"{said}: this command flies {' or '.join(k.replace('_', ' ') for k in kinds)} "
             f"vehicles, and {chosen.name} flies {chosen.kind.replace('_', ' ')}"
         )
     return chosen
+
+
+def _retrofitted(args: argparse.Namespace, chosen: Vehicle, said: str | None) -> Vehicle:
+    """``chosen`` with the banks of ``--plasma`` retrofitted (a JSBSim aircraft), or refused
+    (a vehicle with banks of its own); ``chosen`` itself without ``--plasma``."""
+    path = getattr(args, "plasma_file", None)
+    if path is None:
+        return chosen
+    from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
+
+    if not isinstance(chosen, JSBSimVehicle) or chosen.plasma:
+        named = f"{said} is" if said else f"the default vehicle, {chosen.name}, is"
+        raise InputError(
+            f"--plasma {path}: {named} a vehicle with plasma banks of its own (its "
+            "description's); --plasma retrofits banks onto a JSBSim aircraft (--aircraft c172x, "
+            "or a folder holding one)"
+        )
+    from plasma_fcs.vehicles.retrofit import retrofit
+
+    return retrofit(chosen, path).vehicle
 
 
 def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:

@@ -167,7 +167,8 @@ def add_airspeed_flags(parser) -> None:
 def airspeed_from_flags(args) -> float:
     """The --airspeed value, checked with the flag's name in the error."""
     from plasma_fcs.errors import check_range
-    from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S
+    from plasma_fcs.runs.case import airspeed_range_m_s
 
-    check_range("--airspeed", args.airspeed, *AIRSPEED_RANGE_M_S)
+    vehicle = getattr(args, "aircraft_vehicle", None)
+    check_range("--airspeed", args.airspeed, *airspeed_range_m_s(vehicle))
     return float(args.airspeed)

@@ -20,6 +20,7 @@ from plasma_fcs.vehicles.vehicle import LAG_CONVECTIVE_TIMES, Vehicle
 
 __all__ = [
     "AIRSPEED_RANGE_M_S",
+    "airspeed_range_m_s",
     "ALPHA_RANGE_DEG",
     "Case",
     "CHORD_M",
@@ -55,6 +56,20 @@ WHOLE_STEP_TOLERANCE = 1e-6
 #: follows the airspeed through its C_mu (`plasma_scaling`), saturating below 7.5 m/s. Outside
 #: 5-40 m/s the Reynolds number (1e5-8e5 on the 0.3 m chord) leaves the tunnel data's regime.
 AIRSPEED_RANGE_M_S = (5.0, 40.0)
+
+
+def airspeed_range_m_s(vehicle=None) -> tuple[float, float]:
+    """The airspeeds a case may fly on ``vehicle``, m/s: `AIRSPEED_RANGE_M_S` on the project's
+    own aircraft (their tunnel data's regime); on a JSBSim aircraft with plasma retrofitted,
+    whatever its trim takes (`plasma_fcs.fdm.aircraft.AIRSPEED_RANGE_M_S`: its own
+    aerodynamics, and the retrofit's C_mu model, hold at its speeds)."""
+    from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
+
+    if isinstance(vehicle, JSBSimVehicle):
+        from plasma_fcs.fdm.aircraft import AIRSPEED_RANGE_M_S as AIRCRAFT_RANGE_M_S
+
+        return AIRCRAFT_RANGE_M_S
+    return AIRSPEED_RANGE_M_S
 #: Step: 0 < dt <= 0.05 s (50 ms is already coarse against a 1.5 s manoeuvre).
 DT_RANGE_S = (0.0, 0.05)
 #: Duration: 0 < T <= 3600 s.
@@ -170,7 +185,7 @@ class Case:
                 f"target_deg must be at least {MIN_ABS_TARGET_DEG:g} deg away from 0, "
                 f"in [-90, 90] (the roll starts at 0), got {self.target_deg!r}"
             )
-        check_range("airspeed_m_s", self.airspeed_m_s, *AIRSPEED_RANGE_M_S)
+        check_range("airspeed_m_s", self.airspeed_m_s, *airspeed_range_m_s(chosen))
         check_range("dt_s", self.dt_s, *DT_RANGE_S, low_open=True)
         if self.duration_s is not None:
             check_range("duration_s", self.duration_s, *DURATION_RANGE_S, low_open=True)

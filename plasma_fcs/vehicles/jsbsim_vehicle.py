@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from plasma_fcs.errors import InputError, JSBSimError
-from plasma_fcs.vehicles.vehicle import Vehicle
+from plasma_fcs.vehicles.vehicle import LAG_CONVECTIVE_TIMES, Vehicle
 
 __all__ = [
     "JSBSimVehicle",
@@ -68,11 +68,15 @@ class JSBSimVehicle(Vehicle):
         Number of ``<engine>`` elements in its ``<propulsion>`` (0: a glider).
     shipped : bool
         Whether it is one of the wheel's aircraft (else a user's folder).
+    plasma_lag_s : float or None
+        A retrofit's plasma lag, s, from its ``--plasma`` file (`plasma_fcs.vehicles.retrofit`);
+        None: the default of every vehicle, `LAG_CONVECTIVE_TIMES` c / U.
     """
 
     aircraft_dir: Path | None = None
     engines: int = 0
     shipped: bool = False
+    plasma_lag_s: float | None = None
 
     def __post_init__(self) -> None:
         super().__post_init__()
@@ -82,6 +86,13 @@ class JSBSimVehicle(Vehicle):
         if not isinstance(self.engines, int) or self.engines < 0:
             raise InputError(f"engines must be a whole number >= 0, got {self.engines!r}")
 
+    def default_plasma_lag_s(self, airspeed_m_s: float | None = None) -> float:
+        """The plasma lag, s: the ``--plasma`` file's where it gives one (at every airspeed),
+        else `Vehicle.default_plasma_lag_s`."""
+        if self.plasma_lag_s is not None:
+            return float(self.plasma_lag_s)
+        return super().default_plasma_lag_s(airspeed_m_s)
+
     @property
     def in_root(self) -> bool:
         """Whether the folder sits in its root as ``root/aircraft/<model>`` (load_model finds
@@ -90,7 +101,12 @@ class JSBSimVehicle(Vehicle):
 
     def to_dict(self) -> dict:
         out = super().to_dict()
-        out.update(aircraft_dir=str(self.aircraft_dir), engines=self.engines, shipped=self.shipped)
+        out.update(
+            aircraft_dir=str(self.aircraft_dir),
+            engines=self.engines,
+            shipped=self.shipped,
+            plasma_lag_s=self.plasma_lag_s,
+        )
         return out
 
 

@@ -286,6 +286,7 @@ def retrofit(vehicle: JSBSimVehicle, plasma_path: str | Path) -> Retrofit:
         root=root,
         aircraft_dir=root / "aircraft" / vehicle.model,
         shipped=False,
+        plasma_lag_s=plasma.actuator.lag_s,
         description=f"{vehicle.description}, with the plasma banks of {plasma.path} retrofitted",
     )
     return Retrofit(vehicle=flying, original=vehicle, plasma=plasma, model=model)
