@@ -152,9 +152,7 @@ def _chosen(
         else:
             # --plasma retrofits onto a JSBSim aircraft, whichever vehicles the command flies
             retrofitting = getattr(args, "plasma_file", None) is not None
-            chosen = _named(
-                aircraft, kinds, jsbsim_aircraft or retrofitting, toml=not builtin_only
-            )
+            chosen = _named(aircraft, kinds, jsbsim_aircraft or retrofitting, toml=not builtin_only)
     said = f"--aircraft {aircraft}"
     if alias is not None:
         kind = _KIND_OF_ALIAS[alias]

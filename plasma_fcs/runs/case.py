@@ -70,6 +70,8 @@ def airspeed_range_m_s(vehicle=None) -> tuple[float, float]:
 
         return AIRCRAFT_RANGE_M_S
     return AIRSPEED_RANGE_M_S
+
+
 #: Step: 0 < dt <= 0.05 s (50 ms is already coarse against a 1.5 s manoeuvre).
 DT_RANGE_S = (0.0, 0.05)
 #: Duration: 0 < T <= 3600 s.

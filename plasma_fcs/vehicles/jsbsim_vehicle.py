@@ -32,7 +32,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from plasma_fcs.errors import InputError, JSBSimError
-from plasma_fcs.vehicles.vehicle import LAG_CONVECTIVE_TIMES, Vehicle
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "JSBSimVehicle",
@@ -70,7 +70,8 @@ class JSBSimVehicle(Vehicle):
         Whether it is one of the wheel's aircraft (else a user's folder).
     plasma_lag_s : float or None
         A retrofit's plasma lag, s, from its ``--plasma`` file (`plasma_fcs.vehicles.retrofit`);
-        None: the default of every vehicle, `LAG_CONVECTIVE_TIMES` c / U.
+        None: the default of every vehicle,
+        `plasma_fcs.vehicles.vehicle.LAG_CONVECTIVE_TIMES` c / U.
     """
 
     aircraft_dir: Path | None = None

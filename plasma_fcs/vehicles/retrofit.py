@@ -99,11 +99,7 @@ class Retrofit:
 
 def _outside_comments(text: str, pattern: str) -> list[re.Match]:
     spans = [m.span() for m in _COMMENT.finditer(text)]
-    return [
-        m
-        for m in re.finditer(pattern, text)
-        if not any(a <= m.start() < b for a, b in spans)
-    ]
+    return [m for m in re.finditer(pattern, text) if not any(a <= m.start() < b for a, b in spans)]
 
 
 def _aircraft_files(vehicle: JSBSimVehicle) -> list[Path]:
@@ -172,7 +168,9 @@ def _edited_model(text: str, vehicle: JSBSimVehicle, model: PlasmaModel, where: 
     return edited[:cut] + header_comment(vehicle, model, where) + "\n" + edited[cut:]
 
 
-def retrofit_files(vehicle: JSBSimVehicle, plasma: PlasmaFile) -> tuple[dict[str, bytes], PlasmaModel]:
+def retrofit_files(
+    vehicle: JSBSimVehicle, plasma: PlasmaFile
+) -> tuple[dict[str, bytes], PlasmaModel]:
     """Every file of the retrofit's root, by path under it, and the moment's model.
 
     Raises

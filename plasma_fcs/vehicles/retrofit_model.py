@@ -133,7 +133,9 @@ def lift_slope(tree: ET.Element, span_m: float, area_m2: float) -> LiftSlope:
                 points = _table_points(table)
                 if not points:
                     continue
-                inside = [(x, y) for x, y in points if SLOPE_RANGE_RAD[0] <= x <= SLOPE_RANGE_RAD[1]]
+                inside = [
+                    (x, y) for x, y in points if SLOPE_RANGE_RAD[0] <= x <= SLOPE_RANGE_RAD[1]
+                ]
                 if len(inside) < 2:
                     continue
                 n = len(inside)
@@ -210,8 +212,10 @@ class PlasmaModel:
     def linear_moment_Nm(self) -> float:
         """The moment in the linear range, N m: a (dalpha_ref / C_mu,ref) F' arm, any airspeed."""
         return (
-            self.slope.per_rad * DALPHA_REF_RAD / CMU_REF
-        ) * self.actuator.body_force_N_per_m * self.arm_m2
+            (self.slope.per_rad * DALPHA_REF_RAD / CMU_REF)
+            * self.actuator.body_force_N_per_m
+            * self.arm_m2
+        )
 
 
 def plasma_model(

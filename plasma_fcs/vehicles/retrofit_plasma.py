@@ -101,7 +101,10 @@ def load_plasma(path: str | Path) -> PlasmaFile:
     >>> banks.actuator.banks[0].inner_m, banks.actuator.body_force_N_per_m
     (2.5, 1.14)
     """
-    source = read_toml(path)
+    try:
+        source = read_toml(path)
+    except InputError as error:  # its words are a description's: this file is a plasma one
+        raise InputError(str(error).replace("airframe description", "plasma description")) from None
     data = source.data
     check_table(source, "", data, ("plasma",), ("plasma",))
     table = data["plasma"]
@@ -134,7 +137,9 @@ def _placed(source: TomlSource, message: str) -> str:
     if "banks[" in where:
         table, index = "plasma.banks", int(where.split("banks[", 1)[1].split("]", 1)[0])
     key = next((k for k in (*PLASMA_KEYS, *BANK_KEYS) if what.startswith(k)), None)
-    line = (source.line_of(table, key, index) if key else None) or source.line_of(table, None, index)
+    line = (source.line_of(table, key, index) if key else None) or source.line_of(
+        table, None, index
+    )
     place = f"{source.path}:{line}" if line else str(source.path)
     label = f"[{table}]" + (f"[{index}]" if table == "plasma.banks" else "")
     return f"{place}: {label} {what}"
