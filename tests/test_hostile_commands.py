@@ -19,7 +19,14 @@ from plasma_fcs.cli.main import build_parser
 
 #: command -> its hostile cases: (arguments after the command, text the one line must hold).
 HOSTILE: dict[str, list[tuple[list[str], str]]] = {
-    "simulate": [(["--dt", "0"], "--dt"), (["--target", "nan"], "--target")],
+    "simulate": [
+        (["--dt", "0"], "--dt"),
+        (["--target", "nan"], "--target"),
+        # --plasma: a file that is not there; a vehicle with banks of its own
+        (["--aircraft", "c172x", "--plasma", "nope.toml"], "nope.toml: cannot read the plasma"),
+        (["--plasma", "nope.toml"], "--plasma nope.toml: the default vehicle"),
+        (["--aircraft", "plasma_uav", "--plasma", "nope.toml"], "plasma banks of its own"),
+    ],
     "script": [(["no_such_script"], "NAME"), (["roll_10deg", "--out", "missing"], "--out")],
     "montecarlo": [
         (["--runs", "0", "--out", "m"], "--runs"),
@@ -56,7 +63,11 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--history", "h.csv", "--class", "V"], "--class"),
     ],
     "report": [(["--runs", "0", "--out", "r"], "--runs"), (["--category", "Z"], "--category")],
-    "trim": [(["--sweep", "10:inf:1"], "--sweep"), (["--sweep", "10:30:1e-300"], "--sweep")],
+    "trim": [
+        (["--sweep", "10:inf:1"], "--sweep"),
+        (["--sweep", "10:30:1e-300"], "--sweep"),
+        (["--aircraft", "c172x", "--plasma", "nope.toml"], "nope.toml: cannot read the plasma"),
+    ],
     "modes": [
         (["--airspeed", "nan"], "--airspeed"),
         (["--airspeed", "1e999"], "--airspeed"),

@@ -10,6 +10,12 @@ trimmed state (run_ic keeps a propeller's rpm from the run before). So the door 
 shares that FDM: `open_aircraft` at construction, `restart_aircraft` at every start. The UAV's
 properties (the plasma, the laws, the autopilot holds) are resolved on the same FDM, so the rest
 of the door (the law loop, turbulence, the autopilot) is the UAV's.
+
+Repeatability: every start re-trims from the same initial condition and then sets the state and
+controls of the first trim exactly, so runs repeat to round-off, not bit for bit: a piston
+engine's propeller rpm (read-only in JSBSim) survives re-initialisation, and its steady state is
+iterated from there (the c172x's bank after 2 s moves by about 1e-15 rad from one start to the
+next).
 """
 
 from __future__ import annotations
@@ -19,6 +25,7 @@ import math
 from plasma_fcs.errors import JSBSimError
 from plasma_fcs.fdm.aircraft import Aircraft
 from plasma_fcs.fdm.trim import AircraftTrim
+from plasma_fcs.units import M_PER_FT
 from plasma_fcs.vehicles import aircraft_properties as ap
 from plasma_fcs.vehicles import properties as props
 
@@ -77,11 +84,31 @@ def restart_aircraft(door, craft: Aircraft, settings, initial_phi_deg: float) ->
     exactly, `Aircraft.start`), then bank it by ``initial_phi_deg`` (deg) from the trim's bank:
     the door's run_ic follows, which keeps the engines' trimmed state."""
 
+    state, controls, altitude_m = craft._require_trim()
+
     def again():
         door._set(props.PLASMA_CMD, 0.0)
+        # FGTrim starts from the initial condition's angle of attack, which the trim's own
+        # initial condition does not set: the same one every time, so that every re-trim is the
+        # same iteration and lands on the same numbers (engines included), bit for bit
+        door._set(props.IC_ALPHA, math.degrees(state["alpha"]))
         craft._engines_at_trim = False  # a run has moved them since: redo the trim
         craft.start(0.0)
 
     _keeping(door, settings, again)
-    state = craft._require_trim()[0]
-    door._set(ap.IC_PHI_RAD, state["phi"] + math.radians(initial_phi_deg))
+    # the state and controls of the trim as first found, not the re-trim's (which lands on it
+    # to round-off): every run starts from the same numbers
+    craft._set_ic(
+        state["vt"],
+        altitude_m / M_PER_FT,
+        state["alpha"],
+        state["beta"],
+        state["theta"],
+        state["phi"] + math.radians(initial_phi_deg),
+    )
+    door._set(props.PITCH_TRIM_CMD, controls["pitch_trim"])
+    door._set(props.ELEVATOR_CMD, 0.0)
+    door._set(ap.AILERON_CMD, controls["aileron"])
+    door._set(props.RUDDER_CMD, controls["rudder"])
+    if craft.powered:
+        door._set(props.THROTTLE_CMD, controls["throttle"])

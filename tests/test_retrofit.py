@@ -1,0 +1,276 @@
+"""Plasma retrofitted onto a JSBSim aircraft (issue 20, item 6), on the real engine.
+
+* the retrofit loads in FGFDMExec and in the stock ``jsbsim --root`` runner;
+* the plasma moment at trim is the hand-derived one from the bank description;
+* plasma off, the retrofitted copy trims exactly as the original;
+* the user's folder, and the wheel's own files, are byte-identical after retrofitting and flying;
+* a hostile plasma file, a bank beyond the span, a vehicle with banks of its own: refused.
+"""
+
+from __future__ import annotations
+
+import hashlib
+import math
+import os
+import shutil
+import subprocess
+import sys
+from pathlib import Path
+
+import jsbsim
+import numpy as np
+import pytest
+
+from plasma_fcs.errors import InputError
+from plasma_fcs.fdm.aircraft import Aircraft
+from plasma_fcs.fdm.free_flight import FreeFlight
+from plasma_fcs.vehicles.jsbsim_vehicle import resolve, shipped_root
+from plasma_fcs.vehicles.retrofit import retrofit
+from plasma_fcs.vehicles.retrofit_plasma import load_plasma
+
+REPO = Path(__file__).resolve().parent.parent
+BANKS = REPO / "airframes" / "plasma_banks_c172.toml"
+FT = 0.3048
+AIRSPEED_M_S = 50.0
+ALTITUDE_M = 1000.0
+
+
+@pytest.fixture(autouse=True)
+def _own_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("PLASMA_FCS_CACHE", str(tmp_path / "cache"))
+
+
+def _hashes(folder: Path) -> dict[str, str]:
+    return {
+        str(p.relative_to(folder)): hashlib.sha256(p.read_bytes()).hexdigest()
+        for p in sorted(folder.rglob("*"))
+        if p.is_file()
+    }
+
+
+def _banks(tmp_path: Path, text: str) -> Path:
+    path = tmp_path / "banks.toml"
+    path.write_text(text)
+    return path
+
+
+GOOD = """[plasma]
+body_force_N_per_m = 1.14
+power_W_per_m = 900.0
+x_over_c = 0.05
+
+[[plasma.banks]]
+inner_m = 2.5
+outer_m = 5.4
+"""
+
+
+def test_the_retrofit_loads_in_fgfdmexec_and_in_the_stock_runner():
+    done = retrofit(resolve("c172x"), BANKS).vehicle
+    fdm = jsbsim.FGFDMExec(str(done.root))
+    fdm.set_debug_level(0)
+    assert fdm.load_model(done.model)
+    for name in ("aero/coefficient/Clp-nominal", "law/authority-rad_sec2", "autopilot/enabled"):
+        assert fdm.get_property_manager().get_node(name) is not None, name
+    runner = Path(sys.executable).with_name("jsbsim")
+    run = subprocess.run(
+        [
+            str(runner),
+            f"--root={done.root}",
+            f"--aircraft={done.model}",
+            "--initfile=plasma_fcs_level",
+            "--end=0.5",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=120,
+    )
+    assert run.returncode == 0, run.stderr
+    assert "ERROR" not in run.stdout + run.stderr
+
+
+def test_the_plasma_moment_at_trim_is_the_hand_derived_one():
+    """L = a (dalpha_ref / C_mu_ref) F' (y_o^2 - y_i^2) / 2 in the C_mu model's linear range,
+    with every number derived here from its source:
+
+    * a: the least-squares slope of c172x.xml's CLwbh table (alpha rad, C_L) at 0, 0.09, 0.10,
+      0.12 rad (its points between -4 and 8 deg);
+    * dalpha_ref = 0.025 / a_3, the paper's C_z 0.705 -> 0.73 over Helmbold's slope at A = 3
+      with the NACA 0015's 6.3 /rad, a_3 = a0 / (sqrt(1 + k^2) + k), k = a0 / (3 pi);
+    * C_mu_ref = F'_paper / (qbar_15 c_tunnel) = 19 x 1.225 x 7^2 x 1e-3 / (0.5 x 1.225 x 15^2
+      x 0.3);
+    * F' = 1.14 N/m, banks 2.5-5.4 m (the file).
+    The door's row 0 with the left bank on, less the row with the banks off, is that moment.
+    """
+    alpha = np.array([0.0, 0.09, 0.10, 0.12])
+    cl = np.array([0.25, 0.73, 0.83, 0.92])
+    a = np.polyfit(alpha, cl, 1)[0]
+    k = 6.3 / (3.0 * math.pi)
+    dalpha = 0.025 / (6.3 / (math.sqrt(1 + k * k) + k))
+    cmu_ref = 19 * 1.225 * 7.0**2 * 1e-3 / (0.5 * 1.225 * 15.0**2 * 0.3)
+    expected = a * dalpha / cmu_ref * 1.14 * (5.4**2 - 2.5**2) / 2
+    flight = FreeFlight(
+        aircraft=retrofit(resolve("c172x"), BANKS).vehicle,
+        airspeed_m_s=AIRSPEED_M_S,
+        altitude_m=ALTITUDE_M,
+    )
+    on = flight.hold(1.0, 2).roll_moment_Nm[0]
+    off = flight.hold(0.0, 2).roll_moment_Nm[0]
+    assert on - off == pytest.approx(expected, rel=1e-9)
+    assert flight.nominal_moment_Nm == pytest.approx(expected, rel=1e-9)
+    # the C_mu ratio qbar_ref / qbar, qbar_ref = F' / (c C_mu_ref), c = 4.9 ft
+    assert flight.cmu_ratio == pytest.approx(1.14 / (4.9 * FT * cmu_ref) / flight.qbar_Pa, rel=1e-9)
+    assert flight.cmu_ratio < 4.0  # the linear range the closed form holds in
+    # the right bank rolls the other way, by as much
+    right = flight.hold(-1.0, 2).roll_moment_Nm[0]
+    assert off - right == pytest.approx(expected, rel=1e-9)
+
+
+def test_plasma_off_the_copy_trims_as_the_original():
+    original = Aircraft(resolve("c172x")).trim(AIRSPEED_M_S, ALTITUDE_M)
+    copy = Aircraft(retrofit(resolve("c172x"), BANKS).vehicle).trim(AIRSPEED_M_S, ALTITUDE_M)
+    for field in (
+        "alpha_deg",
+        "theta_deg",
+        "elevator_deg",
+        "pitch_trim",
+        "throttle",
+        "aileron",
+        "rudder",
+        "phi_deg",
+        "airspeed_m_s",
+    ):
+        assert getattr(copy, field) == pytest.approx(getattr(original, field), abs=1e-6), field
+
+
+def test_the_free_flight_door_starts_every_run_at_the_trim():
+    """The retrofit flies from a full trim with its engine in the trimmed state at every start:
+    a run flown before does not move the next one (beyond round-off: the c172x's propeller rpm
+    survives JSBSim's re-initialisation, and its steady state is iterated from there), and the
+    accelerations at start are nulled."""
+    flight = FreeFlight(
+        aircraft=retrofit(resolve("c172x"), BANKS).vehicle,
+        airspeed_m_s=AIRSPEED_M_S,
+        altitude_m=ALTITUDE_M,
+    )
+    udot, wdot, qdot = flight.residuals()
+    assert abs(udot) < 3e-3 and abs(wdot) < 3e-3 and abs(qdot) < 1e-3
+    first = flight.hold(1.0, 400)
+    flight.hold(-1.0, 1000)  # something else in between
+    again = flight.hold(1.0, 400)
+    assert np.max(np.abs(first.phi_rad - again.phi_rad)) < 1e-12
+    # with the plasma off it stays near wings level over 2 s (the full trim holds the propeller
+    # torque with the aileron: a longitudinal trim would roll away at several deg/s)
+    off = flight.hold(0.0, 400)
+    assert abs(math.degrees(off.phi_rad[-1] - off.phi_rad[0])) < 0.2
+
+
+def test_the_users_folder_and_the_wheels_files_stay_byte_identical(tmp_path):
+    user = tmp_path / "mine" / "c172x"
+    shutil.copytree(shipped_root() / "aircraft" / "c172x", user)
+    wheel = {
+        name: _hashes(shipped_root() / name) for name in ("aircraft/c172x", "engine", "systems")
+    }
+    before = _hashes(user)
+    done = retrofit(resolve(str(user)), BANKS).vehicle
+    assert done.root != user.parent and user not in done.aircraft_dir.parents
+    flight = FreeFlight(aircraft=done, airspeed_m_s=AIRSPEED_M_S, altitude_m=ALTITUDE_M)
+    flight.hold(1.0, 200)
+    assert _hashes(user) == before
+    assert {
+        name: _hashes(shipped_root() / name) for name in ("aircraft/c172x", "engine", "systems")
+    } == wheel
+    # the same content again: the same cache folder, not a second copy
+    assert retrofit(resolve(str(user)), BANKS).vehicle.root == done.root
+
+
+@pytest.mark.parametrize(
+    "text, words",
+    [
+        (GOOD.replace("body_force_N_per_m", "body_force"), ":2: [plasma] body_force: missing unit"),
+        (GOOD.replace("x_over_c", "x_over_chord"), "did you mean 'x_over_c'?"),
+        (GOOD.replace("1.14", "50.0"), ":2: [plasma] body_force_N_per_m must be in (0, 10]"),
+        (GOOD.replace("outer_m = 5.4", "outer_m = 2.0"), "[plasma.banks][0] outer_m must be"),
+        (GOOD.replace("[plasma]\n", "[plasma]\ncalibration_time_s = 1.5\n"), "not a calibration"),
+        (GOOD.replace("body_force_N_per_m = 1.14\n", ""), "missing key 'body_force_N_per_m'"),
+        ("[plasma\n", "not valid TOML"),
+    ],
+)
+def test_a_hostile_plasma_file_is_refused_in_one_line(tmp_path, text, words):
+    with pytest.raises(InputError) as caught:
+        load_plasma(_banks(tmp_path, text))
+    message = str(caught.value)
+    assert words in message and "\n" not in message
+    assert message.startswith(str(tmp_path / "banks.toml"))
+
+
+def test_a_bank_beyond_the_span_is_refused_and_nothing_is_written(tmp_path):
+    path = _banks(tmp_path, GOOD.replace("outer_m = 5.4", "outer_m = 6.0"))
+    with pytest.raises(
+        InputError,
+        match=r"banks.toml:8: \[plasma.banks\] outer_m: the bank .* semi-span of 5.486 m",
+    ):
+        retrofit(resolve("c172x"), path)
+    assert not (tmp_path / "cache").exists()
+
+
+def _cli(*args: str, cwd: Path) -> subprocess.CompletedProcess:
+    return subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", *args],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        cwd=cwd,
+        env={**os.environ, "PYTHONPATH": str(REPO), "PLASMA_FCS_CACHE": str(cwd / "cache")},
+    )
+
+
+def test_simulate_flies_a_retrofitted_cessna_and_writes_its_history(tmp_path):
+    out = tmp_path / "history.csv"
+    done = _cli(
+        "simulate",
+        "--aircraft",
+        "c172x",
+        "--plasma",
+        str(BANKS),
+        "--airspeed",
+        "50",
+        "--duration",
+        "2",
+        "--out",
+        str(out),
+        cwd=tmp_path,
+    )
+    assert done.returncode == 0, done.stderr
+    import pandas as pd
+
+    history = pd.read_csv(out)
+    assert {"phi_deg", "u", "roll_moment_Nm", "airspeed_m_s", "beta_deg"} <= set(history)
+    assert history["u"].iloc[0] == 1.0  # the bang-bang law fires toward the target
+    assert history["phi_deg"].iloc[-1] > history["phi_deg"].iloc[0]
+    assert "nominal plasma moment M = 19.71" in done.stdout
+
+
+@pytest.mark.parametrize(
+    "args, words",
+    [
+        (["simulate", "--aircraft", "plasma_uav"], "plasma banks of its own"),
+        (["simulate"], "the default vehicle, plasma_wing"),
+        (["trim", "--aircraft", "c172x", "--airspeed", "50"], "banks.toml:"),
+    ],
+)
+def test_the_cli_refuses_in_one_line(tmp_path, args, words):
+    bad = _banks(tmp_path, GOOD.replace("x_over_c", "x_over"))
+    given = str(bad) if words == "banks.toml:" else str(BANKS)
+    out = tmp_path / "h.csv"
+    done = _cli(
+        *args,
+        "--plasma",
+        given,
+        *(["--out", str(out)] if args[0] == "simulate" else []),
+        cwd=tmp_path,
+    )
+    assert done.returncode == 2
+    assert words in done.stderr and "Traceback" not in done.stderr
+    assert len(done.stderr.strip().splitlines()) == 1
+    assert not out.exists()
