@@ -193,10 +193,17 @@ def retrofit_roll(
         Flight Phase Categories graded.
     dt_s : float
         JSBSim step of the flown rolls, s.
+
+    The plasma lag is the vehicle's (`Vehicle.default_plasma_lag_s`: a retrofit's from its
+    ``--plasma`` file).
     """
     check_range("dt_s", dt_s, 0.0, 0.05, low_open=True)
     flight = FreeFlight(
-        aircraft=vehicle, airspeed_m_s=airspeed_m_s, altitude_m=altitude_m, dt_s=dt_s
+        aircraft=vehicle,
+        airspeed_m_s=airspeed_m_s,
+        altitude_m=altitude_m,
+        dt_s=dt_s,
+        plasma_lag_s=vehicle.default_plasma_lag_s(airspeed_m_s),
     )
     start_rad = float(flight.fly(lambda phi, p, target: 0.0, np.zeros(2)).phi_rad[0])
     moment = flight.nominal_moment_Nm
