@@ -101,11 +101,13 @@ def _table_points(table: ET.Element) -> list[tuple[float, float]] | None:
     data = table.find("tableData")
     if factor is None or data is None or data.text is None:
         return None
-    lines = [line.split() for line in data.text.strip().splitlines() if line.split()]
-    if len(variables) > 1:
-        lines = lines[1:]  # the column breakpoints
     try:
-        return [(float(cells[0]) * factor, float(cells[1])) for cells in lines if len(cells) >= 2]
+        if len(variables) == 1:  # JSBSim reads a 1-D table as pairs of numbers, lines or not
+            tokens = [float(t) for t in data.text.split()]
+            return [(x * factor, y) for x, y in zip(tokens[0::2], tokens[1::2])]
+        lines = [line.split() for line in data.text.strip().splitlines() if line.split()]
+        # a 2-D table: the first line holds the column breakpoints; the first column is read
+        return [(float(c[0]) * factor, float(c[1])) for c in lines[1:] if len(c) >= 2]
     except ValueError:
         return None
 
