@@ -274,3 +274,24 @@ def test_the_cli_refuses_in_one_line(tmp_path, args, words):
     assert words in done.stderr and "Traceback" not in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_a_retrofitted_aircraft_that_does_not_load_is_one_line_exit_2(tmp_path):
+    """A user's folder whose aircraft names an engine file that is nowhere: the retrofit copies
+    it (it only reads XML), JSBSim refuses to load the copy, and the command says so in one
+    line; the folder is as it was."""
+    user = tmp_path / "mine" / "c172x"
+    shutil.copytree(shipped_root() / "aircraft" / "c172x", user)
+    xml = user / "c172x.xml"
+    xml.write_text(xml.read_text().replace('engine file="eng_io320"', 'engine file="eng_nowhere"'))
+    before = _hashes(user)
+    out = tmp_path / "h.csv"
+    done = _cli(
+        "simulate", "--aircraft", str(user), "--plasma", str(BANKS), "--airspeed", "50",
+        "--out", str(out), cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "could not load" in lines[0] and "eng_nowhere" in lines[0]
+    assert "Traceback" not in done.stderr and not out.exists()
+    assert _hashes(user) == before

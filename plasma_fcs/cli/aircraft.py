@@ -185,7 +185,7 @@ def _chosen(
                 )
             return None
         chosen = builtin.vehicle(default)
-    chosen = _retrofitted(args, chosen, said if aircraft is not None else None)
+    chosen = _retrofitted(args, chosen, said if aircraft is not None else None, kinds)
     if chosen.kind not in kinds:
         raise InputError(
             f"{said}: this command flies {' or '.join(k.replace('_', ' ') for k in kinds)} "
@@ -194,13 +194,22 @@ def _chosen(
     return chosen
 
 
-def _retrofitted(args: argparse.Namespace, chosen: Vehicle, said: str | None) -> Vehicle:
+def _retrofitted(
+    args: argparse.Namespace, chosen: Vehicle, said: str | None, kinds: tuple[str, ...]
+) -> Vehicle:
     """``chosen`` with the banks of ``--plasma`` retrofitted (a JSBSim aircraft), or refused
-    (a vehicle with banks of its own); ``chosen`` itself without ``--plasma``."""
+    (a vehicle with banks of its own, or a command that flies no free-flight vehicle: before
+    anything is written); ``chosen`` itself without ``--plasma``."""
     path = getattr(args, "plasma_file", None)
     if path is None:
         return chosen
     from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
+
+    if "free_flight" not in kinds:
+        raise InputError(
+            f"--plasma {path}: this command flies the roll rig, and a retrofitted aircraft flies "
+            "free (simulate, trim, modes and qualities fly one)"
+        )
 
     if not isinstance(chosen, JSBSimVehicle) or chosen.plasma:
         named = f"{said} is" if said else f"the default vehicle, {chosen.name}, is"
