@@ -34,6 +34,8 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--dynamics", "damped", "--out", "m"], "--dynamics"),
     ],
     "sweep": [
+        # a study flies the rig: --plasma (a free-flying retrofit) is refused before anything
+        (["--aircraft", "c172x", "--plasma", "nope.toml", "--out", "o"], "this command flies"),
         (["--targets", "10:inf:1", "--out", "s"], "--targets"),
         (["--runs", "100000000", "--out", "s"], "--runs"),
     ],
@@ -72,6 +74,7 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--airspeed", "nan"], "--airspeed"),
         (["--airspeed", "1e999"], "--airspeed"),
         (["--category", "Q"], "unrecognized arguments: --category Q"),  # a flag it does not have
+        (["--plasma", "nope.toml"], "--plasma nope.toml: the default vehicle"),
     ],
     "gusts": [
         (["--turbulence", ",,,", "--out", "g"], "--turbulence"),

@@ -295,3 +295,17 @@ def test_a_retrofitted_aircraft_that_does_not_load_is_one_line_exit_2(tmp_path):
     assert len(lines) == 1 and "could not load" in lines[0] and "eng_nowhere" in lines[0]
     assert "Traceback" not in done.stderr and not out.exists()
     assert _hashes(user) == before
+
+
+def test_trim_with_plasma_is_the_aircrafts_own_trim(tmp_path):
+    """``trim --plasma`` flies the copy: plasma off, its JSON trim is the original's."""
+    import json
+
+    runs = [
+        _cli("trim", "--aircraft", "c172x", *extra, "--airspeed", "50", "--json", cwd=tmp_path)
+        for extra in ((), ("--plasma", str(BANKS)))
+    ]
+    assert all(run.returncode == 0 for run in runs), [run.stderr for run in runs]
+    original, copy = (json.loads(run.stdout) for run in runs)
+    for key in ("alpha_deg", "theta_deg", "elevator_deg", "throttle", "pitch_trim"):
+        assert copy[key] == pytest.approx(original[key], abs=1e-6), key
