@@ -309,3 +309,26 @@ def test_trim_with_plasma_is_the_aircrafts_own_trim(tmp_path):
     original, copy = (json.loads(run.stdout) for run in runs)
     for key in ("alpha_deg", "theta_deg", "elevator_deg", "throttle", "pitch_trim"):
         assert copy[key] == pytest.approx(original[key], abs=1e-6), key
+
+
+def test_the_xml_law_in_the_copy_flies_as_the_python_law():
+    """The copy carries the rig's XML bang-bang law on the retrofit's own nominal authority
+    (law/authority-rad_sec2 = Clp-nominal qbar S b g / I_x): flown with law/enabled 1 it makes
+    the Python paper law's decisions step for step (the authority scaled x300 so that the roll
+    reaches its 10 deg and the law switches)."""
+    from plasma_fcs.laws.bang_bang import paper_law
+    from plasma_fcs.vehicles import properties as props
+
+    flight = FreeFlight(
+        aircraft=retrofit(resolve("c172x"), BANKS).vehicle,
+        airspeed_m_s=AIRSPEED_M_S,
+        altitude_m=ALTITUDE_M,
+        dt_s=0.002,
+    )
+    flight.set_authority(300.0)
+    targets = np.full(1501, math.radians(10.0))
+    python = flight.fly(paper_law(flight.nominal_authority_rad_s2), targets)
+    flight._set(props.LAW_ENABLED, 1.0)  # the XML law drives; the Python command is ignored
+    xml = flight.fly(lambda phi, p, target: 0.0, targets)
+    assert np.count_nonzero(np.diff(python.u)) > 10
+    assert np.max(np.abs(python.phi_rad - xml.phi_rad)) < 1e-12
