@@ -332,3 +332,18 @@ def test_the_xml_law_in_the_copy_flies_as_the_python_law():
     xml = flight.fly(lambda phi, p, target: 0.0, targets)
     assert np.count_nonzero(np.diff(python.u)) > 10
     assert np.max(np.abs(python.phi_rad - xml.phi_rad)) < 1e-12
+
+
+def test_a_retrofitted_glider_flies_from_its_glide_trim():
+    """An aircraft without an engine (the wheel's SGS glider): the door trims its glide
+    (Aircraft's glide angle, then FGTrim), linearises it by central differences (FGLinearization
+    needs an engine), and the left bank rolls it right."""
+    flight = FreeFlight(
+        aircraft=retrofit(resolve("SGS"), BANKS).vehicle, airspeed_m_s=26.0, altitude_m=1000.0
+    )
+    assert flight.trim.flight_path_deg < -1.0  # a glide, not level flight
+    udot, wdot, qdot = flight.residuals()
+    assert abs(udot) < 3e-3 and abs(wdot) < 3e-3 and abs(qdot) < 1e-3
+    assert 0.0 < flight.roll_time_constant_s() < 2.0
+    held = flight.hold(1.0, 400)
+    assert held.phi_rad[-1] > held.phi_rad[0] and held.u[0] == 1.0

@@ -65,7 +65,10 @@ class FreeFlight(_Door):
     dt_s : float
         JSBSim integration step, s.
     aircraft : str or Vehicle, optional
-        The free-flight vehicle (`plasma_fcs.vehicles.builtin`); default plasma_uav.
+        The free-flight vehicle (`plasma_fcs.vehicles.builtin`); default plasma_uav. A JSBSim
+        aircraft with plasma retrofitted (`plasma_fcs.vehicles.retrofit`) is trimmed as a real
+        aircraft (engines started, full FGTrim, the trim redone at every start:
+        `plasma_fcs.fdm.aircraft_flight`), from its own root (``root`` does not apply).
     tail : bool, optional
         The old spelling of ``aircraft``: True is plasma_uav, False plasma_uav_tailless (the
         tail's lateral-directional contribution removed).
@@ -346,13 +349,20 @@ class FreeFlight(_Door):
             self._get(props.QDOT),
         )
 
+    def state_space(self) -> tuple[np.ndarray, list[str]]:
+        """JSBSim's linearisation at the trim (`_Door.state_space`); a JSBSim aircraft's is
+        `plasma_fcs.fdm.aircraft.Aircraft.state_space`'s (its engines' states handled, a
+        glider's by central differences: FGLinearization needs an engine)."""
+        if self._aircraft is None:
+            return super().state_space()
+        try:
+            return self._aircraft.state_space()
+        finally:
+            self.start(0.0)
+
     def roll_time_constant_s(self) -> float:
         """Roll-subsidence time constant of JSBSim's linearisation at trim, s (the damped law's
         tau; the rig's counterpart is I_x / -L_p)."""
-        if self._aircraft is not None:  # an aircraft's own (a glider's by central differences)
-            system, names = self._aircraft.state_space()
-            self.start(0.0)
-            return classify(system, names).roll_tau_s
         system, names = self.state_space()
         return classify(system, names).roll_tau_s
 
