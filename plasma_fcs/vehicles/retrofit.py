@@ -143,8 +143,12 @@ def _edited_model(text: str, vehicle: JSBSimVehicle, model: PlasmaModel, where: 
     if roll:
         axis_close = _outside_comments(text[roll[0].end() :], r"</axis\s*>")[0]
         insert_at = roll[0].end() + axis_close.start()
+        # at the start of the closing tag's line, when only blanks precede it there
+        line_start = text.rfind("\n", 0, insert_at) + 1
+        if not text[line_start:insert_at].strip():
+            insert_at = line_start
         parts.append(text[body_start:insert_at])
-        parts.append(roll_function_xml(model, "            ") + "\n        ")
+        parts.append(roll_function_xml(model, "            ") + "\n")
         parts.append(text[insert_at:])
     else:
         parts.append(text[body_start : closing[0].start()])
