@@ -297,18 +297,29 @@ def test_a_retrofitted_aircraft_that_does_not_load_is_one_line_exit_2(tmp_path):
     assert _hashes(user) == before
 
 
-def test_trim_with_plasma_is_the_aircrafts_own_trim(tmp_path):
-    """``trim --plasma`` flies the copy: plasma off, its JSON trim is the original's."""
+@pytest.mark.parametrize(
+    "command, keys",
+    [
+        ("trim", ("alpha_deg", "theta_deg", "elevator_deg", "throttle", "pitch_trim")),
+        ("modes", ("roll_tau_s", "dutch_roll", "short_period", "phugoid")),
+    ],
+)
+def test_trim_and_modes_with_plasma_are_the_aircrafts_own(tmp_path, command, keys):
+    """``trim``/``modes --plasma`` fly the copy: plasma off, its JSON is the original's."""
     import json
 
     runs = [
-        _cli("trim", "--aircraft", "c172x", *extra, "--airspeed", "50", "--json", cwd=tmp_path)
+        _cli(command, "--aircraft", "c172x", *extra, "--airspeed", "50", "--json", cwd=tmp_path)
         for extra in ((), ("--plasma", str(BANKS)))
     ]
     assert all(run.returncode == 0 for run in runs), [run.stderr for run in runs]
     original, copy = (json.loads(run.stdout) for run in runs)
-    for key in ("alpha_deg", "theta_deg", "elevator_deg", "throttle", "pitch_trim"):
-        assert copy[key] == pytest.approx(original[key], abs=1e-6), key
+    for key in keys:
+        if isinstance(original[key], dict):
+            for part, value in original[key].items():
+                assert copy[key][part] == pytest.approx(value, rel=1e-6, abs=1e-9), (key, part)
+        else:
+            assert copy[key] == pytest.approx(original[key], abs=1e-6), key
 
 
 def test_the_xml_law_in_the_copy_flies_as_the_python_law():
