@@ -1,17 +1,22 @@
 """Steps per second: bare JSBSim stepping vs the closed loop with each Python law.
 
-Both run on the same model in the same process, interleaved, several times; the best time of
-each is kept (the machines are shared and noisy: the minimum is the least disturbed run). The
-times are the process's CPU time, not the wall clock: on a shared machine the wall clock counts
-the time other processes held the core. The
-ratio of each law is printed on a line of its own::
+Both run on the same model in the same process, interleaved: each repeat times bare stepping,
+then every law, then bare stepping again, and a law's ratio in that repeat is its steps/s over
+the mean bare steps/s of the two bare runs around it (a slow drift of the machine's load cancels
+to first order). The answer is the median of the repeats' ratios, printed with their spread
+(lowest-highest) and the load average at the start and the end: the machines are shared, and a
+ratio whose spread straddles a target does not meet it. The times are the process's CPU time,
+not the wall clock (on a shared machine the wall clock counts the time other processes held the
+core). The ratio of each law is printed on a line of its own::
 
     python benchmarks/throughput.py [--steps N] [--repeats R] [--vehicle rig|uav]
-                                    [--turbulence LEVEL] [--aircraft NAME|FILE.toml]
+                                    [--laws NAME,...] [--turbulence LEVEL]
+                                    [--aircraft NAME|FILE.toml]
 
 ``--aircraft`` flies another vehicle of the chosen kind: a built-in name or an airframe
 description (built on the fly, as ``plasma-fcs --aircraft FILE.toml`` does; issue 19: a built
-UAV keeps closed_loop/bare >= 0.85). ``--vehicle uav`` measures the same on the free-flight UAV, trimmed at 15 m/s, whose loop also
+UAV keeps closed_loop/bare >= 0.85; "bare" is the same built model stepped with no Python law).
+``--vehicle uav`` measures the same on the free-flight UAV, trimmed at 15 m/s, whose loop also
 records theta, psi, beta, alpha, altitude and airspeed. ``--turbulence light`` (issue 13) flies
 both in JSBSim's MIL-F-8785C turbulence with the JSBSim inner loops on, and times bare stepping in
 still air too: target closed_loop/bare_still_air >= 0.85 (turbulence, inner loops, the Python law
@@ -20,12 +25,18 @@ and the history together cost at most 15 % of a still-air JSBSim step).
 Targets: closed_loop/bare >= 0.85 for the paper law (the Python law, three property reads, one
 write and the history recording cost at most 15 % of a JSBSim step), >= 0.80 for the compensated
 law (issue 9: its prediction and candidate search cost at most 5 % more).
+
+What bounds the ratio: the Python side of a step is a fixed cost (on the UAV about 1.9 us: the
+law, nine property reads, one write and ten stores into the history), so a cheaper model step
+lowers the ratio while it raises the steps per second.
 """
 
 from __future__ import annotations
 
 import argparse
 import math
+import os
+import statistics
 import time
 
 import numpy as np
@@ -52,7 +63,15 @@ def main() -> None:
         "in still air",
     )
     parser.add_argument("--aircraft", default=None, metavar="NAME|FILE.toml")
+    parser.add_argument(
+        "--laws",
+        default="paper,hold,damped,compensated,adaptive",
+        metavar="NAME,...",
+        help="the laws to time, comma-separated (default all five)",
+    )
     args = parser.parse_args()
+    if args.repeats < 1 or args.steps < 1:
+        parser.error("--steps and --repeats must be at least 1")
     aircraft = None
     if args.aircraft is not None:
         from plasma_fcs.vehicles.resources import vehicle_of
@@ -73,44 +92,74 @@ def main() -> None:
         bare_rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
         loop_rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
     a = loop_rig.nominal_authority_rad_s2
-    laws = {
-        "paper": paper_law(a),
-        "hold": hold_law(a, math.radians(0.05)),
-        "damped": damped_law(a, 0.2),
-        "compensated": compensated_law(a, 0.001),
-        "adaptive": adaptive_law(a, 0.001),
+    factories = {
+        "paper": lambda: paper_law(a),
+        "hold": lambda: hold_law(a, math.radians(0.05)),
+        "damped": lambda: damped_law(a, 0.2),
+        "compensated": lambda: compensated_law(a, 0.001),
+        "adaptive": lambda: adaptive_law(a, 0.001),
     }
+    names = [name.strip() for name in args.laws.split(",") if name.strip()]
+    unknown = sorted(set(names) - set(factories))
+    if unknown or not names:
+        parser.error(f"--laws takes names from {', '.join(factories)}; got {args.laws!r}")
+    laws = {name: factories[name]() for name in names}
     targets = np.full(args.steps + 1, math.radians(10.0))
-    bare, calm, closed = [], [], {name: [] for name in laws}
-    for _ in range(args.repeats):
-        if calm_rig is not None:
-            calm_rig.start(1.0)
-            t0 = time.process_time()
-            calm_rig.step_bare(args.steps)
-            calm.append(time.process_time() - t0)
-        bare_rig.start(1.0)
+
+    def bare_time(rig) -> float:
+        rig.start(1.0)
         t0 = time.process_time()
-        bare_rig.step_bare(args.steps)
-        bare.append(time.process_time() - t0)
+        rig.step_bare(args.steps)
+        return time.process_time() - t0
+
+    load_start = os.getloadavg()[0]
+    bare, calm, closed = [], [], {name: [] for name in laws}
+    ratios = {name: [] for name in laws}
+    calm_ratios = {name: [] for name in laws}
+    for _ in range(args.repeats):
+        calm_before = bare_time(calm_rig) if calm_rig is not None else None
+        before = bare_time(bare_rig)
+        times = {}
         for name, law in laws.items():
             t0 = time.process_time()
             loop_rig.fly(law, targets)
-            closed[name].append(time.process_time() - t0)
-    bare_rate = args.steps / min(bare)
-    print(f"bare JSBSim stepping: {bare_rate:,.0f} steps/s ({1e6 / bare_rate:.2f} us/step)")
+            times[name] = time.process_time() - t0
+        after = bare_time(bare_rig)
+        bare += [before, after]
+        around = 0.5 * (before + after)
+        if calm_rig is not None:
+            calm_after = bare_time(calm_rig)
+            calm += [calm_before, calm_after]
+            calm_around = 0.5 * (calm_before + calm_after)
+        for name, elapsed in times.items():
+            closed[name].append(elapsed)
+            ratios[name].append(around / elapsed)
+            if calm_rig is not None:
+                calm_ratios[name].append(calm_around / elapsed)
+    load_end = os.getloadavg()[0]
+
+    def spread(values: list[float]) -> str:
+        return f"{statistics.median(values):.3f} (spread {min(values):.3f}-{max(values):.3f})"
+
+    bare_rate = args.steps / statistics.median(bare)
+    print(
+        f"{args.repeats} interleaved repeats of {args.steps:,} steps; load average "
+        f"{load_start:.2f} at the start, {load_end:.2f} at the end"
+    )
+    print(f"bare JSBSim stepping: {bare_rate:,.0f} steps/s ({1e6 / bare_rate:.2f} us/step, median)")
     for name, times in closed.items():
-        rate = args.steps / min(times)
+        rate = args.steps / statistics.median(times)
         print(f"closed loop ({name} law, history): {rate:,.0f} steps/s ({1e6 / rate:.2f} us/step)")
-        print(f"{args.vehicle} {name}: closed_loop/bare = {rate / bare_rate:.2f}")
+        print(f"{args.vehicle} {name}: closed_loop/bare = {spread(ratios[name])}")
         if calm:
             print(
                 f"{args.vehicle} {name} in turbulence: closed_loop/bare_still_air = "
-                f"{rate * min(calm) / args.steps:.2f}"
+                f"{spread(calm_ratios[name])}"
             )
     if calm:
         print(
             f"turbulence and inner loops: bare/bare_still_air = "
-            f"{bare_rate * min(calm) / args.steps:.2f}"
+            f"{statistics.median(calm) / statistics.median(bare):.3f}"
         )
 
 
