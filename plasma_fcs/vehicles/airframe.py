@@ -79,6 +79,7 @@ MASS_KEYS += ("components",)
 COMPONENT_KEYS = ("name", "mass_kg", "x_m", "z_m", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "tail")
 FREE_FLIGHT_KEYS = (
     "derivatives_file",
+    "derivatives",
     "parasite_cd",
     "htail",
     "vtail",
@@ -88,6 +89,10 @@ FREE_FLIGHT_KEYS = (
     "tail",
     "initial_altitude_m",
 )
+#: Where the derivatives of a description without a ``derivatives_file`` come from: "auto"
+#: AeroSandbox's vortex lattice (lateral-directional) when the build extra is installed, else
+#: the textbook estimates; "estimates" always the estimates; "aerosandbox" refused without it.
+DERIVATIVE_METHODS = ("auto", "estimates", "aerosandbox")
 HTAIL_KEYS = ("x_le_m", "span_m", "chord_m", "hinge_xc")
 VTAIL_KEYS = ("x_le_root_m", "chord_root_m", "x_le_tip_m", "chord_tip_m", "height_m", "hinge_xc")
 PROPULSION_KEYS = ("static_thrust_N", "pitch_speed_m_s", "x_m")
@@ -237,6 +242,7 @@ class FreeFlight:
     rudder_max_deg: float = 25.0
     tail: bool = True
     initial_altitude_m: float = 100.0
+    derivatives: str = "auto"
 
 
 @dataclass(frozen=True)
@@ -431,6 +437,10 @@ def _free_flight(source: TomlSource, table: Mapping) -> FreeFlight:
             )
             for k in keys
         }
+    if "derivatives_file" in table and table.get("derivatives", "auto") != "auto":
+        raise source.refuse(
+            name, "derivatives", "give a derivatives_file or a derivatives method, not both"
+        )
     prop = table["propulsion"]
     sub = f"{name}.propulsion"
     check_table(source, sub, prop, PROPULSION_KEYS, PROPULSION_KEYS)
@@ -454,6 +464,7 @@ def _free_flight(source: TomlSource, table: Mapping) -> FreeFlight:
         ),
         tail=bool(table.get("tail", True)),
         initial_altitude_m=number(source, name, table, "initial_altitude_m", 0, 2e4, default=100),
+        derivatives=_choice(source, name, table, "derivatives", DERIVATIVE_METHODS, default="auto"),
     )
 
 

@@ -24,6 +24,7 @@ from pathlib import Path
 from plasma_fcs.errors import InputError
 from plasma_fcs.outputs import os_error
 from plasma_fcs.vehicles.airframe import Airframe, load_airframe
+from plasma_fcs.vehicles.airframe_vlm import code_version, derivatives_method
 from plasma_fcs.vehicles.root import jsbsim_root
 from plasma_fcs.vehicles.vehicle import Vehicle
 from plasma_fcs.version import VERSION
@@ -175,6 +176,9 @@ def _digest(path: Path, airframe: Airframe) -> str:
         h.update(b"\0" + (root / "aircraft" / parent / rel).read_bytes())
     for engine in sorted((root / "engine").glob("*.xml")):
         h.update(b"\0" + engine.read_bytes())
+    if airframe.kind == "free_flight":  # "auto" derivatives depend on what is installed
+        method = derivatives_method(airframe)
+        h.update(f"\0{method} {code_version('aerosandbox')}".encode())
     named = [path, airframe.wing.section.file]
     if airframe.free_flight is not None and airframe.free_flight.derivatives_file is not None:
         named.append(airframe.free_flight.derivatives_file)

@@ -31,6 +31,7 @@ from plasma_fcs.vehicles.airframe_uav_systems import (
     strips_system,
 )
 from plasma_fcs.vehicles.airframe_uav_xml import UAV_TEMPLATE, derivative_sum_xml, wrap
+from plasma_fcs.vehicles.airframe_vlm import asb_document, derivatives_method
 from plasma_fcs.vehicles.airframe_xml import (
     FT,
     INCREMENT_SCALE,
@@ -98,12 +99,16 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     ff = airframe.free_flight
     aero = wing_aero(airframe)
     facts = aero.facts
-    if ff.derivatives_file is None:  # no AVL run given: the textbook estimates
+    method = derivatives_method(airframe)
+    if method != "file":  # no AVL run given: the textbook estimates, AeroSandbox's if asked
         cd0 = ff.parasite_cd + float(np.interp(0.0, aero.alpha_deg, aero.cd))
         data = estimate_derivatives(
             airframe, facts["slope_wing"], facts["clp_damping_lifting_line"], cd0
         )
         src = "the estimates"
+        if method == "aerosandbox":  # the lateral-directional ones from its vortex lattice
+            data = asb_document(data, airframe)
+            src = "AeroSandbox"
     else:
         src = "AVL"
         try:
@@ -154,9 +159,10 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     fields = dict(
         name=name,
         toml=airframe.path.name if airframe.path else "(in memory)",
-        derivatives="(none: textbook estimates)"
-        if ff.derivatives_file is None
-        else ff.derivatives_file.name,
+        derivatives={
+            "estimates": "(none: textbook estimates)",
+            "aerosandbox": "(none: AeroSandbox's vortex lattice and textbook estimates)",
+        }.get(method, ff.derivatives_file.name if ff.derivatives_file else ""),
         src=src,
         span=airframe.wing.span_m,
         chord=airframe.wing.chord_m,
