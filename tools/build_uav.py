@@ -1,8 +1,8 @@
 """Rerun the UAV's vortex-lattice codes, then write the built-ins (a thin wrapper).
 
 ``python tools/build_uav.py --vlm`` (needs the ``build`` extra: ``pip install ".[build]"``) runs
-AVL (the source of every derivative) and AeroSandbox (the cross-check) on the UAV's geometry
-(``uav_vlm.py``, ``uav_design.py``) and writes ``airframes/plasma_uav_derivatives.json``. Without
+AVL (the source of every derivative) and AeroSandbox (the cross-check) on the UAV's description
+``airframes/plasma_uav.toml`` (``uav_vlm.py``, `plasma_fcs.vehicles.airframe_vlm`) and writes ``airframes/plasma_uav_derivatives.json``. Without
 ``--vlm`` it writes the built-in aircraft from ``airframes/*.toml`` as
 ``tools/build_aircraft.py`` does.
 """
