@@ -46,7 +46,14 @@ from plasma_fcs.vehicles.paper_tunnel import (
     sigmoid,
 )
 
-__all__ = ["geometry_of", "rig_files", "WingAero", "wing_aero"]
+__all__ = ["geometry_of", "NEGLIGIBLE_DCD", "rig_files", "WingAero", "wing_aero"]
+
+#: A section file's plasma-on drag increment is used only where it exceeds this anywhere in the
+#: attached range: below it, it is below the last printed digit of section tables (4 decimals)
+#: and is refused as negligible, with the number, in the XML.
+NEGLIGIBLE_DCD = 1e-4
+#: Dynamic viscosity of the ISA sea-level air, Pa s, for the wing's Reynolds number.
+MU_PA_S = 1.789e-5
 
 #: Oswald factor of the tunnel model's induced drag when a description states none for the
 #: paper's tunnel section: 0.9 (ASSUMPTION of the first generator, kept for the rig's drag, which
@@ -64,6 +71,11 @@ class WingAero:
         Breakpoints, deg.
     cz_off, cz_on, cd, clp : numpy.ndarray
         C_z plasma off and on, C_D (section plus induced), C_lp calibrated (left bank on).
+    dcd : numpy.ndarray or None
+        The section's plasma-on profile-drag increment c_d,on - c_d,off at the wing's angles
+        (a section file's), or None: no plasma drag (the paper's tunnel section has no plasma-on
+        drag; a file's increment below `NEGLIGIBLE_DCD` is refused, ``plasma_drag_note`` says
+        why).
     aspect : float
         The aspect ratio of the induced drag.
     oswald_e : float
@@ -81,6 +93,8 @@ class WingAero:
     oswald_e: float
     oswald_source: str
     facts: dict
+    dcd: np.ndarray | None = None
+    plasma_drag_note: str = ""
 
     @property
     def dcz(self) -> np.ndarray:
@@ -258,7 +272,35 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
         clp_damping_lifting_line=line.roll_damping,
         oswald_source=oswald_source,
     )
+    dcd = tables["dcd_profile"]
+    attached = np.abs(alpha) <= data.stall_deg
+    largest = float(np.max(np.abs(dcd[attached])))
+    at = float(alpha[attached][np.argmax(np.abs(dcd[attached]))])
+    reynolds_wing = RHO_KG_M3 * airframe.reference_airspeed_m_s * airframe.wing.chord_m / MU_PA_S
+    said = (
+        f"the section's plasma-on drag increment (data at Re = {data.reynolds:.3g}; this wing "
+        f"flies Re = {reynolds_wing:.3g} at {airframe.reference_airspeed_m_s:g} m/s) is at most "
+        f"{largest:.2e} in the attached range (at {at:g} deg)"
+    )
+    if largest < NEGLIGIBLE_DCD:
+        dcd = None
+        drag_note = (
+            f"Plasma drag: NOT USED: {said}, below {NEGLIGIBLE_DCD:g}, the last printed digit "
+            "of section tables: negligible, so the banks add no drag and no adverse yaw."
+        )
+    else:
+        drag_note = (
+            f"Plasma drag: USED: {said}. Reading: the section's profile-drag increment "
+            "c_d,on - c_d,off at each section angle, placed at the wing's angle of the "
+            "plasma-off curve (the banks' part span does not set the induced angle), on the "
+            "banks' area of the side that is on, scaled as the lift "
+            "increment (C_mu scaling g, |state|); its arm, the banks' centroid, gives the yaw "
+            "moment (the bank on the rising wing drags it back: adverse yaw for a positive "
+            "increment). The induced drag of the plasma's extra lift is not added (ASSUMPTION)."
+        )
     return dict(
+        dcd=dcd,
+        drag_note=drag_note,
         cz_off=tables["cl_off"],
         cz_on=tables["cl_on"],
         cd=tables["cd_off"],
@@ -341,7 +383,17 @@ def wing_aero(airframe: Airframe) -> WingAero:
         oswald_e=t["oswald"],
     )
     return WingAero(
-        alpha, cz_off, cz_on, cd, clp, t["aspect"], t["oswald"], t["oswald_source"], facts
+        alpha,
+        cz_off,
+        cz_on,
+        cd,
+        clp,
+        t["aspect"],
+        t["oswald"],
+        t["oswald_source"],
+        facts,
+        dcd=t.get("dcd"),
+        plasma_drag_note=t.get("drag_note", ""),
     )
 
 

@@ -315,8 +315,10 @@ def wing_tables(
     Returns
     -------
     dict of str to numpy.ndarray
-        ``cl_off``, ``cl_on``, ``cd_off``, ``cd_on``, dimensionless. A section starting at
-        0 deg is taken as symmetric and mirrored.
+        ``cl_off``, ``cl_on``, ``cd_off``, ``cd_on``, dimensionless, and ``dcd_profile``, the
+        section's plasma-on profile-drag increment c_d,on - c_d,off at each section angle,
+        placed at the wing angle of the plasma-off curve. A section starting at 0 deg is taken
+        as symmetric and mirrored.
     """
     a0 = data.slope_per_rad()
     out = {}
@@ -335,4 +337,12 @@ def wing_tables(
         grid = np.clip(breakpoints_deg, wing_alpha[0], wing_alpha[-1])
         out[f"cl_{side}"] = np.interp(grid, wing_alpha, cl)
         out[f"cd_{side}"] = np.interp(grid, wing_alpha, cd + induced)
+        if side == "off":
+            off_alpha = wing_alpha
+    # the plasma-on profile-drag increment at the section's angle, placed at the wing's angle of
+    # the plasma-off curve: the banks' partial span does not set the wing's induced angle
+    alpha, cd_off = _symmetric(data.alpha_deg, data.cd_off, odd=False)
+    _, cd_on = _symmetric(data.alpha_deg, data.cd_on, odd=False)
+    grid = np.clip(breakpoints_deg, off_alpha[0], off_alpha[-1])
+    out["dcd_profile"] = np.interp(grid, off_alpha, cd_on - cd_off)
     return out

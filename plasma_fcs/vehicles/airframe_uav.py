@@ -273,6 +273,25 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
             f"{i}</sum>",
         ]
     )
+    drag_fn = qbar_product_xml(
+        "aero/force/drag",
+        f"Drag: qbar S (the wing's C_D(alpha) + {ff.parasite_cd:g} for the tails, boom and pod)",
+        [],
+        drag,
+    )
+    yaw_fn = qbar_product_xml(
+        "aero/moment/yaw",
+        "qbar S b (C_n_beta beta + C_n_p pb/2V + C_n_r rb/2V + C_n_dr dr)",
+        ["metrics/bw-ft"],
+        derivative_sum_xml(
+            [(f["l_Cnb"], beta), (f["l_Cnp"], pb2v), (f["l_Cnr"], rb2v), (f["a_Cndr"], rudder)]
+        ),
+    )
+    if aero.plasma_drag_note:
+        note = "\n".join(wrap(aero.plasma_drag_note, 92, "           "))
+        drag_fn = f"      <!-- {note.strip()} -->\n{drag_fn}"
+    if aero.dcd is not None:
+        drag_fn, yaw_fn = _plasma_drag_xml(drag_fn, yaw_fn, geo, aero, rows)
     return dict(
         head=fdm_config_head(
             f["name"], airframe.created, _description(airframe.description), AVL_REFERENCE
@@ -315,12 +334,7 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
                 [(f["tail_cla"], alpha_rad), (f["a_CLq"], qc2v), (f["a_CLde"], elevator)]
             ),
         ),
-        drag=qbar_product_xml(
-            "aero/force/drag",
-            f"Drag: qbar S (the wing's C_D(alpha) + {ff.parasite_cd:g} for the tails, boom and pod)",
-            [],
-            drag,
-        ),
+        drag=drag_fn,
         side=qbar_product_xml(
             "aero/force/side",
             "Side force: qbar S (C_Y_beta beta + C_Y_p pb/2V + C_Y_r rb/2V + C_Y_dr dr)",
@@ -361,15 +375,53 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
                 ]
             ),
         ),
-        yaw=qbar_product_xml(
-            "aero/moment/yaw",
-            "qbar S b (C_n_beta beta + C_n_p pb/2V + C_n_r rb/2V + C_n_dr dr)",
-            ["metrics/bw-ft"],
-            derivative_sum_xml(
-                [(f["l_Cnb"], beta), (f["l_Cnp"], pb2v), (f["l_Cnr"], rb2v), (f["a_Cndr"], rudder)]
-            ),
-        ),
+        yaw=yaw_fn,
     )
+
+
+def _plasma_drag_xml(drag_fn: str, yaw_fn: str, geo, aero, rows) -> tuple[str, str]:
+    """The DRAG and YAW axes with a section file's plasma-on drag increment added: the drag
+    qbar S (S_bank / S) g |state| dc_d(alpha), and its yaw moment about the CG,
+    -qbar S b (S_bank / S) (y_bank / b) g state dc_d(alpha) (state > 0: the left bank on, at
+    y = -y_bank, its drag yaws the nose left)."""
+    fraction = geo.strip_area_m2 / geo.area_m2
+    arm = geo.strip_k * geo.span_m / fraction  # the banks' area centroid, m
+    i = " " * 10
+    table = table_xml(ALPHA, rows(aero.dcd, "{:.6f}"), i + "  ")
+    drag_body = "\n".join(
+        [
+            f"{i}<product>",
+            f"{i}  <value> {fraction:g} </value>",
+            f"{i}  <property>{INCREMENT_SCALE}</property>",
+            f"{i}  <abs><property>fcs/plasma-state</property></abs>",
+            table,
+            f"{i}</product>",
+        ]
+    )
+    yaw_body = "\n".join(
+        [
+            f"{i}<product>",
+            f"{i}  <value> {-fraction * arm / geo.span_m:.6g} </value>",
+            f"{i}  <property>{INCREMENT_SCALE}</property>",
+            f"{i}  <property>fcs/plasma-state</property>",
+            table,
+            f"{i}</product>",
+        ]
+    )
+    drag_fn += "\n" + qbar_product_xml(
+        "aero/force/drag-plasma",
+        f"The banks' drag: qbar S ({fraction:g} g |state| dc_d(alpha), the section's "
+        "plasma-on profile-drag increment)",
+        [],
+        drag_body,
+    )
+    yaw_fn += "\n" + qbar_product_xml(
+        "aero/moment/yaw-plasma",
+        f"The banks' drag yaw: -qbar S b ({fraction:g} x {arm:.4f} m / b) g state dc_d(alpha)",
+        ["metrics/bw-ft"],
+        yaw_body,
+    )
+    return drag_fn, yaw_fn
 
 
 def _description(text: str) -> str:
