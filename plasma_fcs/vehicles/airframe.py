@@ -32,6 +32,7 @@ from plasma_fcs.vehicles.airframe_toml import (
     number,
     read_toml,
 )
+from plasma_fcs.vehicles.airframe_wing import SWEEP_RANGE_DEG, TAPER_RANGE, Section, Wing
 
 __all__ = [
     "Airframe",
@@ -68,6 +69,8 @@ TOP_KEYS = (
 WING_KEYS = (
     "span_m",
     "chord_m",
+    "taper_ratio",
+    "sweep_deg",
     "dihedral_deg",
     "incidence_deg",
     "strips_per_semi_span",
@@ -99,57 +102,6 @@ PROPULSION_KEYS = ("static_thrust_N", "pitch_speed_m_s", "x_m")
 #: Largest length of any key, m, and largest mass, kg: a typo of a unit (mm for m) stays out.
 MAX_LENGTH_M = 100.0
 MAX_MASS_KG = 1.0e5
-
-
-@dataclass(frozen=True)
-class Section:
-    """The wing's section and how its data are read onto the wing.
-
-    Parameters
-    ----------
-    source : {"file", "paper_tunnel"}
-        See `SOURCES`.
-    file : Path
-        The section-data CSV (`plasma_fcs.vehicles.airframe_section.read_section`); for
-        ``paper_tunnel`` the 2-D section data the reconstruction rests on.
-    reading : str
-        One of `READINGS`.
-    stall_deg : float or None
-        A stated stall angle, deg, which must lie inside the data.
-    oswald_e : float or None
-        Oswald factor of the induced drag; None: lifting line's span efficiency for this wing.
-    oswald_source : str
-        Where ``oswald_e`` comes from.
-    """
-
-    source: str
-    file: Path
-    reading: str
-    stall_deg: float | None = None
-    oswald_e: float | None = None
-    oswald_source: str = ""
-
-
-@dataclass(frozen=True)
-class Wing:
-    """A straight rectangular wing: span, chord, dihedral, incidence, section, m and deg."""
-
-    span_m: float
-    chord_m: float
-    section: Section
-    dihedral_deg: float = 0.0
-    incidence_deg: float = 0.0
-    strips_per_semi_span: int = 12
-
-    @property
-    def area_m2(self) -> float:
-        """Wing area, m^2."""
-        return self.span_m * self.chord_m
-
-    @property
-    def aspect(self) -> float:
-        """Aspect ratio b / c."""
-        return self.span_m / self.chord_m
 
 
 @dataclass(frozen=True)
@@ -349,6 +301,8 @@ def _wing(source: TomlSource, table: Mapping) -> Wing:
         incidence_deg=number(source, "wing", table, "incidence_deg", -10, 10, default=0.0),
         strips_per_semi_span=strips,
         section=_section(source, table["section"]),
+        taper_ratio=number(source, "wing", table, "taper_ratio", *TAPER_RANGE, default=1.0),
+        sweep_deg=number(source, "wing", table, "sweep_deg", *SWEEP_RANGE_DEG, default=0.0),
     )
 
 
