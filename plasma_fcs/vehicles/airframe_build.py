@@ -155,7 +155,7 @@ def vehicle_of_airframe(airframe: Airframe, root: Path | None) -> Vehicle:
         kind=airframe.kind,
         reference_airspeed_m_s=airframe.reference_airspeed_m_s,
         span_m=airframe.wing.span_m,
-        chord_m=airframe.wing.chord_m,
+        chord_m=airframe.wing.mac_m,  # the reference chord (the chord of a rectangular wing)
         plasma=True,
         sensors=airframe.kind == "rig",
         tail=airframe.kind == "free_flight" and airframe.free_flight.tail,

@@ -71,7 +71,7 @@ def estimate_derivatives(
         The configuration's drag at zero lift (for the wing's C_n_r).
     """
     ff, wing, mass = airframe.free_flight, airframe.wing, airframe.mass
-    b, c, s = wing.span_m, wing.chord_m, wing.area_m2
+    b, c, s = wing.span_m, wing.mac_m, wing.area_m2
     x_cg, z_cg = mass.x_m, mass.z_m
     qbar = 0.5 * 1.225 * airframe.reference_airspeed_m_s**2
     cl = mass.mass_kg * G_M_S2 / (qbar * s)
@@ -96,9 +96,15 @@ def estimate_derivatives(
     tau_r = flap_effectiveness(1 - v["hinge_xc"])
     fin = a_v * s_v / s  # the fin's side-force slope on the wing area
     cma = a_w * (x_cg - c / 4) / c - a_h * (1 - downwash) * v_h
+    # strip theory's dihedral effect, -a Gamma (2 / (S b)) integral of c y dy: -a Gamma / 4 on a
+    # rectangular wing, -a Gamma (1 + 2 lambda) / (6 (1 + lambda)) on a trapezoid
+    taper = wing.taper_ratio
+    clb_wing = (
+        -a_w * gamma / 4 if taper == 1.0 else -a_w * gamma * (1 + 2 * taper) / (6 + 6 * taper)
+    )
     wing_lat = {
         "CYb": 0.0,
-        "Clb": -a_w * gamma / 4,
+        "Clb": clb_wing,
         "Cnb": 0.0,
         "CYp": 0.0,
         "Clp": wing_clp,

@@ -141,7 +141,18 @@ def geometry_of(airframe: Airframe) -> RigGeometry:
         calibration_time_s=cal.time_s if cal else 0.0,
         calibration_target_deg=cal.target_deg if cal else 0.0,
         calibration_alpha_deg=cal.alpha_deg if cal else 12.0,
+        taper_ratio=wing.taper_ratio,
+        sweep_deg=wing.sweep_deg,
     )
+
+
+def wing_line(airframe: Airframe, a0: float, aspect: float):
+    """Lifting line of the description's wing at ``aspect``: its taper, and its sweep by
+    a0 cos(sweep) (a straight lifting line has no sweep of its own)."""
+    wing = airframe.wing
+    if wing.sweep_deg:
+        a0 = a0 * math.cos(math.radians(wing.sweep_deg))
+    return lifting_line(aspect, a0, taper=wing.taper_ratio)
 
 
 def _oswald(airframe: Airframe, line, paper_measured: bool) -> tuple[float, str]:
@@ -175,10 +186,11 @@ def _paper_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
     # the first generator wrote these aspect ratios as 0.9 / 0.3 and 10.0: round off the last
     # bit of b / c so that the built-ins' tables stay byte-identical
     aspect_wing = round(airframe.wing.aspect, 9)
-    line = lifting_line(aspect_wing, SECTION_SLOPE_PER_RAD)
+    line = wing_line(airframe, SECTION_SLOPE_PER_RAD, aspect_wing)
+    sweep = airframe.wing.sweep_deg
     target = {
         "as_measured": slope,
-        "helmbold": helmbold_slope(aspect_wing, SECTION_SLOPE_PER_RAD),
+        "helmbold": helmbold_slope(aspect_wing, SECTION_SLOPE_PER_RAD, sweep),
         "lifting_line": line.lift_slope_per_rad,
     }[section.reading]
     factor = target / slope if section.reading != "as_measured" else 1.0
@@ -222,8 +234,8 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
     data = read_section(section.file, where, section.stall_deg)
     a0 = data.slope_per_rad()
     aspect = airframe.wing.aspect
-    line = lifting_line(aspect, a0)
-    a_helmbold = helmbold_slope(aspect, a0)
+    line = wing_line(airframe, a0, aspect)
+    a_helmbold = helmbold_slope(aspect, a0, airframe.wing.sweep_deg)
     slope = {"as_measured": None, "helmbold": a_helmbold, "lifting_line": line.lift_slope_per_rad}
     slope = slope[section.reading]
     oswald, oswald_source = _oswald(airframe, line, False)
@@ -253,7 +265,7 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
                 "header line '# cmu: ...' (or give [plasma] calibration_time_s)"
             )
         qbar = 0.5 * RHO_KG_M3 * airframe.reference_airspeed_m_s**2
-        increment = plasma.cmu(qbar, airframe.wing.chord_m) / data.cmu
+        increment = plasma.cmu(qbar, airframe.wing.mac_m) / data.cmu
     facts = dict(
         file=section.file.name,
         reynolds=data.reynolds,
@@ -276,7 +288,7 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
     attached = np.abs(alpha) <= data.stall_deg
     largest = float(np.max(np.abs(dcd[attached])))
     at = float(alpha[attached][np.argmax(np.abs(dcd[attached]))])
-    reynolds_wing = RHO_KG_M3 * airframe.reference_airspeed_m_s * airframe.wing.chord_m / MU_PA_S
+    reynolds_wing = RHO_KG_M3 * airframe.reference_airspeed_m_s * airframe.wing.mac_m / MU_PA_S
     said = (
         f"the section's plasma-on drag increment (data at Re = {data.reynolds:.3g}; this wing "
         f"flies Re = {reynolds_wing:.3g} at {airframe.reference_airspeed_m_s:g} m/s) is at most "
@@ -379,7 +391,7 @@ def wing_aero(airframe: Airframe) -> WingAero:
         cz12_off=float(cz_off[i12]),
         cz12_on=float(cz_on[i12]),
         # the roll damping, strip theory against lifting line (printed, and written in the XML)
-        clp_damping_strip=-t["facts"]["slope_wing"] / 6,
+        clp_damping_strip=_strip_damping(t["facts"]["slope_wing"], geo.taper_ratio),
         oswald_e=t["oswald"],
     )
     return WingAero(
@@ -395,6 +407,14 @@ def wing_aero(airframe: Airframe) -> WingAero:
         dcd=t.get("dcd"),
         plasma_drag_note=t.get("drag_note", ""),
     )
+
+
+def _strip_damping(slope_per_rad: float, taper: float) -> float:
+    """Strip theory's C_l_p = -(4 a / (S b^2)) integral of c(y) y^2 over the span, per p b / 2V:
+    -a (1 + 3 lambda) / (12 (1 + lambda)), -a/6 on a rectangular wing."""
+    if taper == 1.0:
+        return -slope_per_rad / 6
+    return -slope_per_rad * (1 + 3 * taper) / (12 * (1 + taper))
 
 
 def rig_files(airframe: Airframe, systems: str = "") -> dict[str, str]:

@@ -80,20 +80,50 @@ class RigGeometry:
     calibration_time_s: float
     calibration_target_deg: float
     calibration_alpha_deg: float
+    #: c_tip / c_root (``chord_m`` is the root chord) and the quarter-chord sweep, deg
+    taper_ratio: float = 1.0
+    sweep_deg: float = 0.0
+
+    @property
+    def tapered(self) -> bool:
+        return self.taper_ratio != 1.0
 
     @property
     def area_m2(self) -> float:
-        return self.span_m * self.chord_m
+        if not self.tapered:
+            return self.span_m * self.chord_m
+        return self.span_m * self.chord_m * (1 + self.taper_ratio) / 2
+
+    @property
+    def mac_m(self) -> float:
+        """Mean aerodynamic chord, m (the chord of a rectangular wing)."""
+        if not self.tapered:
+            return self.chord_m
+        t = self.taper_ratio
+        return 2 / 3 * self.chord_m * (1 + t + t * t) / (1 + t)
+
+    def chord_ratio(self, y_m: float) -> float:
+        """c(y) / c_root at span station ``y_m``."""
+        return 1 - (1 - self.taper_ratio) * 2 * abs(y_m) / self.span_m
 
     @property
     def strip_area_m2(self) -> float:
-        """Area of one side's banks, m^2."""
-        return sum(outer - inner for inner, outer in self.banks) * self.chord_m
+        """Area of one side's banks, m^2 (the chord linear in y: exact at the bank's middle)."""
+        if not self.tapered:
+            return sum(outer - inner for inner, outer in self.banks) * self.chord_m
+        return sum((o - i) * self.chord_ratio((o + i) / 2) for i, o in self.banks) * self.chord_m
 
     @property
     def strip_k(self) -> float:
-        """C_lp / dC_z of strip theory: sum of bank area times arm over S b."""
-        moments = sum((o - i) * self.chord_m * (o + i) / 2 for i, o in self.banks)
+        """C_lp / dC_z of strip theory: sum over the banks of the integral of c(y) y dy over S b
+        (bank area times arm on a rectangular wing)."""
+        if not self.tapered:
+            moments = sum((o - i) * self.chord_m * (o + i) / 2 for i, o in self.banks)
+        else:
+            k = (1 - self.taper_ratio) * 2 / self.span_m
+            moments = self.chord_m * sum(
+                (o * o - i * i) / 2 - k * (o**3 - i**3) / 3 for i, o in self.banks
+            )
         return moments / (self.area_m2 * self.span_m)
 
     def in_bank(self, y_m: float) -> bool:
@@ -173,7 +203,7 @@ def wing_xml(
         cal_alpha=geo.calibration_alpha_deg,
         cal_time=geo.calibration_time_s,
         head=fdm_config_head(geo.name, geo.created, geo.description, SECTION_REFERENCE),
-        wing_reference=wing_reference_xml(geo.area_m2, geo.span_m, geo.chord_m),
+        wing_reference=wing_reference_xml(geo.area_m2, geo.span_m, geo.mac_m),
         inertia=inertia_xml(geo.ixx_kg_m2, geo.iyy_kg_m2, geo.izz_kg_m2, geo.mass_kg),
         propulsion=null_propulsion_xml(),
         laws_and_actuator=law_and_actuator_systems_xml(systems),
@@ -300,8 +330,10 @@ def physical_system(
             if len(lift) == 1
             else "          <sum>\n" + "\n".join(lift) + "\n          </sum>"
         )
+        # a tapered wing's strip: its own chord, c(y) / c_root times the root chord below
+        chord = f"\n          <value> {geo.chord_ratio(y):.10f} </value>" if geo.tapered else ""
         terms.append(f"""        <product>
-          <value> {y / FT:.10f} </value>
+          <value> {y / FT:.10f} </value>{chord}
 {body}
         </product>""")
     return PHYSICAL_TEMPLATE.format(

@@ -196,8 +196,12 @@ def read_section(
     return data
 
 
-def helmbold(aspect: float, a0: float) -> float:
-    """Helmbold's lift slope of a straight wing, /rad.
+def helmbold(aspect: float, a0: float, sweep_deg: float = 0.0) -> float:
+    """Helmbold's lift slope of a wing, /rad, with sweep by Kuchemann's cosine rule.
+
+    a = a0' / (sqrt(1 + (a0' / (pi A))^2) + a0' / (pi A)), a0' = a0 cos(sweep) (the section
+    normal to the quarter-chord line sees the normal component of the flow); a straight wing
+    has a0' = a0.
 
     Parameters
     ----------
@@ -205,12 +209,16 @@ def helmbold(aspect: float, a0: float) -> float:
         Aspect ratio A.
     a0 : float
         Section lift slope, /rad.
+    sweep_deg : float
+        Quarter-chord sweep, deg.
 
     Examples
     --------
-    >>> round(helmbold(10.0, 6.3), 3)
-    5.162
+    >>> round(helmbold(10.0, 6.3), 3), round(helmbold(10.0, 6.3, 30.0), 3)
+    (5.162, 4.59)
     """
+    if sweep_deg:
+        a0 = a0 * math.cos(math.radians(sweep_deg))
     k = a0 / (math.pi * aspect)
     return a0 / (math.sqrt(1 + k * k) + k)
 
@@ -237,14 +245,15 @@ class LiftingLine:
     terms: int
 
 
-def lifting_line(aspect: float, a0: float, terms: int = 40) -> LiftingLine:
-    """Prandtl's lifting line for a rectangular wing, by Glauert's Fourier series.
+def lifting_line(aspect: float, a0: float, terms: int = 40, taper: float = 1.0) -> LiftingLine:
+    """Prandtl's lifting line for a straight trapezoidal wing, by Glauert's Fourier series.
 
     The circulation is Gamma = 2 b U sum A_n sin(n theta), y = -(b/2) cos(theta), and at each
-    of ``terms`` stations alpha(theta) = (4 b / (a0 c)) sum A_n sin(n theta)
-    + sum n A_n sin(n theta) / sin(theta). A uniform alpha gives C_L = pi A A_1 and
-    e = 1 / (1 + sum_{n>1} n (A_n / A_1)^2); the roll alpha = p y / U gives
-    C_l = pi A A_2 / 4 per p b / 2U.
+    of ``terms`` stations alpha(theta) = (4 b / (a0 c(theta))) sum A_n sin(n theta)
+    + sum n A_n sin(n theta) / sin(theta), with c(theta) / c_mean = 2 (1 - (1 - lambda)
+    |cos theta|) / (1 + lambda) (1 on a rectangular wing). A uniform alpha gives C_L = pi A A_1
+    and e = 1 / (1 + sum_{n>1} n (A_n / A_1)^2); the roll alpha = p y / U gives
+    C_l = pi A A_2 / 4 per p b / 2U. Sweep is not in it (a straight lifting line).
 
     Parameters
     ----------
@@ -254,6 +263,8 @@ def lifting_line(aspect: float, a0: float, terms: int = 40) -> LiftingLine:
         Section lift slope, /rad.
     terms : int
         Fourier terms (and stations).
+    taper : float
+        Taper ratio lambda = c_tip / c_root.
 
     Examples
     --------
@@ -266,6 +277,9 @@ def lifting_line(aspect: float, a0: float, terms: int = 40) -> LiftingLine:
     sin_nt = np.sin(np.outer(theta, n))
     # with b = A and c = 1: 4 b / (a0 c) = 4 A / a0
     matrix = (4 * aspect / a0) * sin_nt + sin_nt * n / np.sin(theta)[:, None]
+    if taper != 1.0:  # the local chord over the mean one, c(theta) / (S / b)
+        chord = 2 * (1 - (1 - taper) * np.abs(np.cos(theta))) / (1 + taper)
+        matrix = (4 * aspect / a0) * sin_nt / chord[:, None] + sin_nt * n / np.sin(theta)[:, None]
     uniform = np.linalg.solve(matrix, np.ones(terms))
     roll = np.linalg.solve(matrix, -np.cos(theta))  # alpha = (p b / 2U) (2 y / b)
     slope = math.pi * aspect * uniform[0]

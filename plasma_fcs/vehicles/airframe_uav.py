@@ -239,10 +239,10 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
 
 def wing_ll_slope(airframe: Airframe) -> float:
     """Lifting line's lift slope of the wing, /rad (for the provenance note)."""
-    from plasma_fcs.vehicles.airframe_section import lifting_line
+    from plasma_fcs.vehicles.airframe_rig import wing_line
     from plasma_fcs.vehicles.paper_tunnel import SECTION_SLOPE_PER_RAD
 
-    return lifting_line(airframe.wing.aspect, SECTION_SLOPE_PER_RAD).lift_slope_per_rad
+    return wing_line(airframe, SECTION_SLOPE_PER_RAD, airframe.wing.aspect).lift_slope_per_rad
 
 
 def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
@@ -299,7 +299,7 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
         wing_reference=(
             f'    <wingarea unit="FT2"> {geo.area_m2 / FT**2:.10f} </wingarea>\n'
             f'    <wingspan unit="FT"> {geo.span_m / FT:.10f} </wingspan>\n'
-            f'    <chord unit="FT"> {geo.chord_m / FT:.10f} </chord>'
+            f'    <chord unit="FT"> {geo.mac_m / FT:.10f} </chord>'
         ),
         inertia=inertia_xml(f["ixx"], f["iyy"], f["izz"], f["mass"]),
         propulsion=null_propulsion_xml(f"{ff.motor_x_m:.3f}"),

@@ -111,17 +111,28 @@ def design_cl(airframe: Airframe) -> float:
     return airframe.mass.mass_kg * 9.80665 / (qbar * airframe.wing.area_m2)
 
 
+def _tip(wing) -> tuple[float, float]:
+    """The tip section's leading-edge x, m (the quarter-chord line swept back by sweep_deg),
+    and its chord, m."""
+    tip = wing.tip_chord_m
+    if not (wing.tapered or wing.sweep_deg):
+        return 0.0, tip
+    x = wing.span_m / 2 * math.tan(math.radians(wing.sweep_deg)) + (wing.chord_m - tip) / 4
+    return x, tip
+
+
 def _avl_geometry(airframe: Airframe, config: str) -> str:
     """AVL input file of the configuration: "full", "wing" or "no_htail"."""
     wing, ff, mass = airframe.wing, airframe.free_flight, airframe.mass
     span, chord = wing.span_m, wing.chord_m
     z_tip = span / 2 * math.tan(math.radians(wing.dihedral_deg))
+    x_tip, tip = _tip(wing)
     h, v = ff.htail, ff.vtail
     text = [
         f"{airframe.name} {config}",
         "0.0",
         "0 0 0.0",
-        f"{wing.area_m2} {chord} {span}",
+        f"{wing.area_m2} {wing.mac_m} {span}",
         f"{mass.x_m:.6f} 0.0 {mass.z_m:.6f}",
         "0.0",
         "SURFACE",
@@ -134,7 +145,7 @@ def _avl_geometry(airframe: Airframe, config: str) -> str:
         "NACA",
         "0015",
         "SECTION",
-        f"0.0 {span / 2} {z_tip:.6f} {chord} 0.0",
+        f"{x_tip} {span / 2} {z_tip:.6f} {tip} 0.0",
         "NACA",
         "0015",
     ]
@@ -248,6 +259,7 @@ def _asb_airplane(airframe: Airframe, config: str):
     span, chord = wing.span_m, wing.chord_m
     naca15, naca12 = asb.Airfoil("naca0015"), asb.Airfoil("naca0012")
     z_tip = span / 2 * math.tan(math.radians(wing.dihedral_deg))
+    x_tip, tip = _tip(wing)
     h, v = ff.htail, ff.vtail
     wings = [
         asb.Wing(
@@ -255,7 +267,7 @@ def _asb_airplane(airframe: Airframe, config: str):
             symmetric=True,
             xsecs=[
                 asb.WingXSec(xyz_le=[0, 0, 0], chord=chord, airfoil=naca15),
-                asb.WingXSec(xyz_le=[0, span / 2, z_tip], chord=chord, airfoil=naca15),
+                asb.WingXSec(xyz_le=[x_tip, span / 2, z_tip], chord=tip, airfoil=naca15),
             ],
         )
     ]
@@ -290,7 +302,11 @@ def _asb_airplane(airframe: Airframe, config: str):
             )
         )
     return asb.Airplane(
-        wings=wings, xyz_ref=[mass.x_m, 0, mass.z_m], s_ref=wing.area_m2, c_ref=chord, b_ref=span
+        wings=wings,
+        xyz_ref=[mass.x_m, 0, mass.z_m],
+        s_ref=wing.area_m2,
+        c_ref=wing.mac_m,
+        b_ref=span,
     )
 
 
@@ -484,7 +500,7 @@ def run_vlm(airframe: Airframe, design_alpha_deg: float) -> dict:
             "reference": {
                 "S_m2": wing.area_m2,
                 "b_m": wing.span_m,
-                "c_m": wing.chord_m,
+                "c_m": wing.mac_m,
                 "moment_reference": "the CG below",
             },
             "speed_m_s": _speed(airframe),
