@@ -130,3 +130,31 @@ def test_a_scaled_tapered_copy_scales_area_and_roll_subsidence(tmp_path):
         assert airframe.wing.taper_ratio == 0.5 and airframe.wing.sweep_deg == 10.0
     assert areas[1] / areas[0] == pytest.approx(4.0, rel=1e-12)
     assert taus[1] / taus[0] == pytest.approx(2.0, rel=1e-6)
+
+
+def test_a_tapered_uav_trims_and_rolls(tmp_path, monkeypatch):
+    """The plasma UAV's wing as a trapezoid of the same area (c_r 0.4 m, lambda 0.5: S = 0.9
+    m^2) and 5 deg of sweep: the same weight on the same area trims near the rectangular
+    wing's angle (the slope differs by the aspect ratio's Helmbold, within 0.5 deg), and the
+    roll subsidence stays near the rectangular wing's (less chord outboard, less damping; the
+    inertia is the description's, unchanged: within 25 %)."""
+    from test_airframe import description_copy
+
+    from plasma_fcs.runs import free_flight
+    from plasma_fcs.vehicles.airframe_build import vehicle_of_toml
+
+    monkeypatch.setenv("PLASMA_FCS_CACHE", str(tmp_path / "cache"))
+    path = description_copy(tmp_path, "plasma_uav", rename="uav_taper")
+    lines = [x for x in path.read_text().splitlines() if not x.startswith("derivatives_file")]
+    text = "\n".join(lines) + "\n"
+    assert "chord_m = 0.3\n" in text
+    text = text.replace("chord_m = 0.3\n", "chord_m = 0.4\ntaper_ratio = 0.5\nsweep_deg = 5.0\n", 1)
+    text = text.replace("[free_flight]\n", '[free_flight]\nderivatives = "estimates"\n', 1)
+    path.write_text(text)
+    assert load_airframe(path).wing.area_m2 == pytest.approx(0.9, rel=1e-12)
+    vehicle = vehicle_of_toml(path)
+    trim, rect = free_flight.trim(vehicle, 15.0), free_flight.trim("plasma_uav", 15.0)
+    assert trim.alpha_deg == pytest.approx(rect.alpha_deg, abs=0.5)
+    assert free_flight.modes(vehicle).roll_tau_s == pytest.approx(
+        free_flight.modes("plasma_uav").roll_tau_s, rel=0.25
+    )

@@ -336,7 +336,18 @@ def physical_system(
           <value> {y / FT:.10f} </value>{chord}
 {body}
         </product>""")
-    return PHYSICAL_TEMPLATE.format(
+    text = PHYSICAL_TEMPLATE
+    if geo.tapered:  # the strips' own chords, and the damping of a trapezoid
+        t = geo.taper_ratio
+        text = text.replace(
+            "and makes the lift q c dy C_z(alpha_i)",
+            f"and makes the lift q c_i dy C_z(alpha_i), c_i = c_root (1 - {1 - t:g} |2 y_i / b|)",
+        ).replace(
+            "C_l_p = -a/6 (a: the tables' lift slope per rad)",
+            f"C_l_p = -a (1 + 3 lambda) / (12 (1 + lambda)) = -a x {(1 + 3 * t) / (12 + 12 * t):.4f}"
+            f" (lambda = {t:g}; a: the tables' lift slope per rad)",
+        )
+    return text.format(
         n=len(strips),
         width=geo.strip_width_m,
         width_ft=geo.strip_width_m / FT,
