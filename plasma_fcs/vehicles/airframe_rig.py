@@ -25,11 +25,11 @@ from plasma_fcs.vehicles.airframe_rig_xml import (
     FILE_NOTE,
     PAPER_CZ_NOTE,
     RigGeometry,
-    physical_system,
     wing_xml,
 )
 from plasma_fcs.vehicles.airframe_section import helmbold as helmbold_slope
 from plasma_fcs.vehicles.airframe_section import lifting_line, read_section, wing_tables
+from plasma_fcs.vehicles.airframe_strips_xml import physical_system
 from plasma_fcs.vehicles.paper_tunnel import (
     RHO_KG_M3,
     SECTION_SLOPE_PER_RAD,

@@ -2,9 +2,9 @@
 
 `plasma_fcs.vehicles.airframe_rig` derives the tables from an airframe description and hands
 them here. This module owns what only the rig's files say: their templates with the provenance
-of every number, the two readings' notes of the paper's tunnel data (AR-3 tunnel coefficients,
-AR-10 conversion), and ``Systems/physical_roll.xml`` (`physical_system`), which the UAV's
-``wing_strips.xml`` re-points at free flight. The pieces the UAV's file shares come from
+of every number, and the two readings' notes of the paper's tunnel data (AR-3 tunnel
+coefficients, AR-10 conversion); its strip dynamics, ``Systems/physical_roll.xml``, which the
+UAV's ``wing_strips.xml`` re-points at free flight, are `plasma_fcs.vehicles.airframe_strips_xml`'s. The pieces the UAV's file shares come from
 `plasma_fcs.vehicles.airframe_xml`. The provenance lines name ``tools/build_aircraft.py``, the
 script that wrote these files first and still writes them (through this module): the committed
 files stay byte-identical.
@@ -18,7 +18,6 @@ from dataclasses import dataclass
 import numpy as np
 
 from plasma_fcs.vehicles.airframe_xml import (
-    FT,
     INCREMENT_SCALE,
     NM_PER_LBFFT,
     cmu_scaling_xml,
@@ -44,7 +43,6 @@ __all__ = [
     "AR3_NOTE",
     "FILE_NOTE",
     "PAPER_CZ_NOTE",
-    "physical_system",
     "RigGeometry",
     "wing_xml",
 ]
@@ -264,167 +262,6 @@ def wing_xml(
         roll=lbf_ft_function_xml("aero/moment/roll", "Roll moment, lbf ft", "aero/moment/roll-Nm"),
         **facts,
     )
-
-
-def physical_system(
-    geo: RigGeometry, alpha: np.ndarray, cz_off: np.ndarray, dcz: np.ndarray, calibration: float
-) -> str:
-    """Systems/physical_roll.xml: strip theory across the span, with roll damping.
-
-    Parameters
-    ----------
-    geo : RigGeometry
-        The description's numbers.
-    alpha : numpy.ndarray
-        The tables' breakpoints, deg.
-    cz_off, dcz : numpy.ndarray
-        C_z plasma off and the plasma increment C_z,on - C_z,off at ``alpha``, dimensionless.
-    calibration : float
-        The factor over strip theory that makes the plasma moment the paper-dynamics one.
-
-    Returns
-    -------
-    str
-        The file's text.
-    """
-    n_half = int(round(geo.span_m / 2 / geo.strip_width_m))
-    centres = [(i + 0.5) * geo.strip_width_m for i in range(n_half)]
-    strips = [-y for y in reversed(centres)] + centres
-    off_rows = table_rows(alpha, cz_off, indent=" " * 16)
-    dcz_rows = table_rows(alpha, dcz, indent=" " * 16)
-    alpha_fns, terms = [], []
-    for i, y in enumerate(strips):
-        name = f"physical/strip-{i:02d}-alpha-deg"
-        alpha_fns.append(f"""    <fcs_function name="{name}">
-      <function>
-        <sum>
-          <property>rig/alpha-effective-deg</property>
-          <product>
-            <property>velocities/p-rad_sec</property>
-            <value> {y / FT:.10f} </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
-          </product>
-        </sum>
-      </function>
-    </fcs_function>""")
-        in_bank = geo.in_bank(y)
-        lift = [table_xml(name, off_rows, " " * 12)]
-        if in_bank:
-            state = (
-                "<property>fcs/plasma-state</property>"
-                if y < 0
-                else "<product><value>-1</value><property>fcs/plasma-state</property></product>"
-            )
-            lift.append(f"""            <product>
-              <value> {calibration:.6f} </value>
-              <property>plasma/authority</property>
-              <property>{INCREMENT_SCALE}</property>
-              <max>{state}<value>0</value></max>
-{table_xml(name, dcz_rows, " " * 14)}
-            </product>""")
-        body = (
-            lift[0]
-            if len(lift) == 1
-            else "          <sum>\n" + "\n".join(lift) + "\n          </sum>"
-        )
-        # a tapered wing's strip: its own chord, c(y) / c_root times the root chord below
-        chord = f"\n          <value> {geo.chord_ratio(y):.10f} </value>" if geo.tapered else ""
-        terms.append(f"""        <product>
-          <value> {y / FT:.10f} </value>{chord}
-{body}
-        </product>""")
-    text = PHYSICAL_TEMPLATE
-    if geo.tapered:  # the strips' own chords, and the damping of a trapezoid
-        t = geo.taper_ratio
-        text = text.replace(
-            "and makes the lift q c dy C_z(alpha_i)",
-            f"and makes the lift q c_i dy C_z(alpha_i), c_i = c_root (1 - {1 - t:g} |2 y_i / b|)",
-        ).replace(
-            "C_l_p = -a/6 (a: the tables' lift slope per rad)",
-            f"C_l_p = -a (1 + 3 lambda) / (12 (1 + lambda)) = -a x {(1 + 3 * t) / (12 + 12 * t):.4f}"
-            f" (lambda = {t:g}; a: the tables' lift slope per rad)",
-        )
-    return text.format(
-        n=len(strips),
-        width=geo.strip_width_m,
-        width_ft=geo.strip_width_m / FT,
-        chord_ft=geo.chord_m / FT,
-        calibration=calibration,
-        nm_per_lbfft=NM_PER_LBFFT,
-        alpha_fns="\n".join(alpha_fns),
-        terms="\n".join(terms),
-        inner=geo.banks[0][0],
-        outer=geo.banks[0][1],
-    )
-
-
-PHYSICAL_TEMPLATE = """<?xml version="1.0"?>
-<!--
-  Physical roll dynamics (rig/dynamics = 1): strip theory across the span, beyond the paper.
-
-  GENERATED by tools/build_aircraft.py (with the C_z tables of plasma_wing.xml).
-
-  The wing is cut into {n} spanwise strips of {width:.3f} m. Strip i, at y_i (positive on the right
-  wing), sees the local angle of attack
-      alpha_i = alpha + p y_i / U        (rolling right-wing-down raises the right wing's alpha)
-  and makes the lift q c dy C_z(alpha_i) through the SAME C_z tables as the rest of the model, so
-  the roll damping comes from the wing's own lift curve and changes near stall. The roll moment is
-      L = - q c dy sum_i y_i [C_z,off(alpha_i) + K authority g max(+-state, 0) dC_z(alpha_i)],
-  the plasma term only on the strips of the bank that is on: the left bank (state > 0) on
-  y = -{outer:.3f}..-{inner:.3f} m, the right bank (state < 0) on {inner:.3f}..{outer:.3f} m. K = {calibration:.4f} is the
-  same calibration over strip theory as the paper-dynamics C_lp table, so with p = 0 both dynamics
-  give the same plasma moment M(alpha); g (aero/plasma/increment-scale) is the C_mu scaling of
-  the increment with airspeed (plasma_wing.xml). For small p this is the strip-theory damping derivative
-  C_l_p = -a/6 (a: the tables' lift slope per rad); the midpoint sum is within (dy/b)^2 = 0.17 %
-  of the integral.
-
-  The channel runs only when rig/dynamics is non-zero, so the paper dynamics pay nothing for it.
-  The max() in each strip's p y / U keeps the division finite should the speed ever be 0 on a
-  reset pass; at any real speed it is the speed itself.
--->
-<system name="physical_roll">
-
-  <property value="0"> physical/roll-moment-Nm </property>
-
-  <channel name="physical roll" execute="rig/dynamics">
-
-    <fcs_function name="physical/speed-fps">
-      <function>
-        <pow>
-          <sum>
-            <pow><property>velocities/u-fps</property><value>2</value></pow>
-            <pow><property>velocities/v-fps</property><value>2</value></pow>
-            <pow><property>velocities/w-fps</property><value>2</value></pow>
-          </sum>
-          <value>0.5</value>
-        </pow>
-      </function>
-    </fcs_function>
-
-{alpha_fns}
-
-    <fcs_function name="physical/roll-moment-Nm">
-      <function>
-      <product>
-        <value>-1</value>
-        <property>aero/qbar-psf</property>
-        <value> {chord_ft:.10f} </value>
-        <value> {width_ft:.10f} </value>
-        <value> {nm_per_lbfft:.17g} </value>
-        <sum>
-{terms}
-        </sum>
-      </product>
-      </function>
-    </fcs_function>
-
-  </channel>
-
-</system>
-"""
 
 
 TEMPLATE = """<?xml version="1.0"?>

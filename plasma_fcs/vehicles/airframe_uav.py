@@ -24,7 +24,8 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.vehicles.airframe import Airframe
 from plasma_fcs.vehicles.airframe_estimates import estimate_derivatives
 from plasma_fcs.vehicles.airframe_rig import geometry_of, wing_aero
-from plasma_fcs.vehicles.airframe_rig_xml import FILE_NOTE, physical_system
+from plasma_fcs.vehicles.airframe_rig_xml import FILE_NOTE
+from plasma_fcs.vehicles.airframe_strips_xml import physical_system
 from plasma_fcs.vehicles.airframe_uav_systems import (
     controls_system,
     initial_condition,

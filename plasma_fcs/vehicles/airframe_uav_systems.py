@@ -42,7 +42,7 @@ def strips_system(rig_strips: str, variant: str) -> str:
     Parameters
     ----------
     rig_strips : str
-        The text of the wing's rig strip system (`plasma_fcs.vehicles.airframe_rig_xml.physical_system`).
+        The text of the wing's rig strip system (`plasma_fcs.vehicles.airframe_strips_xml.physical_system`).
     variant : str
         The build's tail option (``full`` or ``none``), named in the provenance line.
 
