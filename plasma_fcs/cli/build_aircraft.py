@@ -51,8 +51,10 @@ def _run(args) -> int:
     if not out.parent.is_dir():
         raise InputError(f"--out: the folder {out.parent} does not exist")
     build_root(airframe, out)
-    facts = wing_aero(airframe).facts
+    aero = wing_aero(airframe)
+    facts = aero.facts
     section = airframe.wing.section
+    wing = airframe.wing
     print(
         f"built {airframe.name} ({airframe.kind.replace('_', ' ')}) into {out}/aircraft/{airframe.name}/"
     )
@@ -62,7 +64,14 @@ def _run(args) -> int:
     print(
         f"  section     {section.source}, read {section.reading}: lift slope {facts['slope_wing']:.4f} /rad (Helmbold {facts['a_ar10']:.4f}, tunnel {facts['slope']:.4f})"
     )
+    if wing.tapered or wing.sweep_deg:
+        print(
+            f"  planform    root chord {wing.chord_m:g} m, taper {wing.taper_ratio:g}, "
+            f"sweep {wing.sweep_deg:g} deg: MAC {wing.mac_m:.4g} m (the reference chord)"
+        )
     print(f"  induced     e = {facts['oswald_e']:.4f}")
+    if aero.plasma_drag_note:
+        print(f"  plasma drag {aero.plasma_drag_note.split(':')[1].strip().lower()}")
     print(
         f"  roll damp.  C_l_p strip theory {facts['clp_damping_strip']:.4f}, lifting line {facts['clp_damping_lifting_line']:.4f}"
     )
@@ -70,6 +79,19 @@ def _run(args) -> int:
         f"  plasma      C_lp({airframe.plasma.calibration.alpha_deg:g} deg) = {facts['clp_r1']:.6f}, {facts['calibration']:.4f} times strip theory"
     )
     print(f"  mass        {airframe.mass.mass_kg:.4g} kg, Ixx {airframe.mass.ixx_kg_m2:.4g} kg m^2")
+    if airframe.kind == "free_flight":
+        from plasma_fcs.vehicles.airframe_vlm import derivatives_method
+
+        method = derivatives_method(airframe)
+        document = airframe.free_flight.derivatives_file
+        source = {
+            "file": f"the document {document.name if document else ''}",
+            "aerosandbox": "AeroSandbox's vortex lattice (lateral-directional) and textbook "
+            "estimates (longitudinal, controls)",
+            "estimates": "textbook estimates (no derivatives_file; AeroSandbox not asked for or "
+            "not installed)",
+        }[method]
+        print(f"  derivatives {source}")
     print(
         f"  run it      jsbsim --root={out} --aircraft={airframe.name} ...  or  --aircraft {args.description}"
     )
