@@ -275,6 +275,8 @@ def test_a_free_flight_description_without_avl_flies_the_estimates(tmp_path, mon
     path = description_copy(tmp_path, "plasma_uav", rename="uav_estimated")
     text = path.read_text()
     text = "\n".join(x for x in text.splitlines() if not x.startswith("derivatives_file"))
+    # the estimates asked for: "auto" would run the build extra's codes where they are installed
+    text = text.replace("[free_flight]\n", '[free_flight]\nderivatives = "estimates"\n', 1)
     path.write_text(text + "\n")
     vehicle = vehicle_of_toml(path)
     xml = (vehicle.root / "aircraft" / "uav_estimated" / "uav_estimated.xml").read_text()
@@ -297,6 +299,7 @@ def test_a_free_flight_description_with_a_section_file_trims(tmp_path, monkeypat
     text = "\n".join(lines) + "\n"
     text = text.replace('source = "paper_tunnel"', 'source = "file"')
     text = text.replace(f'file = "{SECTION_FILE}"', 'file = "section.csv"')
+    text = text.replace("[free_flight]\n", '[free_flight]\nderivatives = "estimates"\n', 1)
     path.write_text(text)
     vehicle = vehicle_of_toml(path)
     xml = (vehicle.root / "aircraft" / "uav_file" / "uav_file.xml").read_text()

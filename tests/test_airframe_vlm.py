@@ -15,6 +15,7 @@ import math
 from pathlib import Path
 
 import pytest
+import test_airframe_hostile as hostile
 from test_airframe import AIRFRAMES, description_copy
 
 from plasma_fcs.errors import InputError
@@ -91,11 +92,13 @@ def test_a_method_beside_a_derivatives_file_is_refused(tmp_path):
 
 
 @pytest.mark.skipif(HAS_ASB, reason="AeroSandbox is installed: the refusal cannot happen")
-def test_aerosandbox_without_the_build_extra_is_refused(tmp_path, monkeypatch):
+@pytest.mark.parametrize("method", ["aerosandbox", "avl"])
+def test_a_code_without_the_build_extra_is_refused(tmp_path, monkeypatch, capsys, method):
     monkeypatch.setenv("PLASMA_FCS_CACHE", str(tmp_path / "cache"))
-    path = _without_derivatives_file(tmp_path, "uav_asb", "aerosandbox")
-    with pytest.raises(InputError, match=r"needs AeroSandbox, the package's build extra"):
+    path = _without_derivatives_file(tmp_path, f"uav_{method}", method)
+    with pytest.raises(InputError, match=r"needs .*AeroSandbox, the package's build extra"):
         vehicle_of_toml(path)
+    hostile.refused(capsys, tmp_path, path, f"derivatives = '{method}' needs", "build extra")
 
 
 @needs_asb
@@ -140,4 +143,22 @@ def test_run_vlm_on_the_description_reproduces_the_committed_document():
     assert document["mass"] == pytest.approx(DOCUMENT["mass"], rel=PORT_REL)
     assert (
         document["cross_check"]["explained"].keys() == DOCUMENT["cross_check"]["explained"].keys()
+    )
+
+
+@needs_avl
+def test_avl_on_the_description_flies_as_the_committed_document(tmp_path, monkeypatch):
+    """derivatives = "avl" (and "auto" with the whole build extra) runs AVL on the description at
+    build time: the same numbers as the committed document, so the same modes."""
+    monkeypatch.setenv("PLASMA_FCS_CACHE", str(tmp_path / "cache"))
+    path = _without_derivatives_file(tmp_path, "uav_avl", "avl")
+    assert derivatives_method(load_airframe(path)) == "avl"
+    vehicle = vehicle_of_toml(path)
+    xml = (vehicle.root / "aircraft" / "uav_avl" / "uav_avl.xml").read_text()
+    assert "AVL and AeroSandbox run on the description at build time" in xml
+    mine, committed = free_flight.modes(vehicle), free_flight.modes("plasma_uav")
+    assert mine.roll_tau_s == pytest.approx(committed.roll_tau_s, rel=1e-6)
+    assert mine.dutch_roll.omega_rad_s == pytest.approx(committed.dutch_roll.omega_rad_s, rel=1e-6)
+    assert mine.spiral_time_to_double_s == pytest.approx(
+        committed.spiral_time_to_double_s, rel=1e-6
     )

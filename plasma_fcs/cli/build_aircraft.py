@@ -86,6 +86,7 @@ def _run(args) -> int:
         document = airframe.free_flight.derivatives_file
         source = {
             "file": f"the document {document.name if document else ''}",
+            "avl": "AVL run on the description, cross-checked by AeroSandbox",
             "aerosandbox": "AeroSandbox's vortex lattice (lateral-directional) and textbook "
             "estimates (longitudinal, controls)",
             "estimates": "textbook estimates (no derivatives_file; AeroSandbox not asked for or "

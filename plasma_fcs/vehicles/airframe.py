@@ -93,9 +93,10 @@ FREE_FLIGHT_KEYS = (
     "initial_altitude_m",
 )
 #: Where the derivatives of a description without a ``derivatives_file`` come from: "auto"
-#: AeroSandbox's vortex lattice (lateral-directional) when the build extra is installed, else
-#: the textbook estimates; "estimates" always the estimates; "aerosandbox" refused without it.
-DERIVATIVE_METHODS = ("auto", "estimates", "aerosandbox")
+#: the build extra's codes when installed (AVL with AeroSandbox's cross-check, or AeroSandbox
+#: alone for the lateral-directional ones), else the textbook estimates; "estimates" always
+#: the estimates; "avl" and "aerosandbox" refused without their code.
+DERIVATIVE_METHODS = ("auto", "estimates", "aerosandbox", "avl")
 HTAIL_KEYS = ("x_le_m", "span_m", "chord_m", "hinge_xc")
 VTAIL_KEYS = ("x_le_root_m", "chord_root_m", "x_le_tip_m", "chord_tip_m", "height_m", "hinge_xc")
 PROPULSION_KEYS = ("static_thrust_N", "pitch_speed_m_s", "x_m")

@@ -178,7 +178,7 @@ def _digest(path: Path, airframe: Airframe) -> str:
         h.update(b"\0" + engine.read_bytes())
     if airframe.kind == "free_flight":  # "auto" derivatives depend on what is installed
         method = derivatives_method(airframe)
-        h.update(f"\0{method} {code_version('aerosandbox')}".encode())
+        h.update(f"\0{method} {code_version('aerosandbox')} {code_version('pyavl')}".encode())
     named = [path, airframe.wing.section.file]
     if airframe.free_flight is not None and airframe.free_flight.derivatives_file is not None:
         named.append(airframe.free_flight.derivatives_file)

@@ -32,7 +32,7 @@ from plasma_fcs.vehicles.airframe_uav_systems import (
     strips_system,
 )
 from plasma_fcs.vehicles.airframe_uav_xml import UAV_TEMPLATE, derivative_sum_xml, wrap
-from plasma_fcs.vehicles.airframe_vlm import asb_document, derivatives_method
+from plasma_fcs.vehicles.airframe_vlm import asb_document, derivatives_method, run_vlm
 from plasma_fcs.vehicles.airframe_xml import (
     FT,
     INCREMENT_SCALE,
@@ -101,7 +101,11 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     aero = wing_aero(airframe)
     facts = aero.facts
     method = derivatives_method(airframe)
-    if method != "file":  # no AVL run given: the textbook estimates, AeroSandbox's if asked
+    if method == "avl":  # AVL on the description, cross-checked by AeroSandbox
+        design_alpha = design_point(airframe, aero.alpha_deg, aero.cz_off)[1]
+        data = run_vlm(airframe, design_alpha)
+        src = "AVL"
+    elif method != "file":  # no AVL run given: the textbook estimates, AeroSandbox's if asked
         cd0 = ff.parasite_cd + float(np.interp(0.0, aero.alpha_deg, aero.cd))
         data = estimate_derivatives(
             airframe, facts["slope_wing"], facts["clp_damping_lifting_line"], cd0
@@ -122,7 +126,7 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     try:
         avl_full, avl_wing = data["avl"]["full"], data["avl"]["wing"]
         provenance, cross_check = data["provenance"], data["cross_check"]
-        if ff.derivatives_file is not None:
+        if method in ("file", "avl"):
             provenance = dict(provenance, avl=f"AVL ({provenance['avl']})")
     except (KeyError, TypeError) as error:
         raise InputError(
@@ -163,6 +167,7 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
         derivatives={
             "estimates": "(none: textbook estimates)",
             "aerosandbox": "(none: AeroSandbox's vortex lattice and textbook estimates)",
+            "avl": "(none: AVL and AeroSandbox run on the description at build time)",
         }.get(method, ff.derivatives_file.name if ff.derivatives_file else ""),
         src=src,
         span=airframe.wing.span_m,

@@ -91,13 +91,28 @@ def code_version(module: str) -> str | None:
 
 def derivatives_method(airframe: Airframe) -> str:
     """Where a free-flying description's derivatives come from: ``"file"`` (its
-    ``derivatives_file``), ``"aerosandbox"`` or ``"estimates"`` (``derivatives = "auto"``
-    resolved by whether AeroSandbox is installed)."""
+    ``derivatives_file``), ``"avl"``, ``"aerosandbox"`` or ``"estimates"`` (``derivatives =
+    "auto"`` resolved by what is installed: AVL and AeroSandbox, AeroSandbox, or neither).
+
+    Raises
+    ------
+    InputError
+        If the method asked for needs a code that is not installed.
+    """
     ff = airframe.free_flight
     if ff.derivatives_file is not None:
         return "file"
+    asb, avl = code_version("aerosandbox"), code_version("pyavl")
     if ff.derivatives == "auto":
-        return "aerosandbox" if code_version("aerosandbox") is not None else "estimates"
+        return "avl" if asb and avl else "aerosandbox" if asb else "estimates"
+    missing = {"avl": not (asb and avl), "aerosandbox": not asb}.get(ff.derivatives, False)
+    if missing:
+        needs = "AVL (pyavl-wrapper) and AeroSandbox" if ff.derivatives == "avl" else "AeroSandbox"
+        raise InputError(
+            f"{airframe.path}: [free_flight] derivatives = '{ff.derivatives}' needs {needs}, "
+            "the package's build extra (pip install 'plasma-fcs[build]'); 'auto' or "
+            "'estimates' fly the textbook estimates"
+        )
     return ff.derivatives
 
 
@@ -400,18 +415,8 @@ def asb_document(base: dict, airframe: Airframe) -> dict:
     lateral-directional derivatives from AeroSandbox's vortex lattice, at AeroSandbox's angle of
     the level-flight lift; longitudinal and control derivatives stay the estimates'.
 
-    Raises
-    ------
-    InputError
-        If AeroSandbox is not installed.
     """
     version = code_version("aerosandbox")
-    if version is None:
-        raise InputError(
-            f"{airframe.path}: [free_flight] derivatives = 'aerosandbox' needs AeroSandbox, the "
-            "package's build extra (pip install 'plasma-fcs[build]'); 'auto' or 'estimates' "
-            "fly the textbook estimates"
-        )
     cl = design_cl(airframe)
     alpha = round(vlm_alpha_deg(airframe, cl, "aerosandbox"), 3)
     full = dict(base["avl"]["full"])
