@@ -124,6 +124,19 @@ class RigGeometry:
             )
         return moments / (self.area_m2 * self.span_m)
 
+    def planform_note(self) -> str:
+        """A ``<metrics>`` comment stating a tapered or swept planform ("" for a straight
+        rectangular wing: the built-ins' files do not change)."""
+        if not (self.tapered or self.sweep_deg):
+            return ""
+        t = self.taper_ratio
+        return (
+            f"    <!-- Planform: root chord {self.chord_m:g} m, taper {t:g} (tip "
+            f"{self.chord_m * t:g} m), quarter-chord sweep {self.sweep_deg:g} deg: S = b c_r "
+            f"(1 + l) / 2 = {self.area_m2:.6g} m^2; the reference chord is the MAC (2/3) c_r "
+            f"(1 + l + l^2) / (1 + l) = {self.mac_m:.6g} m. -->\n"
+        )
+
     def in_bank(self, y_m: float) -> bool:
         """Whether a strip centred at ``y_m`` lies on a bank (either side)."""
         return any(i - 1e-9 <= abs(y_m) <= o + 1e-9 for i, o in self.banks)
@@ -201,7 +214,7 @@ def wing_xml(
         cal_alpha=geo.calibration_alpha_deg,
         cal_time=geo.calibration_time_s,
         head=fdm_config_head(geo.name, geo.created, geo.description, SECTION_REFERENCE),
-        wing_reference=wing_reference_xml(geo.area_m2, geo.span_m, geo.mac_m),
+        wing_reference=geo.planform_note() + wing_reference_xml(geo.area_m2, geo.span_m, geo.mac_m),
         inertia=inertia_xml(geo.ixx_kg_m2, geo.iyy_kg_m2, geo.izz_kg_m2, geo.mass_kg),
         propulsion=null_propulsion_xml(),
         laws_and_actuator=law_and_actuator_systems_xml(systems),

@@ -303,7 +303,8 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
             f["name"], airframe.created, _description(airframe.description), AVL_REFERENCE
         ),
         wing_reference=(
-            f'    <wingarea unit="FT2"> {geo.area_m2 / FT**2:.10f} </wingarea>\n'
+            geo.planform_note()
+            + f'    <wingarea unit="FT2"> {geo.area_m2 / FT**2:.10f} </wingarea>\n'
             f'    <wingspan unit="FT"> {geo.span_m / FT:.10f} </wingspan>\n'
             f'    <chord unit="FT"> {geo.mac_m / FT:.10f} </chord>'
         ),
