@@ -1,4 +1,4 @@
-"""The rig's strip-theory roll system, ``Systems/physical_roll.xml`` (`physical_system`).
+"""A rig wing's geometry (`RigGeometry`) and its strip-theory roll system (`physical_system`).
 
 The wing cut into spanwise strips, each with its own angle of attack in roll, its own chord (a
 tapered wing's) and the plasma increment on the strips of the bank that is on; the UAV's
@@ -7,9 +7,10 @@ tapered wing's) and the plasma increment on the strips of the bank that is on; t
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 
-from plasma_fcs.vehicles.airframe_rig_xml import RigGeometry
 from plasma_fcs.vehicles.airframe_xml import (
     FT,
     INCREMENT_SCALE,
@@ -18,7 +19,94 @@ from plasma_fcs.vehicles.airframe_xml import (
     table_xml,
 )
 
-__all__ = ["physical_system", "PHYSICAL_TEMPLATE"]
+__all__ = ["physical_system", "PHYSICAL_TEMPLATE", "RigGeometry"]
+
+
+@dataclass(frozen=True)
+class RigGeometry:
+    """The numbers of a rig's files that come from its description (SI): the wing, the mass,
+    the dynamic pressure of the reference airspeed, the plasma banks and the strips."""
+
+    name: str
+    description: str
+    created: str
+    title: str
+    span_m: float
+    chord_m: float
+    mass_kg: float
+    ixx_kg_m2: float
+    iyy_kg_m2: float
+    izz_kg_m2: float
+    mass_note: str
+    qbar_pa: float
+    reference_airspeed_m_s: float
+    banks: tuple[tuple[float, float], ...]
+    strip_width_m: float
+    calibration_time_s: float
+    calibration_target_deg: float
+    calibration_alpha_deg: float
+    #: c_tip / c_root (``chord_m`` is the root chord) and the quarter-chord sweep, deg
+    taper_ratio: float = 1.0
+    sweep_deg: float = 0.0
+
+    @property
+    def tapered(self) -> bool:
+        return self.taper_ratio != 1.0
+
+    @property
+    def area_m2(self) -> float:
+        if not self.tapered:
+            return self.span_m * self.chord_m
+        return self.span_m * self.chord_m * (1 + self.taper_ratio) / 2
+
+    @property
+    def mac_m(self) -> float:
+        """Mean aerodynamic chord, m (the chord of a rectangular wing)."""
+        if not self.tapered:
+            return self.chord_m
+        t = self.taper_ratio
+        return 2 / 3 * self.chord_m * (1 + t + t * t) / (1 + t)
+
+    def chord_ratio(self, y_m: float) -> float:
+        """c(y) / c_root at span station ``y_m``."""
+        return 1 - (1 - self.taper_ratio) * 2 * abs(y_m) / self.span_m
+
+    @property
+    def strip_area_m2(self) -> float:
+        """Area of one side's banks, m^2 (the chord linear in y: exact at the bank's middle)."""
+        if not self.tapered:
+            return sum(outer - inner for inner, outer in self.banks) * self.chord_m
+        return sum((o - i) * self.chord_ratio((o + i) / 2) for i, o in self.banks) * self.chord_m
+
+    @property
+    def strip_k(self) -> float:
+        """C_lp / dC_z of strip theory: sum over the banks of the integral of c(y) y dy over S b
+        (bank area times arm on a rectangular wing)."""
+        if not self.tapered:
+            moments = sum((o - i) * self.chord_m * (o + i) / 2 for i, o in self.banks)
+        else:
+            k = (1 - self.taper_ratio) * 2 / self.span_m
+            moments = self.chord_m * sum(
+                (o * o - i * i) / 2 - k * (o**3 - i**3) / 3 for i, o in self.banks
+            )
+        return moments / (self.area_m2 * self.span_m)
+
+    def planform_note(self) -> str:
+        """A ``<metrics>`` comment stating a tapered or swept planform ("" for a straight
+        rectangular wing: the built-ins' files do not change)."""
+        if not (self.tapered or self.sweep_deg):
+            return ""
+        t = self.taper_ratio
+        return (
+            f"    <!-- Planform: root chord {self.chord_m:g} m, taper {t:g} (tip "
+            f"{self.chord_m * t:g} m), quarter-chord sweep {self.sweep_deg:g} deg: S = b c_r "
+            f"(1 + l) / 2 = {self.area_m2:.6g} m^2; the reference chord is the MAC (2/3) c_r "
+            f"(1 + l + l^2) / (1 + l) = {self.mac_m:.6g} m. -->\n"
+        )
+
+    def in_bank(self, y_m: float) -> bool:
+        """Whether a strip centred at ``y_m`` lies on a bank (either side)."""
+        return any(i - 1e-9 <= abs(y_m) <= o + 1e-9 for i, o in self.banks)
 
 
 def physical_system(
