@@ -32,6 +32,7 @@ from plasma_fcs.vehicles.airframe_toml import (
     number,
     read_toml,
 )
+from plasma_fcs.vehicles.airframe_wing import SWEEP_RANGE_DEG, TAPER_RANGE, Section, Wing
 
 __all__ = [
     "Airframe",
@@ -68,6 +69,8 @@ TOP_KEYS = (
 WING_KEYS = (
     "span_m",
     "chord_m",
+    "taper_ratio",
+    "sweep_deg",
     "dihedral_deg",
     "incidence_deg",
     "strips_per_semi_span",
@@ -79,6 +82,7 @@ MASS_KEYS += ("components",)
 COMPONENT_KEYS = ("name", "mass_kg", "x_m", "z_m", "ixx_kg_m2", "iyy_kg_m2", "izz_kg_m2", "tail")
 FREE_FLIGHT_KEYS = (
     "derivatives_file",
+    "derivatives",
     "parasite_cd",
     "htail",
     "vtail",
@@ -88,63 +92,17 @@ FREE_FLIGHT_KEYS = (
     "tail",
     "initial_altitude_m",
 )
+#: Where the derivatives of a description without a ``derivatives_file`` come from: "auto"
+#: the build extra's codes when installed (AVL with AeroSandbox's cross-check, or AeroSandbox
+#: alone for the lateral-directional ones), else the textbook estimates; "estimates" always
+#: the estimates; "avl" and "aerosandbox" refused without their code.
+DERIVATIVE_METHODS = ("auto", "estimates", "aerosandbox", "avl")
 HTAIL_KEYS = ("x_le_m", "span_m", "chord_m", "hinge_xc")
 VTAIL_KEYS = ("x_le_root_m", "chord_root_m", "x_le_tip_m", "chord_tip_m", "height_m", "hinge_xc")
 PROPULSION_KEYS = ("static_thrust_N", "pitch_speed_m_s", "x_m")
 #: Largest length of any key, m, and largest mass, kg: a typo of a unit (mm for m) stays out.
 MAX_LENGTH_M = 100.0
 MAX_MASS_KG = 1.0e5
-
-
-@dataclass(frozen=True)
-class Section:
-    """The wing's section and how its data are read onto the wing.
-
-    Parameters
-    ----------
-    source : {"file", "paper_tunnel"}
-        See `SOURCES`.
-    file : Path
-        The section-data CSV (`plasma_fcs.vehicles.airframe_section.read_section`); for
-        ``paper_tunnel`` the 2-D section data the reconstruction rests on.
-    reading : str
-        One of `READINGS`.
-    stall_deg : float or None
-        A stated stall angle, deg, which must lie inside the data.
-    oswald_e : float or None
-        Oswald factor of the induced drag; None: lifting line's span efficiency for this wing.
-    oswald_source : str
-        Where ``oswald_e`` comes from.
-    """
-
-    source: str
-    file: Path
-    reading: str
-    stall_deg: float | None = None
-    oswald_e: float | None = None
-    oswald_source: str = ""
-
-
-@dataclass(frozen=True)
-class Wing:
-    """A straight rectangular wing: span, chord, dihedral, incidence, section, m and deg."""
-
-    span_m: float
-    chord_m: float
-    section: Section
-    dihedral_deg: float = 0.0
-    incidence_deg: float = 0.0
-    strips_per_semi_span: int = 12
-
-    @property
-    def area_m2(self) -> float:
-        """Wing area, m^2."""
-        return self.span_m * self.chord_m
-
-    @property
-    def aspect(self) -> float:
-        """Aspect ratio b / c."""
-        return self.span_m / self.chord_m
 
 
 @dataclass(frozen=True)
@@ -237,6 +195,7 @@ class FreeFlight:
     rudder_max_deg: float = 25.0
     tail: bool = True
     initial_altitude_m: float = 100.0
+    derivatives: str = "auto"
 
 
 @dataclass(frozen=True)
@@ -343,6 +302,8 @@ def _wing(source: TomlSource, table: Mapping) -> Wing:
         incidence_deg=number(source, "wing", table, "incidence_deg", -10, 10, default=0.0),
         strips_per_semi_span=strips,
         section=_section(source, table["section"]),
+        taper_ratio=number(source, "wing", table, "taper_ratio", *TAPER_RANGE, default=1.0),
+        sweep_deg=number(source, "wing", table, "sweep_deg", *SWEEP_RANGE_DEG, default=0.0),
     )
 
 
@@ -431,6 +392,10 @@ def _free_flight(source: TomlSource, table: Mapping) -> FreeFlight:
             )
             for k in keys
         }
+    if "derivatives_file" in table and table.get("derivatives", "auto") != "auto":
+        raise source.refuse(
+            name, "derivatives", "give a derivatives_file or a derivatives method, not both"
+        )
     prop = table["propulsion"]
     sub = f"{name}.propulsion"
     check_table(source, sub, prop, PROPULSION_KEYS, PROPULSION_KEYS)
@@ -454,6 +419,7 @@ def _free_flight(source: TomlSource, table: Mapping) -> FreeFlight:
         ),
         tail=bool(table.get("tail", True)),
         initial_altitude_m=number(source, name, table, "initial_altitude_m", 0, 2e4, default=100),
+        derivatives=_choice(source, name, table, "derivatives", DERIVATIVE_METHODS, default="auto"),
     )
 
 

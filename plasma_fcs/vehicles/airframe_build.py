@@ -24,6 +24,7 @@ from pathlib import Path
 from plasma_fcs.errors import InputError
 from plasma_fcs.outputs import os_error
 from plasma_fcs.vehicles.airframe import Airframe, load_airframe
+from plasma_fcs.vehicles.airframe_vlm import code_version, derivatives_method
 from plasma_fcs.vehicles.root import jsbsim_root
 from plasma_fcs.vehicles.vehicle import Vehicle
 from plasma_fcs.version import VERSION
@@ -154,7 +155,7 @@ def vehicle_of_airframe(airframe: Airframe, root: Path | None) -> Vehicle:
         kind=airframe.kind,
         reference_airspeed_m_s=airframe.reference_airspeed_m_s,
         span_m=airframe.wing.span_m,
-        chord_m=airframe.wing.chord_m,
+        chord_m=airframe.wing.mac_m,  # the reference chord (the chord of a rectangular wing)
         plasma=True,
         sensors=airframe.kind == "rig",
         tail=airframe.kind == "free_flight" and airframe.free_flight.tail,
@@ -175,6 +176,9 @@ def _digest(path: Path, airframe: Airframe) -> str:
         h.update(b"\0" + (root / "aircraft" / parent / rel).read_bytes())
     for engine in sorted((root / "engine").glob("*.xml")):
         h.update(b"\0" + engine.read_bytes())
+    if airframe.kind == "free_flight":  # "auto" derivatives depend on what is installed
+        method = derivatives_method(airframe)
+        h.update(f"\0{method} {code_version('aerosandbox')} {code_version('pyavl')}".encode())
     named = [path, airframe.wing.section.file]
     if airframe.free_flight is not None and airframe.free_flight.derivatives_file is not None:
         named.append(airframe.free_flight.derivatives_file)

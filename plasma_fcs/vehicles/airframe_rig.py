@@ -25,11 +25,11 @@ from plasma_fcs.vehicles.airframe_rig_xml import (
     FILE_NOTE,
     PAPER_CZ_NOTE,
     RigGeometry,
-    physical_system,
     wing_xml,
 )
 from plasma_fcs.vehicles.airframe_section import helmbold as helmbold_slope
 from plasma_fcs.vehicles.airframe_section import lifting_line, read_section, wing_tables
+from plasma_fcs.vehicles.airframe_strips_xml import physical_system
 from plasma_fcs.vehicles.paper_tunnel import (
     RHO_KG_M3,
     SECTION_SLOPE_PER_RAD,
@@ -46,7 +46,14 @@ from plasma_fcs.vehicles.paper_tunnel import (
     sigmoid,
 )
 
-__all__ = ["geometry_of", "rig_files", "WingAero", "wing_aero"]
+__all__ = ["geometry_of", "NEGLIGIBLE_DCD", "rig_files", "WingAero", "wing_aero"]
+
+#: A section file's plasma-on drag increment is used only where it exceeds this anywhere in the
+#: attached range: below it, it is below the last printed digit of section tables (4 decimals)
+#: and is refused as negligible, with the number, in the XML.
+NEGLIGIBLE_DCD = 1e-4
+#: Dynamic viscosity of the ISA sea-level air, Pa s, for the wing's Reynolds number.
+MU_PA_S = 1.789e-5
 
 #: Oswald factor of the tunnel model's induced drag when a description states none for the
 #: paper's tunnel section: 0.9 (ASSUMPTION of the first generator, kept for the rig's drag, which
@@ -64,6 +71,11 @@ class WingAero:
         Breakpoints, deg.
     cz_off, cz_on, cd, clp : numpy.ndarray
         C_z plasma off and on, C_D (section plus induced), C_lp calibrated (left bank on).
+    dcd : numpy.ndarray or None
+        The section's plasma-on profile-drag increment c_d,on - c_d,off at the wing's angles
+        (a section file's), or None: no plasma drag (the paper's tunnel section has no plasma-on
+        drag; a file's increment below `NEGLIGIBLE_DCD` is refused, ``plasma_drag_note`` says
+        why).
     aspect : float
         The aspect ratio of the induced drag.
     oswald_e : float
@@ -81,6 +93,8 @@ class WingAero:
     oswald_e: float
     oswald_source: str
     facts: dict
+    dcd: np.ndarray | None = None
+    plasma_drag_note: str = ""
 
     @property
     def dcz(self) -> np.ndarray:
@@ -127,7 +141,18 @@ def geometry_of(airframe: Airframe) -> RigGeometry:
         calibration_time_s=cal.time_s if cal else 0.0,
         calibration_target_deg=cal.target_deg if cal else 0.0,
         calibration_alpha_deg=cal.alpha_deg if cal else 12.0,
+        taper_ratio=wing.taper_ratio,
+        sweep_deg=wing.sweep_deg,
     )
+
+
+def wing_line(airframe: Airframe, a0: float, aspect: float):
+    """Lifting line of the description's wing at ``aspect``: its taper, and its sweep by
+    a0 cos(sweep) (a straight lifting line has no sweep of its own)."""
+    wing = airframe.wing
+    if wing.sweep_deg:
+        a0 = a0 * math.cos(math.radians(wing.sweep_deg))
+    return lifting_line(aspect, a0, taper=wing.taper_ratio)
 
 
 def _oswald(airframe: Airframe, line, paper_measured: bool) -> tuple[float, str]:
@@ -161,10 +186,11 @@ def _paper_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
     # the first generator wrote these aspect ratios as 0.9 / 0.3 and 10.0: round off the last
     # bit of b / c so that the built-ins' tables stay byte-identical
     aspect_wing = round(airframe.wing.aspect, 9)
-    line = lifting_line(aspect_wing, SECTION_SLOPE_PER_RAD)
+    line = wing_line(airframe, SECTION_SLOPE_PER_RAD, aspect_wing)
+    sweep = airframe.wing.sweep_deg
     target = {
         "as_measured": slope,
-        "helmbold": helmbold_slope(aspect_wing, SECTION_SLOPE_PER_RAD),
+        "helmbold": helmbold_slope(aspect_wing, SECTION_SLOPE_PER_RAD, sweep),
         "lifting_line": line.lift_slope_per_rad,
     }[section.reading]
     factor = target / slope if section.reading != "as_measured" else 1.0
@@ -208,8 +234,8 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
     data = read_section(section.file, where, section.stall_deg)
     a0 = data.slope_per_rad()
     aspect = airframe.wing.aspect
-    line = lifting_line(aspect, a0)
-    a_helmbold = helmbold_slope(aspect, a0)
+    line = wing_line(airframe, a0, aspect)
+    a_helmbold = helmbold_slope(aspect, a0, airframe.wing.sweep_deg)
     slope = {"as_measured": None, "helmbold": a_helmbold, "lifting_line": line.lift_slope_per_rad}
     slope = slope[section.reading]
     oswald, oswald_source = _oswald(airframe, line, False)
@@ -239,7 +265,7 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
                 "header line '# cmu: ...' (or give [plasma] calibration_time_s)"
             )
         qbar = 0.5 * RHO_KG_M3 * airframe.reference_airspeed_m_s**2
-        increment = plasma.cmu(qbar, airframe.wing.chord_m) / data.cmu
+        increment = plasma.cmu(qbar, airframe.wing.mac_m) / data.cmu
     facts = dict(
         file=section.file.name,
         reynolds=data.reynolds,
@@ -258,7 +284,35 @@ def _file_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
         clp_damping_lifting_line=line.roll_damping,
         oswald_source=oswald_source,
     )
+    dcd = tables["dcd_profile"]
+    attached = np.abs(alpha) <= data.stall_deg
+    largest = float(np.max(np.abs(dcd[attached])))
+    at = float(alpha[attached][np.argmax(np.abs(dcd[attached]))])
+    reynolds_wing = RHO_KG_M3 * airframe.reference_airspeed_m_s * airframe.wing.mac_m / MU_PA_S
+    said = (
+        f"the section's plasma-on drag increment (data at Re = {data.reynolds:.3g}; this wing "
+        f"flies Re = {reynolds_wing:.3g} at {airframe.reference_airspeed_m_s:g} m/s) is at most "
+        f"{largest:.2e} in the attached range (at {at:g} deg)"
+    )
+    if largest < NEGLIGIBLE_DCD:
+        dcd = None
+        drag_note = (
+            f"Plasma drag: NOT USED: {said}, below {NEGLIGIBLE_DCD:g}, the last printed digit "
+            "of section tables: negligible, so the banks add no drag and no adverse yaw."
+        )
+    else:
+        drag_note = (
+            f"Plasma drag: USED: {said}. Reading: the section's profile-drag increment "
+            "c_d,on - c_d,off at each section angle, placed at the wing's angle of the "
+            "plasma-off curve (the banks' part span does not set the induced angle), on the "
+            "banks' area of the side that is on, scaled as the lift "
+            "increment (C_mu scaling g, |state|); its arm, the banks' centroid, gives the yaw "
+            "moment (the bank on the rising wing drags it back: adverse yaw for a positive "
+            "increment). The induced drag of the plasma's extra lift is not added (ASSUMPTION)."
+        )
     return dict(
+        dcd=dcd,
+        drag_note=drag_note,
         cz_off=tables["cl_off"],
         cz_on=tables["cl_on"],
         cd=tables["cd_off"],
@@ -337,12 +391,30 @@ def wing_aero(airframe: Airframe) -> WingAero:
         cz12_off=float(cz_off[i12]),
         cz12_on=float(cz_on[i12]),
         # the roll damping, strip theory against lifting line (printed, and written in the XML)
-        clp_damping_strip=-t["facts"]["slope_wing"] / 6,
+        clp_damping_strip=_strip_damping(t["facts"]["slope_wing"], geo.taper_ratio),
         oswald_e=t["oswald"],
     )
     return WingAero(
-        alpha, cz_off, cz_on, cd, clp, t["aspect"], t["oswald"], t["oswald_source"], facts
+        alpha,
+        cz_off,
+        cz_on,
+        cd,
+        clp,
+        t["aspect"],
+        t["oswald"],
+        t["oswald_source"],
+        facts,
+        dcd=t.get("dcd"),
+        plasma_drag_note=t.get("drag_note", ""),
     )
+
+
+def _strip_damping(slope_per_rad: float, taper: float) -> float:
+    """Strip theory's C_l_p = -(4 a / (S b^2)) integral of c(y) y^2 over the span, per p b / 2V:
+    -a (1 + 3 lambda) / (12 (1 + lambda)), -a/6 on a rectangular wing."""
+    if taper == 1.0:
+        return -slope_per_rad / 6
+    return -slope_per_rad * (1 + 3 * taper) / (12 * (1 + taper))
 
 
 def rig_files(airframe: Airframe, systems: str = "") -> dict[str, str]:

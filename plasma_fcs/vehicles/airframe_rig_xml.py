@@ -2,9 +2,9 @@
 
 `plasma_fcs.vehicles.airframe_rig` derives the tables from an airframe description and hands
 them here. This module owns what only the rig's files say: their templates with the provenance
-of every number, the two readings' notes of the paper's tunnel data (AR-3 tunnel coefficients,
-AR-10 conversion), and ``Systems/physical_roll.xml`` (`physical_system`), which the UAV's
-``wing_strips.xml`` re-points at free flight. The pieces the UAV's file shares come from
+of every number, and the two readings' notes of the paper's tunnel data (AR-3 tunnel
+coefficients, AR-10 conversion); its strip dynamics, ``Systems/physical_roll.xml``, which the
+UAV's ``wing_strips.xml`` re-points at free flight, are `plasma_fcs.vehicles.airframe_strips_xml`'s. The pieces the UAV's file shares come from
 `plasma_fcs.vehicles.airframe_xml`. The provenance lines name ``tools/build_aircraft.py``, the
 script that wrote these files first and still writes them (through this module): the committed
 files stay byte-identical.
@@ -13,12 +13,11 @@ files stay byte-identical.
 from __future__ import annotations
 
 from collections.abc import Mapping
-from dataclasses import dataclass
 
 import numpy as np
 
+from plasma_fcs.vehicles.airframe_strips_xml import RigGeometry, physical_system
 from plasma_fcs.vehicles.airframe_xml import (
-    FT,
     INCREMENT_SCALE,
     NM_PER_LBFFT,
     cmu_scaling_xml,
@@ -55,50 +54,6 @@ RIG_ALPHA = "rig/alpha-effective-deg"
 SECTION_REFERENCE = """<reference refID="SAND80-2114" author="R. E. Sheldahl, P. C. Klimas"
                title="Aerodynamic Characteristics of Seven Symmetrical Airfoil Sections Through
                       180-Degree Angle of Attack" date="1981"/>"""
-
-
-@dataclass(frozen=True)
-class RigGeometry:
-    """The numbers of a rig's files that come from its description (SI): the wing, the mass,
-    the dynamic pressure of the reference airspeed, the plasma banks and the strips."""
-
-    name: str
-    description: str
-    created: str
-    title: str
-    span_m: float
-    chord_m: float
-    mass_kg: float
-    ixx_kg_m2: float
-    iyy_kg_m2: float
-    izz_kg_m2: float
-    mass_note: str
-    qbar_pa: float
-    reference_airspeed_m_s: float
-    banks: tuple[tuple[float, float], ...]
-    strip_width_m: float
-    calibration_time_s: float
-    calibration_target_deg: float
-    calibration_alpha_deg: float
-
-    @property
-    def area_m2(self) -> float:
-        return self.span_m * self.chord_m
-
-    @property
-    def strip_area_m2(self) -> float:
-        """Area of one side's banks, m^2."""
-        return sum(outer - inner for inner, outer in self.banks) * self.chord_m
-
-    @property
-    def strip_k(self) -> float:
-        """C_lp / dC_z of strip theory: sum of bank area times arm over S b."""
-        moments = sum((o - i) * self.chord_m * (o + i) / 2 for i, o in self.banks)
-        return moments / (self.area_m2 * self.span_m)
-
-    def in_bank(self, y_m: float) -> bool:
-        """Whether a strip centred at ``y_m`` lies on a bank (either side)."""
-        return any(i - 1e-9 <= abs(y_m) <= o + 1e-9 for i, o in self.banks)
 
 
 def wing_xml(
@@ -173,7 +128,7 @@ def wing_xml(
         cal_alpha=geo.calibration_alpha_deg,
         cal_time=geo.calibration_time_s,
         head=fdm_config_head(geo.name, geo.created, geo.description, SECTION_REFERENCE),
-        wing_reference=wing_reference_xml(geo.area_m2, geo.span_m, geo.chord_m),
+        wing_reference=geo.planform_note() + wing_reference_xml(geo.area_m2, geo.span_m, geo.mac_m),
         inertia=inertia_xml(geo.ixx_kg_m2, geo.iyy_kg_m2, geo.izz_kg_m2, geo.mass_kg),
         propulsion=null_propulsion_xml(),
         laws_and_actuator=law_and_actuator_systems_xml(systems),
@@ -234,154 +189,6 @@ def wing_xml(
         roll=lbf_ft_function_xml("aero/moment/roll", "Roll moment, lbf ft", "aero/moment/roll-Nm"),
         **facts,
     )
-
-
-def physical_system(
-    geo: RigGeometry, alpha: np.ndarray, cz_off: np.ndarray, dcz: np.ndarray, calibration: float
-) -> str:
-    """Systems/physical_roll.xml: strip theory across the span, with roll damping.
-
-    Parameters
-    ----------
-    geo : RigGeometry
-        The description's numbers.
-    alpha : numpy.ndarray
-        The tables' breakpoints, deg.
-    cz_off, dcz : numpy.ndarray
-        C_z plasma off and the plasma increment C_z,on - C_z,off at ``alpha``, dimensionless.
-    calibration : float
-        The factor over strip theory that makes the plasma moment the paper-dynamics one.
-
-    Returns
-    -------
-    str
-        The file's text.
-    """
-    n_half = int(round(geo.span_m / 2 / geo.strip_width_m))
-    centres = [(i + 0.5) * geo.strip_width_m for i in range(n_half)]
-    strips = [-y for y in reversed(centres)] + centres
-    off_rows = table_rows(alpha, cz_off, indent=" " * 16)
-    dcz_rows = table_rows(alpha, dcz, indent=" " * 16)
-    alpha_fns, terms = [], []
-    for i, y in enumerate(strips):
-        name = f"physical/strip-{i:02d}-alpha-deg"
-        alpha_fns.append(f"""    <fcs_function name="{name}">
-      <function>
-        <sum>
-          <property>rig/alpha-effective-deg</property>
-          <product>
-            <property>velocities/p-rad_sec</property>
-            <value> {y / FT:.10f} </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
-          </product>
-        </sum>
-      </function>
-    </fcs_function>""")
-        in_bank = geo.in_bank(y)
-        lift = [table_xml(name, off_rows, " " * 12)]
-        if in_bank:
-            state = (
-                "<property>fcs/plasma-state</property>"
-                if y < 0
-                else "<product><value>-1</value><property>fcs/plasma-state</property></product>"
-            )
-            lift.append(f"""            <product>
-              <value> {calibration:.6f} </value>
-              <property>plasma/authority</property>
-              <property>{INCREMENT_SCALE}</property>
-              <max>{state}<value>0</value></max>
-{table_xml(name, dcz_rows, " " * 14)}
-            </product>""")
-        body = (
-            lift[0]
-            if len(lift) == 1
-            else "          <sum>\n" + "\n".join(lift) + "\n          </sum>"
-        )
-        terms.append(f"""        <product>
-          <value> {y / FT:.10f} </value>
-{body}
-        </product>""")
-    return PHYSICAL_TEMPLATE.format(
-        n=len(strips),
-        width=geo.strip_width_m,
-        width_ft=geo.strip_width_m / FT,
-        chord_ft=geo.chord_m / FT,
-        calibration=calibration,
-        nm_per_lbfft=NM_PER_LBFFT,
-        alpha_fns="\n".join(alpha_fns),
-        terms="\n".join(terms),
-        inner=geo.banks[0][0],
-        outer=geo.banks[0][1],
-    )
-
-
-PHYSICAL_TEMPLATE = """<?xml version="1.0"?>
-<!--
-  Physical roll dynamics (rig/dynamics = 1): strip theory across the span, beyond the paper.
-
-  GENERATED by tools/build_aircraft.py (with the C_z tables of plasma_wing.xml).
-
-  The wing is cut into {n} spanwise strips of {width:.3f} m. Strip i, at y_i (positive on the right
-  wing), sees the local angle of attack
-      alpha_i = alpha + p y_i / U        (rolling right-wing-down raises the right wing's alpha)
-  and makes the lift q c dy C_z(alpha_i) through the SAME C_z tables as the rest of the model, so
-  the roll damping comes from the wing's own lift curve and changes near stall. The roll moment is
-      L = - q c dy sum_i y_i [C_z,off(alpha_i) + K authority g max(+-state, 0) dC_z(alpha_i)],
-  the plasma term only on the strips of the bank that is on: the left bank (state > 0) on
-  y = -{outer:.3f}..-{inner:.3f} m, the right bank (state < 0) on {inner:.3f}..{outer:.3f} m. K = {calibration:.4f} is the
-  same calibration over strip theory as the paper-dynamics C_lp table, so with p = 0 both dynamics
-  give the same plasma moment M(alpha); g (aero/plasma/increment-scale) is the C_mu scaling of
-  the increment with airspeed (plasma_wing.xml). For small p this is the strip-theory damping derivative
-  C_l_p = -a/6 (a: the tables' lift slope per rad); the midpoint sum is within (dy/b)^2 = 0.17 %
-  of the integral.
-
-  The channel runs only when rig/dynamics is non-zero, so the paper dynamics pay nothing for it.
-  The max() in each strip's p y / U keeps the division finite should the speed ever be 0 on a
-  reset pass; at any real speed it is the speed itself.
--->
-<system name="physical_roll">
-
-  <property value="0"> physical/roll-moment-Nm </property>
-
-  <channel name="physical roll" execute="rig/dynamics">
-
-    <fcs_function name="physical/speed-fps">
-      <function>
-        <pow>
-          <sum>
-            <pow><property>velocities/u-fps</property><value>2</value></pow>
-            <pow><property>velocities/v-fps</property><value>2</value></pow>
-            <pow><property>velocities/w-fps</property><value>2</value></pow>
-          </sum>
-          <value>0.5</value>
-        </pow>
-      </function>
-    </fcs_function>
-
-{alpha_fns}
-
-    <fcs_function name="physical/roll-moment-Nm">
-      <function>
-      <product>
-        <value>-1</value>
-        <property>aero/qbar-psf</property>
-        <value> {chord_ft:.10f} </value>
-        <value> {width_ft:.10f} </value>
-        <value> {nm_per_lbfft:.17g} </value>
-        <sum>
-{terms}
-        </sum>
-      </product>
-      </function>
-    </fcs_function>
-
-  </channel>
-
-</system>
-"""
 
 
 TEMPLATE = """<?xml version="1.0"?>

@@ -24,13 +24,15 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.vehicles.airframe import Airframe
 from plasma_fcs.vehicles.airframe_estimates import estimate_derivatives
 from plasma_fcs.vehicles.airframe_rig import geometry_of, wing_aero
-from plasma_fcs.vehicles.airframe_rig_xml import FILE_NOTE, physical_system
+from plasma_fcs.vehicles.airframe_rig_xml import FILE_NOTE
+from plasma_fcs.vehicles.airframe_strips_xml import physical_system
 from plasma_fcs.vehicles.airframe_uav_systems import (
     controls_system,
     initial_condition,
     strips_system,
 )
 from plasma_fcs.vehicles.airframe_uav_xml import UAV_TEMPLATE, derivative_sum_xml, wrap
+from plasma_fcs.vehicles.airframe_vlm import asb_document, derivatives_method, run_vlm
 from plasma_fcs.vehicles.airframe_xml import (
     FT,
     INCREMENT_SCALE,
@@ -98,12 +100,20 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     ff = airframe.free_flight
     aero = wing_aero(airframe)
     facts = aero.facts
-    if ff.derivatives_file is None:  # no AVL run given: the textbook estimates
+    method = derivatives_method(airframe)
+    if method == "avl":  # AVL on the description, cross-checked by AeroSandbox
+        design_alpha = design_point(airframe, aero.alpha_deg, aero.cz_off)[1]
+        data = run_vlm(airframe, design_alpha)
+        src = "AVL"
+    elif method != "file":  # no AVL run given: the textbook estimates, AeroSandbox's if asked
         cd0 = ff.parasite_cd + float(np.interp(0.0, aero.alpha_deg, aero.cd))
         data = estimate_derivatives(
             airframe, facts["slope_wing"], facts["clp_damping_lifting_line"], cd0
         )
         src = "the estimates"
+        if method == "aerosandbox":  # the lateral-directional ones from its vortex lattice
+            data = asb_document(data, airframe)
+            src = "AeroSandbox"
     else:
         src = "AVL"
         try:
@@ -116,7 +126,7 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     try:
         avl_full, avl_wing = data["avl"]["full"], data["avl"]["wing"]
         provenance, cross_check = data["provenance"], data["cross_check"]
-        if ff.derivatives_file is not None:
+        if method in ("file", "avl"):
             provenance = dict(provenance, avl=f"AVL ({provenance['avl']})")
     except (KeyError, TypeError) as error:
         raise InputError(
@@ -154,9 +164,11 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
     fields = dict(
         name=name,
         toml=airframe.path.name if airframe.path else "(in memory)",
-        derivatives="(none: textbook estimates)"
-        if ff.derivatives_file is None
-        else ff.derivatives_file.name,
+        derivatives={
+            "estimates": "(none: textbook estimates)",
+            "aerosandbox": "(none: AeroSandbox's vortex lattice and textbook estimates)",
+            "avl": "(none: AVL and AeroSandbox run on the description at build time)",
+        }.get(method, ff.derivatives_file.name if ff.derivatives_file else ""),
         src=src,
         span=airframe.wing.span_m,
         chord=airframe.wing.chord_m,
@@ -233,10 +245,10 @@ def uav_files(airframe: Airframe, own_systems: bool = True) -> dict[str, str]:
 
 def wing_ll_slope(airframe: Airframe) -> float:
     """Lifting line's lift slope of the wing, /rad (for the provenance note)."""
-    from plasma_fcs.vehicles.airframe_section import lifting_line
+    from plasma_fcs.vehicles.airframe_rig import wing_line
     from plasma_fcs.vehicles.paper_tunnel import SECTION_SLOPE_PER_RAD
 
-    return lifting_line(airframe.wing.aspect, SECTION_SLOPE_PER_RAD).lift_slope_per_rad
+    return wing_line(airframe, SECTION_SLOPE_PER_RAD, airframe.wing.aspect).lift_slope_per_rad
 
 
 def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
@@ -267,14 +279,34 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
             f"{i}</sum>",
         ]
     )
+    drag_fn = qbar_product_xml(
+        "aero/force/drag",
+        f"Drag: qbar S (the wing's C_D(alpha) + {ff.parasite_cd:g} for the tails, boom and pod)",
+        [],
+        drag,
+    )
+    yaw_fn = qbar_product_xml(
+        "aero/moment/yaw",
+        "qbar S b (C_n_beta beta + C_n_p pb/2V + C_n_r rb/2V + C_n_dr dr)",
+        ["metrics/bw-ft"],
+        derivative_sum_xml(
+            [(f["l_Cnb"], beta), (f["l_Cnp"], pb2v), (f["l_Cnr"], rb2v), (f["a_Cndr"], rudder)]
+        ),
+    )
+    if aero.plasma_drag_note:
+        note = "\n".join(wrap(aero.plasma_drag_note, 92, "           "))
+        drag_fn = f"      <!-- {note.strip()} -->\n{drag_fn}"
+    if aero.dcd is not None:
+        drag_fn, yaw_fn = _plasma_drag_xml(drag_fn, yaw_fn, geo, aero, rows)
     return dict(
         head=fdm_config_head(
             f["name"], airframe.created, _description(airframe.description), AVL_REFERENCE
         ),
         wing_reference=(
-            f'    <wingarea unit="FT2"> {geo.area_m2 / FT**2:.10f} </wingarea>\n'
+            geo.planform_note()
+            + f'    <wingarea unit="FT2"> {geo.area_m2 / FT**2:.10f} </wingarea>\n'
             f'    <wingspan unit="FT"> {geo.span_m / FT:.10f} </wingspan>\n'
-            f'    <chord unit="FT"> {geo.chord_m / FT:.10f} </chord>'
+            f'    <chord unit="FT"> {geo.mac_m / FT:.10f} </chord>'
         ),
         inertia=inertia_xml(f["ixx"], f["iyy"], f["izz"], f["mass"]),
         propulsion=null_propulsion_xml(f"{ff.motor_x_m:.3f}"),
@@ -309,12 +341,7 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
                 [(f["tail_cla"], alpha_rad), (f["a_CLq"], qc2v), (f["a_CLde"], elevator)]
             ),
         ),
-        drag=qbar_product_xml(
-            "aero/force/drag",
-            f"Drag: qbar S (the wing's C_D(alpha) + {ff.parasite_cd:g} for the tails, boom and pod)",
-            [],
-            drag,
-        ),
+        drag=drag_fn,
         side=qbar_product_xml(
             "aero/force/side",
             "Side force: qbar S (C_Y_beta beta + C_Y_p pb/2V + C_Y_r rb/2V + C_Y_dr dr)",
@@ -355,15 +382,53 @@ def _elements(airframe: Airframe, f: dict, aero, laws: str) -> dict[str, str]:
                 ]
             ),
         ),
-        yaw=qbar_product_xml(
-            "aero/moment/yaw",
-            "qbar S b (C_n_beta beta + C_n_p pb/2V + C_n_r rb/2V + C_n_dr dr)",
-            ["metrics/bw-ft"],
-            derivative_sum_xml(
-                [(f["l_Cnb"], beta), (f["l_Cnp"], pb2v), (f["l_Cnr"], rb2v), (f["a_Cndr"], rudder)]
-            ),
-        ),
+        yaw=yaw_fn,
     )
+
+
+def _plasma_drag_xml(drag_fn: str, yaw_fn: str, geo, aero, rows) -> tuple[str, str]:
+    """The DRAG and YAW axes with a section file's plasma-on drag increment added: the drag
+    qbar S (S_bank / S) g |state| dc_d(alpha), and its yaw moment about the CG,
+    -qbar S b (S_bank / S) (y_bank / b) g state dc_d(alpha) (state > 0: the left bank on, at
+    y = -y_bank, its drag yaws the nose left)."""
+    fraction = geo.strip_area_m2 / geo.area_m2
+    arm = geo.strip_k * geo.span_m / fraction  # the banks' area centroid, m
+    i = " " * 10
+    table = table_xml(ALPHA, rows(aero.dcd, "{:.6f}"), i + "  ")
+    drag_body = "\n".join(
+        [
+            f"{i}<product>",
+            f"{i}  <value> {fraction:g} </value>",
+            f"{i}  <property>{INCREMENT_SCALE}</property>",
+            f"{i}  <abs><property>fcs/plasma-state</property></abs>",
+            table,
+            f"{i}</product>",
+        ]
+    )
+    yaw_body = "\n".join(
+        [
+            f"{i}<product>",
+            f"{i}  <value> {-fraction * arm / geo.span_m:.6g} </value>",
+            f"{i}  <property>{INCREMENT_SCALE}</property>",
+            f"{i}  <property>fcs/plasma-state</property>",
+            table,
+            f"{i}</product>",
+        ]
+    )
+    drag_fn += "\n" + qbar_product_xml(
+        "aero/force/drag-plasma",
+        f"The banks' drag: qbar S ({fraction:g} g |state| dc_d(alpha), the section's "
+        "plasma-on profile-drag increment)",
+        [],
+        drag_body,
+    )
+    yaw_fn += "\n" + qbar_product_xml(
+        "aero/moment/yaw-plasma",
+        f"The banks' drag yaw: -qbar S b ({fraction:g} x {arm:.4f} m / b) g state dc_d(alpha)",
+        ["metrics/bw-ft"],
+        yaw_body,
+    )
+    return drag_fn, yaw_fn
 
 
 def _description(text: str) -> str:
