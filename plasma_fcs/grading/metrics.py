@@ -38,7 +38,8 @@ T63_FRACTION = 0.632
 ARRIVAL_BAND = 0.001
 #: Settling band, as a fraction of the commanded change (enter it and stay).
 SETTLING_BAND = 0.02
-#: Electrical power of one plasma bank while on, W (the paper: 22 kV, 180 W, 4.7 kHz).
+#: Electrical power of one plasma bank while on, W (the paper: 22 kV, 180 W, 4.7 kHz): the
+#: default of the metrics; a vehicle's own is `Vehicle.plasma_power_W`, which the runs pass.
 PLASMA_POWER_W = 180.0
 
 
@@ -63,7 +64,8 @@ class StepMetrics:
     plasma_on_s : float
         Time with a bank on, s.
     plasma_energy_J : float
-        Electrical energy, J, at 180 W per bank while on.
+        Electrical energy, J: the power of one side's banks (the vehicle's, default 180 W)
+        times the time with plasma on (the law fires one side at a time).
     final_error_deg : float
         phi - phi_T at the end of the history, deg.
     """
@@ -111,13 +113,16 @@ def _on_time(time: np.ndarray, u: np.ndarray) -> float:
     return float(np.sum(np.diff(time)[u[:-1] != 0.0]))
 
 
-def step_metrics(history: pd.DataFrame) -> StepMetrics:
+def step_metrics(history: pd.DataFrame, plasma_power_W: float = PLASMA_POWER_W) -> StepMetrics:
     """Compute `StepMetrics` for a roll to the (constant) target of ``history``.
 
     Parameters
     ----------
     history : pandas.DataFrame
         With columns ``time_s, phi_deg, target_deg, u``; the target of the first row is used.
+    plasma_power_W : float
+        Electrical power while one side's banks are on, W (the vehicle's
+        `~plasma_fcs.vehicles.vehicle.Vehicle.plasma_power_W`; default the paper's 180 W).
 
     Examples
     --------
@@ -132,13 +137,18 @@ def step_metrics(history: pd.DataFrame) -> StepMetrics:
         history["phi_deg"].to_numpy(),
         float(history["target_deg"].iloc[0]),
         history["u"].to_numpy(),
+        plasma_power_W,
     )
 
 
 def step_metrics_arrays(
-    time: np.ndarray, phi_deg: np.ndarray, target_deg: float, u: np.ndarray
+    time: np.ndarray,
+    phi_deg: np.ndarray,
+    target_deg: float,
+    u: np.ndarray,
+    plasma_power_W: float = PLASMA_POWER_W,
 ) -> StepMetrics:
-    """`step_metrics` on plain arrays (s, deg, deg, -): what the study workers call."""
+    """`step_metrics` on plain arrays (s, deg, deg, -, W): what the study workers call."""
     ratio = _progress(phi_deg, target_deg)
     out_of_band = np.flatnonzero(np.abs(ratio - 1.0) > SETTLING_BAND)
     if out_of_band.size == 0:
@@ -155,7 +165,7 @@ def step_metrics_arrays(
         settling_time_s=settling,
         switches=int(np.count_nonzero(np.diff(u[:-1]))),  # the last row's command is not applied
         plasma_on_s=on_s,
-        plasma_energy_J=PLASMA_POWER_W * on_s,
+        plasma_energy_J=plasma_power_W * on_s,
         final_error_deg=float(phi_deg[-1] - target_deg),
     )
 

@@ -57,8 +57,9 @@ def simulate_uav(
     True
     """
     case = free_flight_case(case)
+    flown = free_flight_vehicle(case)
     vehicle = FreeFlight(
-        aircraft=free_flight_vehicle(case),
+        aircraft=flown,
         airspeed_m_s=case.airspeed_m_s,
         dt_s=case.dt_s,
         plasma_lag_s=case.lag_s,
@@ -78,7 +79,7 @@ def simulate_uav(
     return RunResult(
         case=case,
         history=history,
-        metrics=step_metrics(history),
+        metrics=step_metrics(history, flown.plasma_power_W),
         authority_rad_s2=authority,
         nominal_moment_Nm=moment,
         minimum_time_s=t_min,

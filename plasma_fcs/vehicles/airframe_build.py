@@ -24,6 +24,7 @@ from pathlib import Path
 from plasma_fcs.errors import InputError
 from plasma_fcs.outputs import os_error
 from plasma_fcs.vehicles.airframe import Airframe, load_airframe
+from plasma_fcs.vehicles.dbd import side_power_W
 from plasma_fcs.vehicles.root import jsbsim_root
 from plasma_fcs.vehicles.vehicle import Vehicle
 from plasma_fcs.version import VERSION
@@ -160,6 +161,7 @@ def vehicle_of_airframe(airframe: Airframe, root: Path | None) -> Vehicle:
         tail=airframe.kind == "free_flight" and airframe.free_flight.tail,
         root=root,
         description=airframe.description,
+        plasma_power_W=side_power_W(airframe.plasma),
     )
 
 

@@ -48,6 +48,7 @@ __all__ = [
     "PAPER_POWER_W",
     "PAPER_POWER_W_PER_M",
     "PAPER_TUNNEL_PLASMA_SPAN_M",
+    "side_power_W",
     "WALL_JET_MOMENTUM_THICKNESS_M",
 ]
 
@@ -111,6 +112,26 @@ def paper_actuator(calibrated: bool = False, calibration_factor: float = 1.0) ->
         "(estimated, plasma_fcs.vehicles.dbd)"
         + (f", calibrated to R1 (x{calibration_factor:.4g})" if calibrated else ""),
     )
+
+
+def side_power_W(actuator: PlasmaActuator) -> float:
+    """Electrical power while one side's banks are on, W: power per metre of span x one side's
+    bank length.
+
+    An actuator that states no power per metre is taken at the paper's (`PAPER_POWER_W_PER_M`,
+    900 W/m: ASSUMPTION, the 180 W read as the tunnel's 0.2 m), so that a description written
+    for the paper's banks costs what the paper's actuator would on that span.
+
+    Examples
+    --------
+    >>> round(side_power_W(paper_actuator()), 6)             # 900 W/m x 0.75 m
+    675.0
+    >>> side_power_W(PlasmaActuator(banks=(PlasmaBank(1.0, 3.0),), body_force_N_per_m=0.1,
+    ...                             power_W_per_m=50.0))
+    100.0
+    """
+    per_m = PAPER_POWER_W_PER_M if actuator.power_W_per_m is None else actuator.power_W_per_m
+    return per_m * actuator.electrode_length_m / 2.0
 
 
 #: The paper's calibration target, for the record.

@@ -41,6 +41,7 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.outputs import os_error
 from plasma_fcs.vehicles.airframe_build import cache_dir
 from plasma_fcs.vehicles.airframe_xml import law_and_actuator_systems_xml
+from plasma_fcs.vehicles.dbd import side_power_W
 from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
 from plasma_fcs.vehicles.retrofit_model import PlasmaModel, plasma_model
 from plasma_fcs.vehicles.retrofit_plasma import PlasmaFile, load_plasma
@@ -289,6 +290,7 @@ def retrofit(vehicle: JSBSimVehicle, plasma_path: str | Path) -> Retrofit:
         aircraft_dir=root / "aircraft" / vehicle.model,
         shipped=False,
         plasma_lag_s=plasma.actuator.lag_s,
+        plasma_power_W=side_power_W(plasma.actuator),
         description=f"{vehicle.description}, with the plasma banks of {plasma.path} retrofitted",
     )
     return Retrofit(vehicle=flying, original=vehicle, plasma=plasma, model=model)

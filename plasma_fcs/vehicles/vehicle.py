@@ -21,6 +21,8 @@ __all__ = [
     "FEATURES",
     "KINDS",
     "LAG_CONVECTIVE_TIMES",
+    "PAPER_PLASMA_POWER_W",
+    "PLASMA_POWER_RANGE_W",
     "REFERENCE_AIRSPEED_RANGE_M_S",
     "SPAN_RANGE_M",
     "Vehicle",
@@ -46,6 +48,13 @@ CHORD_RANGE_M = (0.0, 30.0)
 #: well under a millisecond); what lags is the flow, the separated shear layer reattaching or
 #: separating again, which takes the order of a few convective times c / U (0.02 s at 15 m/s).
 LAG_CONVECTIVE_TIMES = 2.0
+#: The paper's electrical power while plasma is on, W (22 kV, 180 W, 4.7 kHz; read as the tunnel
+#: model's supply for its 0.2 m of span, `plasma_fcs.vehicles.dbd`): the built-in vehicles', so
+#: that the paper reproduction's energies are the paper's.
+PAPER_PLASMA_POWER_W = 180.0
+#: Electrical power of one side's banks while on, W: positive, at most 10 MW (100 kW/m, the
+#: actuator record's ceiling, over a 100 m span).
+PLASMA_POWER_RANGE_W = (0.0, 1.0e7)
 
 
 @dataclass(frozen=True)
@@ -79,6 +88,11 @@ class Vehicle:
         JSBSim root folder holding ``aircraft/``; None: the package's own.
     description : str
         One line for people.
+    plasma_power_W : float
+        Electrical power while one side's banks are on, W, in (0, 1e7]: the actuator's power
+        per metre of span times one side's bank length (`plasma_fcs.vehicles.dbd.side_power_W`);
+        default the paper's 180 W (`PAPER_PLASMA_POWER_W`). The law fires one side at a time,
+        so a run's plasma energy is this times its time with plasma on.
 
     Raises
     ------
@@ -107,6 +121,7 @@ class Vehicle:
     tail: bool = False
     root: Path | None = None
     description: str = ""
+    plasma_power_W: float = PAPER_PLASMA_POWER_W
 
     def __post_init__(self) -> None:
         for field in ("name", "model"):
@@ -125,6 +140,7 @@ class Vehicle:
             ("reference_airspeed_m_s", REFERENCE_AIRSPEED_RANGE_M_S),
             ("span_m", SPAN_RANGE_M),
             ("chord_m", CHORD_RANGE_M),
+            ("plasma_power_W", PLASMA_POWER_RANGE_W),
         ):
             object.__setattr__(
                 self, field, check_range(field, getattr(self, field), *bounds, low_open=True)
@@ -220,4 +236,5 @@ class Vehicle:
             "tail": self.tail,
             "root": None if self.root is None else str(self.root),
             "description": self.description,
+            "plasma_power_W": self.plasma_power_W,
         }
