@@ -26,6 +26,9 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "c172x", "--plasma", "nope.toml"], "nope.toml: cannot read the plasma"),
         (["--plasma", "nope.toml"], "--plasma nope.toml: the default vehicle"),
         (["--aircraft", "plasma_uav", "--plasma", "nope.toml"], "plasma banks of its own"),
+        # --altitude: out of its range; on the rig, whose freestream is the tunnel's
+        (["--aircraft", "plasma_uav", "--altitude", "-5"], "--altitude must be in [0, 30000]"),
+        (["--altitude", "1000"], "--altitude: the vehicle 'plasma_wing' flies on the roll rig"),
     ],
     "script": [(["no_such_script"], "NAME"), (["roll_10deg", "--out", "missing"], "--out")],
     "montecarlo": [

@@ -36,6 +36,12 @@ def check_simulate(args: argparse.Namespace, turbulence_active: bool) -> None:
             vehicle.refuse("alpha_deg", "flies free (it trims its own angle of attack)")
         if given(args, "dynamics") and args.dynamics != "physical":
             vehicle.refuse("dynamics", "flies free (free flight is the physical dynamics)")
+    if given(args, "altitude") and vehicle.kind == "rig":
+        vehicle.refuse(
+            "--altitude",
+            "flies on the roll rig, whose freestream is the tunnel's (it applies to free "
+            "flight vehicles)",
+        )
     if given(args, "coordination"):
         vehicle.check_kind("free_flight", "coordination")
         if not turbulence_active:

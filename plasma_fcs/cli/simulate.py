@@ -100,6 +100,15 @@ def _add_simulate(sub) -> None:
         help="sinusoidal variation 1 + AMP sin(2 pi HZ t) of the true moment, "
         "AMP in [0, 1), HZ in [0, 1000]",
     )
+    parser.add_argument(
+        "--altitude",
+        type=_float,
+        default=None,
+        metavar="M",
+        help="free flight only: the trim's altitude above sea level, m, in [0, 30000] (JSBSim's "
+        "standard atmosphere; 30 km is above every aircraft MIL-F-8785C grades; default 100; "
+        "the rig's freestream is the tunnel's, so the rig refuses it)",
+    )
     parser.add_argument("--out", default=None, metavar="FILE.csv", help="write the history as CSV")
     parser.add_argument(
         "--plot",
@@ -207,6 +216,7 @@ def _simulate(args: argparse.Namespace) -> int:
         from plasma_fcs.runs.simulate_free_flight import free_flight_case, simulate_uav
 
         case = free_flight_case(_case_from_flags(Case, args))
+        altitude = {} if args.altitude is None else {"altitude_m": _altitude(args)}
     else:
         case = _case_from_flags(Case, args)
     from plasma_fcs.cli.applies import check_simulate
@@ -215,7 +225,7 @@ def _simulate(args: argparse.Namespace) -> int:
     _check_png("--plot", args.plot)
     with OutputFiles({"--out": args.out, "--plot": args.plot}) as files:
         result = (
-            simulate_uav(case, verbose=args.verbose, **turbulence)
+            simulate_uav(case, verbose=args.verbose, **turbulence, **altitude)
             if args.vehicle == "uav"
             else simulate(case, verbose=args.verbose)
         )
@@ -233,7 +243,7 @@ def _simulate(args: argparse.Namespace) -> int:
         if args.vehicle == "uav":
             print(
                 f"roll 0 -> {case.target_deg:g} deg in free flight from level trim at "
-                f"{case.airspeed_m_s:g} m/s (alpha {result.history['alpha_deg'].iloc[0]:.3f} "
+                f"{case.airspeed_m_s:g} m/s, {result.history['altitude_m'].iloc[0]:.0f} m (alpha {result.history['alpha_deg'].iloc[0]:.3f} "
                 f"deg), dt = {case.dt_s:g} s, plasma lag {case.lag_s:g} s, {case.law} law"
             )
         else:
@@ -274,7 +284,22 @@ def _simulate(args: argparse.Namespace) -> int:
 #: Flags a hold at 0 deg in turbulence does not read: it flies the gust study's run
 #: (`plasma_fcs.runs.gusts.GustCase`), the plasma UAV with its default plasma lag and the law's
 #: default band, at the nominal authority.
-_NOT_IN_A_HOLD = ("authority_scale", "authority_sine", "plasma_lag", "hold_band", "sensor_seed")
+_NOT_IN_A_HOLD = (
+    "authority_scale",
+    "authority_sine",
+    "plasma_lag",
+    "hold_band",
+    "sensor_seed",
+    "altitude",
+)
+
+
+def _altitude(args: argparse.Namespace) -> float:
+    """``--altitude``, range-checked (`plasma_fcs.runs.simulate_free_flight.ALTITUDE_RANGE_M`)."""
+    from plasma_fcs.errors import check_range
+    from plasma_fcs.runs.simulate_free_flight import ALTITUDE_RANGE_M
+
+    return check_range("--altitude", args.altitude, *ALTITUDE_RANGE_M)
 
 
 def _simulate_hold(args: argparse.Namespace, turbulence: dict) -> int:

@@ -12,6 +12,8 @@ from __future__ import annotations
 import dataclasses
 import math
 
+from plasma_fcs.errors import check_range
+from plasma_fcs.fdm.aircraft import ALTITUDE_RANGE_M
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading.metrics import minimum_time_damped_s, step_metrics
@@ -20,7 +22,17 @@ from plasma_fcs.runs.simulate import RunResult, fly_trace
 from plasma_fcs.vehicles.builtin import plasma_uav
 from plasma_fcs.vehicles.vehicle import Vehicle
 
-__all__ = ["free_flight_case", "free_flight_vehicle", "simulate_uav"]
+__all__ = [
+    "ALTITUDE_RANGE_M",
+    "DEFAULT_ALTITUDE_M",
+    "free_flight_case",
+    "free_flight_vehicle",
+    "simulate_uav",
+]
+
+#: The trim altitude of a free-flight run, m: `FreeFlight`'s default (clear of the ground, in the
+#: sea-level air the paper's tunnel data were taken in, within 1 % of its density).
+DEFAULT_ALTITUDE_M = 100.0
 
 
 def free_flight_case(case: Case) -> Case:
@@ -36,10 +48,20 @@ def free_flight_vehicle(case: Case) -> Vehicle:
 
 
 def simulate_uav(
-    case: Case, *, verbose: bool = False, turbulence=None, seed: int = 0, coordination: bool = True
+    case: Case,
+    *,
+    verbose: bool = False,
+    turbulence=None,
+    seed: int = 0,
+    coordination: bool = True,
+    altitude_m: float = DEFAULT_ALTITUDE_M,
 ) -> RunResult:
     """Fly ``case`` on its trimmed free-flight vehicle (`free_flight_vehicle`) and return its
     `RunResult`.
+
+    ``altitude_m`` is the trim's altitude above sea level, m, in `ALTITUDE_RANGE_M` (JSBSim's
+    standard atmosphere; default 100 m, `plasma_fcs.fdm.free_flight.FreeFlight`'s): the run
+    starts from the level trim at the case's true airspeed there.
 
     The history has the rig's columns (alpha_deg is the UAV's own angle of attack, recorded) and
     theta_deg, psi_deg, beta_deg, altitude_m, airspeed_m_s; in turbulence also the gusts,
@@ -58,8 +80,10 @@ def simulate_uav(
     """
     case = free_flight_case(case)
     flown = free_flight_vehicle(case)
+    altitude = check_range("altitude_m", altitude_m, *ALTITUDE_RANGE_M)
     vehicle = FreeFlight(
         aircraft=flown,
+        altitude_m=altitude,
         airspeed_m_s=case.airspeed_m_s,
         dt_s=case.dt_s,
         plasma_lag_s=case.lag_s,
