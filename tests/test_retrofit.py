@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -295,6 +296,30 @@ def test_a_retrofitted_aircraft_that_does_not_load_is_one_line_exit_2(tmp_path):
     assert len(lines) == 1 and "could not load" in lines[0] and "eng_nowhere" in lines[0]
     assert "Traceback" not in done.stderr and not out.exists()
     assert _hashes(user) == before
+
+
+def test_a_load_error_names_the_users_own_file_and_line(tmp_path):
+    """JSBSim names the cached copy's line, shifted by the header the retrofit inserts; the
+    error names the user's file at the line they wrote (found here by searching their file)."""
+    user = tmp_path / "mine" / "c172x"
+    shutil.copytree(shipped_root() / "aircraft" / "c172x", user)
+    xml = user / "c172x.xml"
+    good = "<property> gear/unit[2]/compression-ft </property>"
+    xml.write_text(xml.read_text().replace(good, good.replace("property>", "propertyx>"), 1))
+    line = 1 + next(n for n, text in enumerate(xml.read_text().splitlines()) if "propertyx" in text)
+    before = _hashes(user)
+    done = _cli(
+        "simulate", "--aircraft", str(user), "--plasma", str(BANKS), "--airspeed", "50",
+        "--out", str(tmp_path / "h.csv"), cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in done.stderr, done.stderr
+    assert f"{xml.resolve()}:{line} (retrofitted copy " in lines[0], lines[0]
+    assert "Bad operation <propertyx>" in lines[0]
+    copied = re.search(r"retrofitted copy (\S+\.xml):(\d+)\)", lines[0])
+    assert copied and int(copied[2]) > line  # the copy's line, shifted by the inserted header
+    assert _hashes(user) == before and not (tmp_path / "h.csv").exists()
 
 
 @pytest.mark.parametrize(

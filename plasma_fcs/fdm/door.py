@@ -36,6 +36,7 @@ from plasma_fcs.fdm.history import Trace
 from plasma_fcs.units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF
 from plasma_fcs.vehicles import properties as props
 from plasma_fcs.vehicles.resources import jsbsim_root
+from plasma_fcs.vehicles.retrofit_lines import to_original
 from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = ["Law", "PLASMA_SCALINGS", "sim_time_grid"]
@@ -158,7 +159,8 @@ class _Door:
             else:
                 loaded = self._fdm.load_model(aircraft)
         except jsbsim.BaseError as exc:
-            raise JSBSimError(f"JSBSim could not load {aircraft!r}: {exc}") from None
+            said = to_original(str(exc), self.root)
+            raise JSBSimError(f"JSBSim could not load {aircraft!r}: {said}") from None
         if not loaded:
             raise JSBSimError(self._failure(f"JSBSim could not load {aircraft!r} from {self.root}"))
         self._raise_logged_errors("loading the model")
@@ -191,7 +193,8 @@ class _Door:
         self._nodes[prop].set_double_value(float(value))
 
     def _failure(self, headline: str) -> str:
-        details = "; ".join(self._logger.errors)
+        # a retrofitted copy's FILE:LINE named as the user's own file and line too
+        details = to_original("; ".join(self._logger.errors), getattr(self, "root", None))
         return f"{headline}: {details}" if details else headline
 
     def _raise_logged_errors(self, stage: str) -> None:

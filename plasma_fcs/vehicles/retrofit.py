@@ -43,6 +43,7 @@ from plasma_fcs.vehicles.airframe_build import cache_dir
 from plasma_fcs.vehicles.airframe_xml import law_and_actuator_systems_xml
 from plasma_fcs.vehicles.dbd import side_power_W
 from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
+from plasma_fcs.vehicles.retrofit_lines import SOURCES_FILE, write_sources
 from plasma_fcs.vehicles.retrofit_model import PlasmaModel, plasma_model
 from plasma_fcs.vehicles.retrofit_plasma import PlasmaFile, load_plasma
 from plasma_fcs.vehicles.retrofit_xml import (
@@ -196,10 +197,14 @@ def retrofit_files(
     model = plasma_model(plasma.actuator, vehicle.span_m, vehicle.chord_m, area, tree)
     where = f"from {plasma.path.name}"
     files: dict[str, bytes] = {}
+    sources: dict[str, str] = {}  # each copy's original, to map JSBSim's FILE:LINE back
     base = f"aircraft/{vehicle.model}"
     for path in _aircraft_files(vehicle):
-        files[f"{base}/{path.relative_to(vehicle.aircraft_dir).as_posix()}"] = path.read_bytes()
+        rel = f"{base}/{path.relative_to(vehicle.aircraft_dir).as_posix()}"
+        files[rel] = path.read_bytes()
+        sources[rel] = str(path.resolve())
     files[f"{base}/{vehicle.model}.xml"] = _edited_model(text, vehicle, model, where).encode()
+    sources[f"{base}/{vehicle.model}.xml"] = str(model_xml.resolve())
     own = jsbsim_root() / "aircraft"
     for rel in HAND_WRITTEN:
         files[f"{base}/{OWN}/{Path(rel).name}"] = (own / rel).read_bytes()
@@ -212,7 +217,10 @@ def retrofit_files(
         source = root / folder
         if source.is_dir():
             for path in sorted(p for p in source.rglob("*") if p.is_file()):
-                files[f"{folder}/{path.relative_to(source).as_posix()}"] = path.read_bytes()
+                rel = f"{folder}/{path.relative_to(source).as_posix()}"
+                files[rel] = path.read_bytes()
+                sources[rel] = str(path.resolve())
+    files[SOURCES_FILE] = write_sources(sources)
     return files, model
 
 
