@@ -383,3 +383,41 @@ def test_a_retrofitted_glider_flies_from_its_glide_trim():
     assert 0.0 < flight.roll_time_constant_s() < 2.0
     held = flight.hold(1.0, 400)
     assert held.phi_rad[-1] > held.phi_rad[0] and held.u[0] == 1.0
+
+
+def test_qualities_with_plasma_grades_the_copy_as_the_aircraft_itself(tmp_path):
+    """``qualities --plasma``: the page of the retrofitted copy, plasma off, is the original's
+    (the plasma adds no moment while off: trims, modes and Levels equal)."""
+    import pandas as pd
+
+    runs = [
+        _cli(
+            "qualities",
+            "--aircraft",
+            "c172x",
+            *extra,
+            "--airspeeds",
+            "45:55:10",
+            "--out",
+            str(tmp_path / name),
+            cwd=tmp_path,
+        )  # fmt: skip
+        for name, extra in (("own", ()), ("copy", ("--plasma", str(BANKS))))
+    ]
+    assert all(run.returncode == 0 for run in runs), [run.stderr for run in runs]
+    assert "c172x+plasma: 2 of 2 airspeeds trimmed" in runs[1].stdout
+    assert "c172x+plasma" in (tmp_path / "copy" / "qualities.md").read_text()
+    own, copy = (pd.read_csv(tmp_path / name / "qualities.csv") for name in ("own", "copy"))
+    assert list(own.columns) == list(copy.columns) and own["trimmed"].all()
+    numbers = [
+        c for c in own.columns if pd.api.types.is_float_dtype(own[c]) and own[c].notna().all()
+    ]
+    assert {"roll_tau_s", "dutch_roll_omega_rad_s", "short_period_zeta", "alpha_deg"} <= set(
+        numbers
+    )
+    for column in numbers:
+        assert copy[column].to_numpy() == pytest.approx(
+            own[column].to_numpy(), rel=1e-6, abs=1e-9
+        ), column
+    levels = [c for c in own.columns if c.startswith("level_")]
+    assert levels and (own[levels].astype(str) == copy[levels].astype(str)).all().all()
