@@ -113,7 +113,11 @@ def _on_time(time: np.ndarray, u: np.ndarray) -> float:
     return float(np.sum(np.diff(time)[u[:-1] != 0.0]))
 
 
-def step_metrics(history: pd.DataFrame, plasma_power_W: float = PLASMA_POWER_W) -> StepMetrics:
+def step_metrics(
+    history: pd.DataFrame,
+    plasma_power_W: float = PLASMA_POWER_W,
+    plasma_power_right_W: float | None = None,
+) -> StepMetrics:
     """Compute `StepMetrics` for a roll to the (constant) target of ``history``.
 
     Parameters
@@ -122,7 +126,10 @@ def step_metrics(history: pd.DataFrame, plasma_power_W: float = PLASMA_POWER_W) 
         With columns ``time_s, phi_deg, target_deg, u``; the target of the first row is used.
     plasma_power_W : float
         Electrical power while one side's banks are on, W (the vehicle's
-        `~plasma_fcs.vehicles.vehicle.Vehicle.plasma_power_W`; default the paper's 180 W).
+        `~plasma_fcs.vehicles.vehicle.Vehicle.plasma_power_W`; default the paper's 180 W); with
+        banks that differ by side, the left's (a positive command ``u``).
+    plasma_power_right_W : float or None
+        The right side's (a negative ``u``), W; None: the same as the left.
 
     Examples
     --------
@@ -138,6 +145,7 @@ def step_metrics(history: pd.DataFrame, plasma_power_W: float = PLASMA_POWER_W) 
         float(history["target_deg"].iloc[0]),
         history["u"].to_numpy(),
         plasma_power_W,
+        plasma_power_right_W,
     )
 
 
@@ -147,6 +155,7 @@ def step_metrics_arrays(
     target_deg: float,
     u: np.ndarray,
     plasma_power_W: float = PLASMA_POWER_W,
+    plasma_power_right_W: float | None = None,
 ) -> StepMetrics:
     """`step_metrics` on plain arrays (s, deg, deg, -, W): what the study workers call."""
     ratio = _progress(phi_deg, target_deg)
@@ -158,6 +167,11 @@ def step_metrics_arrays(
     else:
         settling = float(time[out_of_band[-1] + 1])
     on_s = _on_time(time, u)
+    if plasma_power_right_W is None:
+        energy = plasma_power_W * on_s
+    else:  # each side's power times its own time on: the left bank on is a positive command
+        left_s = float(np.sum(np.diff(time)[u[:-1] > 0.0]))
+        energy = plasma_power_W * left_s + plasma_power_right_W * (on_s - left_s)
     return StepMetrics(
         t63_s=first_crossing_time(time, ratio, T63_FRACTION),
         arrival_time_s=first_crossing_time(time, ratio, 1.0 - ARRIVAL_BAND),
@@ -165,7 +179,7 @@ def step_metrics_arrays(
         settling_time_s=settling,
         switches=int(np.count_nonzero(np.diff(u[:-1]))),  # the last row's command is not applied
         plasma_on_s=on_s,
-        plasma_energy_J=plasma_power_W * on_s,
+        plasma_energy_J=energy,
         final_error_deg=float(phi_deg[-1] - target_deg),
     )
 

@@ -320,7 +320,9 @@ def simulate(case: Case, *, verbose: bool = False) -> RunResult:
     return RunResult(
         case=case,
         history=history,
-        metrics=step_metrics(history, case.vehicle.plasma_power_W),
+        metrics=step_metrics(
+            history, case.vehicle.plasma_power_W, case.vehicle.plasma_power_right_W
+        ),
         authority_rad_s2=authority,
         nominal_moment_Nm=rig.nominal_moment_Nm,
         minimum_time_s=t_min,

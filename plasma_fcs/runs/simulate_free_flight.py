@@ -103,7 +103,7 @@ def simulate_uav(
     return RunResult(
         case=case,
         history=history,
-        metrics=step_metrics(history, flown.plasma_power_W),
+        metrics=step_metrics(history, flown.plasma_power_W, flown.plasma_power_right_W),
         authority_rad_s2=authority,
         nominal_moment_Nm=moment,
         minimum_time_s=t_min,

@@ -39,10 +39,15 @@ __all__ = [
     "check_keys",
     "PlasmaActuator",
     "PlasmaBank",
+    "SIDES",
 ]
 
 #: Keys of a bank table (``[[plasma.banks]]``).
 BANK_KEYS = ("inner_m", "outer_m")
+#: Which semi-span a bank is on: "both" (the default) is one bank mirrored on each side; "left"
+#: and "right" a bank on that side only (a retrofit's ``side`` key: asymmetric banks). The law
+#: fires one side at a time: the left bank on rolls right (positive command).
+SIDES = ("left", "right", "both")
 #: Keys of an actuator table (``[plasma]``).
 ACTUATOR_KEYS = (
     "banks",
@@ -106,24 +111,35 @@ class PlasmaBank:
     ----------
     inner_m, outer_m : float
         Inboard and outboard span stations from the plane of symmetry, m; 0 <= inner < outer.
+    side : {"both", "left", "right"}
+        The semi-span it is on; "both" (default): mirrored, one bank on each side.
 
     Examples
     --------
     >>> bank = PlasmaBank(0.375, 1.125)
     >>> bank.length_m, bank.centroid_m
     (0.75, 0.75)
+    >>> PlasmaBank(1.0, 2.0, side="left").on("right")
+    False
     """
 
     inner_m: float
     outer_m: float
+    side: str = "both"
 
     def __post_init__(self) -> None:
         inner = check_range("inner_m", self.inner_m, 0.0, 100.0)
         outer = check_range("outer_m", self.outer_m, 0.0, 100.0, low_open=True)
         if outer <= inner:
             raise InputError(f"outer_m must be greater than inner_m ({inner:g} m), got {outer:g}")
+        if self.side not in SIDES:
+            raise InputError(f"side must be one of {', '.join(SIDES)}, got {self.side!r}")
         object.__setattr__(self, "inner_m", inner)
         object.__setattr__(self, "outer_m", outer)
+
+    def on(self, side: str) -> bool:
+        """Whether the bank is on the semi-span ``side`` ("left" or "right")."""
+        return self.side in (side, "both")
 
     @property
     def length_m(self) -> float:
@@ -223,12 +239,16 @@ class PlasmaActuator:
         if not banks or not all(isinstance(b, PlasmaBank) for b in banks):
             raise InputError("banks must be a non-empty list of banks (inner_m, outer_m)")
         banks = tuple(sorted(banks, key=lambda b: b.inner_m))
-        for left, right in zip(banks, banks[1:]):
-            if right.inner_m < left.outer_m:
-                raise InputError(
-                    f"banks overlap: [{left.inner_m:g}, {left.outer_m:g}] m and "
-                    f"[{right.inner_m:g}, {right.outer_m:g}] m"
-                )
+        mirrored = all(b.side == "both" for b in banks)
+        for side in ("left", "right"):  # per side: a left bank may sit where a right one does
+            on = [b for b in banks if b.on(side)]
+            for first, then in zip(on, on[1:]):
+                if then.inner_m < first.outer_m:
+                    raise InputError(
+                        f"banks overlap: [{first.inner_m:g}, {first.outer_m:g}] m and "
+                        f"[{then.inner_m:g}, {then.outer_m:g}] m"
+                        + ("" if mirrored else f" on the {side}")
+                    )
         object.__setattr__(self, "banks", banks)
         object.__setattr__(
             self, "x_over_c", check_range("x_over_c", self.x_over_c, 0.0, 1.0, high_open=True)
@@ -264,18 +284,34 @@ class PlasmaActuator:
             )
 
     # --- derived numbers ----------------------------------------------------------------------
+    def side_banks(self, side: str) -> tuple[PlasmaBank, ...]:
+        """The banks on the semi-span ``side`` ("left" or "right"), inboard first."""
+        if side not in ("left", "right"):
+            raise InputError(f"side must be left or right, got {side!r}")
+        return tuple(b for b in self.banks if b.on(side))
+
+    def side_length_m(self, side: str) -> float:
+        """Electrode length along the span on the semi-span ``side``, m."""
+        return sum(b.length_m for b in self.side_banks(side))
+
+    @property
+    def mirrored(self) -> bool:
+        """Whether both sides carry the same banks (every bank "both", or matched pairs)."""
+        return _stations(self.side_banks("left")) == _stations(self.side_banks("right"))
+
     @property
     def electrode_length_m(self) -> float:
         """Total electrode length along the span, both sides, m."""
-        return 2.0 * sum(b.length_m for b in self.banks)
+        return self.side_length_m("left") + self.side_length_m("right")
 
     @property
     def power_W(self) -> float:
-        """Electrical power of one side's banks firing, W (the law fires one side at a time);
-        NaN when no power per metre is stated."""
+        """Electrical power of one side's banks firing, W (the law fires one side at a time;
+        with unequal sides, the larger: the supply's rating); NaN when no power per metre is
+        stated."""
         if self.power_W_per_m is None:
             return math.nan
-        return self.power_W_per_m * self.electrode_length_m / 2.0
+        return self.power_W_per_m * max(self.side_length_m(s) for s in ("left", "right"))
 
     @property
     def body_force_per_electrode_N_per_m(self) -> float:
@@ -312,7 +348,9 @@ class PlasmaActuator:
 
     # --- from a TOML table --------------------------------------------------------------------
     @classmethod
-    def from_table(cls, table: Mapping, where: str = "[plasma]") -> PlasmaActuator:
+    def from_table(
+        cls, table: Mapping, where: str = "[plasma]", bank_keys: tuple[str, ...] = BANK_KEYS
+    ) -> PlasmaActuator:
         """Build from a parsed TOML table, refusing unknown keys with the nearest valid one.
 
         Parameters
@@ -322,6 +360,9 @@ class PlasmaActuator:
             "body_force_N_per_m": 0.05, "power_W_per_m": 120.0}``.
         where : str
             The file and table, for messages (``"uav.toml [plasma]"``).
+        bank_keys : tuple of str
+            A bank's valid keys: `BANK_KEYS`, and ``"side"`` where the reader flies one-sided
+            banks (a retrofit; an airframe description's generators mirror every bank).
 
         Examples
         --------
@@ -341,11 +382,16 @@ class PlasmaActuator:
             here = f"{where} banks[{k}]"
             if not isinstance(raw, Mapping):
                 raise InputError(f"{here} must be a table with inner_m and outer_m")
-            check_keys(raw, BANK_KEYS, here)
+            check_keys(raw, bank_keys, here)
             missing = [key for key in BANK_KEYS if key not in raw]
             if missing:
                 raise InputError(f"{here}: missing {', '.join(missing)}")
-            banks.append(_within(here, lambda r=raw: PlasmaBank(r["inner_m"], r["outer_m"])))
+            banks.append(
+                _within(
+                    here,
+                    lambda r=raw: PlasmaBank(r["inner_m"], r["outer_m"], r.get("side", "both")),
+                )
+            )
         calibration = None
         if any(key.startswith("calibration_") for key in table):
             calibration = _within(
@@ -369,6 +415,11 @@ class PlasmaActuator:
                 electrodes_in_series=table.get("electrodes_in_series", 1),
             ),
         )
+
+
+def _stations(banks) -> list[tuple[float, float]]:
+    """The (inner, outer) stations of ``banks``, m, sorted."""
+    return sorted((b.inner_m, b.outer_m) for b in banks)
 
 
 def _within(where: str, build):

@@ -114,9 +114,9 @@ def paper_actuator(calibrated: bool = False, calibration_factor: float = 1.0) ->
     )
 
 
-def side_power_W(actuator: PlasmaActuator) -> float:
-    """Electrical power while one side's banks are on, W: power per metre of span x one side's
-    bank length.
+def side_power_W(actuator: PlasmaActuator, side: str = "left") -> float:
+    """Electrical power while the banks of ``side`` ("left" or "right") are on, W: power per
+    metre of span x that side's bank length (the same both sides for mirrored banks).
 
     An actuator that states no power per metre is taken at the paper's (`PAPER_POWER_W_PER_M`,
     900 W/m: ASSUMPTION, the 180 W read as the tunnel's 0.2 m), so that a description written
@@ -126,12 +126,13 @@ def side_power_W(actuator: PlasmaActuator) -> float:
     --------
     >>> round(side_power_W(paper_actuator()), 6)             # 900 W/m x 0.75 m
     675.0
-    >>> side_power_W(PlasmaActuator(banks=(PlasmaBank(1.0, 3.0),), body_force_N_per_m=0.1,
-    ...                             power_W_per_m=50.0))
-    100.0
+    >>> one_sided = PlasmaActuator(banks=(PlasmaBank(1.0, 3.0, side="right"),),
+    ...                            body_force_N_per_m=0.1, power_W_per_m=50.0)
+    >>> side_power_W(one_sided, "left"), side_power_W(one_sided, "right")
+    (0.0, 100.0)
     """
     per_m = PAPER_POWER_W_PER_M if actuator.power_W_per_m is None else actuator.power_W_per_m
-    return per_m * actuator.electrode_length_m / 2.0
+    return per_m * actuator.side_length_m(side)
 
 
 #: The paper's calibration target, for the record.

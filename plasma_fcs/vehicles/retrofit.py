@@ -298,7 +298,10 @@ def retrofit(vehicle: JSBSimVehicle, plasma_path: str | Path) -> Retrofit:
         aircraft_dir=root / "aircraft" / vehicle.model,
         shipped=False,
         plasma_lag_s=plasma.actuator.lag_s,
-        plasma_power_W=side_power_W(plasma.actuator),
+        plasma_power_W=side_power_W(plasma.actuator, "left"),
+        plasma_power_right_W=None
+        if plasma.actuator.mirrored
+        else side_power_W(plasma.actuator, "right"),
         description=f"{vehicle.description}, with the plasma banks of {plasma.path} retrofitted",
     )
     return Retrofit(vehicle=flying, original=vehicle, plasma=plasma, model=model)

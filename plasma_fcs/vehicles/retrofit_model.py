@@ -21,7 +21,9 @@
 3. Strip theory over the bank, one side firing: the rolling moment is
    L = qbar c dC_l (y_o^2 - y_i^2) / 2 summed over the banks (the increment uniform over the
    bank; no spanwise relief of the load, which lifting line would add at the banks' ends, so
-   this is the favourable side).
+   this is the favourable side). Each side sums its own banks' strips: with banks that differ
+   by side (a ``side`` key), the left bank's moment (positive command, rolling right) and the
+   right's (negative, rolling left) differ.
 4. In the linear range (every airspeed a light aircraft flies) qbar cancels:
    L = a (dalpha_ref / C_mu,ref) F' sum (y_o^2 - y_i^2) / 2: body force times a lever arm times
    a lift-per-thrust gain. The plasma adds no drag, no lift change of the whole wing (the two
@@ -30,7 +32,10 @@
 The XML carries the same property names as the plasma UAV (`plasma_fcs.vehicles.properties`),
 so that the rig's laws and the free-flight door fly it: ``aero/coefficient/Clp-nominal`` (the
 roll coefficient of the left bank at C_mu,ref), ``aero/plasma/cmu-ratio`` (C_mu / C_mu,ref) and
-``aero/plasma/increment-scale`` (g = min(ratio, 4), or 1 with plasma/cmu-scaling 0).
+``aero/plasma/increment-scale`` (g = min(ratio, 4), or 1 with plasma/cmu-scaling 0). With
+asymmetric banks the copy also holds ``aero/coefficient/Clp-right`` (the right bank's), and the
+roll function takes each side's; the laws' switching curve stays the left bank's
+(``Clp-nominal``, the property the laws and the door read).
 """
 
 from __future__ import annotations
@@ -183,41 +188,54 @@ class PlasmaModel:
     area_m2: float
     slope: LiftSlope
 
-    @property
-    def arm_m2(self) -> float:
-        """sum over one side's banks of (y_o^2 - y_i^2) / 2, m^2: a uniform strip load's first
-        moment per unit load per metre."""
-        return sum((b.outer_m**2 - b.inner_m**2) / 2.0 for b in self.actuator.banks)
+    def side_arm_m2(self, side: str) -> float:
+        """sum over the banks of ``side`` ("left" or "right") of (y_o^2 - y_i^2) / 2, m^2: a
+        uniform strip load's first moment per unit load per metre."""
+        return sum((b.outer_m**2 - b.inner_m**2) / 2.0 for b in self.actuator.side_banks(side))
 
     @property
-    def clp_nominal(self) -> float:
-        """Roll coefficient of one side firing at C_mu,ref: c a dalpha_ref arm / (S b)."""
+    def arm_m2(self) -> float:
+        """`side_arm_m2` of the left side (the only one for mirrored banks), m^2."""
+        return self.side_arm_m2("left")
+
+    def side_clp(self, side: str) -> float:
+        """Roll coefficient of ``side`` firing at C_mu,ref: c a dalpha_ref arm / (S b)."""
         return (
             self.chord_m
             * self.slope.per_rad
             * DALPHA_REF_RAD
-            * self.arm_m2
+            * self.side_arm_m2(side)
             / (self.area_m2 * self.span_m)
         )
+
+    @property
+    def clp_nominal(self) -> float:
+        """`side_clp` of the left bank (the laws' nominal coefficient, ``Clp-nominal``)."""
+        return self.side_clp("left")
 
     @property
     def qbar_ref_Pa(self) -> float:
         """Dynamic pressure at which the banks' C_mu is C_mu,ref, Pa: F' / (c C_mu,ref)."""
         return self.actuator.body_force_N_per_m / (self.chord_m * CMU_REF)
 
-    def moment_Nm(self, qbar_Pa: float, cmu_scaling: bool = True) -> float:
-        """Rolling moment of one side firing at ``qbar_Pa``, N m (authority scale 1)."""
+    def moment_Nm(self, qbar_Pa: float, cmu_scaling: bool = True, side: str = "left") -> float:
+        """Rolling moment of ``side`` firing at ``qbar_Pa``, N m (authority scale 1; its
+        magnitude: the left rolls right, the right left)."""
         g = min(self.qbar_ref_Pa / qbar_Pa, CMU_SATURATION_RATIO) if cmu_scaling else 1.0
-        return self.clp_nominal * qbar_Pa * self.area_m2 * self.span_m * g
+        return self.side_clp(side) * qbar_Pa * self.area_m2 * self.span_m * g
 
-    @property
-    def linear_moment_Nm(self) -> float:
-        """The moment in the linear range, N m: a (dalpha_ref / C_mu,ref) F' arm, any airspeed."""
+    def side_linear_moment_Nm(self, side: str) -> float:
+        """The moment of ``side`` in the linear range, N m: a (dalpha_ref / C_mu,ref) F' arm."""
         return (
             (self.slope.per_rad * DALPHA_REF_RAD / CMU_REF)
             * self.actuator.body_force_N_per_m
-            * self.arm_m2
+            * self.side_arm_m2(side)
         )
+
+    @property
+    def linear_moment_Nm(self) -> float:
+        """The left bank's moment in the linear range, N m, at any airspeed."""
+        return self.side_linear_moment_Nm("left")
 
 
 def plasma_model(

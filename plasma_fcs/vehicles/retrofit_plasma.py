@@ -19,6 +19,11 @@ Example (``airframes/plasma_banks_c172.toml``)::
     [[plasma.banks]]           # one semi-span's bank, mirrored on the other side
     inner_m = 2.5              # inboard span station from the plane of symmetry, m
     outer_m = 5.4              # outboard station, m
+    side = "both"              # optional: "left" or "right" for a bank on that side only
+
+A bank's ``side`` (default ``"both"``: mirrored) makes the banks asymmetric: each side's banks
+must not overlap (a left bank may sit where a right one does), and each side needs at least one
+(the law fires both). Each side's moment sums its own strips (`plasma_fcs.vehicles.retrofit_model`).
 
 Banks beyond the aircraft's semi-span are refused where the aircraft is known
 (`plasma_fcs.vehicles.retrofit.retrofit`).
@@ -30,13 +35,15 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from plasma_fcs.errors import InputError
-from plasma_fcs.vehicles.actuator import ACTUATOR_KEYS, BANK_KEYS, PlasmaActuator
+from plasma_fcs.vehicles.actuator import ACTUATOR_KEYS, BANK_KEYS, SIDES, PlasmaActuator
 from plasma_fcs.vehicles.airframe_toml import TomlSource, check_table, read_toml
 
-__all__ = ["load_plasma", "PLASMA_KEYS", "PlasmaFile"]
+__all__ = ["load_plasma", "PLASMA_BANK_KEYS", "PLASMA_KEYS", "PlasmaFile"]
 
 #: The keys of a retrofit's ``[plasma]`` table: a description's, without the calibration.
 PLASMA_KEYS = tuple(k for k in ACTUATOR_KEYS if not k.startswith("calibration_"))
+#: The keys of a retrofit's ``[[plasma.banks]]``: a description's, and the side it is on.
+PLASMA_BANK_KEYS = (*BANK_KEYS, "side")
 
 
 @dataclass(frozen=True)
@@ -79,7 +86,11 @@ def _file_index(plasma: PlasmaFile, k: int) -> int:
     raw = plasma.source.data["plasma"]["banks"]
     bank = plasma.actuator.banks[k]
     for i, entry in enumerate(raw):
-        if float(entry["inner_m"]) == bank.inner_m and float(entry["outer_m"]) == bank.outer_m:
+        if (
+            float(entry["inner_m"]) == bank.inner_m
+            and float(entry["outer_m"]) == bank.outer_m
+            and entry.get("side", "both") == bank.side
+        ):
             return i
     return k
 
@@ -121,11 +132,26 @@ def load_plasma(path: str | Path) -> PlasmaFile:
     if not isinstance(banks, list) or not banks:
         raise source.refuse("plasma", "banks", "must be a non-empty list of [[plasma.banks]]")
     for k, bank in enumerate(banks):
-        check_table(source, "plasma.banks", bank, BANK_KEYS, BANK_KEYS, index=k)
+        check_table(source, "plasma.banks", bank, PLASMA_BANK_KEYS, BANK_KEYS, index=k)
+        if "side" in bank and bank["side"] not in SIDES:
+            raise source.refuse(
+                "plasma.banks",
+                "side",
+                f"must be one of {', '.join(SIDES)} (both: mirrored), got {bank['side']!r}",
+                k,
+            )
     try:
-        actuator = PlasmaActuator.from_table(table, "plasma")
+        actuator = PlasmaActuator.from_table(table, "plasma", PLASMA_BANK_KEYS)
     except InputError as error:
         raise InputError(_placed(source, str(error))) from None
+    for side in ("left", "right"):
+        if not actuator.side_banks(side):
+            raise source.refuse(
+                "plasma",
+                "banks",
+                f"no bank on the {side}: the law fires both sides (give a bank with side = "
+                f'"{side}" or "both")',
+            )
     return PlasmaFile(path=Path(path), actuator=actuator, text=source.text, source=source)
 
 
@@ -136,7 +162,7 @@ def _placed(source: TomlSource, message: str) -> str:
     table, index = "plasma", 0
     if "banks[" in where:
         table, index = "plasma.banks", int(where.split("banks[", 1)[1].split("]", 1)[0])
-    key = next((k for k in (*PLASMA_KEYS, *BANK_KEYS) if what.startswith(k)), None)
+    key = next((k for k in (*PLASMA_KEYS, *PLASMA_BANK_KEYS) if what.startswith(k)), None)
     line = (source.line_of(table, key, index) if key else None) or source.line_of(
         table, None, index
     )

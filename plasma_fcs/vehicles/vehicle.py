@@ -92,7 +92,10 @@ class Vehicle:
         Electrical power while one side's banks are on, W, in (0, 1e7]: the actuator's power
         per metre of span times one side's bank length (`plasma_fcs.vehicles.dbd.side_power_W`);
         default the paper's 180 W (`PAPER_PLASMA_POWER_W`). The law fires one side at a time,
-        so a run's plasma energy is this times its time with plasma on.
+        so a run's plasma energy is this times its time with plasma on. With banks that differ
+        by side (a retrofit's ``side`` key) it is the left side's (positive command).
+    plasma_power_right_W : float or None
+        The right side's (negative command), W, where it differs; None: the same as the left.
 
     Raises
     ------
@@ -122,6 +125,7 @@ class Vehicle:
     root: Path | None = None
     description: str = ""
     plasma_power_W: float = PAPER_PLASMA_POWER_W
+    plasma_power_right_W: float | None = None
 
     def __post_init__(self) -> None:
         for field in ("name", "model"):
@@ -141,7 +145,10 @@ class Vehicle:
             ("span_m", SPAN_RANGE_M),
             ("chord_m", CHORD_RANGE_M),
             ("plasma_power_W", PLASMA_POWER_RANGE_W),
+            ("plasma_power_right_W", PLASMA_POWER_RANGE_W),
         ):
+            if getattr(self, field) is None and field == "plasma_power_right_W":
+                continue
             object.__setattr__(
                 self, field, check_range(field, getattr(self, field), *bounds, low_open=True)
             )
@@ -237,4 +244,5 @@ class Vehicle:
             "root": None if self.root is None else str(self.root),
             "description": self.description,
             "plasma_power_W": self.plasma_power_W,
+            "plasma_power_right_W": self.plasma_power_right_W,
         }
