@@ -12,6 +12,7 @@ from __future__ import annotations
 import hashlib
 import math
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -297,6 +298,30 @@ def test_a_retrofitted_aircraft_that_does_not_load_is_one_line_exit_2(tmp_path):
     assert _hashes(user) == before
 
 
+def test_a_load_error_names_the_users_own_file_and_line(tmp_path):
+    """JSBSim names the cached copy's line, shifted by the header the retrofit inserts; the
+    error names the user's file at the line they wrote (found here by searching their file)."""
+    user = tmp_path / "mine" / "c172x"
+    shutil.copytree(shipped_root() / "aircraft" / "c172x", user)
+    xml = user / "c172x.xml"
+    good = "<property> gear/unit[2]/compression-ft </property>"
+    xml.write_text(xml.read_text().replace(good, good.replace("property>", "propertyx>"), 1))
+    line = 1 + next(n for n, text in enumerate(xml.read_text().splitlines()) if "propertyx" in text)
+    before = _hashes(user)
+    done = _cli(
+        "simulate", "--aircraft", str(user), "--plasma", str(BANKS), "--airspeed", "50",
+        "--out", str(tmp_path / "h.csv"), cwd=tmp_path,
+    )  # fmt: skip
+    assert done.returncode == 2, done.stderr
+    lines = done.stderr.strip().splitlines()
+    assert len(lines) == 1 and "Traceback" not in done.stderr, done.stderr
+    assert f"{xml.resolve()}:{line} (retrofitted copy " in lines[0], lines[0]
+    assert "Bad operation <propertyx>" in lines[0]
+    copied = re.search(r"retrofitted copy (\S+\.xml):(\d+)\)", lines[0])
+    assert copied and int(copied[2]) > line  # the copy's line, shifted by the inserted header
+    assert _hashes(user) == before and not (tmp_path / "h.csv").exists()
+
+
 @pytest.mark.parametrize(
     "command, keys",
     [
@@ -358,3 +383,41 @@ def test_a_retrofitted_glider_flies_from_its_glide_trim():
     assert 0.0 < flight.roll_time_constant_s() < 2.0
     held = flight.hold(1.0, 400)
     assert held.phi_rad[-1] > held.phi_rad[0] and held.u[0] == 1.0
+
+
+def test_qualities_with_plasma_grades_the_copy_as_the_aircraft_itself(tmp_path):
+    """``qualities --plasma``: the page of the retrofitted copy, plasma off, is the original's
+    (the plasma adds no moment while off: trims, modes and Levels equal)."""
+    import pandas as pd
+
+    runs = [
+        _cli(
+            "qualities",
+            "--aircraft",
+            "c172x",
+            *extra,
+            "--airspeeds",
+            "45:55:10",
+            "--out",
+            str(tmp_path / name),
+            cwd=tmp_path,
+        )  # fmt: skip
+        for name, extra in (("own", ()), ("copy", ("--plasma", str(BANKS))))
+    ]
+    assert all(run.returncode == 0 for run in runs), [run.stderr for run in runs]
+    assert "c172x+plasma: 2 of 2 airspeeds trimmed" in runs[1].stdout
+    assert "c172x+plasma" in (tmp_path / "copy" / "qualities.md").read_text()
+    own, copy = (pd.read_csv(tmp_path / name / "qualities.csv") for name in ("own", "copy"))
+    assert list(own.columns) == list(copy.columns) and own["trimmed"].all()
+    numbers = [
+        c for c in own.columns if pd.api.types.is_float_dtype(own[c]) and own[c].notna().all()
+    ]
+    assert {"roll_tau_s", "dutch_roll_omega_rad_s", "short_period_zeta", "alpha_deg"} <= set(
+        numbers
+    )
+    for column in numbers:
+        assert copy[column].to_numpy() == pytest.approx(
+            own[column].to_numpy(), rel=1e-6, abs=1e-9
+        ), column
+    levels = [c for c in own.columns if c.startswith("level_")]
+    assert levels and (own[levels].astype(str) == copy[levels].astype(str)).all().all()
