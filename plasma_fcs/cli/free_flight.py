@@ -122,7 +122,9 @@ def add_free_flight_commands(sub) -> None:
         default=None,
         choices=("I", "II-L", "II-C", "III", "IV"),
         help="MIL-F-8785C Class (default: I for the plasma UAVs; for a JSBSim aircraft by its "
-        "weight: I up to 6000 kg, II-L up to 30000 kg, III above)",
+        "weight and kind: IV for a fighter or a turbine with thrust/weight >= 0.45 up to "
+        "30000 kg, else I up to 6000 kg, II-L up to 30000 kg, III above; "
+        "docs/jsbsim-aircraft.md)",
     )
     add_criteria_flags(modes)
     modes.add_argument("--json", action="store_true", help="print the result as JSON")

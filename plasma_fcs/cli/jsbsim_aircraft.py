@@ -78,18 +78,14 @@ def trim_jsbsim(args: argparse.Namespace, vehicle) -> int:
 def modes_jsbsim(args: argparse.Namespace, vehicle) -> int:
     """Trim, linearise, cross-check and grade; print (or JSON) the modes and their Levels."""
     from plasma_fcs.grading.milspec import CATEGORIES
-    from plasma_fcs.grading.milspec_longitudinal import class_from_weight
     from plasma_fcs.runs.aircraft import aircraft_modes, grade_aircraft
+    from plasma_fcs.runs.flight_class import vehicle_class
 
     aircraft, point = _trimmed(args, vehicle)
     result = aircraft_modes(aircraft)
     weight_kg = point.weight_N / 9.80665
-    flight_class = args.flight_class or class_from_weight(weight_kg)
-    said = (
-        "as given"
-        if args.flight_class
-        else f"by weight, {weight_kg:.0f} kg (I up to 6000 kg, II-L up to 30000 kg, III above)"
-    )
+    rule = vehicle_class(vehicle, args.flight_class, weight_kg)
+    flight_class, said = rule.flight_class, rule.reason
     grades = [
         dict(c.to_dict(), category=cat, level=c.level_label)
         for cat in CATEGORIES
@@ -100,6 +96,7 @@ def modes_jsbsim(args: argparse.Namespace, vehicle) -> int:
         out = dict(m.to_dict(), trim=point.to_dict(), n_alpha_g_per_rad=result.n_alpha_g_per_rad)
         out["nonlinear"] = [c.to_dict() for c in result.checks]
         out["flight_class"] = flight_class
+        out["class_rule"] = said
         out["milspec"] = grades
         print(json.dumps(out, allow_nan=False))
         return EXIT_OK

@@ -49,7 +49,9 @@ def add_qualities_command(sub) -> None:
         dest="flight_class",
         default=None,
         choices=("I", "II-L", "II-C", "III", "IV"),
-        help="MIL-F-8785C Class (default by weight: I up to 6000 kg, II-L up to 30000 kg, III)",
+        help="MIL-F-8785C Class (default by the aircraft's weight and kind: IV for a fighter or a "
+        "turbine with thrust/weight >= 0.45 up to 30000 kg, else I up to 6000 kg, II-L up to "
+        "30000 kg, III above; docs/jsbsim-aircraft.md)",
     )
     parser.add_argument(
         "--cross-check",

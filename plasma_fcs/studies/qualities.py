@@ -17,7 +17,7 @@ import pandas as pd
 from plasma_fcs.budget import check_study, run_steps
 from plasma_fcs.errors import InputError, JSBSimError
 from plasma_fcs.grading.milspec import CATEGORIES, check_class
-from plasma_fcs.grading.milspec_longitudinal import class_from_weight
+from plasma_fcs.grading.milspec_class import RULE_TEXT
 from plasma_fcs.runs.aircraft import (
     MAX_FIT_S,
     AircraftModes,
@@ -25,6 +25,7 @@ from plasma_fcs.runs.aircraft import (
     grade_aircraft,
     trim_aircraft,
 )
+from plasma_fcs.runs.flight_class import vehicle_class
 from plasma_fcs.studies.definitions import parse_range
 from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
 
@@ -156,7 +157,7 @@ def qualities(
     ----------
     flight_class : str, optional
         MIL-F-8785C Class; default from the weight at the first trimmed speed
-        (`plasma_fcs.grading.milspec_longitudinal.class_from_weight`).
+        and kind (`plasma_fcs.grading.milspec_class.class_by_kind`).
     cross_check : bool
         Fit every mode from the nonlinear response too (`plasma_fcs.runs.aircraft`).
 
@@ -190,13 +191,9 @@ def qualities(
     if not trimmed:
         raise JSBSimError(f"no airspeed trims: {points[0][2]}")
     if flight_class is None:
-        weight_kg = trimmed[0].trim.weight_N / _G
-        flight_class = class_from_weight(weight_kg)
-        rule = (
-            f"by weight, {weight_kg:.0f} kg: Class I up to 6000 kg, II-L up to 30000 kg, III "
-            "above (MIL-F-8785C 1.3 names the Classes by examples; the weights as Cook, Flight "
-            "Dynamics Principles, reads them)"
-        )
+        chosen = vehicle_class(vehicle, None, trimmed[0].trim.weight_N / _G)
+        flight_class = chosen.flight_class
+        rule = f"{chosen.reason}; the rule: {RULE_TEXT}"
     else:
         rule = "as given"
     return QualitiesResult(
