@@ -14,7 +14,13 @@ from plasma_fcs.cli.common import given
 from plasma_fcs.errors import InputError
 from plasma_fcs.vehicles import builtin
 
-__all__ = ["check_compare", "check_sensor_seed", "check_simulate", "check_size"]
+__all__ = [
+    "check_compare",
+    "check_sensor_seed",
+    "check_simulate",
+    "check_size",
+    "check_study_vehicle",
+]
 
 
 def _vehicle(args: argparse.Namespace):
@@ -98,3 +104,31 @@ def check_compare(args: argparse.Namespace) -> None:
         for dest, flag in _SCENARIOS_ONLY.items():
             if given(args, dest):
                 raise InputError(f"{flag} applies to --scenarios only")
+
+
+def check_study_vehicle(args: argparse.Namespace) -> None:
+    """A study on a free-flight vehicle: refuse the rig's flags given (``--alpha``, ``--alphas``,
+    ``--dynamics paper``: the trim sets the angle of attack, and free flight is the physical
+    dynamics), and set their defaults to free flight's (the physical dynamics, no alpha line).
+
+    Raises
+    ------
+    InputError
+        Naming the flag and why it does not apply.
+    """
+    vehicle = args.aircraft_vehicle
+    if vehicle.kind != "free_flight":
+        return
+    for dest, flag in (("alpha", "--alpha"), ("alphas", "--alphas")):
+        if given(args, dest):
+            vehicle.refuse(
+                flag,
+                "flies free (it trims its own angle of attack at --airspeed; sweep --targets, "
+                "or grade airspeeds with envelope --airspeeds)",
+            )
+    if hasattr(args, "dynamics"):
+        if given(args, "dynamics") and args.dynamics != "physical":
+            vehicle.refuse("--dynamics", "flies free (free flight is the physical dynamics)")
+        args.dynamics = "physical"
+    if hasattr(args, "alphas"):
+        args.alphas = None  # no alpha line in free flight

@@ -5,7 +5,7 @@ from __future__ import annotations
 import re
 
 from plasma_fcs import json_out
-from plasma_fcs.cli.aircraft import add_rig_aircraft_flags
+from plasma_fcs.cli.aircraft import add_aircraft_flag, add_rig_aircraft_flags, add_wing_alias
 from plasma_fcs.cli.common import (
     EXIT_OK,
     _float,
@@ -41,9 +41,13 @@ def _history_flag(parser) -> None:
     )
 
 
-def _study_parser(sub, name: str, help_text: str, description: str, study: type):
+def _study_parser(
+    sub, name: str, help_text: str, description: str, study: type, any_vehicle: bool = True
+):
     """A study command's parser with the flags every study has; ``study``: the dataclass whose
-    defaults its flags show."""
+    defaults its flags show; ``any_vehicle``: its ``--aircraft`` takes any vehicle with plasma
+    (a rig, a description, a free-flight vehicle, a JSBSim aircraft with plasma), else the
+    built-in rigs only (compare: the plant's minimum time is the rig's)."""
     parser = sub.add_parser(name, help=help_text, description=description)
     parser.add_argument(
         "--out",
@@ -89,7 +93,18 @@ def _study_parser(sub, name: str, help_text: str, description: str, study: type)
         help=f"JSBSim step, s, in (0, 0.05] (default {shown(default_of(study, 'dt_s'))})",
     )
     add_airspeed_flags(parser)
-    add_rig_aircraft_flags(parser)
+    if any_vehicle:
+        add_aircraft_flag(
+            parser,
+            jsbsim_aircraft=True,
+            help_text="the vehicle: a built-in (plasma_wing, default; plasma_wing_ar10, "
+            "plasma_uav, plasma_uav_tailless), an airframe description FILE.toml "
+            "(docs/airframes.md), or a JSBSim aircraft with plasma banks; a free-flight vehicle "
+            "rolls from its level trim (docs/studies.md)",
+        )
+        add_wing_alias(parser)
+    else:
+        add_rig_aircraft_flags(parser)
     return parser
 
 
@@ -108,12 +123,15 @@ def add_scheduler_timeout(parser) -> None:
 
 
 def _flow(args) -> dict:
-    """The study's freestream from --airspeed and --plasma-scaling (fields of every study)."""
-    return {
-        "airspeed_m_s": airspeed_from_flags(args),
-        "plasma_scaling": args.plasma_scaling,
-        "wing": args.wing,
-    }
+    """The study's freestream from --airspeed and --plasma-scaling (fields of every study), and
+    its vehicle: the one --aircraft (or --wing) chose, as a value (compare: its --wing)."""
+    flow = {"airspeed_m_s": airspeed_from_flags(args), "plasma_scaling": args.plasma_scaling}
+    if args.handler is _compare:
+        return dict(flow, wing=args.wing)
+    from plasma_fcs.cli.applies import check_study_vehicle
+
+    check_study_vehicle(args)
+    return dict(flow, aircraft=args.aircraft_vehicle)
 
 
 def _add_law_flags(parser, study: type) -> None:
@@ -388,6 +406,7 @@ def _add_compare(sub) -> None:
         "every law on the same cases. It takes no --law and no sensor flags: it flies the "
         "laws it compares, and its scenarios set the sensor noise.",
         LawComparisonStudy,
+        any_vehicle=False,
     )
     _add_line_flags(compare, LawComparisonStudy)
     band = default_of(LawComparisonStudy, "hold_band_deg")
@@ -451,6 +470,7 @@ def _compare(args):
 def _montecarlo(args):
     from plasma_fcs.studies.definitions import MonteCarloStudy
 
+    flow = _flow(args)  # first: a free-flight vehicle flies the physical dynamics
     return _run_study(
         args,
         MonteCarloStudy(
@@ -462,7 +482,7 @@ def _montecarlo(args):
             dt_s=args.dt,
             history_stride=args.history_stride,
             dynamics=args.dynamics,
-            **_flow(args),
+            **flow,
             **_law_kwargs(args),
         ),
     )
@@ -471,16 +491,17 @@ def _montecarlo(args):
 def _sweep(args):
     from plasma_fcs.studies.definitions import SweepStudy, parse_range
 
+    flow = _flow(args)  # first: a free-flight vehicle clears --alphas' default line
     return _run_study(
         args,
         SweepStudy(
             targets_deg=parse_range(args.targets, "--targets"),
-            alphas_deg=parse_range(args.alphas, "--alphas"),
+            alphas_deg=() if args.alphas is None else parse_range(args.alphas, "--alphas"),
             runs=args.runs,
             spread=args.spread,
             seed=args.seed,
             dt_s=args.dt,
-            **_flow(args),
+            **flow,
             **_law_kwargs(args),
         ),
     )

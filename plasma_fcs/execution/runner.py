@@ -22,6 +22,7 @@ from plasma_fcs.grading.metrics import StepMetrics, after_arrival, step_metrics_
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries, tracking
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
+from plasma_fcs.vehicles.builtin import choose
 
 __all__ = [
     "execute",
@@ -106,7 +107,11 @@ def _rig(
 ):
     # One cache per thread: a Dask worker may run several tasks at once in threads, and a JSBSim
     # FDM (and its logger) must not be shared between them.
-    return _thread_rig(
+    # A free-flight vehicle is trimmed afresh for every run, never reused: a reused one flies the
+    # next run from the state the last left (its nominal moment and roll time constant are read
+    # from the model, its initial condition keeps 1e-15 of the last run), not as a fresh one.
+    cached = _thread_rig if choose(aircraft).kind == "rig" else _thread_rig.__wrapped__
+    return cached(
         threading.get_ident(),
         alpha_deg,
         airspeed_m_s,
@@ -179,7 +184,8 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
         "plasma_lag_s": case.lag_s,
         "airspeed_m_s": case.airspeed_m_s,
         "plasma_scaling": case.plasma_scaling,
-        "wing": case.wing,
+        # a description or a JSBSim aircraft has no reading: "" (a string column, no pickle)
+        "wing": case.wing or "",
         "authority_scale": case.authority.scale,
         "sine_amplitude": case.authority.sine_amplitude,
         "sine_freq_hz": case.authority.sine_freq_hz,

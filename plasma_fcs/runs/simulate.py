@@ -276,8 +276,21 @@ def run_rows(
 
 
 def rig_for(case: Case, *, verbose: bool = False) -> Rig:
-    """A fresh rig for the case's angle of attack, airspeed and step."""
+    """A fresh rig for the case's angle of attack, airspeed and step; for a free-flight vehicle,
+    its `plasma_fcs.fdm.free_flight.FreeFlight` trimmed level at the case's airspeed (the case's
+    angle of attack does not apply: the trim sets it), which flies the same laws and traces."""
     ensure_model_loads(case.aircraft)  # a JSBSim crash becomes an error, not an abort
+    if case.vehicle.kind == "free_flight":
+        from plasma_fcs.fdm.free_flight import FreeFlight
+
+        return FreeFlight(
+            aircraft=case.vehicle,
+            airspeed_m_s=case.airspeed_m_s,
+            dt_s=case.dt_s,
+            plasma_lag_s=case.lag_s,
+            plasma_scaling=case.plasma_scaling,
+            verbose=verbose,
+        )
     return Rig(
         alpha_deg=case.alpha_deg,
         airspeed_m_s=case.airspeed_m_s,
@@ -374,7 +387,10 @@ def nominal_authority_rad_s2(
     aircraft: str | Vehicle = DEFAULT.name,
 ) -> float:
     """The law's nominal roll acceleration M / I_x at ``alpha_deg``, rad/s^2 (from the model of
-    the rig vehicle ``aircraft``: a built-in name, an old wing reading "ar3"/"ar10", a Vehicle)."""
+    the rig vehicle ``aircraft``: a built-in name, an old wing reading "ar3"/"ar10", a Vehicle;
+    a free-flight vehicle's at its level trim at ``airspeed_m_s``, whatever ``alpha_deg``)."""
+    if vehicle_of(aircraft).kind == "free_flight":
+        return _free_flight_numbers(vehicle_of(aircraft), airspeed_m_s, plasma_scaling)[0]
     return Rig(
         alpha_deg=alpha_deg,
         airspeed_m_s=airspeed_m_s,
@@ -392,7 +408,9 @@ def physical_roll_time_constant_s(
 ) -> float:
     """The physical model's roll-mode time constant I_x / (-L_p) at ``alpha_deg``, s (negative:
     a divergent roll mode, the stalled wing autorotates). The plasma-off damping: the same for
-    either plasma scaling."""
+    either plasma scaling. A free-flight vehicle's: JSBSim's linearisation at its level trim."""
+    if vehicle_of(aircraft).kind == "free_flight":
+        return _free_flight_numbers(vehicle_of(aircraft), airspeed_m_s, "cmu")[1]
     return Rig(
         alpha_deg=alpha_deg,
         airspeed_m_s=airspeed_m_s,
@@ -400,6 +418,18 @@ def physical_roll_time_constant_s(
         dynamics="physical",
         aircraft=vehicle_of(aircraft),
     ).roll_time_constant_s()
+
+
+@lru_cache(maxsize=64)
+def _free_flight_numbers(vehicle: Vehicle, airspeed_m_s: float, plasma_scaling: str):
+    """(nominal authority M / I_x, rad/s^2; roll time constant, s) of a free-flight vehicle
+    trimmed level at ``airspeed_m_s`` (a trim costs far more than a rig: once per process)."""
+    from plasma_fcs.fdm.free_flight import FreeFlight
+
+    flight = FreeFlight(
+        aircraft=vehicle, airspeed_m_s=airspeed_m_s, plasma_scaling=plasma_scaling
+    )
+    return flight.nominal_authority_rad_s2, flight.roll_time_constant_s()
 
 
 def simulate_hold(

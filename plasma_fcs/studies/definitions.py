@@ -22,6 +22,8 @@ from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.studies.flight import check_flight, flight, flight_field
+from plasma_fcs.vehicles.builtin import BUILTIN, WING_ALIASES, WING_OF_VEHICLE, choose
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "DisturbanceStudy",
@@ -33,6 +35,7 @@ __all__ = [
     "parse_range",
     "run_sensors",
     "SeriesStudy",
+    "study_vehicle",
     "SweepStudy",
 ]
 MAX_RUNS = 10_000_000
@@ -107,16 +110,61 @@ def run_sensors(sensors: Sensors, seed: int, index: int) -> Sensors:
 
 
 def _flow(study) -> dict:
-    """The freestream of every case of a study: airspeed and plasma scaling (`Case` fields).
+    """The freestream and the vehicle of every case of a study (`Case` fields).
 
     Every study carries ``airspeed_m_s`` (m/s, in [5, 40], default 15), ``plasma_scaling``
     ("cmu", the default, or "constant") and ``wing`` ("ar3", the default, or "ar10"), validated
-    as `Case` validates them."""
-    return {
+    as `Case` validates them; the studies that fly any vehicle also ``aircraft`` (and, for a
+    free-flight vehicle, the physical dynamics: `_free_flight`)."""
+    flow = {
         "airspeed_m_s": study.airspeed_m_s,
         "plasma_scaling": study.plasma_scaling,
         "wing": study.wing,
     }
+    if hasattr(study, "aircraft"):
+        flow["aircraft"] = study.aircraft
+        flow.update(_free_flight(study))
+    return flow
+
+
+def study_vehicle(study) -> Vehicle:
+    """The vehicle ``study`` flies (the paper's rig for a study without an ``aircraft``)."""
+    return choose(getattr(study, "aircraft", None), wing=study.wing)
+
+
+def _free_flight(study) -> dict:
+    """The `Case` fields a free-flight vehicle fixes that the study itself does not carry: the
+    physical dynamics (free flight has no undamped counterpart)."""
+    if study_vehicle(study).kind != "free_flight" or hasattr(study, "dynamics"):
+        return {}
+    return {"dynamics": "physical"}
+
+
+def _check_vehicle(study) -> None:
+    """``aircraft`` and ``wing`` in one spelling after construction, as `Case` has them (a
+    built-in's name and its reading; a description's or a JSBSim aircraft's `Vehicle` and no
+    reading), and what the vehicle must be able to do: carry plasma banks, read the sensors the
+    study sets, and, flying free, the physical dynamics."""
+    chosen = choose(study.aircraft, wing=study.wing)
+    builtin = BUILTIN.get(chosen.name) == chosen
+    object.__setattr__(study, "aircraft", chosen.name if builtin else chosen)
+    object.__setattr__(study, "wing", WING_OF_VEHICLE.get(chosen.name) if builtin else None)
+    chosen.check_supports("plasma", "aircraft")
+    if chosen.kind == "free_flight":
+        if getattr(study, "dynamics", "physical") != "physical":
+            chosen.refuse(
+                "dynamics", "flies free (free flight is the physical dynamics: dynamics='physical')"
+            )
+        if study.sensors.active:  # the free-flight catalogue carries no sensor properties
+            chosen.refuse("sensors", "flies free, where the laws read the true state")
+    elif study.sensors.active:
+        chosen.check_supports("sensors")
+
+
+def _case(study, **changes) -> Case:
+    """A case of ``study``'s flight (`plasma_fcs.studies.flight.flight`) with ``changes``, and the
+    free-flight vehicle's own fields (`_free_flight`)."""
+    return Case(**flight(study, **_free_flight(study), **changes))
 
 
 def _freeze_lines(study) -> None:
@@ -177,14 +225,16 @@ class MonteCarloStudy:
     history_stride: int = 10
     airspeed_m_s: float = flight_field("airspeed_m_s")
     plasma_scaling: str = flight_field("plasma_scaling")
-    wing: str = flight_field("wing")
+    wing: str | None = None
     law: str = flight_field("law")
     sensors: Sensors = flight_field("sensors")
+    aircraft: str | Vehicle | None = None
     dynamics: str = flight_field("dynamics")
     kind: str = field(default="montecarlo", init=False)
 
     def __post_init__(self) -> None:
-        check_flight(self)
+        _check_vehicle(self)
+        check_flight(self, **_free_flight(self))
         _check_count("runs", self.runs, 1, MAX_RUNS)
         _check_count("seed", self.seed, 0, 2**63 - 1)
         _check_count("history_stride", self.history_stride, 0, 1_000_000)
@@ -192,7 +242,7 @@ class MonteCarloStudy:
 
     def case(self, authority: Authority = Authority(), index: int = 0) -> Case:
         sensors = run_sensors(self.sensors, self.seed, index)
-        return Case(**flight(self, authority=authority, sensors=sensors))
+        return _case(self, authority=authority, sensors=sensors)
 
     def specs(self) -> list[RunSpec]:
         model = AuthorityModel(spread=self.spread)
@@ -241,19 +291,25 @@ class SweepStudy:
     dt_s: float = flight_field("dt_s")
     airspeed_m_s: float = flight_field("airspeed_m_s")
     plasma_scaling: str = flight_field("plasma_scaling")
-    wing: str = flight_field("wing")
+    wing: str | None = None
     law: str = flight_field("law")
     sensors: Sensors = flight_field("sensors")
+    aircraft: str | Vehicle | None = None
     kind: str = field(default="sweep", init=False)
 
     def __post_init__(self) -> None:
-        check_flight(self)
+        _check_vehicle(self)
+        check_flight(self, **_free_flight(self))
         _freeze_lines(self)
         _check_count("runs", self.runs, 1, MAX_RUNS)
         _check_count("seed", self.seed, 0, 2**63 - 1)
         AuthorityModel(spread=self.spread)
+        if self.alphas_deg and study_vehicle(self).kind == "free_flight":
+            study_vehicle(self).refuse(
+                "alphas_deg", "flies free (it trims its own angle of attack): sweep targets_deg"
+            )
         for alpha, target in self.points():
-            check_flight(self, alpha_deg=alpha, target_deg=target)
+            check_flight(self, alpha_deg=alpha, target_deg=target, **_free_flight(self))
 
     def points(self) -> list[tuple[float, float]]:
         """Unique (alpha, target) points: the target line first, then the alpha line."""
@@ -267,13 +323,11 @@ class SweepStudy:
             specs.append(
                 RunSpec(
                     index,
-                    Case(
-                        **flight(
-                            self,
-                            alpha_deg=alpha,
-                            target_deg=target,
-                            sensors=run_sensors(self.sensors, self.seed, index),
-                        )
+                    _case(
+                        self,
+                        alpha_deg=alpha,
+                        target_deg=target,
+                        sensors=run_sensors(self.sensors, self.seed, index),
                     ),
                     "nominal",
                     NOMINAL_RUN,
@@ -286,14 +340,12 @@ class SweepStudy:
                 specs.append(
                     RunSpec(
                         index,
-                        Case(
-                            **flight(
-                                self,
-                                alpha_deg=alpha,
-                                target_deg=target,
-                                authority=model.draw(self.seed, index),
-                                sensors=run_sensors(self.sensors, self.seed, index),
-                            )
+                        _case(
+                            self,
+                            alpha_deg=alpha,
+                            target_deg=target,
+                            authority=model.draw(self.seed, index),
+                            sensors=run_sensors(self.sensors, self.seed, index),
                         ),
                         "mc",
                         run,
@@ -328,13 +380,15 @@ class DisturbanceStudy:
     dt_s: float = flight_field("dt_s")
     airspeed_m_s: float = flight_field("airspeed_m_s")
     plasma_scaling: str = flight_field("plasma_scaling")
-    wing: str = flight_field("wing")
+    wing: str | None = None
     law: str = flight_field("law")
     sensors: Sensors = flight_field("sensors")
+    aircraft: str | Vehicle | None = None
     kind: str = field(default="disturbance", init=False)
 
     def __post_init__(self) -> None:
-        check_flight(self)
+        _check_vehicle(self)
+        check_flight(self, **_free_flight(self))
         object.__setattr__(self, "freqs_hz", tuple(float(f) for f in self.freqs_hz))
         if not self.freqs_hz:
             raise InputError("freqs_hz needs at least one frequency")
@@ -345,7 +399,7 @@ class DisturbanceStudy:
     def specs(self) -> list[RunSpec]:
         # every run gets the nominal case's default length (a unit scale; the sine alone does not
         # lengthen it), so all share one time grid
-        nominal = Case(**flight(self))
+        nominal = _case(self)
         specs = [RunSpec(0, nominal, "nominal", NOMINAL_RUN)]
         for i, f in enumerate(self.freqs_hz):
             case = replace(nominal, authority=Authority(1.0, self.amplitude, f))
@@ -371,18 +425,20 @@ class SeriesStudy:
     dt_s: float = flight_field("dt_s")
     airspeed_m_s: float = flight_field("airspeed_m_s")
     plasma_scaling: str = flight_field("plasma_scaling")
-    wing: str = flight_field("wing")
+    wing: str | None = None
     law: str = flight_field("law")
     sensors: Sensors = flight_field("sensors")
+    aircraft: str | Vehicle | None = None
     kind: str = field(default="series", init=False)
 
     def __post_init__(self) -> None:
-        check_flight(self, target_deg=self.series.targets_deg[0])
+        _check_vehicle(self)
+        check_flight(self, target_deg=self.series.targets_deg[0], **_free_flight(self))
         check_range("amplitude", self.amplitude, 0.0, 1.0, high_open=True)
         check_range("freq_hz", self.freq_hz, 0.0, 1000.0, low_open=self.amplitude > 0)
 
     def specs(self) -> list[RunSpec]:
-        base = Case(**flight(self, target_deg=self.series.targets_deg[0]))
+        base = _case(self, target_deg=self.series.targets_deg[0])
         specs = [RunSpec(0, base, "nominal", NOMINAL_RUN, series=self.series)]
         if self.amplitude > 0:
             perturbed = replace(base, authority=Authority(1.0, self.amplitude, self.freq_hz))
@@ -466,6 +522,13 @@ class LawComparisonStudy:
 def parameters(study) -> dict:
     """The study's defining numbers, JSON-able (recorded in study.json, compared on resume)."""
     values = asdict(study)
+    aircraft = getattr(study, "aircraft", None)
+    if isinstance(aircraft, Vehicle):  # a description's, a JSBSim aircraft's: the whole record
+        values["aircraft"] = aircraft.to_dict()
+    elif aircraft is not None and aircraft == WING_ALIASES.get(study.wing):
+        # the rig its wing reading names: said by the wing alone, as in the manifests from before
+        # the studies flew any vehicle (which then still resume)
+        del values["aircraft"]
     if isinstance(study, SeriesStudy):
         values["series"] = {
             "times_s": list(study.series.times_s),

@@ -277,6 +277,8 @@ def run_study(
     metrics["label"] = metrics["label"].astype(str)
     alphas = sorted(set(float(a) for a in metrics["alpha_deg"]))
     speed, scaling, wing = study.airspeed_m_s, study.plasma_scaling, study.wing
+    # the vehicle flown: a study's own (a built-in's name, or the Vehicle), else its wing reading
+    aircraft = getattr(study, "aircraft", None) or wing
     taus = (
         {a: physical_roll_time_constant_s(a, speed, wing) for a in alphas}
         if study.kind == "laws"
@@ -307,7 +309,7 @@ def run_study(
         metrics=metrics,
         histories=tables.get("history"),
         tracking=tables.get("tracking"),
-        authority_rad_s2={a: nominal_authority_rad_s2(a, speed, scaling, wing) for a in alphas},
+        authority_rad_s2={a: nominal_authority_rad_s2(a, speed, scaling, aircraft) for a in alphas},
         roll_time_constant_s=taus,
         plant_minimum_time=plant,
     )
