@@ -107,7 +107,7 @@ def check_compare(args: argparse.Namespace) -> None:
 
 
 def check_study_vehicle(args: argparse.Namespace) -> None:
-    """A study on a free-flight vehicle: refuse the rig's flags given (``--alpha``, ``--alphas``,
+    """Refuse a vehicle without plasma banks; on a free-flight vehicle, refuse the rig's flags given (``--alpha``, ``--alphas``,
     ``--dynamics paper``: the trim sets the angle of attack, and free flight is the physical
     dynamics), and set their defaults to free flight's (the physical dynamics, no alpha line).
 
@@ -117,6 +117,7 @@ def check_study_vehicle(args: argparse.Namespace) -> None:
         Naming the flag and why it does not apply.
     """
     vehicle = args.aircraft_vehicle
+    vehicle.check_supports("plasma", "--aircraft")  # a JSBSim aircraft without a retrofit
     if vehicle.kind != "free_flight":
         return
     for dest, flag in (("alpha", "--alpha"), ("alphas", "--alphas")):

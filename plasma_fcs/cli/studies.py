@@ -125,13 +125,20 @@ def add_scheduler_timeout(parser) -> None:
 def _flow(args) -> dict:
     """The study's freestream from --airspeed and --plasma-scaling (fields of every study), and
     its vehicle: the one --aircraft (or --wing) chose, as a value (compare: its --wing)."""
-    flow = {"airspeed_m_s": airspeed_from_flags(args), "plasma_scaling": args.plasma_scaling}
     if args.handler is _compare:
-        return dict(flow, wing=args.wing)
+        return {
+            "airspeed_m_s": airspeed_from_flags(args),
+            "plasma_scaling": args.plasma_scaling,
+            "wing": args.wing,
+        }
     from plasma_fcs.cli.applies import check_study_vehicle
 
-    check_study_vehicle(args)
-    return dict(flow, aircraft=args.aircraft_vehicle)
+    check_study_vehicle(args)  # first: a vehicle without plasma, before its default airspeed
+    return {
+        "airspeed_m_s": airspeed_from_flags(args),
+        "plasma_scaling": args.plasma_scaling,
+        "aircraft": args.aircraft_vehicle,
+    }
 
 
 def _add_law_flags(parser, study: type) -> None:

@@ -125,12 +125,13 @@ def class_by_kind(
     'by weight, 322 kg <= 6000 kg'
     """
     weight = check_range("weight_kg", weight_kg, 0.0, 1e6, low_open=True)
+    kg = f"{weight:.0f}" if weight >= 100 else f"{weight:.3g}"  # a UAV's 6.6 kg, a jet's 5205
     found = _CLASS_IV_WORDS.search(words or "")
     if found:
         return ClassRule("IV", f"{found.group(1).lower()!r} in the model's words")
     if not _NOT_CLASS_IV_WORDS.search(words or "") and weight <= CLASS_IV_MAX_WEIGHT_KG:
         if engine == "rocket":
-            return ClassRule("IV", f"rocket, {weight:.0f} kg <= {CLASS_IV_MAX_WEIGHT_KG:.0f} kg")
+            return ClassRule("IV", f"rocket, {kg} kg <= {CLASS_IV_MAX_WEIGHT_KG:.0f} kg")
         if (
             engine == "turbine"
             and thrust_to_weight is not None
@@ -139,9 +140,9 @@ def class_by_kind(
             return ClassRule(
                 "IV",
                 f"turbine, thrust/weight {thrust_to_weight:.2f} >= {CLASS_IV_THRUST_TO_WEIGHT:g} "
-                f"at {weight:.0f} kg <= {CLASS_IV_MAX_WEIGHT_KG:.0f} kg",
+                f"at {kg} kg <= {CLASS_IV_MAX_WEIGHT_KG:.0f} kg",
             )
     flight_class = class_from_weight(weight)
     low, high = CLASS_WEIGHT_LIMITS_KG
     bound = {"I": f"<= {low:.0f} kg", "II-L": f"<= {high:.0f} kg", "III": f"> {high:.0f} kg"}
-    return ClassRule(flight_class, f"by weight, {weight:.0f} kg {bound[flight_class]}")
+    return ClassRule(flight_class, f"by weight, {kg} kg {bound[flight_class]}")

@@ -6,7 +6,7 @@ from __future__ import annotations
 import pandas as pd
 from matplotlib.figure import Figure
 
-__all__ = ["plot_trim_envelope"]
+__all__ = ["plot_levels_against_airspeed", "plot_trim_envelope"]
 
 
 def plot_trim_envelope(table: pd.DataFrame) -> Figure:
@@ -25,4 +25,40 @@ def plot_trim_envelope(table: pd.DataFrame) -> Figure:
             ax.axvline(v, color="0.7", ls=":")
     axes[0].set_title("Plasma UAV trim envelope (level flight; dotted: no trim)")
     axes[-1].set_xlabel("airspeed, m/s")
+    return fig
+
+
+def plot_levels_against_airspeed(table: pd.DataFrame, name: str, flight_class: str) -> Figure:
+    """The MIL-F-8785C Level of each criterion of a free-flight envelope against airspeed (4:
+    beyond Level 3; ungraded criteria left out), and the trim's angle of attack beneath.
+
+    Examples
+    --------
+    >>> frame = pd.DataFrame({"airspeed_m_s": [12.0, 15.0], "trim_alpha_deg": [8.6, 5.5],
+    ...                       "criterion": ["tau_R", "tau_R"], "level": [1.0, float("nan")],
+    ...                       "level_label": ["1", "beyond 3"]})
+    >>> len(plot_levels_against_airspeed(frame, "uav", "I").axes)
+    2
+    """
+    fig = Figure(figsize=(7, 6), layout="tight")  # laid out when drawn
+    top, bottom = fig.subplots(2, 1, sharex=True, height_ratios=(2, 1))
+    names = list(dict.fromkeys(table["criterion"]))
+    for k, criterion in enumerate(names):
+        rows = table[table["criterion"] == criterion]
+        level = rows["level"].where(rows["level_label"] != "beyond 3", 4.0)
+        if level.isna().all():
+            continue  # not evaluated at any airspeed
+        offset = (k - (len(names) - 1) / 2) * 0.05  # lines at one Level side by side
+        top.plot(rows["airspeed_m_s"], level + offset, marker="o", ms=3, label=criterion)
+    top.set_yticks([1, 2, 3, 4], ["1", "2", "3", "beyond 3"])
+    top.set_ylim(4.5, 0.5)
+    top.set_ylabel("Level")
+    top.set_title(f"{name}: MIL-F-8785C Levels in free flight, Class {flight_class}")
+    top.grid(alpha=0.3)
+    top.legend(fontsize=7, loc="lower right")
+    trims = table.drop_duplicates("airspeed_m_s")
+    bottom.plot(trims["airspeed_m_s"], trims["trim_alpha_deg"], "o-")
+    bottom.set_ylabel("trim alpha, deg")
+    bottom.set_xlabel("airspeed, m/s")
+    bottom.grid(alpha=0.3)
     return fig

@@ -426,9 +426,7 @@ def _free_flight_numbers(vehicle: Vehicle, airspeed_m_s: float, plasma_scaling: 
     trimmed level at ``airspeed_m_s`` (a trim costs far more than a rig: once per process)."""
     from plasma_fcs.fdm.free_flight import FreeFlight
 
-    flight = FreeFlight(
-        aircraft=vehicle, airspeed_m_s=airspeed_m_s, plasma_scaling=plasma_scaling
-    )
+    flight = FreeFlight(aircraft=vehicle, airspeed_m_s=airspeed_m_s, plasma_scaling=plasma_scaling)
     return flight.nominal_authority_rad_s2, flight.roll_time_constant_s()
 
 

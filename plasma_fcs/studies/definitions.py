@@ -21,8 +21,14 @@ from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
-from plasma_fcs.studies.flight import check_flight, flight, flight_field
-from plasma_fcs.vehicles.builtin import BUILTIN, WING_ALIASES, WING_OF_VEHICLE, choose
+from plasma_fcs.studies.flight import (
+    check_flight,
+    flight,
+    flight_field,
+    settle_vehicle,
+    vehicle_parameters,
+)
+from plasma_fcs.vehicles.builtin import choose
 from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
@@ -145,10 +151,7 @@ def _check_vehicle(study) -> None:
     built-in's name and its reading; a description's or a JSBSim aircraft's `Vehicle` and no
     reading), and what the vehicle must be able to do: carry plasma banks, read the sensors the
     study sets, and, flying free, the physical dynamics."""
-    chosen = choose(study.aircraft, wing=study.wing)
-    builtin = BUILTIN.get(chosen.name) == chosen
-    object.__setattr__(study, "aircraft", chosen.name if builtin else chosen)
-    object.__setattr__(study, "wing", WING_OF_VEHICLE.get(chosen.name) if builtin else None)
+    chosen = settle_vehicle(study)
     chosen.check_supports("plasma", "aircraft")
     if chosen.kind == "free_flight":
         if getattr(study, "dynamics", "physical") != "physical":
@@ -521,14 +524,7 @@ class LawComparisonStudy:
 
 def parameters(study) -> dict:
     """The study's defining numbers, JSON-able (recorded in study.json, compared on resume)."""
-    values = asdict(study)
-    aircraft = getattr(study, "aircraft", None)
-    if isinstance(aircraft, Vehicle):  # a description's, a JSBSim aircraft's: the whole record
-        values["aircraft"] = aircraft.to_dict()
-    elif aircraft is not None and aircraft == WING_ALIASES.get(study.wing):
-        # the rig its wing reading names: said by the wing alone, as in the manifests from before
-        # the studies flew any vehicle (which then still resume)
-        del values["aircraft"]
+    values = vehicle_parameters(asdict(study), study)
     if isinstance(study, SeriesStudy):
         values["series"] = {
             "times_s": list(study.series.times_s),

@@ -44,9 +44,10 @@ from plasma_fcs.grading.scaling import REFERENCE_SPAN_M, UNSCALED, CriteriaScali
 from plasma_fcs.runs.case import Case
 from plasma_fcs.studies.definitions import parameters as study_parameters
 from plasma_fcs.studies.definitions import parse_range
-from plasma_fcs.studies.flight import check_flight, flight_field
+from plasma_fcs.studies.flight import check_flight, flight_field, rig_vehicle, settle_vehicle
 from plasma_fcs.vehicles import model_data
 from plasma_fcs.vehicles.resources import vehicle_of
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 #: The graded criteria, in the order of the maps.
 CRITERIA = ("tau_R", "roll_performance", "roll_rate_oscillation", "paper_t63")
@@ -88,9 +89,10 @@ class EnvelopeStudy:
     ----------
     airspeeds_m_s, alphas_deg : tuple of float
         The grid (each value validated as `Case` validates it: 5-40 m/s, 1-30 deg).
-    dynamics, law, roll_axis, plasma_lag_s, plasma_scaling, wing : as in `Case` (``"cmu"``: the
-        plasma increment scales with its momentum coefficient, the moment about constant with
-        airspeed; ``wing="ar10"``: the tunnel data converted to the AR-10 wing).
+    dynamics, law, roll_axis, plasma_lag_s, plasma_scaling, wing, aircraft : as in `Case`
+        (``"cmu"``: the plasma increment scales with its momentum coefficient, the moment about
+        constant with airspeed; ``wing="ar10"``: the tunnel data converted to the AR-10 wing;
+        ``aircraft``: any rig vehicle, a built-in or a description's).
     flight_class, category, speed_range : str
         The MIL-F-8785C rows that apply (one Category).
     target_deg : float
@@ -114,12 +116,14 @@ class EnvelopeStudy:
     roll_axis: str = flight_field("roll_axis")
     plasma_lag_s: float | None = flight_field("plasma_lag_s")
     plasma_scaling: str = flight_field("plasma_scaling")
-    wing: str = flight_field("wing")
+    wing: str | None = None
     criteria: str = "unscaled"
     reference_span_m: float = REFERENCE_SPAN_M
+    aircraft: str | Vehicle | None = None
     kind: str = field(default="envelope", init=False)
 
     def __post_init__(self) -> None:
+        rig_vehicle(settle_vehicle(self))
         object.__setattr__(self, "airspeeds_m_s", tuple(float(x) for x in self.airspeeds_m_s))
         object.__setattr__(self, "alphas_deg", tuple(float(x) for x in self.alphas_deg))
         if not self.airspeeds_m_s or not self.alphas_deg:
@@ -143,7 +147,9 @@ class EnvelopeStudy:
 
     def scaling(self) -> CriteriaScaling:
         """The criteria's limits: as written, or Froude-scaled to the wing's span."""
-        return CriteriaScaling(self.criteria, vehicle_of(self.wing).span_m, self.reference_span_m)
+        return CriteriaScaling(
+            self.criteria, vehicle_of(self.aircraft).span_m, self.reference_span_m
+        )
 
     def cost(self) -> tuple[int, float]:
         """Runs and a lower bound on their steps: a hold of ``hold_s`` and a closed loop of at
@@ -164,6 +170,7 @@ class EnvelopeStudy:
             plasma_lag_s=self.plasma_lag_s,
             plasma_scaling=self.plasma_scaling,
             wing=self.wing,
+            aircraft=self.aircraft,
         )
         fields.update(changes)
         return Case(**fields)
@@ -345,8 +352,8 @@ def assemble(study: EnvelopeStudy, metrics: pd.DataFrame) -> EnvelopeResult:
     metrics = metrics.sort_values("index").reset_index(drop=True)
     hold = metrics[metrics["label"].astype(str) == "hold"].set_index("run")
     closed = metrics[metrics["label"].astype(str) == "closed"].set_index("run")
-    stall_off = stall_alpha_deg(model_data.CZ_OFF, study.wing)
-    stall_on = stall_alpha_deg(model_data.CZ_ON, study.wing)
+    stall_off = stall_alpha_deg(model_data.CZ_OFF, study.aircraft)
+    stall_on = stall_alpha_deg(model_data.CZ_ON, study.aircraft)
     rows = []
     for i, (speed, alpha) in enumerate(study.points()):
         h, c = hold.loc[i], closed.loc[i]
@@ -481,9 +488,10 @@ def envelope(
     speed_range: str | None = None,
     hold_s: float = DEFAULT_HOLD_S,
     plasma_scaling: str = "cmu",
-    wing: str = "ar3",
+    wing: str | None = None,
     criteria: str = "unscaled",
     reference_span_m: float = REFERENCE_SPAN_M,
+    aircraft: str | Vehicle | None = None,
     out_dir: Path | None = None,
     execution: Execution | None = None,
 ) -> EnvelopeResult:
@@ -501,6 +509,10 @@ def envelope(
         Held-command length, s.
     plasma_scaling : {"cmu", "constant"}
         The plasma authority against airspeed (`Case`).
+    wing, aircraft : str or Vehicle, optional
+        The rig flown (a built-in name, a description's `Vehicle`; ``wing`` its old spelling);
+        default the paper's rig. A free-flight vehicle's envelope is
+        `plasma_fcs.studies.envelope_free_flight.free_flight_envelope`.
     criteria : {"unscaled", "froude"}
         MIL-F-8785C's limits as written, or Froude-scaled to the wing's span
         (`plasma_fcs.grading.scaling`).
@@ -542,6 +554,7 @@ def envelope(
         wing=wing,
         criteria=criteria,
         reference_span_m=reference_span_m,
+        aircraft=aircraft,
     )
     execution = execution or Execution(progress=False)
     if out_dir is not None:

@@ -27,8 +27,18 @@ from __future__ import annotations
 import dataclasses
 
 from plasma_fcs.runs.case import Case
+from plasma_fcs.vehicles.builtin import BUILTIN, WING_ALIASES, WING_OF_VEHICLE, choose
+from plasma_fcs.vehicles.vehicle import Vehicle
 
-__all__ = ["check_flight", "FLIGHT_FIELDS", "flight", "flight_field"]
+__all__ = [
+    "check_flight",
+    "FLIGHT_FIELDS",
+    "flight",
+    "flight_field",
+    "rig_vehicle",
+    "settle_vehicle",
+    "vehicle_parameters",
+]
 
 #: The `Case` fields a study may fix for all its runs (a run's length and its true authority
 #: are the study's own business: drawn, varied or left to the case).
@@ -61,3 +71,41 @@ def check_flight(study, **changes) -> Case:
     """The case of ``study``'s flight (with ``changes``), which validates it; `InputError` names
     the field and its allowed range as `Case` does."""
     return Case(**flight(study, **changes))
+
+
+def settle_vehicle(study) -> Vehicle:
+    """Put ``study``'s ``aircraft`` and ``wing`` into one spelling, as `Case` does (a built-in's
+    name and its reading; a description's or a JSBSim aircraft's `Vehicle` and no reading), and
+    return the vehicle. `InputError` if the two name different vehicles."""
+    chosen = choose(study.aircraft, wing=study.wing)
+    builtin = BUILTIN.get(chosen.name) == chosen
+    object.__setattr__(study, "aircraft", chosen.name if builtin else chosen)
+    object.__setattr__(study, "wing", WING_OF_VEHICLE.get(chosen.name) if builtin else None)
+    return chosen
+
+
+def vehicle_parameters(values: dict, study) -> dict:
+    """``values`` (a study's fields as plain values, ``dataclasses.asdict``) with its vehicle
+    JSON-able: a `Vehicle`'s whole record; a built-in rig its wing reading names, left out (said
+    by ``wing`` alone, as in the manifests from before the studies flew any vehicle, which then
+    still resume)."""
+    values = dict(values)
+    aircraft = getattr(study, "aircraft", None)
+    if isinstance(aircraft, Vehicle):
+        values["aircraft"] = aircraft.to_dict()
+    elif aircraft is not None and aircraft == WING_ALIASES.get(study.wing):
+        values.pop("aircraft", None)
+    return values
+
+
+def rig_vehicle(vehicle: Vehicle) -> Vehicle:
+    """``vehicle``, refused unless it is a rig with plasma banks (the envelope and sizing on the
+    rig; a free-flight vehicle has its own, `plasma_fcs.studies.envelope_free_flight`)."""
+    vehicle.check_supports("plasma", "aircraft")
+    if vehicle.kind != "rig":
+        vehicle.refuse(
+            "aircraft",
+            "flies free: its envelope and sizing are trimmed at each airspeed "
+            "(plasma_fcs.studies.envelope_free_flight)",
+        )
+    return vehicle

@@ -51,7 +51,13 @@ from plasma_fcs.grading.scaling import CRITERIA_SCALINGS, REFERENCE_SPAN_M, Crit
 from plasma_fcs.runs.authority import Authority
 from plasma_fcs.runs.case import CHORD_M, Case
 from plasma_fcs.runs.simulate import fly_trace, hold_trace, rig_for
-from plasma_fcs.studies.flight import check_flight, flight_field
+from plasma_fcs.studies.flight import (
+    check_flight,
+    flight_field,
+    rig_vehicle,
+    settle_vehicle,
+    vehicle_parameters,
+)
 from plasma_fcs.studies.sizing_physics import EXTRAPOLATED_NOTE, closed_form_multiplier, placement
 from plasma_fcs.vehicles import model_data
 from plasma_fcs.vehicles.actuator import BODY_FORCE_RANGE_N_PER_M, POWER_RANGE_W_PER_M
@@ -62,6 +68,7 @@ from plasma_fcs.vehicles.dbd import (
     paper_actuator,
 )
 from plasma_fcs.vehicles.resources import vehicle_of
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "ACHIEVABLE_DELTA_CZ",
@@ -122,7 +129,8 @@ class SizingProblem:
         One of `CRITERIA`.
     airspeed_m_s, alpha_deg : float
         The point (validated as `Case` validates them).
-    dynamics, law, roll_axis, plasma_lag_s, dt_s, plasma_scaling, wing : as in `Case`.
+    dynamics, law, roll_axis, plasma_lag_s, dt_s, plasma_scaling, wing, aircraft : as in `Case`
+        (``aircraft``: any rig vehicle, a built-in or a description's).
     flight_class, category, speed_range : the MIL-F-8785C rows.
     target_deg : float
         The closed-loop command of the t63 criterion, deg.
@@ -154,13 +162,15 @@ class SizingProblem:
     plasma_lag_s: float | None = flight_field("plasma_lag_s")
     achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ
     plasma_scaling: str = flight_field("plasma_scaling")
-    wing: str = flight_field("wing")
+    wing: str | None = None
     criteria: str = "unscaled"
     reference_span_m: float = REFERENCE_SPAN_M
     paper_body_force_N_per_m: float = PAPER_BODY_FORCE_N_PER_M
     paper_power_W_per_m: float = PAPER_POWER_W_PER_M
+    aircraft: str | Vehicle | None = None
 
     def __post_init__(self) -> None:
+        rig_vehicle(settle_vehicle(self))
         check_flight(self)
         if isinstance(self.level, bool) or self.level not in LEVELS:
             raise InputError(f"level must be 1, 2 or 3, got {self.level!r}")
@@ -192,7 +202,9 @@ class SizingProblem:
 
     def scaling(self) -> CriteriaScaling:
         """The criteria's scaling, with the wing's span (`Vehicle.span_m`)."""
-        return CriteriaScaling(self.criteria, vehicle_of(self.wing).span_m, self.reference_span_m)
+        return CriteriaScaling(
+            self.criteria, vehicle_of(self.aircraft).span_m, self.reference_span_m
+        )
 
     def case(self, multiplier: float = 1.0, duration_s: float | None = None) -> Case:
         return Case(
@@ -208,6 +220,7 @@ class SizingProblem:
             plasma_lag_s=self.plasma_lag_s,
             plasma_scaling=self.plasma_scaling,
             wing=self.wing,
+            aircraft=self.aircraft,
         )
 
     def limit(self, scaled: bool = True) -> tuple[float, str, float | None]:
@@ -318,12 +331,12 @@ class SizingResult:
 
     def to_dict(self) -> dict:
         """A flat, JSON-ready dict (problem fields first; NaN as None)."""
-        out = {k: v for k, v in asdict(self.problem).items()}
+        out = vehicle_parameters(asdict(self.problem), self.problem)
         for key, value in asdict(self).items():
             if key != "problem":
                 out[key] = value
         out["multiplier_over_achievable"] = self.multiplier / self.achievable_multiplier
-        out["span_m"] = vehicle_of(self.problem.wing).span_m
+        out["span_m"] = vehicle_of(self.problem.aircraft).span_m
         return {
             k: (None if isinstance(v, float) and not math.isfinite(v) else v)
             for k, v in out.items()
@@ -435,8 +448,8 @@ def size_on_rig(rig, problem: SizingProblem) -> SizingResult:
     # physical meaning: today's effective strip increment from the rig's moment, read at the
     # initial condition (qbar, and the C_mu factor with it, drifts in the last bits in flight)
     rig.start(0.0)
-    strip_k = model_data.constant(model_data.STRIP_K, p.wing)
-    calibration = model_data.constant(model_data.CALIBRATION, p.wing)
+    strip_k = model_data.constant(model_data.STRIP_K, p.aircraft)
+    calibration = model_data.constant(model_data.CALIBRATION, p.aircraft)
     qbar = rig.qbar_Pa
     dcz_today = rig.nominal_moment_Nm / (qbar * rig.wing_area_m2 * rig.span_m * strip_k)
     # the body force today: calibrated to R1 (module docstring of sizing_physics); a rig that
@@ -450,7 +463,7 @@ def size_on_rig(rig, problem: SizingProblem) -> SizingResult:
     cmu_today = force_today / (qbar * CHORD_M)
     achievable = p.achievable_delta_cz / dcz_today
     dcz_table_required = k * dcz_today / calibration
-    beyond = math.isfinite(dcz_table_required) and dcz_table_required > _table_max(p.wing)
+    beyond = math.isfinite(dcz_table_required) and dcz_table_required > _table_max(p.aircraft)
     closed = math.nan
     if p.criterion == "roll_performance" and status != "autorotation":
         closed = closed_form_multiplier(
@@ -493,7 +506,7 @@ def size_on_rig(rig, problem: SizingProblem) -> SizingResult:
 
 
 @lru_cache(maxsize=8)
-def _table_max(wing: str) -> float:
+def _table_max(wing: str | Vehicle) -> float:
     """The largest plasma lift increment the section data hold at any alpha (C_z,on - C_z,off)."""
     alpha, on = model_data.table(model_data.CZ_ON, wing)
     alpha_off, off = model_data.table(model_data.CZ_OFF, wing)
@@ -569,6 +582,7 @@ def size_run(rig, spec: RunSpec, columns: dict, *, problem: dict) -> dict:
             "alpha_deg",
             "plasma_scaling",
             "wing",
+            "aircraft",
             "criteria",
             "reference_span_m",
             "paper_body_force_N_per_m",

@@ -22,6 +22,7 @@ from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M
 from plasma_fcs.studies.definitions import parse_range
+from plasma_fcs.studies.flight import vehicle_parameters
 from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
 from plasma_fcs.vehicles.builtin import plasma_wing
 from plasma_fcs.vehicles.dbd import PAPER_BODY_FORCE_N_PER_M, PAPER_POWER_W_PER_M
@@ -109,7 +110,8 @@ class SizingStudy:
         return [(u, a) for u in self.airspeeds_m_s for a in self.alphas_deg]
 
     def specs(self) -> list[RunSpec]:
-        problem = asdict(self.problem)
+        # the problem's fields, its vehicle as the value itself (a description's Vehicle pickles)
+        problem = dict(asdict(self.problem), aircraft=self.problem.aircraft)
         evaluate = partial(size_run, problem=problem)
         # the run itself is one step with the banks off: the sizing flies in the hook, on the
         # worker's cached rig for the point
@@ -132,7 +134,7 @@ class SizingStudy:
         return json.loads(
             json.dumps(
                 {
-                    "problem": asdict(self.problem),
+                    "problem": vehicle_parameters(asdict(self.problem), self.problem),
                     "airspeeds_m_s": list(self.airspeeds_m_s),
                     "alphas_deg": list(self.alphas_deg),
                 }
