@@ -13,7 +13,7 @@ __all__ = ["add_envelope_commands"]
 
 def _add_common(parser, study: type) -> None:
     """The flags envelope and size share; ``study``: the dataclass whose defaults they show."""
-    from plasma_fcs.cli.aircraft import add_rig_aircraft_flags
+    from plasma_fcs.cli.aircraft import add_aircraft_flag, add_wing_alias
     from plasma_fcs.laws.bang_bang import LAW_NAMES
     from plasma_fcs.runs.case import DYNAMICS, PLASMA_SCALINGS
 
@@ -26,7 +26,15 @@ def _add_common(parser, study: type) -> None:
         else "the paper's dynamics have no roll damping, so no multiplier gives them a tau_R, "
         "and their roll-performance answer leaves out the damping the plasma must beat"
     )
-    add_rig_aircraft_flags(parser)
+    add_aircraft_flag(
+        parser,
+        jsbsim_aircraft=True,
+        help_text="the vehicle: a rig (plasma_wing, default; plasma_wing_ar10; a rig description "
+        "FILE.toml) over the airspeed x alpha grid, or a free-flight vehicle with plasma "
+        "(plasma_uav, plasma_uav_tailless, a UAV description FILE.toml, a JSBSim aircraft with "
+        "plasma banks) trimmed at each airspeed (docs/envelope-sizing.md)",
+    )
+    add_wing_alias(parser)
     parser.add_argument(
         "--plasma-scaling",
         default=default_of(study, "plasma_scaling"),
@@ -52,9 +60,10 @@ def _add_common(parser, study: type) -> None:
     parser.add_argument(
         "--class",
         dest="flight_class",
-        default=default_of(study, "flight_class"),
+        default=None,  # a rig's: the study's default; a free-flight vehicle's by weight and kind
         metavar="CLASS",
-        help=f"MIL-F-8785C airplane Class (default {default_of(study, 'flight_class')})",
+        help=f"MIL-F-8785C airplane Class (default {default_of(study, 'flight_class')} on a rig; "
+        "a free-flight vehicle's by its weight and kind, docs/jsbsim-aircraft.md)",
     )
     parser.add_argument(
         "--category",
@@ -102,10 +111,13 @@ def _add_common(parser, study: type) -> None:
 def _criteria(args) -> dict:
     """``criteria`` and ``reference_span_m`` of the study (the flags checked: a reference span
     without --criteria froude is refused)."""
-    from plasma_fcs.vehicles.resources import vehicle_of
-
-    scaling = scaling_from_args(args, vehicle_of(args.wing).span_m)
+    scaling = scaling_from_args(args, args.aircraft_vehicle.span_m)
     return {"criteria": scaling.kind, "reference_span_m": scaling.reference_span_m}
+
+
+def _rig_class(args, study: type) -> str:
+    """``--class`` on a rig: as given, else the study's default."""
+    return args.flight_class or default_of(study, "flight_class")
 
 
 def add_envelope_commands(sub) -> None:
@@ -263,19 +275,23 @@ def _envelope(args) -> int:
     from plasma_fcs.studies.definitions import parse_range
     from plasma_fcs.studies.envelope import EnvelopeStudy, run_envelope, write_envelope
 
+    if args.aircraft_vehicle.kind == "free_flight":
+        from plasma_fcs.cli.envelope_free_flight import envelope_free_flight
+
+        return envelope_free_flight(args, _criteria, _execution)
     study = EnvelopeStudy(
         airspeeds_m_s=parse_range(args.airspeeds, "--airspeeds"),
         alphas_deg=parse_range(args.alphas, "--alphas"),
         dynamics=args.dynamics,
         law=args.law,
-        flight_class=args.flight_class,
+        flight_class=_rig_class(args, EnvelopeStudy),
         category=args.category,
         speed_range=args.speed_range,
         target_deg=args.target,
         hold_s=args.hold,
         dt_s=args.dt,
         plasma_scaling=args.plasma_scaling,
-        wing=args.wing,
+        aircraft=args.aircraft_vehicle,
         **_criteria(args),
     )
     result = run_envelope(study, args.out, _execution(args))
@@ -307,6 +323,10 @@ def _size(args) -> int:
     from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point
     from plasma_fcs.studies.sizing_map import SizingStudy, run_sizing
 
+    if args.aircraft_vehicle.kind == "free_flight":
+        from plasma_fcs.cli.envelope_free_flight import size_free_flight_command
+
+        return size_free_flight_command(args, _criteria)
     check_size(args)
     achievable = (
         ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None else args.achievable_delta_cz
@@ -318,12 +338,12 @@ def _size(args) -> int:
         alpha_deg=args.alpha,
         dynamics=args.dynamics,
         law=args.law,
-        flight_class=args.flight_class,
+        flight_class=_rig_class(args, SizingProblem),
         category=args.category,
         speed_range=args.speed_range,
         achievable_delta_cz=achievable,
         plasma_scaling=args.plasma_scaling,
-        wing=args.wing,
+        aircraft=args.aircraft_vehicle,
         paper_body_force_N_per_m=args.body_force,
         paper_power_W_per_m=args.power,
         **_criteria(args),

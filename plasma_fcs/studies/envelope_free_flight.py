@@ -32,7 +32,7 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs.budget import check_study
-from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.errors import InputError, JSBSimError, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M, CriteriaScaling
@@ -189,7 +189,10 @@ class _PointSpec:
 
     def execute(self) -> dict[str, dict[str, np.ndarray]]:
         s = self.study
-        flight = _flight(s.aircraft, self.airspeed_m_s, s.dt_s, s.plasma_scaling)
+        try:
+            flight = _flight(s.aircraft, self.airspeed_m_s, s.dt_s, s.plasma_scaling)
+        except JSBSimError as exc:  # no trim at this airspeed: one row that says why
+            return {"metrics": {k: np.array([v]) for k, v in self._untrimmed(str(exc)).items()}}
         table = grade_free_flight(flight, s.flight_class, (s.category,), s.scaling())
         rows = len(table)
         labels = table["level"].astype(str)  # grade_free_flight's: "1".."3", "beyond 3", "-"
@@ -208,6 +211,20 @@ class _PointSpec:
                 "level_label": labels.to_numpy(dtype=str),
                 "reason": table["reason"].to_numpy(dtype=str),
             }
+        }
+
+    def _untrimmed(self, reason: str) -> dict:
+        return {
+            "index": self.index,
+            "airspeed_m_s": self.airspeed_m_s,
+            "trim_alpha_deg": math.nan,
+            "trim_throttle": math.nan,
+            "criterion": "trim",
+            "value": math.nan,
+            "unit": "-",
+            "level": math.nan,
+            "level_label": "no trim",
+            "reason": reason,
         }
 
 
