@@ -379,9 +379,9 @@ def size_free_flight(
         high, low = low, low / 2
     else:
         status = "sized"
+        high = 2.0  # x1 is flown: today
         while bank_at_limit(high) < bank_deg:
-            low, high = high, high * 2
-            if high > MAX_MULTIPLIER:
+            if high >= MAX_MULTIPLIER:
                 flight.set_authority(1.0)
                 return FreeFlightSizing(
                     vehicle.name,
@@ -404,6 +404,7 @@ def size_free_flight(
                     f"no multiplier up to x{MAX_MULTIPLIER:g} reaches {bank_deg:g} deg in "
                     f"{limit_s:g} s (Level {level}, {requirement.reference})",
                 )
+            low, high = high, min(MAX_MULTIPLIER, high * 2)
     while high - low > FREE_FLIGHT_RTOL * high:
         mid = 0.5 * (low + high)
         if bank_at_limit(mid) >= bank_deg:
