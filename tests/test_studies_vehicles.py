@@ -182,3 +182,28 @@ def test_free_flight_sizing_is_the_threshold_of_flown_rolls():
     reach = 2.6 - result.roll_tau_s * (1 - math.exp(-2.6 / result.roll_tau_s))
     by_hand = math.radians(60.0) * damping / (result.moment_Nm * reach)
     assert result.multiplier_closed_form == pytest.approx(by_hand, rel=1e-12)
+
+
+def test_dask_workers_get_the_vehicle_as_a_value(tmp_path):
+    """A description's Vehicle (its own JSBSim root) and a free-flight vehicle travel to Dask
+    worker processes pickled, and fly the local pool's numbers."""
+    distributed = pytest.importorskip("distributed")
+    wide = vehicle_of(str(_wide_wing(tmp_path)))
+    studies = [
+        MonteCarloStudy(runs=2, seed=5, aircraft=wide, dynamics="physical", history_stride=0),
+        DisturbanceStudy(freqs_hz=(1.0,), aircraft="plasma_uav"),
+    ]
+    local = [run_study(s, tmp_path / f"local{i}", SERIAL) for i, s in enumerate(studies)]
+    with distributed.LocalCluster(
+        n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None
+    ) as cluster:
+        on_dask = [
+            run_study(
+                s,
+                tmp_path / f"dask{i}",
+                Execution(scheduler=cluster.scheduler_address, progress=False),
+            )
+            for i, s in enumerate(studies)
+        ]
+    for a, b in zip(local, on_dask):
+        assert a.metrics.equals(b.metrics)

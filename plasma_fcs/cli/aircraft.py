@@ -3,8 +3,7 @@
 ``--aircraft NAME`` takes a built-in vehicle's name (`plasma_fcs.vehicles.builtin.NAMES`, as
 far as the command flies that kind of vehicle) or an airframe description, a path ending in
 ``.toml`` (built on the fly and cached by its content, `plasma_fcs.vehicles.resources.vehicle_of`;
-the studies, ``envelope`` and ``size`` fly the built-in rigs only and refuse one). The flags of
-before stay as aliases:
+``compare`` flies the built-in rigs only and refuses one). The flags of before stay as aliases:
 
 * ``--vehicle rig|uav`` names the kind: ``rig`` the roll rig (plasma_wing, or plasma_wing_ar10
   with ``--wing ar10``), ``uav`` free flight (plasma_uav);
@@ -94,8 +93,8 @@ def add_wing_alias(parser: argparse.ArgumentParser) -> None:
 
 
 def add_rig_aircraft_flags(parser: argparse.ArgumentParser) -> None:
-    """``--aircraft`` among the rig vehicles, and its old spelling ``--wing`` (the studies,
-    ``envelope`` and ``size``: they fly the rig)."""
+    """``--aircraft`` among the built-in rigs, and its old spelling ``--wing`` (``compare``: the
+    plant's minimum time it compares the laws against is the rig's)."""
     add_aircraft_flag(parser, kinds=("rig",))
     add_wing_alias(parser)
     parser.set_defaults(_builtin_only=True)
@@ -135,8 +134,8 @@ def _chosen(
             if builtin_only:
                 raise InputError(
                     f"--aircraft {aircraft}: this command flies the built-in rigs only "
-                    "(plasma_wing, plasma_wing_ar10); simulate, check, trim and modes fly a "
-                    "description"
+                    "(plasma_wing, plasma_wing_ar10); simulate, the studies, envelope, size, "
+                    "check, trim and modes fly a description"
                 )
             chosen = vehicle_of(aircraft)
         else:
