@@ -173,11 +173,12 @@ def size(
     speed_range: str | None = None,
     achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ,
     plasma_scaling: str = "cmu",
-    wing: str = "ar3",
+    wing: str | None = None,
     criteria: str = "unscaled",
     reference_span_m: float = REFERENCE_SPAN_M,
     paper_body_force_N_per_m: float = PAPER_BODY_FORCE_N_PER_M,
     paper_power_W_per_m: float = PAPER_POWER_W_PER_M,
+    aircraft=None,
     out_dir: Path | None = None,
     execution: Execution | None = None,
 ) -> SizingGrid:
@@ -201,8 +202,12 @@ def size(
         Strip lift increment taken as achievable (default `ACHIEVABLE_DELTA_CZ`).
     plasma_scaling : {"cmu", "constant"}
         The plasma authority against airspeed (`Case`).
-    wing : {"ar3", "ar10"}
-        The reading of the tunnel data (`Case`).
+    wing : {"ar3", "ar10"}, optional
+        The reading of the tunnel data (`Case`; default the paper's, "ar3").
+    aircraft : str or Vehicle, optional
+        The rig flown (a built-in name, a description's `Vehicle`; default from ``wing``). A
+        free-flight vehicle's sizing is
+        `plasma_fcs.studies.envelope_free_flight.size_free_flight`.
     criteria : {"unscaled", "froude"}
         MIL-F-8785C's limits as written (default), or Froude-scaled to the wing's span
         (`plasma_fcs.grading.scaling`).
@@ -255,6 +260,7 @@ def size(
         reference_span_m=reference_span_m,
         paper_body_force_N_per_m=paper_body_force_N_per_m,
         paper_power_W_per_m=paper_power_W_per_m,
+        aircraft=aircraft,
     )
     if len(speeds) == 1 and len(alphas) == 1 and out_dir is None:
         record = size_point(problem).to_dict()
