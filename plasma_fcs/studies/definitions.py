@@ -211,6 +211,12 @@ class MonteCarloStudy:
         roll damping and the plasma lag), as in `Case`.
     airspeed_m_s, plasma_scaling, wing : float, str, str
         The freestream and the wing of every run, as in `Case` (every study has these).
+    aircraft : str or Vehicle, optional
+        The vehicle flown, as in `Case` (``wing`` is its old spelling; default the paper's rig):
+        any rig, a description's `Vehicle`, or a free-flight vehicle with plasma banks, which
+        rolls from its level trim on the physical dynamics (``dynamics="physical"``; no sensor
+        settings). The same field on `SweepStudy`, `DisturbanceStudy` and `SeriesStudy` (a
+        free-flight sweep has no alpha line: ``alphas_deg=()``).
 
     Examples
     --------
