@@ -60,7 +60,7 @@ def _add_common(parser, study: type) -> None:
     parser.add_argument(
         "--class",
         dest="flight_class",
-        default=None,  # a rig's: the study's default; a free-flight vehicle's by weight and kind
+        default=default_of(study, "flight_class"),
         metavar="CLASS",
         help=f"MIL-F-8785C airplane Class (default {default_of(study, 'flight_class')} on a rig; "
         "a free-flight vehicle's by its weight and kind, docs/jsbsim-aircraft.md)",
@@ -113,11 +113,6 @@ def _criteria(args) -> dict:
     without --criteria froude is refused)."""
     scaling = scaling_from_args(args, args.aircraft_vehicle.span_m)
     return {"criteria": scaling.kind, "reference_span_m": scaling.reference_span_m}
-
-
-def _rig_class(args, study: type) -> str:
-    """``--class`` on a rig: as given, else the study's default."""
-    return args.flight_class or default_of(study, "flight_class")
 
 
 def add_envelope_commands(sub) -> None:
@@ -284,7 +279,7 @@ def _envelope(args) -> int:
         alphas_deg=parse_range(args.alphas, "--alphas"),
         dynamics=args.dynamics,
         law=args.law,
-        flight_class=_rig_class(args, EnvelopeStudy),
+        flight_class=args.flight_class,
         category=args.category,
         speed_range=args.speed_range,
         target_deg=args.target,
@@ -338,7 +333,7 @@ def _size(args) -> int:
         alpha_deg=args.alpha,
         dynamics=args.dynamics,
         law=args.law,
-        flight_class=_rig_class(args, SizingProblem),
+        flight_class=args.flight_class,
         category=args.category,
         speed_range=args.speed_range,
         achievable_delta_cz=achievable,

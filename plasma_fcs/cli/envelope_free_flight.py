@@ -47,6 +47,12 @@ def _refuse_rig_flags(args, flags) -> None:
         vehicle.refuse("--dynamics", "flies free (free flight is the physical dynamics)")
 
 
+def _free_flight_class(args) -> str | None:
+    """``--class`` as given; left out, None: the vehicle's by its weight and kind (the parser's
+    default is the rig's Class I)."""
+    return args.flight_class if given(args, "flight_class") else None
+
+
 def envelope_free_flight(args, criteria, execution) -> int:
     """``envelope --aircraft FREE_FLIGHT_VEHICLE``: trim, modes and roll performance graded at
     each airspeed; writes OUT/envelope.csv, envelope.png, summary.json."""
@@ -66,7 +72,7 @@ def envelope_free_flight(args, criteria, execution) -> int:
     study = FreeFlightEnvelopeStudy(
         vehicle,
         speeds,
-        flight_class=args.flight_class,
+        flight_class=_free_flight_class(args),
         category=args.category,
         speed_range=args.speed_range,
         dt_s=args.dt,
@@ -120,7 +126,7 @@ def size_free_flight_command(args, criteria) -> int:
         vehicle,
         level=args.level,
         airspeed_m_s=args.airspeed,
-        flight_class=args.flight_class,
+        flight_class=_free_flight_class(args),
         category=args.category,
         speed_range=args.speed_range,
         plasma_scaling=args.plasma_scaling,
