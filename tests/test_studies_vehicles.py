@@ -207,3 +207,19 @@ def test_dask_workers_get_the_vehicle_as_a_value(tmp_path):
         ]
     for a, b in zip(local, on_dask):
         assert a.metrics.equals(b.metrics)
+
+
+def test_envelope_and_size_fly_a_rig_description(tmp_path):
+    from plasma_fcs.studies.envelope import run_envelope
+    from plasma_fcs.studies.sizing import size_point
+
+    wide = vehicle_of(str(_wide_wing(tmp_path)))
+    sized = size_point(SizingProblem(level=3, aircraft=wide)).to_dict()
+    paper_wing = size_point(SizingProblem(level=3)).to_dict()
+    assert sized["status"] == "sized" and sized["span_m"] == 4.0
+    assert sized["multiplier"] != pytest.approx(paper_wing["multiplier"], rel=1e-3)
+    assert "aircraft" not in paper_wing  # a built-in rig's answer keeps its keys
+    study = EnvelopeStudy(airspeeds_m_s=(15.0,), alphas_deg=(12.0,), aircraft=wide)
+    assert study.scaling().span_m == 4.0 and study.case(15.0, 12.0).vehicle == wide
+    table = run_envelope(study, tmp_path / "env", SERIAL).table
+    assert table.loc[0, "paper_t63_label"] == "3"  # t63 0.86 s, as the paper wing's (R1)
