@@ -223,3 +223,17 @@ def test_envelope_and_size_fly_a_rig_description(tmp_path):
     assert study.scaling().span_m == 4.0 and study.case(15.0, 12.0).vehicle == wide
     table = run_envelope(study, tmp_path / "env", SERIAL).table
     assert table.loc[0, "paper_t63_label"] == "3"  # t63 0.86 s, as the paper wing's (R1)
+
+
+def test_a_free_flight_summary_says_which_trim_it_flew(tmp_path):
+    from plasma_fcs.studies.results import write_outputs
+
+    study = SweepStudy(targets_deg=(10.0,), alphas_deg=(), runs=1, aircraft="plasma_uav")
+    summary = write_outputs(run_study(study, tmp_path / "s", SERIAL), tmp_path / "s")
+    trim = FreeFlight(airspeed_m_s=15.0).trim.alpha_deg
+    assert summary["free_flight"]["trim_alpha_deg"] == pytest.approx(trim, rel=1e-9)
+    rig = write_outputs(
+        run_study(SweepStudy(targets_deg=(10.0,), alphas_deg=(), runs=1), tmp_path / "r", SERIAL),
+        tmp_path / "r",
+    )
+    assert "free_flight" not in rig  # a rig's summary keeps its keys

@@ -12,7 +12,19 @@ def _num(value, spec: str = ".3f", width: int = 0) -> str:
 
 
 def describe(summary: dict) -> str:
-    """A short human-readable account of a study summary."""
+    """A short human-readable account of a study summary (and, flown free, from which trim)."""
+    text = _describe(summary)
+    free = summary.get("free_flight")
+    if free:
+        text += (
+            f"\n  flown free: {free['aircraft']} from its level trim at "
+            f"{free['airspeed_m_s']:g} m/s, alpha {free['trim_alpha_deg']:.2f} deg (an alpha "
+            "column above is the case's field, which free flight does not fly)"
+        )
+    return text
+
+
+def _describe(summary: dict) -> str:
     kind = summary["kind"]
     if kind == "montecarlo":
         lines = [

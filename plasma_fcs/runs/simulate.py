@@ -30,6 +30,7 @@ __all__ = [
     "default_duration_s",
     "fly_case",
     "fly_trace",
+    "free_flight_trim_alpha_deg",
     "hold_trace",
     "law_for",
     "model_roll_time_constant_s",
@@ -422,12 +423,18 @@ def physical_roll_time_constant_s(
 
 @lru_cache(maxsize=64)
 def _free_flight_numbers(vehicle: Vehicle, airspeed_m_s: float, plasma_scaling: str):
-    """(nominal authority M / I_x, rad/s^2; roll time constant, s) of a free-flight vehicle
-    trimmed level at ``airspeed_m_s`` (a trim costs far more than a rig: once per process)."""
+    """(nominal authority M / I_x, rad/s^2; roll time constant, s; trim alpha, deg) of a
+    free-flight vehicle trimmed level at ``airspeed_m_s`` (a trim costs far more than a rig: once
+    per process)."""
     from plasma_fcs.fdm.free_flight import FreeFlight
 
     flight = FreeFlight(aircraft=vehicle, airspeed_m_s=airspeed_m_s, plasma_scaling=plasma_scaling)
-    return flight.nominal_authority_rad_s2, flight.roll_time_constant_s()
+    return flight.nominal_authority_rad_s2, flight.roll_time_constant_s(), flight.trim.alpha_deg
+
+
+def free_flight_trim_alpha_deg(vehicle: Vehicle, airspeed_m_s: float) -> float:
+    """The angle of attack, deg, of a free-flight vehicle's level trim at ``airspeed_m_s``."""
+    return float(_free_flight_numbers(vehicle, airspeed_m_s, "cmu")[2])
 
 
 def simulate_hold(

@@ -19,9 +19,13 @@ from plasma_fcs.grading.metrics import minimum_time_damped_s, response_change
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.runs.plant_minimum_time import PlantMinimumTime, plant_minimum_time
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
-from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
+from plasma_fcs.runs.simulate import (
+    free_flight_trim_alpha_deg,
+    nominal_authority_rad_s2,
+    physical_roll_time_constant_s,
+)
 from plasma_fcs.studies.budget import check_study_budget
-from plasma_fcs.studies.definitions import parameters
+from plasma_fcs.studies.definitions import parameters, study_vehicle
 
 __all__ = [
     "check_output_targets",
@@ -505,6 +509,13 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
             "commands": json_records(table),
         }
         draw = study_plots.plot_series
+    vehicle = study_vehicle(study)
+    if vehicle.kind == "free_flight":  # what the runs' alpha_deg column (the case's) is not
+        summary["free_flight"] = {
+            "aircraft": vehicle.name,
+            "airspeed_m_s": study.airspeed_m_s,
+            "trim_alpha_deg": free_flight_trim_alpha_deg(vehicle, study.airspeed_m_s),
+        }
     with OutputFiles(targets) as files:
         result.metrics.to_csv(files.temporary("runs.csv"), index=False)
         if result.histories is not None:
