@@ -19,9 +19,13 @@ from plasma_fcs.grading.metrics import minimum_time_damped_s, response_change
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.runs.plant_minimum_time import PlantMinimumTime, plant_minimum_time
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
-from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
+from plasma_fcs.runs.simulate import (
+    free_flight_trim_alpha_deg,
+    nominal_authority_rad_s2,
+    physical_roll_time_constant_s,
+)
 from plasma_fcs.studies.budget import check_study_budget
-from plasma_fcs.studies.definitions import parameters
+from plasma_fcs.studies.definitions import parameters, study_vehicle
 
 __all__ = [
     "check_output_targets",
@@ -277,6 +281,8 @@ def run_study(
     metrics["label"] = metrics["label"].astype(str)
     alphas = sorted(set(float(a) for a in metrics["alpha_deg"]))
     speed, scaling, wing = study.airspeed_m_s, study.plasma_scaling, study.wing
+    # the vehicle flown: a study's own (a built-in's name, or the Vehicle), else its wing reading
+    aircraft = getattr(study, "aircraft", None) or wing
     taus = (
         {a: physical_roll_time_constant_s(a, speed, wing) for a in alphas}
         if study.kind == "laws"
@@ -307,7 +313,7 @@ def run_study(
         metrics=metrics,
         histories=tables.get("history"),
         tracking=tables.get("tracking"),
-        authority_rad_s2={a: nominal_authority_rad_s2(a, speed, scaling, wing) for a in alphas},
+        authority_rad_s2={a: nominal_authority_rad_s2(a, speed, scaling, aircraft) for a in alphas},
         roll_time_constant_s=taus,
         plant_minimum_time=plant,
     )
@@ -503,6 +509,13 @@ def write_outputs(result: StudyResult, out_dir: Path, history_format: str = "aut
             "commands": json_records(table),
         }
         draw = study_plots.plot_series
+    vehicle = study_vehicle(study)
+    if vehicle.kind == "free_flight":  # what the runs' alpha_deg column (the case's) is not
+        summary["free_flight"] = {
+            "aircraft": vehicle.name,
+            "airspeed_m_s": study.airspeed_m_s,
+            "trim_alpha_deg": free_flight_trim_alpha_deg(vehicle, study.airspeed_m_s),
+        }
     with OutputFiles(targets) as files:
         result.metrics.to_csv(files.temporary("runs.csv"), index=False)
         if result.histories is not None:

@@ -22,6 +22,7 @@ from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.execution.runner import RunSpec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M
 from plasma_fcs.studies.definitions import parse_range
+from plasma_fcs.studies.flight import vehicle_parameters
 from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point, size_run
 from plasma_fcs.vehicles.builtin import plasma_wing
 from plasma_fcs.vehicles.dbd import PAPER_BODY_FORCE_N_PER_M, PAPER_POWER_W_PER_M
@@ -109,7 +110,8 @@ class SizingStudy:
         return [(u, a) for u in self.airspeeds_m_s for a in self.alphas_deg]
 
     def specs(self) -> list[RunSpec]:
-        problem = asdict(self.problem)
+        # the problem's fields, its vehicle as the value itself (a description's Vehicle pickles)
+        problem = dict(asdict(self.problem), aircraft=self.problem.aircraft)
         evaluate = partial(size_run, problem=problem)
         # the run itself is one step with the banks off: the sizing flies in the hook, on the
         # worker's cached rig for the point
@@ -132,7 +134,7 @@ class SizingStudy:
         return json.loads(
             json.dumps(
                 {
-                    "problem": asdict(self.problem),
+                    "problem": vehicle_parameters(asdict(self.problem), self.problem),
                     "airspeeds_m_s": list(self.airspeeds_m_s),
                     "alphas_deg": list(self.alphas_deg),
                 }
@@ -171,11 +173,12 @@ def size(
     speed_range: str | None = None,
     achievable_delta_cz: float = ACHIEVABLE_DELTA_CZ,
     plasma_scaling: str = "cmu",
-    wing: str = "ar3",
+    wing: str | None = None,
     criteria: str = "unscaled",
     reference_span_m: float = REFERENCE_SPAN_M,
     paper_body_force_N_per_m: float = PAPER_BODY_FORCE_N_PER_M,
     paper_power_W_per_m: float = PAPER_POWER_W_PER_M,
+    aircraft=None,
     out_dir: Path | None = None,
     execution: Execution | None = None,
 ) -> SizingGrid:
@@ -199,8 +202,12 @@ def size(
         Strip lift increment taken as achievable (default `ACHIEVABLE_DELTA_CZ`).
     plasma_scaling : {"cmu", "constant"}
         The plasma authority against airspeed (`Case`).
-    wing : {"ar3", "ar10"}
-        The reading of the tunnel data (`Case`).
+    wing : {"ar3", "ar10"}, optional
+        The reading of the tunnel data (`Case`; default the paper's, "ar3").
+    aircraft : str or Vehicle, optional
+        The rig flown (a built-in name, a description's `Vehicle`; default from ``wing``). A
+        free-flight vehicle's sizing is
+        `plasma_fcs.studies.envelope_free_flight.size_free_flight`.
     criteria : {"unscaled", "froude"}
         MIL-F-8785C's limits as written (default), or Froude-scaled to the wing's span
         (`plasma_fcs.grading.scaling`).
@@ -253,6 +260,7 @@ def size(
         reference_span_m=reference_span_m,
         paper_body_force_N_per_m=paper_body_force_N_per_m,
         paper_power_W_per_m=paper_power_W_per_m,
+        aircraft=aircraft,
     )
     if len(speeds) == 1 and len(alphas) == 1 and out_dir is None:
         record = size_point(problem).to_dict()
