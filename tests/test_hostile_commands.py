@@ -43,8 +43,8 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "missing.toml", "--out", "m"], "cannot read the airframe description"),
     ],
     "sweep": [
-        # a study flies the rig: --plasma (a free-flying retrofit) is refused before anything
-        (["--aircraft", "c172x", "--plasma", "nope.toml", "--out", "o"], "this command flies"),
+        # a study flies a retrofit too: a plasma file that cannot be read is refused first
+        (["--aircraft", "c172x", "--plasma", "nope.toml", "--out", "o"], "cannot read the plasma"),
         (["--targets", "10:inf:1", "--out", "s"], "--targets"),
         (["--runs", "100000000", "--out", "s"], "--runs"),
         (["--aircraft", "plasma_uav", "--alphas", "4:8:2", "--out", "s"], "--alphas"),

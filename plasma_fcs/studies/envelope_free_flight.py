@@ -36,7 +36,7 @@ from plasma_fcs.errors import InputError, JSBSimError, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M, CriteriaScaling
-from plasma_fcs.runs.case import AIRSPEED_RANGE_M_S, DT_RANGE_S, PLASMA_SCALINGS
+from plasma_fcs.runs.case import DT_RANGE_S, PLASMA_SCALINGS, airspeed_range_m_s
 from plasma_fcs.runs.flight_class import vehicle_class
 from plasma_fcs.runs.free_flight import ROLL_HOLD_S, grade_free_flight, held_roll_history
 from plasma_fcs.studies.sizing import MAX_MULTIPLIER, MIN_MULTIPLIER
@@ -135,7 +135,7 @@ class FreeFlightEnvelopeStudy:
         if not speeds:
             raise InputError("airspeeds_m_s needs at least one value")
         for speed in speeds:
-            check_range("airspeeds_m_s", speed, *AIRSPEED_RANGE_M_S)
+            check_range("airspeeds_m_s", speed, *airspeed_range_m_s(vehicle))
         object.__setattr__(self, "airspeeds_m_s", speeds)
         rule = vehicle_class(vehicle, self.flight_class)
         object.__setattr__(self, "flight_class", rule.flight_class)
@@ -348,7 +348,7 @@ def size_free_flight(
     if isinstance(level, bool) or level not in (1, 2, 3):
         raise InputError(f"level must be 1, 2 or 3, got {level!r}")
     speed = vehicle.reference_airspeed_m_s if airspeed_m_s is None else float(airspeed_m_s)
-    check_range("airspeed_m_s", speed, *AIRSPEED_RANGE_M_S)
+    check_range("airspeed_m_s", speed, *airspeed_range_m_s(vehicle))
     rule = vehicle_class(vehicle, flight_class)
     scaling = scaling or CriteriaScaling("unscaled", vehicle.span_m, REFERENCE_SPAN_M)
     requirement = scaling.apply(milspec.roll_performance(rule.flight_class, category, speed_range))
