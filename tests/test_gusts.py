@@ -200,6 +200,43 @@ def test_gust_study_is_the_same_for_one_and_two_workers_and_on_dask(tmp_path):
     pd.testing.assert_frame_equal(serial.histories, on_dask.histories)
 
 
+@pytest.mark.freeflight
+def test_limit_search_stopping_at_each_seeds_first_failure_changes_no_number_shown():
+    """Issue 22: each seed's search ends at its first failure. Against the whole grid flown, on
+    the real engine: the limit, the holds table, the section's text (verdict, per-seed limits,
+    the series) and every run flown are the same, bit for bit; only runs above a failure are
+    missing, and every seed's search ends at a failure or at the grid's top."""
+    from plasma_fcs.report.gusts import gust_section
+    from plasma_fcs.report.render import to_markdown
+
+    sizes = dict(
+        levels=("light",),
+        seeds=2,
+        window_s=2.0,
+        limit_grid_kt=(2.0, 8.0, 30.0, 45.0),
+        dt_s=0.002,
+        series="0:5",
+    )
+    whole = run_gust_study(
+        GustStudy(limit_search="whole_grid", **sizes), None, Execution(workers=1, progress=False)
+    )
+    first = run_gust_study(GustStudy(**sizes), None, Execution(workers=2, progress=False))
+    assert first.limit == whole.limit
+    pd.testing.assert_frame_equal(first.holds, whole.holds)
+    assert to_markdown("t", [gust_section(first)]) == to_markdown("t", [gust_section(whole)])
+    flown = whole.runs[whole.runs["index"].isin(first.runs["index"])].reset_index(drop=True)
+    pd.testing.assert_frame_equal(first.runs, flown)
+    kept = whole.histories[whole.histories["index"].isin(first.runs["index"])]
+    pd.testing.assert_frame_equal(first.histories, kept.reset_index(drop=True))
+    limit = first.runs[first.runs["label"] == "limit"]
+    assert len(limit) < len(whole.runs[whole.runs["label"] == "limit"])  # it saved runs
+    for _, rows in limit.groupby("seed"):
+        rows = rows.sort_values("w20_kt")
+        assert rows["holds"].iloc[:-1].all()  # held up to the last run flown
+        grid_top = rows["w20_kt"].iloc[-1] == max(sizes["limit_grid_kt"])
+        assert grid_top or not rows["holds"].iloc[-1]  # which failed, or is the grid's top
+
+
 def test_gusts_cli_rejects_bad_input_in_one_line(tmp_path):
     out = tmp_path / "o"
     for flags, name in (

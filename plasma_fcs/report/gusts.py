@@ -157,7 +157,9 @@ def gust_section(result: GustResult) -> Section:
             "Left and middle: RMS bank error over the window against intensity, plasma (blue) and "
             "no roll control (grey), wings level and in the bank hold, over the seeds. Right: RMS "
             "bank error of the wings-level hold with plasma against the wind speed at 20 ft, one "
-            "line per seed; the intensity limit is where it crosses 2 deg (or the peak 5 deg).",
+            "line per seed; the intensity limit is where it crosses 2 deg (or the peak 5 deg). "
+            "Each seed's search stops at its first failure, where its limit is decided: a line "
+            "ends there.",
         )
         .p(
             f"Intensity limit of plasma alone (wings level, |error| <= {HOLD_PEAK_DEG:g} deg and RMS "

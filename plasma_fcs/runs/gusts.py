@@ -40,6 +40,7 @@ from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import NONE, Turbulence
 from plasma_fcs.units import RAD_PER_DEG
 from plasma_fcs.vehicles.builtin import plasma_uav
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "CONTROLS",
@@ -55,6 +56,8 @@ __all__ = [
     "HOLD_PEAK_DEG",
     "HOLD_RMS_DEG",
     "LEAD_IN_S",
+    "LIMIT_HELD_TABLE",
+    "LimitSearchSpec",
     "roll_model",
     "RollModel",
     "vehicle_for",
@@ -102,12 +105,17 @@ class GustCase:
         Evaluation window after the lead-in, s.
     dt_s : float
         JSBSim step, s.
-    airspeed_m_s : float
-        Trim airspeed, m/s.
+    airspeed_m_s : float or None
+        Trim airspeed, m/s; None (default): the aircraft's reference airspeed.
     coordination : bool
         Rudder turn coordinator on.
     series : CommandSeries or None
         A command series (times from the start of the window) instead of one held target.
+    lead_in_s : float
+        Lead-in before the window, s, in [0, 600].
+    aircraft : Vehicle
+        The free-flight vehicle with plasma that flies (default the built-in plasma_uav), with
+        the inner loops and law properties of ``plasma_fcs.vehicles.properties.UAV_ALL``.
 
     Examples
     --------
@@ -122,12 +130,16 @@ class GustCase:
     control: str = "compensated"
     window_s: float = 60.0
     dt_s: float = 0.001
-    airspeed_m_s: float = plasma_uav.reference_airspeed_m_s
+    airspeed_m_s: float | None = None
     coordination: bool = True
     series: CommandSeries | None = None
     lead_in_s: float = LEAD_IN_S
+    aircraft: Vehicle = plasma_uav
 
     def __post_init__(self) -> None:
+        check_gust_vehicle(self.aircraft)
+        if self.airspeed_m_s is None:
+            object.__setattr__(self, "airspeed_m_s", self.aircraft.reference_airspeed_m_s)
         if not isinstance(self.turbulence, Turbulence):
             raise InputError("turbulence must be a Turbulence (plasma_fcs.runs.turbulence)")
         check_choice("control", self.control, CONTROLS)
@@ -155,6 +167,8 @@ class GustCase:
             law=law,
             dynamics="physical",
             airspeed_m_s=self.airspeed_m_s,
+            # the lag 2 c / U is the vehicle's own chord (plasma_uav's is the rig's 0.3 m)
+            aircraft=self.aircraft,
         )
 
     def targets_rad(self, time_s: np.ndarray) -> np.ndarray:
@@ -165,6 +179,15 @@ class GustCase:
         targets = self.series.targets_rad_at(inside)
         targets[before] = self.target_deg * RAD_PER_DEG
         return targets
+
+
+def check_gust_vehicle(aircraft) -> None:
+    """Refuse, in one line, anything but a free-flight `Vehicle` with plasma banks (a gust run
+    holds the bank with the plasma alone, in free flight)."""
+    if not isinstance(aircraft, Vehicle):
+        raise InputError(f"aircraft must be a Vehicle (plasma_fcs.vehicles), got {aircraft!r}")
+    aircraft.check_kind("free_flight", "aircraft")
+    aircraft.check_supports("plasma", "aircraft")
 
 
 @dataclass(frozen=True)
@@ -238,7 +261,7 @@ def gust_metrics(
 
 
 def vehicle_for(case: GustCase):
-    """A freshly trimmed UAV for the case (37 ms: cheap beside a run), carrying the roll model of
+    """A freshly trimmed vehicle (``case.aircraft``) for the case (37 ms: cheap beside a run), carrying the roll model of
     its configuration, which is measured once per thread.
 
     Fresh, not reused: JSBSim's initial condition object rebuilds its orientation from the Euler
@@ -249,18 +272,22 @@ def vehicle_for(case: GustCase):
     from plasma_fcs.fdm.free_flight import FreeFlight
 
     lag_s = case.law_case().lag_s
-    vehicle = FreeFlight(airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s, plasma_lag_s=lag_s)
+    vehicle = FreeFlight(
+        aircraft=case.aircraft, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s, plasma_lag_s=lag_s
+    )
     vehicle._gust_roll_model = _thread_model(
-        threading.get_ident(), case.airspeed_m_s, case.dt_s, lag_s
+        threading.get_ident(), case.aircraft, case.airspeed_m_s, case.dt_s, lag_s
     )
     return vehicle
 
 
 @lru_cache(maxsize=8)
-def _thread_model(thread: int, airspeed_m_s: float, dt_s: float, lag_s: float):
+def _thread_model(thread: int, aircraft: Vehicle, airspeed_m_s: float, dt_s: float, lag_s: float):
     from plasma_fcs.fdm.free_flight import FreeFlight
 
-    return roll_model(FreeFlight(airspeed_m_s=airspeed_m_s, dt_s=dt_s, plasma_lag_s=lag_s))
+    return roll_model(
+        FreeFlight(aircraft=aircraft, airspeed_m_s=airspeed_m_s, dt_s=dt_s, plasma_lag_s=lag_s)
+    )
 
 
 @dataclass(frozen=True)
@@ -365,32 +392,105 @@ class GustSpec:
         The study part ("hold 0", "hold 20", "series").
     history_stride : int
         Keep every n-th history row (0: none).
+    row_index : int or None
+        The run's ``index`` in the study's tables, when it is not its position in the campaign
+        (`plasma_fcs.studies.gusts.GustStudy.specs`); None: ``index``.
     """
 
     index: int
     case: GustCase
     label: str = ""
     history_stride: int = 0
+    row_index: int | None = None
 
     def execute(self) -> dict[str, dict[str, np.ndarray]]:
-        run = fly_gust(self.case)
-        case = self.case
-        row = {
-            "index": self.index,
-            "label": self.label,
-            "seed": case.seed,
-            "turbulence": case.turbulence.name,
-            "w20_kt": case.turbulence.w20_kt,
-            "target_deg": case.target_deg,
-            "control": case.control,
-            "coordination": case.coordination,
-            "window_s": case.window_s,
-            "dt_s": case.dt_s,
-            "airspeed_m_s": case.airspeed_m_s,
-            **dataclasses.asdict(run.metrics),
-        }
-        tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
-        if self.history_stride > 0:
-            kept = {c: run.columns[c][:: self.history_stride] for c in GUST_HISTORY_COLUMNS}
-            tables["history"] = {"index": np.full(len(kept["time_s"]), self.index), **kept}
+        row = self.index if self.row_index is None else self.row_index
+        return _run_tables(row, self.label, self.case, self.history_stride)
+
+
+def _run_tables(
+    index: int, label: str, case: GustCase, history_stride: int
+) -> dict[str, dict[str, np.ndarray]]:
+    """One gust run flown: its metrics row and, with a stride, its kept history."""
+    run = fly_gust(case)
+    row = {
+        "index": index,
+        "label": label,
+        "seed": case.seed,
+        "turbulence": case.turbulence.name,
+        "w20_kt": case.turbulence.w20_kt,
+        "target_deg": case.target_deg,
+        "control": case.control,
+        "coordination": case.coordination,
+        "window_s": case.window_s,
+        "dt_s": case.dt_s,
+        "airspeed_m_s": case.airspeed_m_s,
+        **dataclasses.asdict(run.metrics),
+    }
+    tables = {"metrics": {k: np.array([v]) for k, v in row.items()}}
+    if history_stride > 0:
+        kept = {c: run.columns[c][::history_stride] for c in GUST_HISTORY_COLUMNS}
+        tables["history"] = {"index": np.full(len(kept["time_s"]), index), **kept}
+    return tables
+
+
+#: The table of a `LimitSearchSpec`'s result holding the runs that held before its last one.
+LIMIT_HELD_TABLE = "limit_held"
+
+
+@dataclass(frozen=True)
+class LimitSearchSpec:
+    """One seed's intensity-limit search, as a campaign worker runs it: the wings-level holds on
+    the W20 grid, in increasing order, up to the first that fails (the seed's limit is decided
+    there: `plasma_fcs.studies.gusts.intensity_limit` reads no run beyond it).
+
+    Attributes
+    ----------
+    index : int
+        Position in the study (the campaign's).
+    cases : tuple of GustCase
+        The grid's runs, W20 increasing.
+    row_indices : tuple of int
+        Each run's ``index`` in the study's tables: the position it has in the whole grid's
+        layout, so that the runs flown are numbered as they would be if the whole grid flew.
+    label : str
+    history_stride : int
+        Keep every n-th history row (0: none).
+
+    ``execute()`` returns the campaign's one ``metrics`` row per spec, the search's last run (the
+    first failure, or the grid's top when every run held), and the runs before it, which held,
+    in `LIMIT_HELD_TABLE` (same columns).
+    """
+
+    index: int
+    cases: tuple[GustCase, ...]
+    row_indices: tuple[int, ...]
+    label: str = "limit"
+    history_stride: int = 0
+
+    def __post_init__(self) -> None:
+        if not self.cases or len(self.cases) != len(self.row_indices):
+            raise InputError("cases and row_indices must be non-empty and of the same length")
+        w20 = [case.turbulence.w20_kt for case in self.cases]
+        if w20 != sorted(set(w20)):
+            raise InputError("the cases of a limit search must be in increasing W20")
+
+    def execute(self) -> dict[str, dict[str, np.ndarray]]:
+        flown = []
+        for index, case in zip(self.row_indices, self.cases):
+            flown.append(_run_tables(index, self.label, case, self.history_stride))
+            if not bool(flown[-1]["metrics"]["holds"][0]):
+                break  # decided: the limit is the grid value below this one
+        *held, last = flown
+        tables = {name: dict(columns) for name, columns in last.items()}
+        if held:
+            tables[LIMIT_HELD_TABLE] = {
+                name: np.concatenate([run["metrics"][name] for run in held])
+                for name in last["metrics"]
+            }
+        histories = [run["history"] for run in flown if "history" in run]
+        if histories:
+            tables["history"] = {
+                name: np.concatenate([h[name] for h in histories]) for name in histories[0]
+            }
         return tables

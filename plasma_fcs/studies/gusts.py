@@ -8,7 +8,12 @@ resumable, local processes or Dask):
   default), with the law and with the plasma off, one run per seed;
 * ``limit``: wings-level holds with the law on a grid of W20 (1..15 kt by default), one run per
   seed; the intensity limit of a seed is the largest grid W20 up to which every run holds
-  (|error| <= 5 deg, RMS <= 2 deg over the window): its spread over the seeds is the answer's;
+  (|error| <= 5 deg, RMS <= 2 deg over the window): its spread over the seeds is the answer's.
+  Each seed's search climbs the grid and stops at its first failure, where its limit is decided
+  (``limit_search="first_failure"``, one `plasma_fcs.runs.gusts.LimitSearchSpec` per seed;
+  issue 22): the limit and every number the report shows of the runs flown are those of the
+  whole grid (tests/test_gusts.py), only the runs above a failure are not flown.
+  ``"whole_grid"`` flies them all;
 * ``series``: a command series (R5 in free flight) in the series intensity, one run per seed.
 
 Seed k of the study flies JSBSim's gust field ``seed + k`` in every part, so the parts see the
@@ -26,19 +31,23 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs.budget import check_study
-from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.errors import InputError, check_choice, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.outputs import replace_atomically
 from plasma_fcs.runs.gusts import (
     GUST_HISTORY_COLUMNS,
     HOLD_PEAK_DEG,
     HOLD_RMS_DEG,
+    LIMIT_HELD_TABLE,
     GustCase,
     GustSpec,
+    LimitSearchSpec,
+    check_gust_vehicle,
 )
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import LEVELS, Turbulence, parse_turbulence, turbulence_from_w20
 from plasma_fcs.vehicles.builtin import plasma_uav
+from plasma_fcs.vehicles.vehicle import Vehicle
 
 #: Default intensity grid of the limit search, kt (below light: light already defeats plasma).
 LIMIT_GRID_KT = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0)
@@ -47,11 +56,18 @@ LIMIT_GRID_KT = (1.0, 2.0, 3.0, 4.0, 5.0, 6.0, 8.0, 10.0, 12.0, 15.0)
 FREE_FLIGHT_SERIES = "0:10,20:-10,40:5"
 #: History rows kept for seed 0 (every 10th: 100 Hz at dt = 1 ms).
 HISTORY_STRIDE = 10
+#: How the limit search flies the grid: each seed up to its first failure (where its limit is
+#: decided), or the whole grid.
+LIMIT_SEARCHES = ("first_failure", "whole_grid")
 
 
 @dataclass(frozen=True)
 class GustStudy:
-    """What ``plasma-fcs gusts`` flies (every field is recorded in the study's manifest)."""
+    """What ``plasma-fcs gusts`` flies (every field is recorded in the study's manifest).
+
+    ``aircraft`` is any free-flight `Vehicle` with plasma (default the built-in plasma_uav);
+    ``airspeed_m_s`` None is its reference airspeed; ``limit_search`` one of `LIMIT_SEARCHES`.
+    """
 
     kind = "gusts"
     levels: tuple[str, ...] = ("light", "moderate", "severe")
@@ -64,10 +80,16 @@ class GustStudy:
     series_level: str = "light"
     window_s: float = 60.0
     dt_s: float = 0.001
-    airspeed_m_s: float = plasma_uav.reference_airspeed_m_s
+    airspeed_m_s: float | None = None
     coordination: bool = True
+    limit_search: str = "first_failure"
+    aircraft: Vehicle = plasma_uav
 
     def __post_init__(self) -> None:
+        check_gust_vehicle(self.aircraft)
+        if self.airspeed_m_s is None:
+            object.__setattr__(self, "airspeed_m_s", self.aircraft.reference_airspeed_m_s)
+        check_choice("limit_search", self.limit_search, LIMIT_SEARCHES)
         check_range("seeds", self.seeds, 1, 100_000)
         if not self.levels:  # an empty list would fly the limit search and the series alone
             raise InputError(
@@ -91,6 +113,7 @@ class GustStudy:
             window_s=self.window_s,
             dt_s=self.dt_s,
             airspeed_m_s=self.airspeed_m_s,
+            aircraft=self.aircraft,
         )
         # the cost, from the counts alone, before a run is described: every run flies the same
         # lead-in and window; seed 0 of each group keeps every HISTORY_STRIDE-th row
@@ -120,9 +143,53 @@ class GustStudy:
             airspeed_m_s=self.airspeed_m_s,
             coordination=self.coordination,
             series=series,
+            aircraft=self.aircraft,
         )
 
-    def specs(self) -> list[GustSpec]:
+    def specs(self) -> list[GustSpec | LimitSearchSpec]:
+        """The campaign's runs. Each run's ``index`` in the tables is its place in the whole
+        layout (`layout`: the holds, the limit grid W20 by W20, the series), whichever search
+        flies. With ``limit_search="first_failure"`` the seeds' searches come first (the longest
+        specs: started first, they share out best among the workers), then the other runs."""
+        layout = self.layout()
+        if self.limit_search == "whole_grid":
+            return [
+                GustSpec(index=i, case=case, label=label, history_stride=self._stride(case))
+                for i, (label, case) in enumerate(layout)
+            ]
+        searches: dict[int, list[tuple[int, GustCase]]] = {}
+        others = []
+        for i, (label, case) in enumerate(layout):
+            if label == "limit":
+                searches.setdefault(case.seed, []).append((i, case))
+            else:
+                others.append((i, label, case))
+        specs: list[GustSpec | LimitSearchSpec] = [
+            LimitSearchSpec(
+                index=n,
+                cases=tuple(case for _, case in runs),
+                row_indices=tuple(i for i, _ in runs),
+                history_stride=self._stride(runs[0][1]),
+            )
+            for n, runs in enumerate(searches.values())
+        ]
+        return specs + [
+            GustSpec(
+                index=len(specs) + n,
+                case=case,
+                label=label,
+                history_stride=self._stride(case),
+                row_index=i,
+            )
+            for n, (i, label, case) in enumerate(others)
+        ]
+
+    def _stride(self, case: GustCase) -> int:
+        return HISTORY_STRIDE if case.seed == self.seed else 0
+
+    def layout(self) -> list[tuple[str, GustCase]]:
+        """Every run of the whole study, (label, case), in the tables' order: the holds (level,
+        target, control, seed), the limit grid (W20, seed), the series (seed)."""
         cases: list[tuple[str, GustCase]] = []
         for level in self.levels:
             turbulence = parse_turbulence(level)
@@ -149,20 +216,14 @@ class GustStudy:
                     ),
                 )
             )
-        return [
-            GustSpec(
-                index=i,
-                case=case,
-                label=label,
-                history_stride=HISTORY_STRIDE if case.seed == self.seed else 0,
-            )
-            for i, (label, case) in enumerate(cases)
-        ]
+        return cases
 
     def parameters(self) -> dict:
         values = asdict(self)
         values["levels"] = list(self.levels)
         values["limit_grid_kt"] = list(self.limit_grid_kt)
+        # the vehicle as plain values (its root a string): the manifest is JSON
+        values["aircraft"] = self.aircraft.to_dict()
         return values
 
 
@@ -238,13 +299,20 @@ def run_gust_study(
     """Fly the study (the missing runs on resume) and summarise it."""
     tables = run_campaign(out_dir, study.kind, study.parameters(), study.specs(), execution)
     runs = tables["metrics"]
+    if LIMIT_HELD_TABLE in tables:  # the limit searches' runs before their last (first_failure)
+        runs = pd.concat([runs, tables[LIMIT_HELD_TABLE]], ignore_index=True)
+    # in the whole layout's order, whichever search flew (`GustStudy.layout`)
+    runs = runs.sort_values("index", kind="stable").reset_index(drop=True)
+    histories = tables.get("history")
+    if histories is not None:
+        histories = histories.sort_values("index", kind="stable").reset_index(drop=True)
     for column in ("label", "turbulence", "control"):
         runs[column] = runs[column].astype(str)
     runs["holds"] = runs["holds"].astype(bool)
     return GustResult(
         study=study,
         runs=runs,
-        histories=tables.get("history"),
+        histories=histories,
         holds=hold_table(runs),
         limit=intensity_limit(runs),
     )
