@@ -4,7 +4,9 @@ gust study's determinism across worker counts."""
 
 from __future__ import annotations
 
+import json
 import math
+import os
 import subprocess
 import sys
 from pathlib import Path
@@ -235,6 +237,56 @@ def test_limit_search_stopping_at_each_seeds_first_failure_changes_no_number_sho
         assert rows["holds"].iloc[:-1].all()  # held up to the last run flown
         grid_top = rows["w20_kt"].iloc[-1] == max(sizes["limit_grid_kt"])
         assert grid_top or not rows["holds"].iloc[-1]  # which failed, or is the grid's top
+
+
+@pytest.mark.freeflight
+def test_gusts_aircraft_flies_a_description_as_the_built_in_uav(tmp_path):
+    """``gusts --aircraft FILE.toml`` flies the description's own JSBSim root (passed down as a
+    `Vehicle`, never re-resolved): built from airframes/plasma_uav.toml it is the built-in UAV,
+    so every number equals the built-in's, which ``GustStudy()`` flies by default."""
+    sizes = dict(levels=("light",), seeds=1, window_s=2.0, limit_grid_kt=(2.0, 30.0), dt_s=0.002)
+    cache = tmp_path / "cache"
+    done = subprocess.run(
+        [
+            sys.executable,
+            "-m",
+            "plasma_fcs",
+            "gusts",
+            "--out",
+            str(tmp_path / "built"),
+            "--aircraft",
+            str(Path(__file__).resolve().parents[1] / "airframes" / "plasma_uav.toml"),
+            "--turbulence",
+            "light",
+            "--seeds",
+            "1",
+            "--window",
+            "2",
+            "--limit-grid",
+            "2,30",
+            "--dt",
+            "0.002",
+            "--series",
+            "0:5",
+            "--workers",
+            "1",
+            "--json",
+        ],
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "PLASMA_FCS_CACHE": str(cache)},
+    )
+    assert done.returncode == 0, done.stderr
+    flown = json.loads(done.stdout)["parameters"]["aircraft"]
+    assert flown["kind"] == "free_flight" and flown["root"].startswith(str(cache))
+    built = pd.read_csv(tmp_path / "built" / "runs.csv")
+    builtin = run_gust_study(
+        GustStudy(series="0:5", **sizes), None, Execution(workers=1, progress=False)
+    ).runs
+    numbers = built.select_dtypes("number").columns
+    assert len(built) == len(builtin) and len(numbers) > 10
+    np.testing.assert_allclose(built[numbers], builtin[numbers], rtol=0, atol=1e-9)
 
 
 def test_gusts_cli_rejects_bad_input_in_one_line(tmp_path):

@@ -65,6 +65,8 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
     "gusts": [
         (["--turbulence", ",,,", "--out", "g"], "--turbulence"),
         (["--seeds", "100000", "--out", "g"], "--seeds"),
+        (["--aircraft", "plasma_wing", "--out", "g"], "--aircraft plasma_wing"),
+        (["--aircraft", "c172x", "--out", "g"], "--aircraft: the vehicle 'c172x' has no plasma"),
     ],
     # the deeper cases are in test_airframe_hostile.py (each bad key of a description)
     "build-aircraft": [

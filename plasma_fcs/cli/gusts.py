@@ -83,6 +83,20 @@ def add_gust_command(sub) -> None:
         metavar="DIR",
         help="output folder (created if missing; its parent must exist)",
     )
+    from plasma_fcs.cli.aircraft import add_aircraft_flag
+    from plasma_fcs.vehicles.builtin import plasma_uav
+
+    # any free-flight vehicle with plasma banks: a rig, or an aircraft without plasma, is
+    # refused in one line (plasma_fcs.runs.gusts.check_gust_vehicle)
+    add_aircraft_flag(
+        parser,
+        kinds=("free_flight",),
+        default=plasma_uav,
+        jsbsim_aircraft=True,
+        help_text="the free-flight vehicle with plasma banks: plasma_uav (default), "
+        "plasma_uav_tailless, or an airframe description FILE.toml (docs/airframes.md); a rig "
+        "or an aircraft without plasma is refused",
+    )
     parser.add_argument(
         "--turbulence",
         default=levels,
@@ -155,9 +169,10 @@ def add_gust_command(sub) -> None:
     parser.add_argument(
         "--airspeed",
         type=_float,
-        default=default("airspeed_m_s"),
+        default=None,  # the aircraft's (cli/aircraft.py writes it)
         metavar="M_S",
-        help=f"trim airspeed, m/s (default {shown(default('airspeed_m_s'))})",
+        help="trim airspeed, m/s (default the aircraft's reference airspeed: "
+        f"{shown(plasma_uav.reference_airspeed_m_s)} for plasma_uav)",
     )
     parser.add_argument(
         "--workers",
@@ -214,6 +229,7 @@ def _gusts(args) -> int:
             dt_s=args.dt,
             airspeed_m_s=args.airspeed,
             coordination=_on_off(args.coordination),
+            aircraft=args.aircraft_vehicle,  # the Vehicle --aircraft resolved, as a value
         )
     except InputError as exc:
         message = str(exc)
