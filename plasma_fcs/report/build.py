@@ -30,6 +30,7 @@ from plasma_fcs.report import laws as report_laws
 from plasma_fcs.report.cost import COST_FILE, CostMeter, cost_section
 from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
 from plasma_fcs.report.folder import claim_report_folder
+from plasma_fcs.report.memo import MEMO_FOLDER, RunMemo
 from plasma_fcs.report.render import to_html, to_markdown
 from plasma_fcs.report.sections import SECTION_BUILDERS, SectionBuilder, assumptions_section
 from plasma_fcs.report.tables import (
@@ -44,7 +45,7 @@ from plasma_fcs.report.tables import (
 )
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
-from plasma_fcs.runs.simulate import simulate, simulate_hold
+from plasma_fcs.runs.simulate import simulate_hold
 from plasma_fcs.studies.budget import check_study_budget
 from plasma_fcs.studies.definitions import (
     DisturbanceStudy,
@@ -263,9 +264,10 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         force=options.force,
     )
 
+    memo = RunMemo(work / MEMO_FOLDER, options.execution.resume)
     with meter.stage(NOMINAL_STAGE):
-        nominal = simulate(Case())
-        physical = simulate(Case(dynamics="physical"))
+        nominal = memo.simulate(Case())
+        physical = memo.simulate(Case(dynamics="physical"))
         flown = _held_commands(work, options.execution.resume)
     results = {}
     for kind, study in studies.items():
@@ -274,6 +276,7 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
 
     with meter.stage(TABLES_STAGE):
         data = _report_data(options, out_dir, nominal, physical, flown, results)
+        data.memo = memo
     sections = []
     for build, stage in zip(builders, section_stages):
         with meter.stage(stage):
@@ -307,7 +310,8 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     with OutputFiles(targets) as files:
         if not kept:
             for name, figure in data.figures.items():
-                save_png(figure, files.temporary(f"fig:{name}"))
+                drawn_now = figure() if callable(figure) else figure  # ReportData.add_figure
+                save_png(drawn_now, files.temporary(f"fig:{name}"))
             files.temporary("fig-stamp").write_text(stamp)
         for name, frame in data.tables.items():
             frame.to_csv(files.temporary(f"csv:{name}"), index=False)

@@ -120,7 +120,7 @@ class ReportOptions:
         return CriteriaScaling("froude", plasma_wing.span_m, self.reference_span_m)
 
 
-OTHER_STUDY_FOLDERS = ("envelope", "sizing", "gusts")
+OTHER_STUDY_FOLDERS = ("envelope", "sizing", "gusts", "single_runs")
 
 
 @dataclass
@@ -143,6 +143,9 @@ class ReportData:
         name -> Figure / DataFrame, written as ``figures/NAME.png`` / ``NAME.csv``.
     summary : dict
         More key numbers for the report's return value (and ``--json``), by section.
+    memo : RunMemo or None
+        The report's single runs and flown sections, each flown once and kept for ``--resume``
+        (`plasma_fcs.report.memo`); None: flown as asked.
     """
 
     options: ReportOptions
@@ -159,9 +162,23 @@ class ReportData:
     tables: dict = field(default_factory=dict)
     #: More key numbers for `build_report`'s return value, by section (e.g. ``free_flight``).
     summary: dict = field(default_factory=dict)
+    memo: object = None
+
+    def simulate(self, case):
+        """`plasma_fcs.runs.simulate.simulate` of ``case``, through the report's memo: flown at
+        most once per report, read back on ``--resume``."""
+        if self.memo is not None:
+            return self.memo.simulate(case)
+        from plasma_fcs.runs.simulate import simulate
+
+        return simulate(case)
 
     def add_figure(self, name: str, figure) -> str:
-        """Keep a figure for writing; return its path relative to the report."""
+        """Keep a figure for writing; return its path relative to the report.
+
+        ``figure`` is a matplotlib ``Figure`` or a callable that draws one: a callable is
+        called only when the figures are written, so that a resume that keeps them builds no
+        figure object at all (issue 22: about 0.1 s a figure)."""
         self.figures[name] = figure
         return f"figures/{name}.png"
 

@@ -84,10 +84,9 @@ def envelope_caption(envelope: pd.DataFrame) -> str:
     return f"Level trim from {low:g} to {high:g} m/s, throttle {top:.0%} at {high:g} m/s{below}."
 
 
-def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> FreeFlightReport:
-    """Fly the free-flight section's runs and return its content."""
-    from plasma_fcs.plot.free_flight import plot_trim_envelope
-
+def _fly(flight_class: str, categories) -> dict:
+    """Everything the section shows, flown: its frames and numbers (plain values, so that the
+    report's memo keeps them for ``--resume``)."""
     envelope = free_flight.trim_sweep(ENVELOPE_M_S)
     check = free_flight.modes_check(AIRSPEED_M_S)
     vehicle = free_flight.uav(AIRSPEED_M_S)
@@ -164,8 +163,41 @@ def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> F
         ]
     )
     rig = Rig(alpha_deg=alpha, airspeed_m_s=AIRSPEED_M_S, dt_s=0.001, dynamics="physical")
-    rig_tau = rig.roll_time_constant_s()
-    gap_pct = 100.0 * (lin.roll_tau_s / rig_tau - 1.0)
+    return {
+        "envelope": envelope,
+        "modes": modes,
+        "levels": levels,
+        "free_hold": free_hold[["time_s", "phi_deg", "p_deg_s", "psi_deg", "beta_deg"]],
+        "rig_hold": rig_hold[["time_s", "phi_deg", "p_deg_s"]],
+        "alpha_deg": float(alpha),
+        "roll_tau_s": float(lin.roll_tau_s),
+        "rig_tau_s": float(rig.roll_time_constant_s()),
+        "dutch_roll_zeta": float(lin.dutch_roll.zeta),
+        "spiral_time_to_double_s": float(lin.spiral_time_to_double_s),
+        "trim_15": vehicle.trim.to_dict(),
+        "modes_15": check.to_dict(),
+    }
+
+
+def free_flight_report(
+    flight_class: str = "I", categories=("A", "B", "C"), memo=None
+) -> FreeFlightReport:
+    """Fly the free-flight section's runs (through the report's ``memo``,
+    `plasma_fcs.report.memo.RunMemo`: read back on ``--resume``) and return its content."""
+    from plasma_fcs.plot.free_flight import plot_trim_envelope
+
+    categories = tuple(categories)
+    flown = (
+        _fly(flight_class, categories)
+        if memo is None
+        else memo.part(
+            "free_flight", (flight_class, categories), lambda: _fly(flight_class, categories)
+        )
+    )
+    envelope, modes, levels = flown["envelope"], flown["modes"], flown["levels"]
+    free_hold, rig_hold = flown["free_hold"], flown["rig_hold"]
+    alpha, rig_tau, roll_tau = flown["alpha_deg"], flown["rig_tau_s"], flown["roll_tau_s"]
+    gap_pct = 100.0 * (roll_tau / rig_tau - 1.0)
     section = (
         Section("Free flight: the plasma wing on a small UAV")
         .p(
@@ -198,11 +230,12 @@ def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> F
         .table(modes)
         .p(
             f"At {AIRSPEED_M_S:g} m/s (alpha {alpha:.2f} deg) the free-flight roll subsidence, "
-            f"tau_R = {lin.roll_tau_s:.3f} s, is the rig's I_x / (-L_p) = {rig_tau:.3f} s (physical "
+            f"tau_R = {roll_tau:.3f} s, is the rig's I_x / (-L_p) = {rig_tau:.3f} s (physical "
             f"dynamics, same alpha) {gap_pct:+.1f} %: the wing's own damping dominates; the tail and "
             "the coupling with sideslip make the difference. What the rig cannot show is the other "
-            f"two lateral modes: a lightly damped Dutch roll (zeta_d = {lin.dutch_roll.zeta:.3f}) and a "
-            f"divergent spiral (time to double {lin.spiral_time_to_double_s:.1f} s). After "
+            "two lateral modes: a lightly damped Dutch roll (zeta_d = "
+            f"{flown['dutch_roll_zeta']:.3f}) and a divergent spiral (time to double "
+            f"{flown['spiral_time_to_double_s']:.1f} s). After "
             f"{free_flight.ROLL_HOLD_S:g} s of held full plasma command the UAV has banked "
             f"{free_hold['phi_deg'].iloc[-1]:.1f} deg and turned {free_hold['psi_deg'].iloc[-1]:.1f} "
             f"deg, the rig has rolled {rig_hold['phi_deg'].iloc[-1]:.1f} deg."
@@ -224,8 +257,8 @@ def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> F
         )
     )
     summary = {
-        "trim_15": vehicle.trim.to_dict(),
-        "modes_15": check.to_dict(),
+        "trim_15": flown["trim_15"],
+        "modes_15": flown["modes_15"],
         "levels": levels.replace({np.nan: None}).to_dict("records"),
     }
     return FreeFlightReport(
@@ -235,9 +268,9 @@ def free_flight_report(flight_class: str = "I", categories=("A", "B", "C")) -> F
             "free_flight_modes": modes,
             "free_flight_milspec": levels,
         },
-        figures={
-            "trim_envelope": plot_trim_envelope(envelope),
-            "free_flight_roll": _plot_rolls(free_hold, rig_hold),
+        figures={  # drawn only when written (`plasma_fcs.report.data.ReportData.add_figure`)
+            "trim_envelope": lambda: plot_trim_envelope(envelope),
+            "free_flight_roll": lambda: _plot_rolls(free_hold, rig_hold),
         },
         summary=summary,
     )

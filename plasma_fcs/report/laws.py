@@ -35,25 +35,28 @@ def plot(result) -> Figure:
     return plot_scenarios(table(result))
 
 
-def r4_with(law: str, freq_hz: float = 1.0) -> tuple[float, float]:
+def r4_with(law: str, freq_hz: float = 1.0, fly=simulate) -> tuple[float, float]:
     """The paper's R4 figures with ``law``: largest change in phi, % of the command, and of the
-    phase line, %, under 1 + 0.2 sin(2 pi f t) against the same law's nominal roll."""
-    nominal = simulate(Case(law=law)).history
-    perturbed = simulate(Case(law=law, authority=Authority(1.0, 0.2, freq_hz))).history
+    phase line, %, under 1 + 0.2 sin(2 pi f t) against the same law's nominal roll. ``fly``
+    flies a `Case` (default `simulate`; the report's memo, which has flown the paper law's
+    nominal roll already)."""
+    nominal = fly(Case(law=law)).history
+    perturbed = fly(Case(law=law, authority=Authority(1.0, 0.2, freq_hz))).history
     change = response_change(nominal, perturbed)
     return change.max_dphi_pct, change.max_dphase_pct
 
 
-def section(result) -> Section:
-    """The section: what the laws are, the table, the figure, and what the numbers say."""
+def section(result, fly=simulate) -> Section:
+    """The section: what the laws are, the table, the figure, and what the numbers say
+    (``fly``: how its R4 pairs are flown, `r4_with`)."""
     frame = table(result)
     rows = frame.set_index(["scenario", "law"])
 
     def value(scenario: str, law: str, column: str) -> float:
         return float(rows.loc[(scenario, law), column])
 
-    paper_phi, paper_phase = r4_with("paper")
-    adaptive_phi, adaptive_phase = r4_with("adaptive")
+    paper_phi, paper_phase = r4_with("paper", fly=fly)
+    adaptive_phi, adaptive_phase = r4_with("adaptive", fly=fly)
     runs = int(rows.loc[("MC +-20 %", "adaptive"), "runs"])
     return (
         Section("Laws that reach the sampled limit")

@@ -124,7 +124,7 @@ def milspec_section(data: ReportData) -> Section:
         )
     )
     return section.figure(
-        data.add_figure("hold", plot_hold(data.holds)),
+        data.add_figure("hold", lambda: plot_hold(data.holds)),
         "Held full commands from wings level (paper dynamics): the MIL-F-8785C step input.",
     )
 
@@ -161,7 +161,7 @@ def model_section(data: ReportData) -> Section:
     return (
         Section("The model's tables", part="paper")
         .figure(
-            data.add_figure("model", plot_model()),
+            data.add_figure("model", plot_model),
             f"C_z plasma off/on and {PLASMA_COEFFICIENT} as the model uses them; red squares: the "
             "paper's stated points; dotted: the stall angles.",
         )
@@ -175,7 +175,7 @@ def model_section(data: ReportData) -> Section:
 def nominal_section(data: ReportData) -> Section:
     m = data.nominal.metrics
     return Section("Nominal roll", part="paper").figure(
-        data.add_figure("nominal", plot_nominal(data.nominal)),
+        data.add_figure("nominal", lambda: plot_nominal(data.nominal)),
         f"0 -> 10 deg at alpha = 12 deg: t63 = {m.t63_s:.3f} s, arrival {m.arrival_time_s:.3f} "
         f"s, overshoot {m.overshoot_pct:.2f} %, {m.switches} switches. Left: bank angle, the "
         "plasma command u (bang-bang: +1 left bank, -1 right bank, chattering at the target) and "
@@ -188,7 +188,7 @@ def montecarlo_section(data: ReportData) -> Section:
     return (
         Section("Monte Carlo (Fig. MC1)", part="paper")
         .figure(
-            data.add_figure("montecarlo", study_plots.plot_montecarlo(result)),
+            data.add_figure("montecarlo", lambda: study_plots.plot_montecarlo(result)),
             f"Every run's phi(t) and phase line ({result.study.runs} random runs and the nominal "
             "one); the law assumes the nominal moment.",
         )
@@ -213,7 +213,7 @@ def sweep_section(data: ReportData) -> Section:
     return (
         Section("t63 against target and angle of attack (Fig. MC2)", part="paper")
         .figure(
-            data.add_figure("sweep", study_plots.plot_sweep(data.results["sweep"])),
+            data.add_figure("sweep", lambda: study_plots.plot_sweep(data.results["sweep"])),
             "Mean with min-max and +-1 std over the Monte Carlo runs; red dashed: the 10 s Level 3 "
             "bound the paper quotes.",
         )
@@ -227,7 +227,7 @@ def disturbance_section(data: ReportData) -> Section:
     return (
         Section("Sinusoidal disturbances, 1 Hz and 30 Hz", part="paper")
         .figure(
-            data.add_figure("disturbance", study_plots.plot_disturbance(result)),
+            data.add_figure("disturbance", lambda: study_plots.plot_disturbance(result)),
             f"Plasma moment (its {1000 * study_plots.MOMENT_WINDOW_S:g} ms window average; the raw "
             "bang-bang moment faint behind), "
             "phi(t) and phase line, with the moment varied as 1 + 0.2 sin(2 pi f t) from t = 0.",
@@ -254,7 +254,7 @@ def series_section(data: ReportData) -> Section:
     return (
         Section("A series of roll commands (Fig. TVphi)", part="paper")
         .figure(
-            data.add_figure("series", study_plots.plot_series(data.results["series"])),
+            data.add_figure("series", lambda: study_plots.plot_series(data.results["series"])),
             f"Commands {SERIES_COMMANDS} (s:deg), nominal and with 20 % at 1 Hz.",
         )
         .table(shown)

@@ -197,7 +197,7 @@ def physical_section(data: ReportData) -> Section:
         .figure(
             data.add_figure(
                 "dynamics",
-                plot_dynamics(
+                lambda: plot_dynamics(
                     paper, physical, data.physical_holds, tau if tau is not None else math.inf
                 ),
             ),
@@ -292,7 +292,7 @@ def laws_section(data: ReportData) -> Section:
         )
         .p(fast_text)
         .figure(
-            data.add_figure("laws", study_plots.plot_laws(result)),
+            data.add_figure("laws", lambda: study_plots.plot_laws(result)),
             "Top: arrival over the plant's minimum time (green: within 2 %). Bottom: switches"
             " per second from 0.5 s after arrival (red dotted: 2 per second, holding "
             "rather than chattering). Solid: lag 0; dashed: the physical lag.",
@@ -359,8 +359,8 @@ def sampled_laws(data: ReportData) -> Section:
 
     result = data.results["scenarios"]
     data.add_table("scenarios", report_laws.table(result))
-    data.add_figure("scenarios", report_laws.plot(result))
-    return _beyond(report_laws.section(result))
+    data.add_figure("scenarios", lambda: report_laws.plot(result))
+    return _beyond(report_laws.section(result, fly=data.simulate))
 
 
 def free_flight(data: ReportData) -> Section:
@@ -368,7 +368,7 @@ def free_flight(data: ReportData) -> Section:
     its held roll against the rig's."""
     from plasma_fcs.report.free_flight import free_flight_report
 
-    part = free_flight_report(data.options.flight_class, data.options.categories)
+    part = free_flight_report(data.options.flight_class, data.options.categories, data.memo)
     for name, figure in part.figures.items():
         data.add_figure(name, figure)
     for name, frame in part.tables.items():

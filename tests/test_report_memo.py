@@ -1,0 +1,74 @@
+"""The report's single runs and flown sections kept (issue 22, `plasma_fcs.report.memo`), on the
+real engine: a case asked twice in one report is flown once, and ``--resume`` reads back every
+number and page line that flying it again would give, bit for bit."""
+
+from __future__ import annotations
+
+import dataclasses
+import json
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from plasma_fcs import tally
+from plasma_fcs.report.memo import RunMemo
+from plasma_fcs.report.render import to_markdown
+from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.simulate import simulate
+
+
+def _same_run(a, b) -> None:
+    pd.testing.assert_frame_equal(a.history, b.history)
+    # NaN equal to NaN, every other number bit for bit
+    np.testing.assert_array_equal(dataclasses.astuple(a.metrics), dataclasses.astuple(b.metrics))
+    for name in (
+        "authority_rad_s2",
+        "nominal_moment_Nm",
+        "minimum_time_s",
+        "roll_time_constant_s",
+        "increment_scale",
+        "minimum_time_linear_s",
+    ):
+        np.testing.assert_array_equal(getattr(a, name), getattr(b, name), err_msg=name)
+    assert a.case == b.case
+
+
+@pytest.mark.parametrize("case", [Case(), Case(dynamics="physical")], ids=["paper", "physical"])
+def test_a_kept_single_run_is_the_run_flown_again(tmp_path, case):
+    fresh = simulate(case)
+    first = RunMemo(tmp_path, resume=False)
+    flown = first.simulate(case)
+    before = tally.snapshot()
+    same = dataclasses.replace(case)  # another object, the same content
+    assert first.simulate(same) is flown
+    resumed = RunMemo(tmp_path, resume=True).simulate(case)
+    assert tally.since(before) == (0, 0)  # nothing flown: asked twice, then read back
+    _same_run(flown, fresh)
+    _same_run(resumed, fresh)
+    # a fresh report (no resume) flies again
+    again = RunMemo(tmp_path, resume=False)
+    again.simulate(case)
+    assert again.reused == 0
+
+
+@pytest.mark.freeflight
+def test_the_free_flight_section_read_back_is_the_section_flown(tmp_path):
+    from plasma_fcs.report.free_flight import free_flight_report
+
+    flown = free_flight_report("I", ("A", "B", "C"), RunMemo(tmp_path, resume=False))
+    before = tally.snapshot()
+    memo = RunMemo(tmp_path, resume=True)
+    resumed = free_flight_report("I", ("A", "B", "C"), memo)
+    assert tally.since(before) == (0, 0) and memo.reused == 1
+    assert to_markdown("t", [resumed.section]) == to_markdown("t", [flown.section])
+    assert resumed.tables.keys() == flown.tables.keys()
+    for name in flown.tables:
+        pd.testing.assert_frame_equal(resumed.tables[name], flown.tables[name])
+    # as --json prints it
+    assert json.dumps(resumed.summary, sort_keys=True) == json.dumps(flown.summary, sort_keys=True)
+    assert set(resumed.figures) == set(flown.figures)
+    # another Class or Category is another section: flown, not read back
+    other = RunMemo(tmp_path, resume=True)
+    other.part("free_flight", ("II", ("A",)), lambda: {"flown": True})
+    assert other.reused == 0
