@@ -106,3 +106,39 @@ def test_the_law_comparison_measures_arrival_against_the_plants_own_minimum(tmp_
     assert row["minimum_time_s"] / row["minimum_time_linear_s"] - 1 == pytest.approx(
         0.018, abs=0.002
     )
+
+
+def test_the_law_comparisons_plant_times_spread_over_workers_are_those_of_one_process(tmp_path):
+    """Issue 22: the plant minimum times are flown by the campaign's workers, one spec per alpha,
+    instead of one after the other in the study's process; every number is the one the serial
+    computation (one rig per alpha, its targets in order) gives, bit for bit."""
+    from plasma_fcs.execution.campaign import Execution
+    from plasma_fcs.fdm.rig import Rig
+    from plasma_fcs.studies.definitions import LawComparisonStudy
+    from plasma_fcs.studies.results import run_study
+
+    study = LawComparisonStudy(
+        targets_deg=(10.0, 30.0), alphas_deg=(8.0,), laws=("damped",), lags_s=(0.0,)
+    )
+    result = run_study(study, tmp_path / "laws", Execution(workers=2, progress=False))
+    # the serial computation of before, on the study's own targets (its metrics' |target_deg|:
+    # 30 deg is 29.999999999999996 there, through radians and back)
+    metrics = result.metrics
+    serial = {}
+    for alpha in sorted(set(float(a) for a in metrics["alpha_deg"])):
+        rig = Rig(
+            alpha_deg=alpha,
+            airspeed_m_s=study.airspeed_m_s,
+            dt_s=study.dt_s,
+            dynamics="physical",
+            plasma_scaling=study.plasma_scaling,
+            wing=study.wing,
+        )
+        rows = metrics[metrics["alpha_deg"] == alpha]
+        for target in sorted({abs(float(t)) for t in rows["target_deg"]}):
+            serial[(alpha, target)] = plant_minimum_time(
+                math.radians(target), alpha_deg=alpha, dynamics="physical", rig=rig
+            )
+    assert len(serial) == 3  # the target line at 12 deg (10, 30) and the alpha line at 8 deg (10)
+    assert result.plant_minimum_time == serial
+    assert list(result.plant_minimum_time) == list(serial)  # the saved file's order too

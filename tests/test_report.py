@@ -172,10 +172,14 @@ def test_report_says_what_it_cost(report):
     # well before the 2 T* + 1 s a whole run lasts (T* >= 1.5 s: the nominal 10 deg roll's)
     assert by.loc["sweep", "runs_flown"] == 19 * 101
     assert by.loc["sweep", "steps"] < 19 * 101 * (2 * 1.5 + 1.0) / 0.001 / 2
-    # the gusts: 2 fields x (3 levels x 2 targets x 2 controls + 10 limit W20s + 1 series),
-    # each a 10 s lead-in and a 60 s window at 1 ms
-    assert by.loc["free_flight_gusts", "runs_flown"] == 2 * 23
-    assert by.loc["free_flight_gusts", "steps"] == 2 * 23 * 70_000
+    # the gusts: 2 fields x (3 levels x 2 targets x 2 controls + 1 series), and each field's
+    # limit search up to its first failure (issue 22: at most the 10 W20s of the grid; the runs
+    # flown are those in gust_runs.csv), each a 10 s lead-in and a 60 s window at 1 ms
+    limit_runs = int((pd.read_csv(folder / "gust_runs.csv")["label"] == "limit").sum())
+    assert 2 <= limit_runs < 2 * 10
+    flown = 2 * 13 + limit_runs
+    assert by.loc["free_flight_gusts", "runs_flown"] == flown
+    assert by.loc["free_flight_gusts", "steps"] == flown * 70_000
     assert "What this report cost" in (folder / "report.md").read_text()
 
 
@@ -258,6 +262,7 @@ def test_resume_flies_nothing_again_and_keeps_the_figures(report):
     # last in this file: it rewrites the fixture's pages (with the same content but the cost)
     folder, summary = report
     figures = {p.name: p.stat().st_mtime_ns for p in (folder / "figures").glob("*.png")}
+    page = (folder / "report.md").read_text()
     run = subprocess.run(
         [sys.executable, "-m", "plasma_fcs", "report", "--resume", "--json"],
         cwd=folder.parent,
@@ -268,10 +273,13 @@ def test_resume_flies_nothing_again_and_keeps_the_figures(report):
     assert run.returncode == 0, run.stderr
     assert json.loads(run.stdout)["claims"] == summary["claims"]
     cost = pd.read_csv(folder / "cost.csv").set_index("stage")
-    # every study, the plant minimum times (laws), the model-choices tables, the envelope and
-    # the gusts are read back; only the nominal rolls, a few single rolls of the text and the
-    # free-flight section fly again
+    # every study, the plant minimum times (laws), the model-choices tables, the envelope, the
+    # gusts, the nominal rolls, the single rolls of the text and the free-flight section are
+    # read back (issue 22): nothing flies again
     for stage in (
+        "nominal and held commands",
+        "other sections and figures",
+        "free_flight",
         "montecarlo",
         "sweep",
         "disturbance",
@@ -283,8 +291,12 @@ def test_resume_flies_nothing_again_and_keeps_the_figures(report):
         "free_flight_gusts",
     ):
         assert cost.loc[stage, "runs_flown"] == 0, stage
-    assert cost.loc["total", "runs_flown"] <= 20
+    assert cost.loc["total", "runs_flown"] == 0
     assert {p.name: p.stat().st_mtime_ns for p in (folder / "figures").glob("*.png")} == figures
+    # and the page read back is the page flown, but for what it cost (its last section)
+    again = (folder / "report.md").read_text()
+    heading = "What this report cost"
+    assert again[: again.rindex(heading)] == page[: page.rindex(heading)]
 
 
 def test_resume_says_where_it_wrote_once_and_in_the_pages_words(report):

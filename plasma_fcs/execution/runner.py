@@ -7,6 +7,7 @@ sets its own authority; tests/test_rig.py checks the equality bit for bit).
 
 from __future__ import annotations
 
+import math
 import os
 import threading
 from collections.abc import Callable
@@ -29,6 +30,7 @@ __all__ = [
     "HISTORY_COLUMNS",
     "METRIC_COLUMNS",
     "NOMINAL_RUN",
+    "PlantMinimumTimeSpec",
     "RunSpec",
     "take_tally",
     "TALLY_TABLE",
@@ -217,6 +219,57 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
             **{c: table[c].to_numpy() for c in table.columns},
         }
     return tables
+
+
+@dataclass(frozen=True)
+class PlantMinimumTimeSpec:
+    """The plant's minimum times of one angle of attack (`plasma_fcs.runs.plant_minimum_time`),
+    as a campaign worker computes them: one rig of the configuration flies every target in
+    order, as the law comparison computed them in its own process before (issue 22: spread over
+    the workers instead, the same numbers bit for bit, tests/test_plant_minimum_time.py).
+
+    ``execute()`` returns one ``metrics`` row per spec (its index and alpha) and one row per
+    target in the ``plant`` table: alpha_deg, target_deg, time_s, switch_time_s, linear_time_s.
+    """
+
+    index: int
+    alpha_deg: float
+    targets_deg: tuple[float, ...]
+    airspeed_m_s: float
+    dt_s: float
+    plasma_scaling: str = "cmu"
+    wing: str | None = None
+    label: str = "plant minimum time"
+
+    def execute(self) -> dict[str, dict[str, np.ndarray]]:
+        from plasma_fcs.fdm.rig import Rig
+        from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
+
+        rig = Rig(
+            alpha_deg=self.alpha_deg,
+            airspeed_m_s=self.airspeed_m_s,
+            dt_s=self.dt_s,
+            dynamics="physical",
+            plasma_scaling=self.plasma_scaling,
+            wing=self.wing,
+        )
+        found = [
+            plant_minimum_time(
+                math.radians(target), alpha_deg=self.alpha_deg, dynamics="physical", rig=rig
+            )
+            for target in self.targets_deg
+        ]
+        n = len(self.targets_deg)
+        return {
+            "metrics": {"index": np.array([self.index]), "alpha_deg": np.array([self.alpha_deg])},
+            "plant": {
+                "alpha_deg": np.full(n, self.alpha_deg),
+                "target_deg": np.array(self.targets_deg, dtype=float),
+                "time_s": np.array([p.time_s for p in found], dtype=float),
+                "switch_time_s": np.array([p.switch_time_s for p in found], dtype=float),
+                "linear_time_s": np.array([p.linear_time_s for p in found], dtype=float),
+            },
+        }
 
 
 def execute_chunk(specs: list[RunSpec]) -> dict[str, dict[str, np.ndarray]]:

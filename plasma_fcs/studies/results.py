@@ -13,11 +13,11 @@ import pandas as pd
 
 from plasma_fcs.errors import InputError, check_choice
 from plasma_fcs.execution.campaign import Execution, run_campaign
-from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.execution.runner import PlantMinimumTimeSpec
 from plasma_fcs.grading.flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S
 from plasma_fcs.grading.metrics import minimum_time_damped_s, response_change
 from plasma_fcs.outputs import OutputFiles, replace_atomically
-from plasma_fcs.runs.plant_minimum_time import PlantMinimumTime, plant_minimum_time
+from plasma_fcs.runs.plant_minimum_time import PlantMinimumTime
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
 from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
 from plasma_fcs.studies.budget import check_study_budget
@@ -286,21 +286,44 @@ def run_study(
     if study.kind == "laws":
         plant = _saved_plant_minimum_time(out_dir, execution.resume)
     if study.kind == "laws" and not plant:
-        for alpha in alphas:
-            rig = Rig(
+        # one spec per alpha, spread over the workers (issue 22: it was the law comparison's
+        # serial tail); each flies its targets on one rig, as this process did before
+        plant_specs = [
+            PlantMinimumTimeSpec(
+                index=i,
                 alpha_deg=alpha,
+                targets_deg=tuple(
+                    sorted(
+                        {
+                            abs(float(t))
+                            for t in metrics[metrics["alpha_deg"] == alpha]["target_deg"]
+                        }
+                    )
+                ),
                 airspeed_m_s=speed,
                 dt_s=study.dt_s,
-                dynamics="physical",
                 plasma_scaling=scaling,
                 wing=wing,
             )
-            for target in sorted(
-                {abs(float(t)) for t in metrics[metrics["alpha_deg"] == alpha]["target_deg"]}
-            ):
-                plant[(alpha, target)] = plant_minimum_time(
-                    math.radians(target), alpha_deg=alpha, dynamics="physical", rig=rig
-                )
+            for i, alpha in enumerate(alphas)
+        ]
+        found = run_campaign(
+            None,
+            "plant minimum time",
+            {},
+            plant_specs,
+            replace(execution, resume=False, force=False),
+        )["plant"]
+        plant = {
+            (float(alpha), float(target)): PlantMinimumTime(float(t), float(switch), float(lin))
+            for alpha, target, t, switch, lin in zip(
+                found["alpha_deg"],
+                found["target_deg"],
+                found["time_s"],
+                found["switch_time_s"],
+                found["linear_time_s"],
+            )
+        }
         _save_plant_minimum_time(out_dir, plant)
     return StudyResult(
         study=study,
