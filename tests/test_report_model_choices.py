@@ -3,6 +3,7 @@ numbers flown in its tables, and the tables hold the closed forms."""
 
 from __future__ import annotations
 
+import pandas as pd
 import pytest
 
 from plasma_fcs.report.model_choices import airspeed_table, model_choices_section, wing_table
@@ -37,3 +38,15 @@ def test_section_quotes_its_own_flown_numbers_and_they_hold_the_closed_forms():
     assert ar3["tau_R_s"] / ar10["tau_R_s"] == pytest.approx(
         ar10["lift_slope_per_rad"] / ar3["lift_slope_per_rad"], rel=TAU_REL
     )
+
+
+def test_the_rows_spread_over_workers_are_the_rows_flown_here():
+    """Issue 22: the section's rows are flown by the report's workers; each row is its own fresh
+    rig's, so the tables are the serial loop's, bit for bit."""
+    from plasma_fcs.execution.campaign import Execution
+
+    execution = Execution(workers=2, progress=False)
+    pd.testing.assert_frame_equal(
+        airspeed_table((10.0, 30.0), execution=execution), airspeed_table((10.0, 30.0))
+    )
+    pd.testing.assert_frame_equal(wing_table(execution=execution), wing_table())

@@ -16,6 +16,7 @@ import math
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.metrics import first_crossing_time
 from plasma_fcs.report.render import Section, to_markdown
@@ -78,31 +79,43 @@ def _row(case: Case) -> dict:
     }
 
 
-def airspeed_table(speeds_m_s=SPEEDS_M_S) -> pd.DataFrame:
-    """Both plasma scalings across airspeed, AR-3 wing, physical dynamics at 12 deg."""
-    rows = []
-    for scaling in ("cmu", "constant"):
-        for speed in speeds_m_s:
-            row = _row(
-                Case(
-                    alpha_deg=ALPHA_DEG,
-                    airspeed_m_s=speed,
-                    dynamics="physical",
-                    plasma_scaling=scaling,
-                )
-            )
-            rows.append({"plasma_scaling": scaling, "airspeed_m_s": speed, **row})
+def _rows(cases: list[Case], execution: Execution | None) -> list[dict]:
+    """`_row` of each case: in this process, or spread over ``execution``'s workers (each row
+    is its own fresh rig's: the same numbers either way, issue 22)."""
+    if execution is None:
+        return [_row(case) for case in cases]
+    from plasma_fcs.execution.calls import map_rows
+
+    return map_rows(_row, cases, execution, kind="model choices")
+
+
+def airspeed_table(speeds_m_s=SPEEDS_M_S, execution: Execution | None = None) -> pd.DataFrame:
+    """Both plasma scalings across airspeed, AR-3 wing, physical dynamics at 12 deg
+    (``execution``: the rows spread over its workers; None: flown here)."""
+    points = [(scaling, speed) for scaling in ("cmu", "constant") for speed in speeds_m_s]
+    cases = [
+        Case(alpha_deg=ALPHA_DEG, airspeed_m_s=speed, dynamics="physical", plasma_scaling=scaling)
+        for scaling, speed in points
+    ]
+    rows = [
+        {"plasma_scaling": scaling, "airspeed_m_s": speed, **row}
+        for (scaling, speed), row in zip(points, _rows(cases, execution))
+    ]
     return pd.DataFrame(rows).drop(columns=["C_l_p"])
 
 
-def wing_table() -> pd.DataFrame:
-    """The two readings of the tunnel data side by side, 15 m/s, physical dynamics at 12 deg."""
+def wing_table(execution: Execution | None = None) -> pd.DataFrame:
+    """The two readings of the tunnel data side by side, 15 m/s, physical dynamics at 12 deg
+    (``execution`` as for `airspeed_table`)."""
     rows = []
-    for wing in ("ar3", "ar10"):
+    wings = ("ar3", "ar10")
+    flown = _rows(
+        [Case(alpha_deg=ALPHA_DEG, dynamics="physical", wing=wing) for wing in wings], execution
+    )
+    for wing, row in zip(wings, flown):
         alpha, cz = model_data.table("aero/coefficient/Cz-off", wing)
         mask = (alpha >= 0) & (alpha <= 8)
         x = np.radians(alpha[mask])
-        row = _row(Case(alpha_deg=ALPHA_DEG, dynamics="physical", wing=wing))
         rows.append(
             {
                 "wing": wing,

@@ -325,8 +325,14 @@ def model_choices(data: ReportData) -> Section:
 
     return _beyond(
         choices.model_choices_section(
-            data.kept("model_choices_airspeed", choices.airspeed_table),
-            data.kept("model_choices_wing", choices.wing_table),
+            # the rows spread over the report's workers (issue 22)
+            data.kept(
+                "model_choices_airspeed",
+                lambda: choices.airspeed_table(execution=data.options.execution),
+            ),
+            data.kept(
+                "model_choices_wing", lambda: choices.wing_table(execution=data.options.execution)
+            ),
         )
     )
 
