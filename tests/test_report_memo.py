@@ -72,3 +72,20 @@ def test_the_free_flight_section_read_back_is_the_section_flown(tmp_path):
     other = RunMemo(tmp_path, resume=True)
     other.part("free_flight", ("II", ("A",)), lambda: {"flown": True})
     assert other.reused == 0
+
+
+def test_figures_drawn_by_forked_workers_are_the_figures_drawn_here(tmp_path):
+    """Issue 22: the report draws its PNGs in forked processes; the files are byte for byte the
+    ones drawn in the report's own process, whether given as a figure or as a callable."""
+    from plasma_fcs.plot.model import plot_model
+    from plasma_fcs.report.build import _draw_figures
+
+    files = {}
+    for workers in (1, 2):
+        # a figure object is drawn once (drawing lays it out): each round builds its own
+        figures = {"built": plot_model(), "lazy": plot_model}
+        paths = {name: tmp_path / f"{name}-{workers}.png" for name in figures}
+        _draw_figures(figures, paths, workers)
+        files[workers] = {name: path.read_bytes() for name, path in paths.items()}
+    assert files[1] == files[2]
+    assert files[1]["built"][:8] == b"\x89PNG\r\n\x1a\n" and files[1]["built"] == files[1]["lazy"]

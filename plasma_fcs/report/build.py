@@ -16,6 +16,8 @@ one function of a `ReportData` (the flown results, and where to put figures and 
 from __future__ import annotations
 
 import io
+import multiprocessing
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -246,6 +248,40 @@ def _stage_of(build) -> str:
     return name if name in FLYING_SECTIONS else SECTIONS_STAGE
 
 
+#: The figures being drawn by `_draw_figures`' forked processes (name -> figure, name -> path):
+#: a forked child inherits them, so that figures built by closures need not pickle.
+_DRAWING: tuple[dict, dict] = ({}, {})
+
+
+def _draw_one(name: str) -> None:
+    _draw_one_of(*_DRAWING, name)
+
+
+def _draw_figures(figures: dict, paths: dict, workers: int) -> None:
+    """Draw every figure into its path: in ``workers`` forked processes where the platform
+    forks (issue 22: drawing the PNGs was a serial tail of several seconds), else here. The
+    files are the same either way (the same code on the same data)."""
+    global _DRAWING
+    names = list(figures)
+    workers = min(workers, len(names))
+    if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        for name in names:
+            _draw_one_of(figures, paths, name)
+        return
+    _DRAWING = (figures, paths)
+    try:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            # one figure at a time, the costliest first would need their costs: in page order
+            pool.map(_draw_one, names, chunksize=1)
+    finally:
+        _DRAWING = ({}, {})
+
+
+def _draw_one_of(figures: dict, paths: dict, name: str) -> None:
+    figure = figures[name]
+    save_png(figure() if callable(figure) else figure, paths[name])
+
+
 def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     studies = _studies(options)
     builders = list(SECTION_BUILDERS)
@@ -309,9 +345,11 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     )
     with OutputFiles(targets) as files:
         if not kept:
-            for name, figure in data.figures.items():
-                drawn_now = figure() if callable(figure) else figure  # ReportData.add_figure
-                save_png(drawn_now, files.temporary(f"fig:{name}"))
+            _draw_figures(
+                data.figures,
+                {name: files.temporary(f"fig:{name}") for name in data.figures},
+                options.execution.workers or os.cpu_count() or 1,
+            )
             files.temporary("fig-stamp").write_text(stamp)
         for name, frame in data.tables.items():
             frame.to_csv(files.temporary(f"csv:{name}"), index=False)
