@@ -16,13 +16,17 @@ Prints, each on a line of its own:
 * with ``--full``: ``full_sizes_report_s`` - the report at ``--full`` sizes;
 * with ``--workers-ratio``: ``flying_workers1_s``, ``flying_workers2_s`` and
   ``workers2/workers1`` - the wall time of the report's flying stages with one worker and with
-  two (target >= 1.8).
+  two (target >= 1.8), and the whole command's (``report_workers1_s``, ``report_workers2_s``);
+* with ``--against SRC``: the same report and resume flown by another checkout of the package
+  (``SRC``, e.g. ``git archive`` of the commit before a change, unpacked), alternated with this
+  one in the same run (old, new, old, new...), and ``new/old`` for each: the ratio, not the
+  absolute time, is what a shared machine can measure.
 
 Each resume is repeated and the best time kept (shared, noisy machines); the load average at the
 start and the end is printed, since every number here is wall time on a shared machine. The busy
 loop is a child process of this script, ended when the measurement is done::
 
-    python benchmarks/report.py [--repeats R] [--full] [--workers-ratio]
+    python benchmarks/report.py [--repeats R] [--full] [--workers-ratio] [--against SRC]
 """
 
 from __future__ import annotations
@@ -42,12 +46,19 @@ BUSY_LOOP = "while True:\n    pass\n"
 NOT_FLYING = ("MIL-F-8785C criteria and tables", "other sections and figures", "total")
 
 
-def timed_report(folder: Path, *extra: str) -> float:
+#: This checkout (the package flown unless ``--against`` names another).
+HERE = Path(__file__).resolve().parents[1]
+
+
+def timed_report(folder: Path, *extra: str, source: Path = HERE) -> float:
+    """Wall seconds of ``plasma-fcs report --out folder`` flown by the package in ``source``."""
+    env = {**os.environ, "PYTHONPATH": str(source), "PYTHONDONTWRITEBYTECODE": "1"}
     t0 = time.perf_counter()
     subprocess.run(
         [sys.executable, "-m", "plasma_fcs", "report", "--out", str(folder), "--json", *extra],
         check=True,
         capture_output=True,
+        env=env,
     )
     return time.perf_counter() - t0
 
@@ -88,7 +99,17 @@ def main() -> None:
     parser.add_argument(
         "--workers-ratio", action="store_true", help="also fly with --workers 1 and 2"
     )
+    parser.add_argument(
+        "--against",
+        type=Path,
+        default=None,
+        metavar="SRC",
+        help="another checkout of the package, flown alternately with this one",
+    )
     args = parser.parse_args()
+    if args.against is not None:
+        against(args.against, args.repeats)
+        return
     print(f"load average at start: {os.getloadavg()[0]:.2f} (cores: {os.cpu_count()})")
     rig_bare, uav_bare = bare_cpu_s_per_million_steps()
     print(f"bare_rig_cpu_s_per_Msteps = {rig_bare:.1f}")
@@ -115,13 +136,49 @@ def main() -> None:
         if args.full:
             print(f"full_sizes_report_s = {timed_report(Path(tmp) / 'full', '--full'):.1f}")
         if args.workers_ratio:
-            walls = {}
+            walls, whole = {}, {}
             for workers in (1, 2):
                 where = Path(tmp) / f"workers{workers}"
-                timed_report(where, "--workers", str(workers))
+                whole[workers] = timed_report(where, "--workers", str(workers))
                 walls[workers] = flying_wall_s(where)
                 print(f"flying_workers{workers}_s = {walls[workers]:.1f}")
+                print(f"report_workers{workers}_s = {whole[workers]:.1f}")
             print(f"workers2/workers1 = {walls[1] / walls[2]:.2f}")
+            print(f"report workers2/workers1 = {whole[1] / whole[2]:.2f}")
+    print(f"load average at end: {os.getloadavg()[0]:.2f}")
+
+
+def against(source: Path, repeats: int) -> None:
+    """The report and its resume flown by ``source`` (old) and by this checkout (new),
+    alternated, each into its own folder; prints each time, the cost tables' totals and new/old."""
+    print(f"load average at start: {os.getloadavg()[0]:.2f} (cores: {os.cpu_count()})")
+    sources = {"old": Path(source).resolve(), "new": HERE}
+    with tempfile.TemporaryDirectory() as tmp:
+        folders = {name: Path(tmp) / name for name in sources}
+        full = {}
+        for name in ("old", "new"):
+            full[name] = timed_report(folders[name], source=sources[name])
+            total = pd.read_csv(folders[name] / "cost.csv").set_index("stage").loc["total"]
+            print(
+                f"{name}: report_s = {full[name]:.1f} (its stages: {total['cpu_s']:.1f} CPU-s, "
+                f"{total['wall_s']:.1f} s wall, {int(total['runs_flown'])} flights, "
+                f"{total['steps'] / 1e6:.2f} M steps); load {os.getloadavg()[0]:.2f}"
+            )
+        print(f"report new/old = {full['new'] / full['old']:.2f}")
+        for name in ("old", "new"):
+            table = pd.read_csv(folders[name] / "cost.csv")
+            print(f"{name} cost table:")
+            with pd.option_context("display.width", 160, "display.max_columns", 10):
+                print(table.drop(columns=["cpu_us_per_step"]).round(2).to_string(index=False))
+        for name in ("old", "new"):  # a first resume may draw the figures again: not timed
+            timed_report(folders[name], "--resume", source=sources[name])
+        resume = {"old": [], "new": []}
+        for _ in range(repeats):
+            for name in ("old", "new"):
+                resume[name].append(timed_report(folders[name], "--resume", source=sources[name]))
+        for name in ("old", "new"):
+            print(f"{name}: resume_s = {min(resume[name]):.2f} (best of {repeats})")
+        print(f"resume new/old = {min(resume['new']) / min(resume['old']):.2f}")
     print(f"load average at end: {os.getloadavg()[0]:.2f}")
 
 
