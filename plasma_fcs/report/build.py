@@ -26,6 +26,7 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs.execution.campaign import Execution, folder_lock, prepare_out_dir
+from plasma_fcs.execution.shared import SharedRuns
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.plot.runs import save_png
 from plasma_fcs.report import laws as report_laws
@@ -306,9 +307,10 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         physical = memo.simulate(Case(dynamics="physical"))
         flown = _held_commands(work, options.execution.resume)
     results = {}
+    shared = SharedRuns()  # a run two studies fly alike is flown once (the laws and scenarios)
     for kind, study in studies.items():
         with meter.stage(kind):
-            results[kind] = run_study(study, work / kind, options.execution)
+            results[kind] = run_study(study, work / kind, options.execution, shared=shared)
 
     with meter.stage(TABLES_STAGE):
         data = _report_data(options, out_dir, nominal, physical, flown, results)

@@ -232,6 +232,7 @@ def run_study(
     *,
     resume: bool | None = None,
     force: bool | None = None,
+    shared=None,
 ) -> StudyResult:
     """Fly a study (the missing runs, on resume) and return its result.
 
@@ -246,6 +247,10 @@ def run_study(
     resume, force : bool or None
         Override ``execution.resume`` / ``execution.force``: continue the study already in
         ``out_dir``, or replace it.
+    shared : SharedRuns or None
+        Runs other studies flew (`plasma_fcs.execution.shared`): a run of this study identical
+        to one of them takes its tables instead of flying, and this study's runs are recorded
+        for the next (the report's studies).
 
     Returns
     -------
@@ -272,7 +277,11 @@ def run_study(
     if overrides:
         execution = replace(execution, **overrides)
     specs = study.specs()
+    if shared is not None:
+        specs = shared.substitute(specs)
     tables = run_campaign(out_dir, study.kind, parameters(study), specs, execution)
+    if shared is not None:
+        shared.record(specs, tables)
     metrics = tables["metrics"]
     metrics["label"] = metrics["label"].astype(str)
     alphas = sorted(set(float(a) for a in metrics["alpha_deg"]))

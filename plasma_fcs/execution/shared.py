@@ -1,0 +1,109 @@
+"""Runs that several studies of one report fly alike, flown once (issue 22: fly nothing twice).
+
+Two studies may describe the same run: the law comparison and the law scenarios both fly the
+paper's, the damped and the hold law on the physical dynamics at the nominal case with the
+default plasma lag. `SharedRuns` recognises such runs by their content (the `RunSpec` without
+its place in its study: index, label and run number) and hands a later study the earlier one's
+tables (`KnownRun`, a spec that returns them instead of flying), renumbered as its own. The same
+spec flies to the same numbers wherever and whenever it flies (a run's random numbers come from
+its own case, and a worker's reused rig flies as a fresh one), so the tables are those flying it
+again would give; tests/test_shared_runs.py checks it on the real engine.
+"""
+
+from __future__ import annotations
+
+import dataclasses
+from dataclasses import dataclass
+
+import numpy as np
+import pandas as pd
+
+from plasma_fcs.execution.runner import RunSpec
+
+__all__ = ["KnownRun", "SharedRuns"]
+
+
+def _key(spec: RunSpec) -> str:
+    """What a run flies, without where it sits in its study."""
+    return repr(dataclasses.replace(spec, index=0, label="", run=0))
+
+
+@dataclass(frozen=True)
+class KnownRun:
+    """A run already flown by another study of the same report: ``execute()`` returns its
+    tables with this study's index, label and run number.
+
+    Attributes
+    ----------
+    index : int
+    label : str
+    run : int
+    spec : RunSpec
+        The run as this study describes it.
+    tables : dict
+        Its tables (``metrics`` one row; ``history``/``tracking`` when kept), plain arrays.
+    """
+
+    index: int
+    label: str
+    run: int
+    spec: RunSpec
+    tables: dict
+
+    def execute(self) -> dict[str, dict[str, np.ndarray]]:
+        out = {}
+        for name, columns in self.tables.items():
+            columns = dict(columns)
+            n = len(next(iter(columns.values())))
+            columns["index"] = np.full(n, self.index)
+            if name == "metrics":
+                columns["label"] = np.array([self.label])
+                columns["run"] = np.array([self.run])
+            out[name] = columns
+        return out
+
+
+def _row_arrays(frame: pd.DataFrame, index: int) -> dict[str, np.ndarray]:
+    """The rows of run ``index`` as the runner writes them: one array per column, strings as
+    numpy strings (a chunk holds no objects)."""
+    rows = frame[frame["index"] == index]
+    out = {}
+    for column in frame.columns:
+        values = rows[column].to_numpy()
+        out[column] = values.astype(str) if values.dtype == object else values.copy()
+    return out
+
+
+class SharedRuns:
+    """The runs the report's studies have flown, by content, for the studies flown after them."""
+
+    def __init__(self) -> None:
+        self._known: dict[str, dict] = {}
+        #: How many runs were handed over instead of flown.
+        self.reused = 0
+
+    def substitute(self, specs: list) -> list:
+        """``specs`` with every `RunSpec` already flown replaced by its `KnownRun`."""
+        out = []
+        for spec in specs:
+            tables = self._known.get(_key(spec)) if isinstance(spec, RunSpec) else None
+            if tables is None:
+                out.append(spec)
+            else:
+                out.append(KnownRun(spec.index, spec.label, spec.run, spec, tables))
+                self.reused += 1
+        return out
+
+    def record(self, specs: list, tables: dict[str, pd.DataFrame]) -> None:
+        """Remember the flown runs of a study (its specs and the campaign's assembled tables)."""
+        for spec in specs:
+            if not isinstance(spec, RunSpec):
+                continue
+            key = _key(spec)
+            if key in self._known:
+                continue
+            self._known[key] = {
+                name: _row_arrays(frame, spec.index)
+                for name, frame in tables.items()
+                if "index" in frame.columns and (frame["index"] == spec.index).any()
+            }
