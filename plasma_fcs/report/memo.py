@@ -4,7 +4,7 @@ The report flies a few single cases beside its studies: the nominal rolls of bot
 laws' R4 pairs (whose paper-law nominal is the report's nominal again), and the free-flight
 section's trims, modes and held rolls. `RunMemo` keeps each under the report's working folder,
 keyed by its content (``repr`` of the frozen `Case`, or a section's own parameters, with the
-package version), so that
+package version and a digest of the packaged aircraft's JSBSim files), so that
 
 * a case asked twice in one report is flown once (identical spec, identical result: the same
   numbers either way);
@@ -45,10 +45,22 @@ _SCALARS = (
 )
 
 
-def _stamp(what: str) -> str:
+def _models_digest() -> str:
+    """A digest of the packaged aircraft's JSBSim files: a kept run was flown on these models
+    (a regenerated model without a new version is then seen, unlike by the version alone)."""
+    from plasma_fcs.vehicles.resources import jsbsim_root
+
+    digest = hashlib.sha256()
+    folder = jsbsim_root() / "aircraft"
+    for path in sorted(p for p in folder.rglob("*") if p.is_file() and not p.is_symlink()):
+        digest.update(str(path.relative_to(folder)).encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
+
+
+def _stamp(what: str, models: str) -> str:
     from plasma_fcs.version import VERSION
 
-    return repr((VERSION, what))
+    return repr((VERSION, models, what))
 
 
 def _name(stamp: str, prefix: str) -> str:
@@ -73,11 +85,17 @@ class RunMemo:
         self._parts: dict[str, dict] = {}
         #: How many asks were answered without flying (for tests and the cost's reading).
         self.reused = 0
+        self._models: str | None = None
+
+    def _stamp(self, what: str) -> str:
+        if self._models is None:
+            self._models = _models_digest()
+        return _stamp(what, self._models)
 
     # --- single rig runs ------------------------------------------------------------------
     def simulate(self, case: Case) -> RunResult:
         """`plasma_fcs.runs.simulate.simulate` of ``case``, flown at most once per report."""
-        stamp = _stamp(repr(case))
+        stamp = self._stamp(repr(case))
         if stamp in self._runs:
             self.reused += 1
             return self._runs[stamp]
@@ -129,7 +147,7 @@ class RunMemo:
     def part(self, name: str, parameters, fly) -> dict:
         """``fly()`` (a dict of DataFrames and JSON-able values), flown once per report and,
         with ``resume``, read back from the folder when ``parameters`` are the same."""
-        stamp = _stamp(repr((name, parameters)))
+        stamp = self._stamp(repr((name, parameters)))
         if stamp in self._parts:
             self.reused += 1
             return self._parts[stamp]
