@@ -63,12 +63,12 @@ class KnownRun:
         return out
 
 
-def _row_arrays(frame: pd.DataFrame, index: int) -> dict[str, np.ndarray]:
-    """The rows of run ``index`` as the runner writes them: one array per column, strings as
-    numpy strings (a chunk holds no objects)."""
+def _row_arrays(frame: pd.DataFrame, index: int, columns) -> dict[str, np.ndarray]:
+    """The rows of run ``index`` as the runner writes them: one array per column of
+    ``columns`` (the campaign's), strings as numpy strings (a chunk holds no objects)."""
     rows = frame[frame["index"] == index]
     out = {}
-    for column in frame.columns:
+    for column in columns:
         values = rows[column].to_numpy()
         out[column] = values.astype(str) if values.dtype == object else values.copy()
     return out
@@ -78,7 +78,7 @@ class SharedRuns:
     """The runs the report's studies have flown, by content, for the studies flown after them."""
 
     def __init__(self) -> None:
-        self._known: dict[str, dict] = {}
+        self._known: dict[str, tuple[dict, int, dict]] = {}
         #: How many runs were handed over instead of flown.
         self.reused = 0
 
@@ -86,24 +86,27 @@ class SharedRuns:
         """``specs`` with every `RunSpec` already flown replaced by its `KnownRun`."""
         out = []
         for spec in specs:
-            tables = self._known.get(_key(spec)) if isinstance(spec, RunSpec) else None
-            if tables is None:
+            found = self._known.get(_key(spec)) if isinstance(spec, RunSpec) else None
+            if found is None:
                 out.append(spec)
-            else:
-                out.append(KnownRun(spec.index, spec.label, spec.run, spec, tables))
-                self.reused += 1
+                continue
+            tables, index, columns = found
+            # the flown run's rows, taken out only now: a study records thousands of runs and
+            # another asks for a few (the report: 3 of the law comparison's 114)
+            rows = {
+                name: _row_arrays(frame, index, columns[name])
+                for name, frame in tables.items()
+                if "index" in frame.columns and (frame["index"] == index).any()
+            }
+            out.append(KnownRun(spec.index, spec.label, spec.run, spec, rows))
+            self.reused += 1
         return out
 
     def record(self, specs: list, tables: dict[str, pd.DataFrame]) -> None:
-        """Remember the flown runs of a study (its specs and the campaign's assembled tables)."""
+        """Remember the flown runs of a study (its specs and the campaign's assembled tables,
+        kept by reference: nothing is copied until another study asks for a run)."""
+        # the columns as the campaign returned them (a study's later additions are not its runs')
+        columns = {name: tuple(frame.columns) for name, frame in tables.items()}
         for spec in specs:
-            if not isinstance(spec, RunSpec):
-                continue
-            key = _key(spec)
-            if key in self._known:
-                continue
-            self._known[key] = {
-                name: _row_arrays(frame, spec.index)
-                for name, frame in tables.items()
-                if "index" in frame.columns and (frame["index"] == spec.index).any()
-            }
+            if isinstance(spec, RunSpec):
+                self._known.setdefault(_key(spec), (tables, spec.index, columns))
