@@ -16,6 +16,8 @@ one function of a `ReportData` (the flown results, and where to put figures and 
 from __future__ import annotations
 
 import io
+import multiprocessing
+import os
 import sys
 from collections.abc import Sequence
 from pathlib import Path
@@ -24,12 +26,14 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs.execution.campaign import Execution, folder_lock, prepare_out_dir
+from plasma_fcs.execution.shared import SharedRuns
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.plot.runs import save_png
 from plasma_fcs.report import laws as report_laws
 from plasma_fcs.report.cost import COST_FILE, CostMeter, cost_section
 from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
 from plasma_fcs.report.folder import claim_report_folder
+from plasma_fcs.report.memo import MEMO_FOLDER, RunMemo
 from plasma_fcs.report.render import to_html, to_markdown
 from plasma_fcs.report.sections import SECTION_BUILDERS, SectionBuilder, assumptions_section
 from plasma_fcs.report.tables import (
@@ -44,7 +48,7 @@ from plasma_fcs.report.tables import (
 )
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
-from plasma_fcs.runs.simulate import simulate, simulate_hold
+from plasma_fcs.runs.simulate import simulate_hold
 from plasma_fcs.studies.budget import check_study_budget
 from plasma_fcs.studies.definitions import (
     DisturbanceStudy,
@@ -245,6 +249,40 @@ def _stage_of(build) -> str:
     return name if name in FLYING_SECTIONS else SECTIONS_STAGE
 
 
+#: The figures being drawn by `_draw_figures`' forked processes (name -> figure, name -> path):
+#: a forked child inherits them, so that figures built by closures need not pickle.
+_DRAWING: tuple[dict, dict] = ({}, {})
+
+
+def _draw_one(name: str) -> None:
+    _draw_one_of(*_DRAWING, name)
+
+
+def _draw_figures(figures: dict, paths: dict, workers: int) -> None:
+    """Draw every figure into its path: in ``workers`` forked processes where the platform
+    forks (issue 22: drawing the PNGs was a serial tail of several seconds), else here. The
+    files are the same either way (the same code on the same data)."""
+    global _DRAWING
+    names = list(figures)
+    workers = min(workers, len(names))
+    if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        for name in names:
+            _draw_one_of(figures, paths, name)
+        return
+    _DRAWING = (figures, paths)
+    try:
+        with multiprocessing.get_context("fork").Pool(workers) as pool:
+            # one figure at a time, the costliest first would need their costs: in page order
+            pool.map(_draw_one, names, chunksize=1)
+    finally:
+        _DRAWING = ({}, {})
+
+
+def _draw_one_of(figures: dict, paths: dict, name: str) -> None:
+    figure = figures[name]
+    save_png(figure() if callable(figure) else figure, paths[name])
+
+
 def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     studies = _studies(options)
     builders = list(SECTION_BUILDERS)
@@ -263,17 +301,20 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         force=options.force,
     )
 
+    memo = RunMemo(work / MEMO_FOLDER, options.execution.resume)
     with meter.stage(NOMINAL_STAGE):
-        nominal = simulate(Case())
-        physical = simulate(Case(dynamics="physical"))
+        nominal = memo.simulate(Case())
+        physical = memo.simulate(Case(dynamics="physical"))
         flown = _held_commands(work, options.execution.resume)
     results = {}
+    shared = SharedRuns()  # a run two studies fly alike is flown once (the laws and scenarios)
     for kind, study in studies.items():
         with meter.stage(kind):
-            results[kind] = run_study(study, work / kind, options.execution)
+            results[kind] = run_study(study, work / kind, options.execution, shared=shared)
 
     with meter.stage(TABLES_STAGE):
         data = _report_data(options, out_dir, nominal, physical, flown, results)
+        data.memo = memo
     sections = []
     for build, stage in zip(builders, section_stages):
         with meter.stage(stage):
@@ -306,8 +347,11 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     )
     with OutputFiles(targets) as files:
         if not kept:
-            for name, figure in data.figures.items():
-                save_png(figure, files.temporary(f"fig:{name}"))
+            _draw_figures(
+                data.figures,
+                {name: files.temporary(f"fig:{name}") for name in data.figures},
+                options.execution.workers or os.cpu_count() or 1,
+            )
             files.temporary("fig-stamp").write_text(stamp)
         for name, frame in data.tables.items():
             frame.to_csv(files.temporary(f"csv:{name}"), index=False)

@@ -13,11 +13,11 @@ import pandas as pd
 
 from plasma_fcs.errors import InputError, check_choice
 from plasma_fcs.execution.campaign import Execution, run_campaign
-from plasma_fcs.fdm.rig import Rig
+from plasma_fcs.execution.runner import PlantMinimumTimeSpec
 from plasma_fcs.grading.flying_qualities import PAPER_T63_BOUND_S as PAPER_LEVEL3_T63_S
 from plasma_fcs.grading.metrics import minimum_time_damped_s, response_change
 from plasma_fcs.outputs import OutputFiles, replace_atomically
-from plasma_fcs.runs.plant_minimum_time import PlantMinimumTime, plant_minimum_time
+from plasma_fcs.runs.plant_minimum_time import PlantMinimumTime
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S
 from plasma_fcs.runs.simulate import (
     free_flight_trim_alpha_deg,
@@ -236,6 +236,7 @@ def run_study(
     *,
     resume: bool | None = None,
     force: bool | None = None,
+    shared=None,
 ) -> StudyResult:
     """Fly a study (the missing runs, on resume) and return its result.
 
@@ -250,6 +251,10 @@ def run_study(
     resume, force : bool or None
         Override ``execution.resume`` / ``execution.force``: continue the study already in
         ``out_dir``, or replace it.
+    shared : SharedRuns or None
+        Runs other studies flew (`plasma_fcs.execution.shared`): a run of this study identical
+        to one of them takes its tables instead of flying, and this study's runs are recorded
+        for the next (the report's studies).
 
     Returns
     -------
@@ -276,7 +281,11 @@ def run_study(
     if overrides:
         execution = replace(execution, **overrides)
     specs = study.specs()
+    if shared is not None:
+        specs = shared.substitute(specs)
     tables = run_campaign(out_dir, study.kind, parameters(study), specs, execution)
+    if shared is not None:
+        shared.record(specs, tables)
     metrics = tables["metrics"]
     metrics["label"] = metrics["label"].astype(str)
     alphas = sorted(set(float(a) for a in metrics["alpha_deg"]))
@@ -292,21 +301,44 @@ def run_study(
     if study.kind == "laws":
         plant = _saved_plant_minimum_time(out_dir, execution.resume)
     if study.kind == "laws" and not plant:
-        for alpha in alphas:
-            rig = Rig(
+        # one spec per alpha, spread over the workers (issue 22: it was the law comparison's
+        # serial tail); each flies its targets on one rig, as this process did before
+        plant_specs = [
+            PlantMinimumTimeSpec(
+                index=i,
                 alpha_deg=alpha,
+                targets_deg=tuple(
+                    sorted(
+                        {
+                            abs(float(t))
+                            for t in metrics[metrics["alpha_deg"] == alpha]["target_deg"]
+                        }
+                    )
+                ),
                 airspeed_m_s=speed,
                 dt_s=study.dt_s,
-                dynamics="physical",
                 plasma_scaling=scaling,
                 wing=wing,
             )
-            for target in sorted(
-                {abs(float(t)) for t in metrics[metrics["alpha_deg"] == alpha]["target_deg"]}
-            ):
-                plant[(alpha, target)] = plant_minimum_time(
-                    math.radians(target), alpha_deg=alpha, dynamics="physical", rig=rig
-                )
+            for i, alpha in enumerate(alphas)
+        ]
+        found = run_campaign(
+            None,
+            "plant minimum time",
+            {},
+            plant_specs,
+            replace(execution, resume=False, force=False),
+        )["plant"]
+        plant = {
+            (float(alpha), float(target)): PlantMinimumTime(float(t), float(switch), float(lin))
+            for alpha, target, t, switch, lin in zip(
+                found["alpha_deg"],
+                found["target_deg"],
+                found["time_s"],
+                found["switch_time_s"],
+                found["linear_time_s"],
+            )
+        }
         _save_plant_minimum_time(out_dir, plant)
     return StudyResult(
         study=study,
