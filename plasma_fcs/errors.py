@@ -66,6 +66,10 @@ def check_range(
     0.001
     """
     interval = f"{'(' if low_open else '['}{low:g}, {high:g}{')' if high_open else ']'}"
+    # a text or a truth value is not a number, even where float() would read one ("1.14", True):
+    # a quoted number in a TOML file is a typing slip to point out, not to guess through
+    if isinstance(value, str | bytes | bool):
+        raise InputError(f"{name} must be a number in {interval}, got {value!r}")
     try:
         number = float(value)
     except (TypeError, ValueError):

@@ -248,6 +248,7 @@ def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
     chosen = None if spec is None else _chosen(args, *spec)
     if getattr(args, "airspeed", False) is None:  # --airspeed's default is the vehicle's
         args.airspeed = (chosen or builtin.DEFAULT).reference_airspeed_m_s
+        args.airspeed_defaulted = True  # a refusal of it must say it was not given
     if chosen is None:
         return None
     # a built-in by its name; a description's or a JSBSim aircraft's vehicle as it is (its

@@ -69,6 +69,23 @@ def _airspeed(value: float, flag: str = "--airspeed") -> float:
     return check_range(flag, value, *AIRSPEED_RANGE_M_S)
 
 
+def _given_airspeed(args) -> float:
+    """``--airspeed`` checked; where it was left out (the aircraft's reference airspeed, e.g. a
+    retrofitted c172x's 44.7 m/s), the refusal says so instead of quoting a value never typed."""
+    from plasma_fcs.runs.free_flight import AIRSPEED_RANGE_M_S
+
+    try:
+        return _airspeed(args.airspeed)
+    except InputError:
+        if not getattr(args, "airspeed_defaulted", False):
+            raise
+        low, high = AIRSPEED_RANGE_M_S
+        raise InputError(
+            f"--airspeed must be in [{low:g}, {high:g}] m/s here; left out, it is the "
+            f"aircraft's reference airspeed, {args.airspeed:.4g} m/s: give --airspeed"
+        ) from None
+
+
 def _sweep_speeds(text: str) -> list[float]:
     from plasma_fcs.studies.definitions import parse_range
 
@@ -308,7 +325,7 @@ def check_uav(args: argparse.Namespace) -> int:
     if args.span is not None:
         raise InputError("--span applies only with --history (the aircraft's span is known)")
     scaling = scaling_from_args(args, _span_m(args))
-    vehicle = uav(_airspeed(args.airspeed), aircraft=args.aircraft)
+    vehicle = uav(_given_airspeed(args), aircraft=args.aircraft)
     table = grade_free_flight(vehicle, args.flight_class, categories, scaling)
     if args.json:
         print(

@@ -121,7 +121,9 @@ class TomlSource:
         label = f"[{table}]" if table else ""
         if index and table:
             label = f"[{table}][{index}]"
-        return " ".join(part for part in (f"{place}:", label, key or "") if part).strip()
+        named = " ".join(part for part in (label, key or "") if part)
+        # the top level has no table to name: "FILE:", never "FILE::" before the message
+        return f"{place}: {named}" if named else place
 
     def refuse(self, table: str, key: str | None, message: str, index: int = 0) -> InputError:
         """The `InputError` of one line naming the file, the line, the table and the key."""

@@ -26,6 +26,7 @@ Banks beyond the aircraft's semi-span are refused where the aircraft is known
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -108,6 +109,8 @@ def load_plasma(path: str | Path) -> PlasmaFile:
     data = source.data
     check_table(source, "", data, ("plasma",), ("plasma",))
     table = data["plasma"]
+    if not isinstance(table, Mapping):  # ``plasma = 3``: the calibration test below iterates it
+        raise source.refuse("plasma", None, "must be a table ([plasma] with its keys)")
     calibration = [k for k in table if str(k).startswith("calibration_")]
     if calibration:
         raise source.refuse(
