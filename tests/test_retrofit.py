@@ -184,6 +184,32 @@ def test_the_users_folder_and_the_wheels_files_stay_byte_identical(tmp_path):
     assert retrofit(resolve(str(user)), BANKS).vehicle.root == done.root
 
 
+def test_the_plasma_moment_on_a_pa28_is_the_hand_derived_one(tmp_path):
+    """The same closed form on another aircraft, every number read by hand from pa28.xml:
+    wingspan 30 ft (semi-span 4.572 m), chord 5.25 ft; CLwbh (alpha rad, C_L) has five points
+    between -4 and 8 deg (-0.070 rad lies just below -4 deg, 0.140 just above 8 deg):
+    (-0.035, 0.321), (0, 0.522), (0.035, 0.729), (0.070, 0.941), (0.105, 1.155). Banks
+    2.0-4.5 m (inside the semi-span), 1.14 N/m."""
+    alpha = np.array([-0.035, 0.0, 0.035, 0.070, 0.105])
+    cl = np.array([0.321, 0.522, 0.729, 0.941, 1.155])
+    a = np.polyfit(alpha, cl, 1)[0]
+    k = 6.3 / (3.0 * math.pi)
+    dalpha = 0.025 / (6.3 / (math.sqrt(1 + k * k) + k))
+    cmu_ref = 19 * 1.225 * 7.0**2 * 1e-3 / (0.5 * 1.225 * 15.0**2 * 0.3)
+    expected = a * dalpha / cmu_ref * 1.14 * (4.5**2 - 2.0**2) / 2
+    text = GOOD.replace("inner_m = 2.5", "inner_m = 2.0").replace("outer_m = 5.4", "outer_m = 4.5")
+    flight = FreeFlight(
+        aircraft=retrofit(resolve("pa28"), _banks(tmp_path, text)).vehicle,
+        airspeed_m_s=AIRSPEED_M_S,
+        altitude_m=ALTITUDE_M,
+    )
+    on = flight.hold(1.0, 2).roll_moment_Nm[0]
+    off = flight.hold(0.0, 2).roll_moment_Nm[0]
+    assert flight.cmu_ratio == pytest.approx(1.14 / (5.25 * FT * cmu_ref) / flight.qbar_Pa)
+    assert flight.cmu_ratio < 4.0  # the linear range the closed form holds in
+    assert on - off == pytest.approx(expected, rel=1e-9)
+
+
 @pytest.mark.parametrize(
     "text, words",
     [
@@ -194,6 +220,11 @@ def test_the_users_folder_and_the_wheels_files_stay_byte_identical(tmp_path):
         (GOOD.replace("[plasma]\n", "[plasma]\ncalibration_time_s = 1.5\n"), "not a calibration"),
         (GOOD.replace("body_force_N_per_m = 1.14\n", ""), "missing key 'body_force_N_per_m'"),
         ("[plasma\n", "not valid TOML"),
+        # found by the round-4 review: a traceback, a quoted number read, a truth value read
+        ("plasma = 3\n", "[plasma]: must be a table"),
+        (GOOD.replace("1.14", '"1.14"'), "body_force_N_per_m must be a number in (0, 10]"),
+        (GOOD.replace("inner_m = 2.5", "inner_m = true"), "inner_m must be a number in [0, 100]"),
+        ("", "banks.toml: missing key 'plasma'"),  # "FILE: missing", not "FILE:: missing"
     ],
 )
 def test_a_hostile_plasma_file_is_refused_in_one_line(tmp_path, text, words):

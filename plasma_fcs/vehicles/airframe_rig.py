@@ -209,7 +209,8 @@ def _paper_tables(airframe: Airframe, alpha: np.ndarray) -> dict:
         stall_on=STALL_OFF_DEG + STALL_SHIFT_DEG,
         gain_pct=100 * gain,
         a_ar3=helmbold(3.0),
-        a_ar10=helmbold(aspect_wing),
+        # the printed "Helmbold" beside the read slope is the swept one the reading used
+        a_ar10=helmbold_slope(aspect_wing, SECTION_SLOPE_PER_RAD, sweep),
         factor=factor,
         slope_wing=factor * slope,
         aspect_wing=aspect_wing,
