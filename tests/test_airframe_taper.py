@@ -158,3 +158,28 @@ def test_a_tapered_uav_trims_and_rolls(tmp_path, monkeypatch):
     assert free_flight.modes(vehicle).roll_tau_s == pytest.approx(
         free_flight.modes("plasma_uav").roll_tau_s, rel=0.25
     )
+
+
+def test_a_swept_paper_tunnel_wing_quotes_the_swept_helmbold_it_used(tmp_path):
+    """The plasma UAV's description (the paper's tunnel section read by "helmbold") with a
+    20 deg sweep: the slope its tables carry and the "Helmbold" printed and written beside it
+    are both Kuchemann's, by hand: A = 10, a0' = 6.3 cos 20 deg = 5.92006, k = a0' / (10 pi) =
+    0.188441, a = a0' / (sqrt(1 + k^2) + k) = 5.92006 / 1.206041 = 4.9087 /rad (the straight
+    wing's 5.1621 was printed before the round-4 review)."""
+    from plasma_fcs.vehicles.airframe_rig import wing_aero
+    from plasma_fcs.vehicles.root import jsbsim_root
+
+    shipped = jsbsim_root() / "airframes"
+    text = (shipped / "plasma_uav.toml").read_text()
+    text = text.replace("dihedral_deg = 4.0", "dihedral_deg = 4.0\nsweep_deg = 20.0")
+    text = text.replace('file = "sections/', f'file = "{shipped}/sections/')
+    text = text.replace('derivatives_file = "', f'derivatives_file = "{shipped}/')
+    path = tmp_path / "swept_uav.toml"
+    path.write_text(text)
+    facts = wing_aero(load_airframe(path)).facts
+    a0 = 6.3 * math.cos(math.radians(20.0))
+    k = a0 / (10.0 * math.pi)
+    by_hand = a0 / (math.sqrt(1 + k * k) + k)
+    assert by_hand == pytest.approx(4.9087, abs=1e-4)
+    assert facts["slope_wing"] == pytest.approx(by_hand, rel=1e-12)
+    assert facts["a_ar10"] == pytest.approx(by_hand, rel=1e-12)  # what build-aircraft prints

@@ -288,6 +288,9 @@ def test_simulate_flies_a_retrofitted_cessna_and_writes_its_history(tmp_path):
         (["simulate", "--aircraft", "plasma_uav"], "plasma banks of its own"),
         (["simulate"], "the default vehicle, plasma_wing"),
         (["trim", "--aircraft", "c172x", "--airspeed", "50"], "banks.toml:"),
+        # check grades within 5-40 m/s: a left-out --airspeed (c172x's reference, 44.66 m/s)
+        # is named as such, not as a value the user never typed (round-4 review)
+        (["check", "--aircraft", "c172x"], "left out, it is the aircraft's reference airspeed"),
     ],
 )
 def test_the_cli_refuses_in_one_line(tmp_path, args, words):
