@@ -295,6 +295,8 @@ def test_simulate_uav_history_columns(tmp_path, capsys):
         )
         == 0
     )
+    # free flight has no linear closed form: its nan is not printed (round-4 review)
+    assert "nan" not in capsys.readouterr().out
     frame = pd.read_csv(out)
     for column in ("theta_deg", "psi_deg", "beta_deg", "altitude_m", "airspeed_m_s"):
         assert column in frame.columns

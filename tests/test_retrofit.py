@@ -225,6 +225,7 @@ def test_the_plasma_moment_on_a_pa28_is_the_hand_derived_one(tmp_path):
         (GOOD.replace("1.14", '"1.14"'), "body_force_N_per_m must be a number in (0, 10]"),
         (GOOD.replace("inner_m = 2.5", "inner_m = true"), "inner_m must be a number in [0, 100]"),
         ("", "banks.toml: missing key 'plasma'"),  # "FILE: missing", not "FILE:: missing"
+        ("#" * 1_000_001, "a plasma description is at most 1 MB"),  # not "an plasma"
     ],
 )
 def test_a_hostile_plasma_file_is_refused_in_one_line(tmp_path, text, words):

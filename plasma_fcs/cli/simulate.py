@@ -253,7 +253,9 @@ def _simulate(args: argparse.Namespace) -> int:
             f"minimum time of the nominal model {result.minimum_time_s:.4f} s"
             + (
                 ""
+                # free flight has no linear closed form (nan): nothing to set beside it
                 if result.minimum_time_s == result.minimum_time_linear_s
+                or math.isnan(result.minimum_time_linear_s)
                 else f" (linear model's closed form {result.minimum_time_linear_s:.4f} s)"
             )
             + (

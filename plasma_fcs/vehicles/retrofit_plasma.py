@@ -105,7 +105,8 @@ def load_plasma(path: str | Path) -> PlasmaFile:
     try:
         source = read_toml(path)
     except InputError as error:  # its words are a description's: this file is a plasma one
-        raise InputError(str(error).replace("airframe description", "plasma description")) from None
+        words = str(error).replace("an airframe description", "a plasma description")
+        raise InputError(words.replace("airframe description", "plasma description")) from None
     data = source.data
     check_table(source, "", data, ("plasma",), ("plasma",))
     table = data["plasma"]
