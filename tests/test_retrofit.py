@@ -210,6 +210,51 @@ def test_the_plasma_moment_on_a_pa28_is_the_hand_derived_one(tmp_path):
     assert on - off == pytest.approx(expected, rel=1e-9)
 
 
+def test_an_f16s_lift_slope_is_read_at_neutral_elevator_and_flown(tmp_path):
+    """The f16's first alpha-indexed LIFT table, CLDh, is 2-D (alpha rad x elevator rad): its
+    column at 0 elevator is read (the first column, -0.436 rad, gave 3.540 /rad): between -4 and
+    8 deg it has (0, 0.100) and (0.087, 0.414), a = 0.314 / 0.087 = 3.6092 /rad. Wingspan 30 ft
+    (semi-span 4.572 m), chord 11.32 ft; banks 1.5-4.5 m. The moment flown is the closed form's."""
+    a = (0.414 - 0.100) / 0.087
+    k = 6.3 / (3.0 * math.pi)
+    dalpha = 0.025 / (6.3 / (math.sqrt(1 + k * k) + k))
+    cmu_ref = 19 * 1.225 * 7.0**2 * 1e-3 / (0.5 * 1.225 * 15.0**2 * 0.3)
+    expected = a * dalpha / cmu_ref * 1.14 * (4.5**2 - 1.5**2) / 2
+    text = GOOD.replace("inner_m = 2.5", "inner_m = 1.5").replace("outer_m = 5.4", "outer_m = 4.5")
+    done = retrofit(resolve("f16"), _banks(tmp_path, text)).vehicle
+    flight = FreeFlight(aircraft=done, airspeed_m_s=150.0, altitude_m=3000.0)
+    on = flight.hold(1.0, 2).roll_moment_Nm[0]
+    off = flight.hold(0.0, 2).roll_moment_Nm[0]
+    assert flight.cmu_ratio < 4.0
+    assert on - off == pytest.approx(expected, rel=1e-9)
+
+
+def test_a_coarse_table_and_a_propwash_term_still_give_the_wings_own_slope():
+    """Two of the wheel's aircraft, by hand from their XML:
+
+    * 737, CLalpha (alpha rad, C_L) at -0.20, 0, 0.23 rad: one point in -4..8 deg, so the
+      table's values at the ends, as JSBSim interpolates it: C_L(-4 deg) = -0.68 + 0.88 x
+      (0.2 - 0.069813) / 0.2, C_L(8 deg) = 0.2 + 1.0 x 0.139626 / 0.23 (was Helmbold's estimate);
+    * J3Cub: its first alpha-indexed LIFT table is the propwash's (aero/force/Lift_propwash),
+      its wing's is Lift_alpha: (0, 0.5339), (0.0873, 1.2204), (0.1309, 1.4746) inside the range.
+    """
+    import xml.etree.ElementTree as ET
+
+    from plasma_fcs.vehicles.retrofit_model import lift_slope
+
+    wheel = shipped_root() / "aircraft"
+    lo, hi = math.radians(-4.0), math.radians(8.0)
+    x = [lo, 0.0, hi]
+    y = [-0.68 + 0.88 * (0.2 + lo) / 0.2, 0.2, 0.2 + 1.0 * hi / 0.23]
+    b737 = lift_slope(ET.parse(wheel / "737" / "737.xml").getroot(), 28.9, 125.0)
+    assert b737.per_rad == pytest.approx(np.polyfit(x, y, 1)[0], rel=1e-12)
+    assert "CLalpha" in b737.source
+    cub = lift_slope(ET.parse(wheel / "J3Cub" / "J3Cub.xml").getroot(), 10.7, 16.6)
+    expected = np.polyfit([0.0, 0.0873, 0.1309], [0.5339, 1.2204, 1.4746], 1)[0]
+    assert cub.per_rad == pytest.approx(expected, rel=1e-12)
+    assert "Lift_alpha" in cub.source
+
+
 @pytest.mark.parametrize(
     "text, words",
     [

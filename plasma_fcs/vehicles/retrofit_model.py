@@ -106,16 +106,47 @@ def _table_points(table: ET.Element) -> list[tuple[float, float]] | None:
             tokens = [float(t) for t in data.text.split()]
             return [(x * factor, y) for x, y in zip(tokens[0::2], tokens[1::2])]
         lines = [line.split() for line in data.text.strip().splitlines() if line.split()]
-        # a 2-D table: the first line holds the column breakpoints; the first column is read
-        return [(float(c[0]) * factor, float(c[1])) for c in lines[1:] if len(c) >= 2]
+        # a 2-D table: the first line holds the column breakpoints (a control's deflection, a
+        # flap's, a Mach number); the column nearest 0 is read, the neutral control (the first
+        # column is the f16's CLDh at -25 deg of elevator: 2 % off the slope at 0)
+        breakpoints = [float(b) for b in lines[0]]
+        column = 1 + min(range(len(breakpoints)), key=lambda k: abs(breakpoints[k]))
+        return [(float(c[0]) * factor, float(c[column])) for c in lines[1:] if len(c) > column]
     except ValueError:
         return None
+
+
+def _inside(points: list[tuple[float, float]]) -> list[tuple[float, float]]:
+    """The table's points in `SLOPE_RANGE_RAD`; where fewer than two lie there (a coarse table:
+    the 737's has -0.2, 0 and 0.23 rad), the ends of the range as JSBSim interpolates the table
+    between its breakpoints are added, so the line is the table's own, not an estimate."""
+    low, high = SLOPE_RANGE_RAD
+    inside = [(x, y) for x, y in points if low <= x <= high]
+    if len(inside) >= 2 or len(points) < 2:
+        return inside
+    ordered = sorted(points)
+    xs = [x for x, _ in ordered]
+    for end in (low, high):
+        if xs[0] < end < xs[-1] and all(x != end for x, _ in inside):
+            k = next(i for i in range(1, len(xs)) if xs[i] >= end)
+            (x0, y0), (x1, y1) = ordered[k - 1], ordered[k]
+            inside.append((end, y0 + (y1 - y0) * (end - x0) / (x1 - x0)))
+    return sorted(inside)
+
+
+def _alpha_named_first(function: ET.Element) -> int:
+    """0 for a function named for the lift due to alpha (``CLalpha``, ``Lift_alpha``), 1 for
+    the others: the J3Cub's first alpha-indexed LIFT table is its propwash's increment (0.65
+    /rad), its wing's is ``Lift_alpha`` (sorted stably: the order within each is the file's)."""
+    name = (function.get("name") or "").rsplit("/", 1)[-1].lower()
+    return 0 if "alpha" in name and not any(w in name for w in ("rate", "dot")) else 1
 
 
 def lift_slope(tree: ET.Element, span_m: float, area_m2: float) -> LiftSlope:
     """The aircraft's lift slope: a least-squares line through its C_L-alpha table's points in
     `SLOPE_RANGE_RAD`, the first ``LIFT`` axis function whose table is indexed by the angle of
-    attack (the wing-body lift; the other terms, flaps or elevator, add to it); else Helmbold's
+    attack, one named for alpha first (the wing-body lift; the other terms, flaps or elevator, add to it; of a 2-D table,
+    the column at the other variable's breakpoint nearest 0); else Helmbold's
     estimate at its aspect ratio b^2 / S with a thin-airfoil section slope 2 pi (stated).
 
     Examples
@@ -130,14 +161,12 @@ def lift_slope(tree: ET.Element, span_m: float, area_m2: float) -> LiftSlope:
     for axis in tree.iter("axis"):
         if (axis.get("name") or "").upper() != "LIFT":
             continue
-        for function in axis.iter("function"):
+        for function in sorted(axis.iter("function"), key=_alpha_named_first):
             for table in function.iter("table"):
                 points = _table_points(table)
                 if not points:
                     continue
-                inside = [
-                    (x, y) for x, y in points if SLOPE_RANGE_RAD[0] <= x <= SLOPE_RANGE_RAD[1]
-                ]
+                inside = _inside(points)
                 if len(inside) < 2:
                     continue
                 n = len(inside)
@@ -151,8 +180,8 @@ def lift_slope(tree: ET.Element, span_m: float, area_m2: float) -> LiftSlope:
                     name = function.get("name") or "a LIFT function"
                     return LiftSlope(
                         slope,
-                        f"read from its {name} table: a least-squares line through its {n} "
-                        f"points between {math.degrees(SLOPE_RANGE_RAD[0]):g} and "
+                        f"read from its {name} table: a least-squares line through {n} of "
+                        f"its points (or its values at the ends) between {math.degrees(SLOPE_RANGE_RAD[0]):g} and "
                         f"{math.degrees(SLOPE_RANGE_RAD[1]):g} deg of alpha",
                     )
     aspect = span_m**2 / area_m2
