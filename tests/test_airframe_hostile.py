@@ -151,8 +151,20 @@ def test_a_bad_description_is_refused_in_one_line_naming_file_line_and_key(case,
         ("alpha_deg,cl_off,cd_off,cl_on,cd_on\n0,0,0.01,0,0.01\n", ["missing the header line"]),
         (section_text().replace("alpha_deg,cl_off", "alpha,cl_off"), ["header row must be"]),
         (section_text() + "31,abc,0.1,0.9,0.1\n", ["not a row of numbers"]),
+        # a plasma-on c_d of 1e6 (a column or unit slip) was built and flown (round-4 review)
+        (section_text() + "31,0.8,0.2,0.9,1e6\n", ["section.csv:", "c_d in [0, 3]"]),
+        (section_text() + "31,80,0.2,0.9,0.2\n", ["section.csv:", "c_l must be in [-6, 6]"]),
     ],
-    ids=["not increasing", "too few rows", "stall at the edge", "no header", "bad columns", "text"],
+    ids=[
+        "not increasing",
+        "too few rows",
+        "stall at the edge",
+        "no header",
+        "bad columns",
+        "text",
+        "huge cd",
+        "huge cl",
+    ],
 )
 def test_a_bad_section_file_is_refused_naming_the_file(section, parts, tmp_path, capsys):
     path = write(tmp_path, section=section)

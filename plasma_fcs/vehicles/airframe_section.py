@@ -40,6 +40,11 @@ __all__ = [
 
 #: The columns of a section-data file, in order.
 COLUMNS = ("alpha_deg", "cl_off", "cd_off", "cl_on", "cd_on")
+#: Bounds of a section coefficient (ASSUMPTION, generous): c_d of a flat plate broadside is
+#: about 2 (Hoerner, Fluid-Dynamic Drag, ch. 3), c_l,max of a multi-element high-lift section
+#: about 4 to 5; beyond them a number is a unit or a column slip (a plasma-on c_d of 1e6 flew).
+MAX_SECTION_CD = 3.0
+MAX_SECTION_CL = 6.0
 #: Fewest rows a section file may have: a slope, a stall and the flow beyond it need at least 5.
 MIN_ROWS = 5
 #: Largest section file read, bytes.
@@ -171,6 +176,11 @@ def read_section(
     for number, row in rows:
         if row[2] < 0 or row[4] < 0:
             raise InputError(f"{path}:{number}: a drag coefficient is negative: {row}")
+        if max(row[2], row[4]) > MAX_SECTION_CD or max(abs(row[1]), abs(row[3])) > MAX_SECTION_CL:
+            raise InputError(
+                f"{path}:{number}: a section's c_l must be in [-{MAX_SECTION_CL:g}, "
+                f"{MAX_SECTION_CL:g}] and its c_d in [0, {MAX_SECTION_CD:g}], got {row}"
+            )
     cmu = None
     if "cmu" in meta:
         try:
