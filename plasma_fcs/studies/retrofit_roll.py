@@ -198,6 +198,13 @@ def retrofit_roll(
     ``--plasma`` file).
     """
     check_range("dt_s", dt_s, 0.0, 0.05, low_open=True)
+    if getattr(vehicle, "kind", None) == "free_flight" and not getattr(vehicle, "plasma", True):
+        # a JSBSim aircraft as the wheel ships it: no plasma to roll with (FreeFlight would
+        # refuse it as an engine error, not as the caller's choice of vehicle)
+        raise InputError(
+            f"vehicle: {getattr(vehicle, 'name', vehicle)} has no plasma banks; retrofit them "
+            "first (plasma_fcs.vehicles.retrofit.retrofit(vehicle, plasma_file).vehicle)"
+        )
     flight = FreeFlight(
         aircraft=vehicle,
         airspeed_m_s=airspeed_m_s,

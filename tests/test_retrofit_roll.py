@@ -1,0 +1,53 @@
+"""`plasma_fcs.studies.retrofit_roll` (issue 20 item 6): can plasma roll a Cessna 172? Checked
+against physics, not against its own earlier output:
+
+* the first-order closed form of a held command, I p' = k M - D p, D = I_x / tau_R, from rest:
+  phi(T) = (k M / D) (T - tau_R (1 - exp(-T / tau_R))), so the multiplier that banks
+  delta_phi in T is k = delta_phi D / (M (T - tau_R (1 - exp(-T / tau_R))));
+* the flown bank at k = 1 lies below that closed form (the plasma's 0.06 s lag delays the
+  moment, the Dutch roll takes some of it), by less than 15 %;
+* the roll is linear in the plasma moment while the C_mu model is (C_mu / C_mu,ref < 4) and the
+  bank small: the flown multiplier is delta_phi over the flown bank at k = 1, within 2 %.
+"""
+
+from __future__ import annotations
+
+import math
+from pathlib import Path
+
+import pytest
+
+from plasma_fcs.errors import InputError
+from plasma_fcs.studies.retrofit_roll import retrofit_roll
+from plasma_fcs.vehicles.jsbsim_vehicle import resolve
+from plasma_fcs.vehicles.retrofit import retrofit
+
+BANKS = Path(__file__).resolve().parent.parent / "airframes" / "plasma_banks_c172.toml"
+
+
+@pytest.fixture(autouse=True)
+def _own_cache(tmp_path, monkeypatch):
+    monkeypatch.setenv("PLASMA_FCS_CACHE", str(tmp_path / "cache"))
+
+
+def test_the_cessnas_roll_against_the_first_order_closed_form():
+    answer = retrofit_roll(retrofit(resolve("c172x"), BANKS).vehicle, 50.0, 1000.0)
+    assert answer.cmu_ratio < 4.0
+    moment, tau = answer.moment_Nm, answer.roll_tau_s
+    damping = answer.ixx_kg_m2 / tau
+    assert answer.roll_acceleration_rad_s2 == pytest.approx(moment / answer.ixx_kg_m2, rel=1e-12)
+    for row in answer.categories:
+        time = row.limits_s[0]
+        reach = time - tau * (1.0 - math.exp(-time / tau))
+        closed = math.radians(row.bank_change_deg) * damping / (moment * reach)
+        assert row.multiplier_closed_form == pytest.approx(closed, rel=1e-9)
+        bank_closed_deg = math.degrees(moment / damping * reach)
+        assert 0.85 * bank_closed_deg < row.bank_at_level1_time_deg < bank_closed_deg
+        linear = row.bank_change_deg / row.bank_at_level1_time_deg
+        assert row.multiplier_flown == pytest.approx(linear, rel=0.02)
+        assert row.level is None and math.isinf(row.time_s)
+
+
+def test_an_aircraft_without_plasma_is_refused_by_name():
+    with pytest.raises(InputError, match="c172x has no plasma banks"):
+        retrofit_roll(resolve("c172x"), 50.0, 1000.0)
