@@ -255,6 +255,38 @@ def test_a_coarse_table_and_a_propwash_term_still_give_the_wings_own_slope():
     assert "Lift_alpha" in cub.source
 
 
+def test_the_runs_lag_and_authority_survive_the_linearisation():
+    """simulate on a retrofit linearises (tau_R) before it flies; the linearisation's re-trim
+    re-initialises every model, which put the plasma lag and the authority scale back to the
+    XML's (0 s, x1): `--plasma-lag` and `--authority-scale` were flown as the defaults. By hand,
+    a first-order lag tau_p from 0 gives the state 1 - exp(-dt / tau_p) after one step, so the
+    moment of authority x100 less that of x1 is 0 at row 0 and 99 M (1 - exp(-dt / tau_p)) at
+    row 1 (the roll rate is still ~1e-7 rad/s there: no damping to speak of)."""
+    from plasma_fcs.runs.authority import Authority
+    from plasma_fcs.runs.case import Case
+    from plasma_fcs.runs.simulate_free_flight import simulate_uav
+
+    cessna = retrofit(resolve("c172x"), BANKS).vehicle
+    lag_s, dt_s = 0.06, 0.001
+    runs = [
+        simulate_uav(
+            Case(
+                aircraft=cessna,
+                airspeed_m_s=AIRSPEED_M_S,
+                duration_s=0.01,
+                dt_s=dt_s,
+                plasma_lag_s=lag_s,
+                authority=Authority(scale=scale),
+            )
+        )
+        for scale in (1.0, 100.0)
+    ]
+    moment = runs[0].nominal_moment_Nm
+    more = runs[1].history.roll_moment_Nm - runs[0].history.roll_moment_Nm
+    assert more.iloc[0] == pytest.approx(0.0, abs=1e-9)
+    assert more.iloc[1] == pytest.approx(99 * moment * (1 - math.exp(-dt_s / lag_s)), rel=1e-6)
+
+
 @pytest.mark.parametrize(
     "text, words",
     [

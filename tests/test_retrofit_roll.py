@@ -4,8 +4,11 @@ against physics, not against its own earlier output:
 * the first-order closed form of a held command, I p' = k M - D p, D = I_x / tau_R, from rest:
   phi(T) = (k M / D) (T - tau_R (1 - exp(-T / tau_R))), so the multiplier that banks
   delta_phi in T is k = delta_phi D / (M (T - tau_R (1 - exp(-T / tau_R))));
-* the flown bank at k = 1 lies below that closed form (the plasma's 0.06 s lag delays the
-  moment, the Dutch roll takes some of it), by less than 15 %;
+* with the plasma's first-order lag tau_p (0.06 s, the banks file's), from rest,
+  phi(T) = (k M / D) (T - tau_R - tau_p + (tau_R^2 e^(-T/tau_R) - tau_p^2 e^(-T/tau_p))
+  / (tau_R - tau_p)): the flown bank at k = 1 lies below it (the Dutch roll takes some of the
+  roll: 8 to 12 %), by 3 to 15 % (flown without the lag, as before the round-4 review, A and C
+  were only 2.4 % below);
 * the roll is linear in the plasma moment while the C_mu model is (C_mu / C_mu,ref < 4) and the
   bank small: the flown multiplier is delta_phi over the flown bank at k = 1, within 2 %.
 """
@@ -41,8 +44,15 @@ def test_the_cessnas_roll_against_the_first_order_closed_form():
         reach = time - tau * (1.0 - math.exp(-time / tau))
         closed = math.radians(row.bank_change_deg) * damping / (moment * reach)
         assert row.multiplier_closed_form == pytest.approx(closed, rel=1e-9)
-        bank_closed_deg = math.degrees(moment / damping * reach)
-        assert 0.85 * bank_closed_deg < row.bank_at_level1_time_deg < bank_closed_deg
+        lag = 0.06
+        lagged = (
+            time
+            - tau
+            - lag
+            + (tau**2 * math.exp(-time / tau) - lag**2 * math.exp(-time / lag)) / (tau - lag)
+        )
+        bank_lagged_deg = math.degrees(moment / damping * lagged)
+        assert 0.85 * bank_lagged_deg < row.bank_at_level1_time_deg < 0.97 * bank_lagged_deg
         linear = row.bank_change_deg / row.bank_at_level1_time_deg
         assert row.multiplier_flown == pytest.approx(linear, rel=0.02)
         assert row.level is None and math.isinf(row.time_s)

@@ -355,9 +355,15 @@ class FreeFlight(_Door):
         glider's by central differences: FGLinearization needs an engine)."""
         if self._aircraft is None:
             return super().state_space()
+        # its re-trim re-initialises every model, which puts the properties a system declares
+        # back to their XML values: without this, a simulate --authority-scale, --plasma-lag or
+        # --plasma-scaling on a retrofitted aircraft was silently flown at the defaults
+        saved = [(prop, self._get(prop)) for prop in _DOOR_SETTINGS]
         try:
             return self._aircraft.state_space()
         finally:
+            for prop, value in saved:
+                self._set(prop, value)
             self.start(0.0)
 
     def roll_time_constant_s(self) -> float:
