@@ -369,6 +369,8 @@ def test_simulate_flies_a_retrofitted_cessna_and_writes_its_history(tmp_path):
         # check grades within 5-40 m/s: a left-out --airspeed (c172x's reference, 44.66 m/s)
         # is named as such, not as a value the user never typed (round-4 review)
         (["check", "--aircraft", "c172x"], "left out, it is the aircraft's reference airspeed"),
+        # the library's keyword is this flag (was "plasma: Short_S23's ...")
+        (["trim", "--aircraft", "Short_S23", "--airspeed", "60"], f"--plasma {BANKS}: Short_S23"),
     ],
 )
 def test_the_cli_refuses_in_one_line(tmp_path, args, words):

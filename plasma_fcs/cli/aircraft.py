@@ -220,7 +220,13 @@ def _retrofitted(
         )
     from plasma_fcs.vehicles.retrofit import retrofit
 
-    return retrofit(chosen, path).vehicle
+    try:
+        return retrofit(chosen, path).vehicle
+    except InputError as error:  # the library's keyword "plasma" is this flag
+        words = str(error)
+        if words.startswith("plasma: "):
+            raise InputError(f"--plasma {path}: {words[len('plasma: ') :]}") from None
+        raise
 
 
 def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
