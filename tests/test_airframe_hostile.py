@@ -151,8 +151,20 @@ def test_a_bad_description_is_refused_in_one_line_naming_file_line_and_key(case,
         ("alpha_deg,cl_off,cd_off,cl_on,cd_on\n0,0,0.01,0,0.01\n", ["missing the header line"]),
         (section_text().replace("alpha_deg,cl_off", "alpha,cl_off"), ["header row must be"]),
         (section_text() + "31,abc,0.1,0.9,0.1\n", ["not a row of numbers"]),
+        # a plasma-on c_d of 1e6 (a column or unit slip) was built and flown (round-4 review)
+        (section_text() + "31,0.8,0.2,0.9,1e6\n", ["section.csv:", "c_d in [0, 3]"]),
+        (section_text() + "31,80,0.2,0.9,0.2\n", ["section.csv:", "c_l must be in [-6, 6]"]),
     ],
-    ids=["not increasing", "too few rows", "stall at the edge", "no header", "bad columns", "text"],
+    ids=[
+        "not increasing",
+        "too few rows",
+        "stall at the edge",
+        "no header",
+        "bad columns",
+        "text",
+        "huge cd",
+        "huge cl",
+    ],
 )
 def test_a_bad_section_file_is_refused_naming_the_file(section, parts, tmp_path, capsys):
     path = write(tmp_path, section=section)
@@ -193,11 +205,13 @@ def test_aircraft_toml_on_another_command_refuses_the_same_way(tmp_path, capsys,
     assert not (tmp_path / "h.csv").exists() and not (tmp_path / "cache").exists()
 
 
-def test_a_study_refuses_a_description_rather_than_ignore_it(tmp_path, capsys):
+def test_a_study_flies_the_description_rather_than_ignore_it(tmp_path, capsys):
+    # a study took only the built-in rigs once; now it flies the description's own wing
     path = write(tmp_path)
-    status = main(["sweep", "--aircraft", str(path), "--out", str(tmp_path / "s")])
-    err = capsys.readouterr().err.strip()
-    assert status == 2 and "flies the built-in rigs only" in err
+    out = tmp_path / "s"
+    argv = ["sweep", "--aircraft", str(path), "--alphas", "6:6:2", "--runs", "1", "--out", str(out)]
+    assert main(argv) == 0
+    assert "hostile_wing" in (out / "study.json").read_text()  # the manifest names it
 
 
 def test_the_paper_tunnel_model_refuses_a_file_that_is_not_section_data(tmp_path, capsys):

@@ -185,6 +185,109 @@ def test_the_users_folder_and_the_wheels_files_stay_byte_identical(tmp_path):
     assert retrofit(resolve(str(user)), BANKS).vehicle.root == done.root
 
 
+def test_the_plasma_moment_on_a_pa28_is_the_hand_derived_one(tmp_path):
+    """The same closed form on another aircraft, every number read by hand from pa28.xml:
+    wingspan 30 ft (semi-span 4.572 m), chord 5.25 ft; CLwbh (alpha rad, C_L) has five points
+    between -4 and 8 deg (-0.070 rad lies just below -4 deg, 0.140 just above 8 deg):
+    (-0.035, 0.321), (0, 0.522), (0.035, 0.729), (0.070, 0.941), (0.105, 1.155). Banks
+    2.0-4.5 m (inside the semi-span), 1.14 N/m."""
+    alpha = np.array([-0.035, 0.0, 0.035, 0.070, 0.105])
+    cl = np.array([0.321, 0.522, 0.729, 0.941, 1.155])
+    a = np.polyfit(alpha, cl, 1)[0]
+    k = 6.3 / (3.0 * math.pi)
+    dalpha = 0.025 / (6.3 / (math.sqrt(1 + k * k) + k))
+    cmu_ref = 19 * 1.225 * 7.0**2 * 1e-3 / (0.5 * 1.225 * 15.0**2 * 0.3)
+    expected = a * dalpha / cmu_ref * 1.14 * (4.5**2 - 2.0**2) / 2
+    text = GOOD.replace("inner_m = 2.5", "inner_m = 2.0").replace("outer_m = 5.4", "outer_m = 4.5")
+    flight = FreeFlight(
+        aircraft=retrofit(resolve("pa28"), _banks(tmp_path, text)).vehicle,
+        airspeed_m_s=AIRSPEED_M_S,
+        altitude_m=ALTITUDE_M,
+    )
+    on = flight.hold(1.0, 2).roll_moment_Nm[0]
+    off = flight.hold(0.0, 2).roll_moment_Nm[0]
+    assert flight.cmu_ratio == pytest.approx(1.14 / (5.25 * FT * cmu_ref) / flight.qbar_Pa)
+    assert flight.cmu_ratio < 4.0  # the linear range the closed form holds in
+    assert on - off == pytest.approx(expected, rel=1e-9)
+
+
+def test_an_f16s_lift_slope_is_read_at_neutral_elevator_and_flown(tmp_path):
+    """The f16's first alpha-indexed LIFT table, CLDh, is 2-D (alpha rad x elevator rad): its
+    column at 0 elevator is read (the first column, -0.436 rad, gave 3.540 /rad): between -4 and
+    8 deg it has (0, 0.100) and (0.087, 0.414), a = 0.314 / 0.087 = 3.6092 /rad. Wingspan 30 ft
+    (semi-span 4.572 m), chord 11.32 ft; banks 1.5-4.5 m. The moment flown is the closed form's."""
+    a = (0.414 - 0.100) / 0.087
+    k = 6.3 / (3.0 * math.pi)
+    dalpha = 0.025 / (6.3 / (math.sqrt(1 + k * k) + k))
+    cmu_ref = 19 * 1.225 * 7.0**2 * 1e-3 / (0.5 * 1.225 * 15.0**2 * 0.3)
+    expected = a * dalpha / cmu_ref * 1.14 * (4.5**2 - 1.5**2) / 2
+    text = GOOD.replace("inner_m = 2.5", "inner_m = 1.5").replace("outer_m = 5.4", "outer_m = 4.5")
+    done = retrofit(resolve("f16"), _banks(tmp_path, text)).vehicle
+    flight = FreeFlight(aircraft=done, airspeed_m_s=150.0, altitude_m=3000.0)
+    on = flight.hold(1.0, 2).roll_moment_Nm[0]
+    off = flight.hold(0.0, 2).roll_moment_Nm[0]
+    assert flight.cmu_ratio < 4.0
+    assert on - off == pytest.approx(expected, rel=1e-9)
+
+
+def test_a_coarse_table_and_a_propwash_term_still_give_the_wings_own_slope():
+    """Two of the wheel's aircraft, by hand from their XML:
+
+    * 737, CLalpha (alpha rad, C_L) at -0.20, 0, 0.23 rad: one point in -4..8 deg, so the
+      table's values at the ends, as JSBSim interpolates it: C_L(-4 deg) = -0.68 + 0.88 x
+      (0.2 - 0.069813) / 0.2, C_L(8 deg) = 0.2 + 1.0 x 0.139626 / 0.23 (was Helmbold's estimate);
+    * J3Cub: its first alpha-indexed LIFT table is the propwash's (aero/force/Lift_propwash),
+      its wing's is Lift_alpha: (0, 0.5339), (0.0873, 1.2204), (0.1309, 1.4746) inside the range.
+    """
+    import xml.etree.ElementTree as ET
+
+    from plasma_fcs.vehicles.retrofit_model import lift_slope
+
+    wheel = shipped_root() / "aircraft"
+    lo, hi = math.radians(-4.0), math.radians(8.0)
+    x = [lo, 0.0, hi]
+    y = [-0.68 + 0.88 * (0.2 + lo) / 0.2, 0.2, 0.2 + 1.0 * hi / 0.23]
+    b737 = lift_slope(ET.parse(wheel / "737" / "737.xml").getroot(), 28.9, 125.0)
+    assert b737.per_rad == pytest.approx(np.polyfit(x, y, 1)[0], rel=1e-12)
+    assert "CLalpha" in b737.source
+    cub = lift_slope(ET.parse(wheel / "J3Cub" / "J3Cub.xml").getroot(), 10.7, 16.6)
+    expected = np.polyfit([0.0, 0.0873, 0.1309], [0.5339, 1.2204, 1.4746], 1)[0]
+    assert cub.per_rad == pytest.approx(expected, rel=1e-12)
+    assert "Lift_alpha" in cub.source
+
+
+def test_the_runs_lag_and_authority_survive_the_linearisation():
+    """simulate on a retrofit linearises (tau_R) before it flies; the linearisation's re-trim
+    re-initialises every model, which put the plasma lag and the authority scale back to the
+    XML's (0 s, x1): `--plasma-lag` and `--authority-scale` were flown as the defaults. By hand,
+    a first-order lag tau_p from 0 gives the state 1 - exp(-dt / tau_p) after one step, so the
+    moment of authority x100 less that of x1 is 0 at row 0 and 99 M (1 - exp(-dt / tau_p)) at
+    row 1 (the roll rate is still ~1e-7 rad/s there: no damping to speak of)."""
+    from plasma_fcs.runs.authority import Authority
+    from plasma_fcs.runs.case import Case
+    from plasma_fcs.runs.simulate_free_flight import simulate_uav
+
+    cessna = retrofit(resolve("c172x"), BANKS).vehicle
+    lag_s, dt_s = 0.06, 0.001
+    runs = [
+        simulate_uav(
+            Case(
+                aircraft=cessna,
+                airspeed_m_s=AIRSPEED_M_S,
+                duration_s=0.01,
+                dt_s=dt_s,
+                plasma_lag_s=lag_s,
+                authority=Authority(scale=scale),
+            )
+        )
+        for scale in (1.0, 100.0)
+    ]
+    moment = runs[0].nominal_moment_Nm
+    more = runs[1].history.roll_moment_Nm - runs[0].history.roll_moment_Nm
+    assert more.iloc[0] == pytest.approx(0.0, abs=1e-9)
+    assert more.iloc[1] == pytest.approx(99 * moment * (1 - math.exp(-dt_s / lag_s)), rel=1e-6)
+
+
 @pytest.mark.parametrize(
     "text, words",
     [
@@ -195,6 +298,12 @@ def test_the_users_folder_and_the_wheels_files_stay_byte_identical(tmp_path):
         (GOOD.replace("[plasma]\n", "[plasma]\ncalibration_time_s = 1.5\n"), "not a calibration"),
         (GOOD.replace("body_force_N_per_m = 1.14\n", ""), "missing key 'body_force_N_per_m'"),
         ("[plasma\n", "not valid TOML"),
+        # found by the round-4 review: a traceback, a quoted number read, a truth value read
+        ("plasma = 3\n", "[plasma]: must be a table"),
+        (GOOD.replace("1.14", '"1.14"'), "body_force_N_per_m must be a number in (0, 10]"),
+        (GOOD.replace("inner_m = 2.5", "inner_m = true"), "inner_m must be a number in [0, 100]"),
+        ("", "banks.toml: missing key 'plasma'"),  # "FILE: missing", not "FILE:: missing"
+        ("#" * 1_000_001, "a plasma description is at most 1 MB"),  # not "an plasma"
     ],
 )
 def test_a_hostile_plasma_file_is_refused_in_one_line(tmp_path, text, words):
@@ -258,6 +367,11 @@ def test_simulate_flies_a_retrofitted_cessna_and_writes_its_history(tmp_path):
         (["simulate", "--aircraft", "plasma_uav"], "plasma banks of its own"),
         (["simulate"], "the default vehicle, plasma_wing"),
         (["trim", "--aircraft", "c172x", "--airspeed", "50"], "banks.toml:"),
+        # check grades within 5-40 m/s: a left-out --airspeed (c172x's reference, 44.66 m/s)
+        # is named as such, not as a value the user never typed (round-4 review)
+        (["check", "--aircraft", "c172x"], "left out, it is the aircraft's reference airspeed"),
+        # the library's keyword is this flag (was "plasma: Short_S23's ...")
+        (["trim", "--aircraft", "Short_S23", "--airspeed", "60"], f"--plasma {BANKS}: Short_S23"),
     ],
 )
 def test_the_cli_refuses_in_one_line(tmp_path, args, words):

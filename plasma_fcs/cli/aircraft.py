@@ -219,7 +219,13 @@ def _retrofitted(
         )
     from plasma_fcs.vehicles.retrofit import retrofit
 
-    return retrofit(chosen, path).vehicle
+    try:
+        return retrofit(chosen, path).vehicle
+    except InputError as error:  # the library's keyword "plasma" is this flag
+        words = str(error)
+        if words.startswith("plasma: "):
+            raise InputError(f"--plasma {path}: {words[len('plasma: ') :]}") from None
+        raise
 
 
 def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
@@ -247,6 +253,7 @@ def resolve_aircraft(args: argparse.Namespace) -> Vehicle | None:
     chosen = None if spec is None else _chosen(args, *spec)
     if getattr(args, "airspeed", False) is None:  # --airspeed's default is the vehicle's
         args.airspeed = (chosen or builtin.DEFAULT).reference_airspeed_m_s
+        args.airspeed_defaulted = True  # a refusal of it must say it was not given
     if chosen is None:
         return None
     # a built-in by its name; a description's or a JSBSim aircraft's vehicle as it is (its

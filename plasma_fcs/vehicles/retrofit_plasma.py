@@ -31,6 +31,7 @@ Banks beyond the aircraft's semi-span are refused where the aircraft is known
 
 from __future__ import annotations
 
+from collections.abc import Mapping
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -115,10 +116,13 @@ def load_plasma(path: str | Path) -> PlasmaFile:
     try:
         source = read_toml(path)
     except InputError as error:  # its words are a description's: this file is a plasma one
-        raise InputError(str(error).replace("airframe description", "plasma description")) from None
+        words = str(error).replace("an airframe description", "a plasma description")
+        raise InputError(words.replace("airframe description", "plasma description")) from None
     data = source.data
     check_table(source, "", data, ("plasma",), ("plasma",))
     table = data["plasma"]
+    if not isinstance(table, Mapping):  # ``plasma = 3``: the calibration test below iterates it
+        raise source.refuse("plasma", None, "must be a table ([plasma] with its keys)")
     calibration = [k for k in table if str(k).startswith("calibration_")]
     if calibration:
         raise source.refuse(
