@@ -199,6 +199,14 @@ def add_envelope_commands(sub) -> None:
         help="airspeed of a single point, m/s (default: the aircraft's reference airspeed)",
     )
     size.add_argument(
+        "--altitude",
+        type=_float,
+        default=None,
+        metavar="M",
+        help="free flight only: the trim's altitude above sea level, m, in [0, 30000] "
+        "(default 100; the rig's freestream is the tunnel's, so the rig refuses it)",
+    )
+    size.add_argument(
         "--alpha",
         type=_float,
         default=alpha,
@@ -322,6 +330,10 @@ def _size(args) -> int:
         from plasma_fcs.cli.envelope_free_flight import size_free_flight_command
 
         return size_free_flight_command(args, _criteria)
+    if args.altitude is not None:
+        args.aircraft_vehicle.refuse(
+            "--altitude", "flies on the roll rig, whose freestream is the tunnel's"
+        )
     check_size(args)
     achievable = (
         ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None else args.achievable_delta_cz

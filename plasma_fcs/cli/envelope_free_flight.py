@@ -103,7 +103,9 @@ def envelope_free_flight(args, criteria, execution) -> int:
 def size_free_flight_command(args, criteria) -> int:
     """``size --aircraft FREE_FLIGHT_VEHICLE``: the multiplier on its plasma authority that
     meets the roll performance's Level in free flight, flown, with the closed form beside it."""
+    from plasma_fcs.errors import check_range
     from plasma_fcs.grading.scaling import CriteriaScaling
+    from plasma_fcs.runs.simulate_free_flight import ALTITUDE_RANGE_M
     from plasma_fcs.studies.envelope_free_flight import size_free_flight
 
     _refuse_rig_flags(args, _SIZE_RIG_ONLY)
@@ -122,30 +124,57 @@ def size_free_flight_command(args, criteria) -> int:
     vehicle = args.aircraft_vehicle
     vehicle.check_supports("plasma", "--aircraft")
     chosen = criteria(args)
-    result = size_free_flight(
-        vehicle,
-        level=args.level,
-        airspeed_m_s=args.airspeed,
-        flight_class=_free_flight_class(args),
-        category=args.category,
-        speed_range=args.speed_range,
-        plasma_scaling=args.plasma_scaling,
-        scaling=CriteriaScaling(chosen["criteria"], vehicle.span_m, chosen["reference_span_m"]),
-    )
-    out = result.to_dict()
+    altitude_m = 100.0 if args.altitude is None else args.altitude
+    check_range("--altitude", altitude_m, *ALTITUDE_RANGE_M)
+    categories = (args.category,) if given(args, "category") else ("A", "B", "C")
+    results = [
+        size_free_flight(
+            vehicle,
+            level=args.level,
+            airspeed_m_s=args.airspeed,
+            altitude_m=altitude_m,
+            flight_class=_free_flight_class(args),
+            category=category,
+            speed_range=args.speed_range,
+            plasma_scaling=args.plasma_scaling,
+            scaling=CriteriaScaling(chosen["criteria"], vehicle.span_m, chosen["reference_span_m"]),
+        )
+        for category in categories
+    ]
     if args.json:
-        print(json.dumps(out, allow_nan=False))
+        out = [result.to_dict() for result in results]
+        print(json.dumps(out[0] if len(out) == 1 else out, allow_nan=False))
         return EXIT_OK
-    print(result.reason)
-    print(f"  {result.class_rule}")
-    k = result.multiplier
-    shown = "none up to x100" if not math.isfinite(k) else f"x{k:.4g}"
-    print(f"  multiplier on today's plasma authority: {shown} (status: {result.status})")
+    first = results[0]
     print(
-        f"  first-order closed form x{result.multiplier_closed_form:.4g} (a rigid roll "
-        f"I p' = k M - D p from the trim: M = {result.moment_Nm:.4g} N m, a = M / I = "
-        f"{result.authority_rad_s2:.4g} rad/s^2, tau_R = {result.roll_tau_s:.4g} s; the verdict "
-        "uses the flown free flight, with its sideslip, Dutch roll and turn)"
+        f"size of {vehicle.name} in free flight at {first.airspeed_m_s:g} m/s, "
+        f"{altitude_m:g} m: "
+        f"{first.class_rule}; today's actuator {vehicle.plasma_body_force_N_per_m:.4g} N/m, "
+        f"{vehicle.plasma_power_W_per_m:.4g} W/m, C_mu / C_mu_ref {first.cmu_ratio:.3g} at the "
+        f"trim; physical bound x{first.multiplier_bound:.4g} (C_l 2 over a half wing)"
     )
-    print(f"  {result.flights} JSBSim flights")
+    for result in results:
+        print(result.reason)
+        k = result.multiplier
+        if not math.isfinite(k):
+            print(f"  multiplier: none up to the physical bound x{result.multiplier_bound:.4g}")
+        else:
+            verdict = (
+                "a body force reaches it"
+                if result.body_force_reachable
+                else "NO body force reaches it: beyond the C_mu model's saturation "
+                f"(x{k:.4g} times C_mu / C_mu_ref {result.cmu_ratio:.3g} = {k * result.cmu_ratio:.3g} > 4)"
+            )
+            print(
+                f"  multiplier on today's plasma authority: x{k:.4g} (status: {result.status}): "
+                f"body force {result.body_force_N_per_m:.4g} N/m, power "
+                f"{result.power_W_per_m:.4g} W/m; {verdict}"
+            )
+        print(
+            f"  first-order closed form x{result.multiplier_closed_form:.4g} (a rigid roll "
+            f"I p' = k M - D p from the trim: M = {result.moment_Nm:.4g} N m, a = M / I = "
+            f"{result.authority_rad_s2:.4g} rad/s^2, tau_R = {result.roll_tau_s:.4g} s; the "
+            "verdict uses the flown free flight, with its sideslip, Dutch roll and turn); "
+            f"{result.flights} JSBSim flights"
+        )
     return EXIT_OK

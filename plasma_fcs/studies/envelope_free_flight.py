@@ -13,7 +13,10 @@ retrofitted) has no angle-of-attack axis to sweep: at each airspeed it is trimme
 * **size** (`size_free_flight`): the smallest multiplier k on today's plasma authority (k times
   today's body force per metre, as long as the model's C_mu law stays linear) at which the held
   full command reaches the Level's bank change within the Level's time (Table IX), by
-  bisection on flown free-flight runs (each trial a held roll from the trim, of the Level's time);
+  bisection on flown free-flight runs (each trial a held roll from the trim, of the Level's time;
+  the search `plasma_fcs.studies.flown_multiplier`, shared with `retrofit_roll`), up to the
+  vehicle's physical bound (`plasma_fcs.studies.flown_multiplier.physical_bound`: the wing's whole
+  section lift range, C_l 2, over a half span at the trim);
   beside it the first-order closed form of a rigid roll, I p' = k M - D p, with M the trim's
   plasma moment, I = M / a from the model's nominal authority a, and D = I / tau_R from the
   linearisation (`plasma_fcs.studies.sizing_physics.closed_form_multiplier`). Free flight adds
@@ -38,9 +41,16 @@ from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M, CriteriaScaling
 from plasma_fcs.runs.case import DT_RANGE_S, PLASMA_SCALINGS, airspeed_range_m_s
 from plasma_fcs.runs.flight_class import vehicle_class
-from plasma_fcs.runs.free_flight import ROLL_HOLD_S, grade_free_flight, held_roll_history
-from plasma_fcs.studies.sizing import MAX_MULTIPLIER, MIN_MULTIPLIER
+from plasma_fcs.runs.free_flight import ROLL_HOLD_S, grade_free_flight
+from plasma_fcs.runs.simulate_free_flight import ALTITUDE_RANGE_M
+from plasma_fcs.studies.flown_multiplier import (
+    SECTION_LIFT_RANGE,
+    flown_multiplier,
+    physical_bound,
+    time_to_bank_s,
+)
 from plasma_fcs.studies.sizing_physics import closed_form_multiplier
+from plasma_fcs.vehicles.paper_tunnel import CMU_SATURATION_RATIO
 from plasma_fcs.vehicles.resources import vehicle_of
 from plasma_fcs.vehicles.vehicle import Vehicle
 
@@ -52,9 +62,6 @@ __all__ = [
     "write_free_flight_envelope",
 ]
 
-#: Relative width at which the bisection of the multiplier stops (a flight costs a trim and a
-#: held roll: 1e-3 takes about 12 flights, and the flown answer is no better than its time step).
-FREE_FLIGHT_RTOL = 1e-3
 #: The envelope's table: one row per (airspeed, criterion).
 COLUMNS = (
     "airspeed_m_s",
@@ -76,12 +83,19 @@ def _free_vehicle(aircraft) -> Vehicle:
     return vehicle
 
 
-def _flight(vehicle: Vehicle, airspeed_m_s: float, dt_s: float, plasma_scaling: str):
+def _flight(
+    vehicle: Vehicle,
+    airspeed_m_s: float,
+    dt_s: float,
+    plasma_scaling: str,
+    altitude_m: float = 100.0,
+):
     from plasma_fcs.fdm.free_flight import FreeFlight
 
     return FreeFlight(
         aircraft=vehicle,
         airspeed_m_s=airspeed_m_s,
+        altitude_m=altitude_m,
         dt_s=dt_s,
         plasma_lag_s=vehicle.default_plasma_lag_s(airspeed_m_s),  # the physical default, 2 c / U
         plasma_scaling=plasma_scaling,
@@ -281,8 +295,8 @@ class FreeFlightSizing:
     status : {"already met", "sized", "unreachable"}
     multiplier : float
         The smallest multiplier on today's plasma authority that meets the Level (NaN when
-        unreachable up to `MAX_MULTIPLIER`); 1 or less when already met (then the smallest that
-        still meets it).
+        unreachable up to ``multiplier_bound``); 1 or less when already met (then the smallest
+        that still meets it).
     multiplier_closed_form : float
         The first-order rigid roll's (module docstring).
     limit_s, bank_change_deg : float
@@ -293,6 +307,19 @@ class FreeFlightSizing:
         The trim's nominal plasma authority M / I_x, the linearisation's tau_R, and M.
     flights : int
         Flown free-flight runs.
+    multiplier_bound : float
+        The physical bound searched up to (`plasma_fcs.studies.flown_multiplier
+        .physical_bound`).
+    cmu_ratio : float
+        C_mu / C_mu,ref of today's banks at the trim (the C_mu model's linear range ends at
+        `CMU_SATURATION_RATIO`).
+    body_force_N_per_m, power_W_per_m : float
+        What the multiplier means for the vehicle's actuator (`Vehicle.plasma_body_force_N_per_m`
+        and `Vehicle.plasma_power_W_per_m` times it; the power at today's N per W, an
+        ASSUMPTION as in `plasma_fcs.studies.sizing_physics`); NaN when unreachable.
+    body_force_reachable : bool
+        Whether a body force gives the multiplier within the C_mu model's linear range
+        (multiplier x cmu_ratio <= `CMU_SATURATION_RATIO`); beyond it no body force does.
     """
 
     aircraft: str
@@ -313,6 +340,11 @@ class FreeFlightSizing:
     trim_alpha_deg: float
     flights: int
     reason: str
+    multiplier_bound: float
+    cmu_ratio: float
+    body_force_N_per_m: float
+    power_W_per_m: float
+    body_force_reachable: bool
 
     def to_dict(self) -> dict:
         out = dict(self.__dict__)
@@ -327,6 +359,7 @@ def size_free_flight(
     *,
     level: int = 1,
     airspeed_m_s: float | None = None,
+    altitude_m: float = 100.0,
     flight_class: str | None = None,
     category: str = "A",
     speed_range: str | None = None,
@@ -336,7 +369,8 @@ def size_free_flight(
 ) -> FreeFlightSizing:
     """The smallest multiplier on a free-flight vehicle's plasma authority at which its held
     full command meets MIL-F-8785C's roll performance (Table IX) at ``level`` (module
-    docstring); flown in this process.
+    docstring); flown in this process, trimmed at ``airspeed_m_s`` (m/s; default the
+    vehicle's reference) and ``altitude_m`` (m, in [0, 30000]).
 
     Examples
     --------
@@ -349,76 +383,48 @@ def size_free_flight(
         raise InputError(f"level must be 1, 2 or 3, got {level!r}")
     speed = vehicle.reference_airspeed_m_s if airspeed_m_s is None else float(airspeed_m_s)
     check_range("airspeed_m_s", speed, *airspeed_range_m_s(vehicle))
+    check_range("altitude_m", altitude_m, *ALTITUDE_RANGE_M)
     rule = vehicle_class(vehicle, flight_class)
     scaling = scaling or CriteriaScaling("unscaled", vehicle.span_m, REFERENCE_SPAN_M)
     requirement = scaling.apply(milspec.roll_performance(rule.flight_class, category, speed_range))
     limit_s, bank_deg = requirement.limits[level - 1], requirement.bank_change_deg
-    flight = _flight(vehicle, speed, dt_s, plasma_scaling)
+    flight = _flight(vehicle, speed, dt_s, plasma_scaling, altitude_m)
     authority = flight.nominal_authority_rad_s2  # the trim's, read before any flight
     moment, tau = float(flight.nominal_moment_Nm), float(flight.roll_time_constant_s())
-    steps = int(math.ceil(limit_s / dt_s)) + 1
-    flights = 0
-
-    def bank_at_limit(k: float) -> float:
-        nonlocal flights
-        flights += 1
-        flight.set_authority(k)
-        history = held_roll_history(flight, 1.0, steps * dt_s)
-        return float(np.interp(limit_s, history["time_s"], history["phi_deg"].abs()))
-
-    today = bank_at_limit(1.0)
+    start_rad = float(flight.fly(lambda phi, p, target: 0.0, np.zeros(2)).phi_rad[0])
+    reached: list[float] = []
+    time_to_bank_s(flight, 1.0, 180.0, limit_s, start_rad, reached)
+    today = abs(reached[0])
     ixx = moment / authority
     closed = float(
         closed_form_multiplier(moment, ixx, ixx / tau if tau > 0 else 0.0, limit_s, bank_deg)
     )
-    low, high = 1.0, 1.0
-    if today >= bank_deg:
-        status = "already met"
-        while low > MIN_MULTIPLIER and bank_at_limit(low / 2) >= bank_deg:
-            low /= 2
-        high, low = low, low / 2
-    else:
-        status = "sized"
-        high = 2.0  # x1 is flown: today
-        while bank_at_limit(high) < bank_deg:
-            if high >= MAX_MULTIPLIER:
-                flight.set_authority(1.0)
-                return FreeFlightSizing(
-                    vehicle.name,
-                    speed,
-                    rule.flight_class,
-                    str(rule),
-                    category,
-                    level,
-                    "unreachable",
-                    math.nan,
-                    closed,
-                    limit_s,
-                    bank_deg,
-                    today,
-                    authority,
-                    tau,
-                    moment,
-                    flight.trim.alpha_deg,
-                    flights,
-                    f"no multiplier up to x{MAX_MULTIPLIER:g} reaches {bank_deg:g} deg in "
-                    f"{limit_s:g} s (Level {level}, {requirement.reference})",
-                )
-            low, high = high, min(MAX_MULTIPLIER, high * 2)
-    while high - low > FREE_FLIGHT_RTOL * high:
-        mid = 0.5 * (low + high)
-        if bank_at_limit(mid) >= bank_deg:
-            high = mid
-        else:
-            low = mid
-    flight.set_authority(1.0)
-    reason = (
-        f"Level {level} roll performance, Class {rule.flight_class} Category {category}: "
-        f"{bank_deg:g} deg in {limit_s:g} s ({requirement.reference}); today {today:.3g} deg "
-        f"at {limit_s:g} s, in free flight from the trim at {speed:g} m/s"
+    bound = physical_bound(flight, vehicle.span_m, vehicle.chord_m)
+    cmu_ratio = float(flight.cmu_ratio) if plasma_scaling == "cmu" else 1.0
+    found = flown_multiplier(
+        flight, bank_deg, limit_s, bound=bound, guess=min(closed, bound), start_rad=start_rad
     )
+    rule_text = f"Level {level}, Class {rule.flight_class} Category {category}"
+    if not found.reachable:
+        status = "unreachable"
+        reason = (
+            f"no multiplier up to the physical bound x{bound:.4g} reaches {bank_deg:g} deg in "
+            f"{limit_s:g} s ({rule_text}, {requirement.reference}): beyond it a section lift "
+            f"change of C_l {SECTION_LIFT_RANGE:g} over a whole half wing at {speed:g} m/s "
+            f"would not give the moment; today {today:.3g} deg at {limit_s:g} s"
+        )
+    else:
+        status = "already met" if found.multiplier <= 1.0 else "sized"
+        reason = (
+            f"{rule_text} roll performance: {bank_deg:g} deg in {limit_s:g} s "
+            f"({requirement.reference}); today {today:.3g} deg at {limit_s:g} s, in free flight "
+            f"from the trim at {speed:g} m/s"
+        )
     return FreeFlightSizing(
-        vehicle.name, speed, rule.flight_class, str(rule), category, level, status, high,
-        closed, limit_s, bank_deg, today, authority, tau, moment, flight.trim.alpha_deg,
-        flights, reason,
+        vehicle.name, speed, rule.flight_class, str(rule), category, level, status,
+        found.multiplier, closed, limit_s, bank_deg, today, authority, tau, moment,
+        flight.trim.alpha_deg, found.flights + 1, reason, bound, cmu_ratio,
+        found.multiplier * vehicle.plasma_body_force_N_per_m,
+        found.multiplier * vehicle.plasma_power_W_per_m,
+        found.reachable and found.multiplier * cmu_ratio <= CMU_SATURATION_RATIO,
     )  # fmt: skip

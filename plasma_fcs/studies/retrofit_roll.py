@@ -30,6 +30,11 @@ from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.milspec_longitudinal import class_from_weight
+from plasma_fcs.studies.flown_multiplier import (
+    flown_multiplier,
+    physical_bound,
+    time_to_bank_s,
+)
 from plasma_fcs.studies.sizing_physics import closed_form_multiplier
 from plasma_fcs.vehicles.paper_tunnel import CMU_SATURATION_RATIO
 
@@ -37,8 +42,6 @@ __all__ = ["CategoryRoll", "RetrofitRoll", "retrofit_roll", "time_to_bank_s"]
 
 #: Standard gravity, m/s^2 (a trim's weight to its mass).
 G_M_S2 = 9.80665
-#: Relative width the bisection stops at (the multiplier to 0.1 %).
-MULTIPLIER_REL_TOL = 1e-3
 
 
 @dataclass(frozen=True)
@@ -63,7 +66,9 @@ class CategoryRoll:
     multiplier_closed_form : float
         The first-order closed form of the Level 1 multiplier.
     multiplier_flown : float
-        The flown Level 1 multiplier (bisection to `MULTIPLIER_REL_TOL`).
+        The flown Level 1 multiplier (`plasma_fcs.studies.flown_multiplier`, to
+        `MULTIPLIER_REL_TOL`); NaN beyond the vehicle's physical bound (`RetrofitRoll
+        .multiplier_bound`).
     """
 
     category: str
@@ -101,6 +106,10 @@ class RetrofitRoll:
     cmu_ratio : float
         C_mu / C_mu_ref of the banks at the trim (the C_mu model's linear range ends at 4).
     categories : tuple of CategoryRoll
+    multiplier_bound : float
+        The physical bound the flown search goes up to
+        (`plasma_fcs.studies.flown_multiplier.physical_bound`: the wing's whole section lift
+        range over a half span at this trim).
     """
 
     vehicle: str
@@ -114,59 +123,12 @@ class RetrofitRoll:
     roll_tau_s: float
     cmu_ratio: float
     categories: tuple[CategoryRoll, ...]
+    multiplier_bound: float = math.inf
 
     def body_force_reachable(self, multiplier: float) -> bool:
         """Whether a body force ``multiplier`` times today's gives the moment ``multiplier``
         times today's within the C_mu model's linear range."""
         return multiplier * self.cmu_ratio <= CMU_SATURATION_RATIO
-
-
-def time_to_bank_s(
-    flight: FreeFlight,
-    scale: float,
-    bank_deg: float,
-    window_s: float,
-    start_rad: float = 0.0,
-    reached: list | None = None,
-) -> float:
-    """Time for full plasma (command +1, held) at authority ``scale`` to bank ``flight`` by
-    ``bank_deg`` from the bank it starts at, ``start_rad`` (its trim's), s, linearly
-    interpolated between steps; `math.inf` if not within ``window_s``. ``reached``: a list the
-    bank change at the run's end (deg) is appended to."""
-    flight.set_authority(scale)
-    try:
-        n = int(math.ceil(window_s / flight.dt_s))
-        goal = start_rad + math.radians(bank_deg)
-        trace = flight.fly(lambda phi, p, target: 1.0, np.zeros(n + 1), until_beyond_rad=goal)
-    finally:
-        flight.set_authority(1.0)
-    phi = trace.phi_rad
-    if reached is not None:
-        reached.append(math.degrees(phi[-1] - start_rad))
-    if phi[-1] < goal:
-        return math.inf
-    k = len(phi) - 1
-    t = trace.time_s
-    return float(t[k - 1] + (goal - phi[k - 1]) / (phi[k] - phi[k - 1]) * (t[k] - t[k - 1]))
-
-
-def _flown_multiplier(flight, bank_deg, limit_s, guess, start_rad) -> float:
-    """The least authority scale whose held roll reaches ``bank_deg`` within ``limit_s``."""
-
-    def reaches(scale: float) -> bool:
-        return time_to_bank_s(flight, scale, bank_deg, limit_s, start_rad) <= limit_s
-
-    lo, hi = guess / 1.5, guess * 1.5
-    while reaches(lo) and lo > 1e-6:
-        lo /= 2.0
-    while not reaches(hi):
-        hi *= 2.0
-        if hi > 1e7:
-            return math.nan
-    while hi - lo > MULTIPLIER_REL_TOL * hi:
-        mid = 0.5 * (lo + hi)
-        lo, hi = (lo, mid) if reaches(mid) else (mid, hi)
-    return hi
 
 
 def retrofit_roll(
@@ -216,6 +178,7 @@ def retrofit_roll(
         raise InputError(f"flight_class: {vehicle.name}'s trim gives no weight; name its Class")
     tau = float(flight.roll_time_constant_s())
     chosen = flight_class or class_from_weight(weight_kg)
+    bound = physical_bound(flight, vehicle.span_m, vehicle.chord_m)
     rows = []
     for category in categories:
         need = milspec.roll_performance(chosen, category)
@@ -224,7 +187,9 @@ def retrofit_roll(
         reached: list[float] = []
         time_to_bank_s(flight, 1.0, 180.0, limits[0], start_rad, reached)
         closed = float(closed_form_multiplier(moment, ixx, ixx / tau, limits[0], bank))
-        flown = float(_flown_multiplier(flight, bank, limits[0], closed, start_rad))
+        flown = flown_multiplier(
+            flight, bank, limits[0], bound=bound, guess=closed, start_rad=start_rad
+        ).multiplier
         rows.append(
             CategoryRoll(category, bank, limits, time, reached[0], need.level(time), closed, flown)
         )
@@ -240,4 +205,5 @@ def retrofit_roll(
         roll_tau_s=tau,
         cmu_ratio=cmu_ratio,
         categories=tuple(rows),
+        multiplier_bound=bound,
     )

@@ -41,7 +41,7 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.outputs import os_error
 from plasma_fcs.vehicles.airframe_build import cache_dir
 from plasma_fcs.vehicles.airframe_xml import law_and_actuator_systems_xml
-from plasma_fcs.vehicles.dbd import side_power_W
+from plasma_fcs.vehicles.dbd import PAPER_POWER_W_PER_M, side_power_W
 from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
 from plasma_fcs.vehicles.retrofit_lines import SOURCES_FILE, write_sources
 from plasma_fcs.vehicles.retrofit_model import PlasmaModel, plasma_model
@@ -299,6 +299,10 @@ def retrofit(vehicle: JSBSimVehicle, plasma_path: str | Path) -> Retrofit:
         shipped=False,
         plasma_lag_s=plasma.actuator.lag_s,
         plasma_power_W=side_power_W(plasma.actuator, "left"),
+        plasma_body_force_N_per_m=plasma.actuator.body_force_N_per_m,
+        plasma_power_W_per_m=PAPER_POWER_W_PER_M
+        if plasma.actuator.power_W_per_m is None
+        else plasma.actuator.power_W_per_m,
         plasma_power_right_W=None
         if plasma.actuator.mirrored
         else side_power_W(plasma.actuator, "right"),

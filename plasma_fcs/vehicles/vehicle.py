@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.vehicles.dbd import PAPER_BODY_FORCE_N_PER_M, PAPER_POWER_W_PER_M
 
 __all__ = [
     "CHORD_RANGE_M",
@@ -96,6 +97,12 @@ class Vehicle:
         by side (a retrofit's ``side`` key) it is the left side's (positive command).
     plasma_power_right_W : float or None
         The right side's (negative command), W, where it differs; None: the same as the left.
+    plasma_body_force_N_per_m, plasma_power_W_per_m : float
+        The actuator's body force, N/m, and electrical power, W/m, per metre of span, in
+        (0, 1e7]: a retrofit's from its ``--plasma`` file; default the paper's
+        (`plasma_fcs.vehicles.dbd.PAPER_BODY_FORCE_N_PER_M`, an ESTIMATE, and
+        `PAPER_POWER_W_PER_M`, 900 W/m, an ASSUMPTION), which the project's own airframes'
+        plasma coefficients were read at. ``size`` turns its multiplier into these.
 
     Raises
     ------
@@ -126,6 +133,8 @@ class Vehicle:
     description: str = ""
     plasma_power_W: float = PAPER_PLASMA_POWER_W
     plasma_power_right_W: float | None = None
+    plasma_body_force_N_per_m: float = PAPER_BODY_FORCE_N_PER_M
+    plasma_power_W_per_m: float = PAPER_POWER_W_PER_M
 
     def __post_init__(self) -> None:
         for field in ("name", "model"):
@@ -146,6 +155,8 @@ class Vehicle:
             ("chord_m", CHORD_RANGE_M),
             ("plasma_power_W", PLASMA_POWER_RANGE_W),
             ("plasma_power_right_W", PLASMA_POWER_RANGE_W),
+            ("plasma_body_force_N_per_m", PLASMA_POWER_RANGE_W),
+            ("plasma_power_W_per_m", PLASMA_POWER_RANGE_W),
         ):
             if getattr(self, field) is None and field == "plasma_power_right_W":
                 continue
@@ -245,4 +256,6 @@ class Vehicle:
             "description": self.description,
             "plasma_power_W": self.plasma_power_W,
             "plasma_power_right_W": self.plasma_power_right_W,
+            "plasma_body_force_N_per_m": self.plasma_body_force_N_per_m,
+            "plasma_power_W_per_m": self.plasma_power_W_per_m,
         }
