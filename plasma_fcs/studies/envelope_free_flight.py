@@ -391,6 +391,8 @@ def size_free_flight(
     flight = _flight(vehicle, speed, dt_s, plasma_scaling, altitude_m)
     authority = flight.nominal_authority_rad_s2  # the trim's, read before any flight
     moment, tau = float(flight.nominal_moment_Nm), float(flight.roll_time_constant_s())
+    bound = physical_bound(flight, vehicle.span_m, vehicle.chord_m)  # at the trim, unflown
+    cmu_ratio = float(flight.cmu_ratio) if plasma_scaling == "cmu" else 1.0
     start_rad = float(flight.fly(lambda phi, p, target: 0.0, np.zeros(2)).phi_rad[0])
     reached: list[float] = []
     time_to_bank_s(flight, 1.0, 180.0, limit_s, start_rad, reached)
@@ -399,8 +401,6 @@ def size_free_flight(
     closed = float(
         closed_form_multiplier(moment, ixx, ixx / tau if tau > 0 else 0.0, limit_s, bank_deg)
     )
-    bound = physical_bound(flight, vehicle.span_m, vehicle.chord_m)
-    cmu_ratio = float(flight.cmu_ratio) if plasma_scaling == "cmu" else 1.0
     found = flown_multiplier(
         flight, bank_deg, limit_s, bound=bound, guess=min(closed, bound), start_rad=start_rad
     )

@@ -167,6 +167,7 @@ def retrofit_roll(
         dt_s=dt_s,
         plasma_lag_s=vehicle.default_plasma_lag_s(airspeed_m_s),
     )
+    bound = physical_bound(flight, vehicle.span_m, vehicle.chord_m)  # at the trim, unflown
     start_rad = float(flight.fly(lambda phi, p, target: 0.0, np.zeros(2)).phi_rad[0])
     moment = flight.nominal_moment_Nm
     ixx = flight.ixx_kg_m2
@@ -178,7 +179,6 @@ def retrofit_roll(
         raise InputError(f"flight_class: {vehicle.name}'s trim gives no weight; name its Class")
     tau = float(flight.roll_time_constant_s())
     chosen = flight_class or class_from_weight(weight_kg)
-    bound = physical_bound(flight, vehicle.span_m, vehicle.chord_m)
     rows = []
     for category in categories:
         need = milspec.roll_performance(chosen, category)
