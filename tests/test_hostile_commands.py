@@ -83,6 +83,8 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "plasma_uav", "--airspeeds", "12:20:4", "--out", "s"], "--airspeeds"),
         (["--aircraft", "plasma_uav", "--body-force", "3"], "--body-force"),
         (["--aircraft", "plasma_uav", "--workers", "2"], "--workers"),
+        (["--aircraft", "plasma_uav", "--altitude", "40000"], "--altitude must be in [0, 30000]"),
+        (["--altitude", "1000"], "--altitude: the vehicle 'plasma_wing' flies on the roll rig"),
     ],
     "check": [
         (["--history", "missing.csv"], "--history"),
