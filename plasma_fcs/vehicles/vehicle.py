@@ -15,6 +15,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 from plasma_fcs.errors import InputError, check_range
+from plasma_fcs.vehicles.actuator import BODY_FORCE_RANGE_N_PER_M, POWER_RANGE_W_PER_M
 from plasma_fcs.vehicles.dbd import PAPER_BODY_FORCE_N_PER_M, PAPER_POWER_W_PER_M
 
 __all__ = [
@@ -155,8 +156,9 @@ class Vehicle:
             ("chord_m", CHORD_RANGE_M),
             ("plasma_power_W", PLASMA_POWER_RANGE_W),
             ("plasma_power_right_W", PLASMA_POWER_RANGE_W),
-            ("plasma_body_force_N_per_m", PLASMA_POWER_RANGE_W),
-            ("plasma_power_W_per_m", PLASMA_POWER_RANGE_W),
+            # the actuator's own ranges (a body force was once checked against watts)
+            ("plasma_body_force_N_per_m", BODY_FORCE_RANGE_N_PER_M),
+            ("plasma_power_W_per_m", POWER_RANGE_W_PER_M),
         ):
             if getattr(self, field) is None and field == "plasma_power_right_W":
                 continue
