@@ -138,7 +138,8 @@ def add_envelope_commands(sub) -> None:
         "--airspeeds",
         default=DEFAULT_AIRSPEEDS,
         metavar="START:STOP:STEP",
-        help=f"airspeeds, m/s, in [5, 40] (default {DEFAULT_AIRSPEEDS})",
+        help=f"airspeeds, m/s, in [5, 40] (default {DEFAULT_AIRSPEEDS}; a JSBSim aircraft "
+        "with plasma retrofitted: 0.6 to 1.4 times its reference airspeed, in its own range)",
     )
     env.add_argument(
         "--alphas",

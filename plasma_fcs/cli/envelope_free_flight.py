@@ -53,6 +53,27 @@ def _free_flight_class(args) -> str | None:
     return args.flight_class if given(args, "flight_class") else None
 
 
+#: A JSBSim aircraft's default envelope, as fractions of its reference airspeed (the rig's
+#: 8:30:2 m/s default is the paper's tunnel regime: a Cessna does not trim below 22 m/s).
+REFERENCE_AIRSPEED_FRACTIONS = (0.6, 0.7, 0.8, 0.9, 1.0, 1.1, 1.2, 1.3, 1.4)
+
+
+def default_airspeeds_m_s(vehicle) -> tuple[float, ...]:
+    """The envelope's airspeeds when ``--airspeeds`` is left out, m/s: the parser's default on
+    the project's own vehicles; on a JSBSim aircraft with plasma retrofitted, 0.6 to 1.4 times
+    its reference airspeed (rounded to 1 m/s), inside its own range."""
+    from plasma_fcs.runs.case import airspeed_range_m_s
+    from plasma_fcs.studies.definitions import parse_range
+    from plasma_fcs.studies.envelope import DEFAULT_AIRSPEEDS
+    from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
+
+    if not isinstance(vehicle, JSBSimVehicle):
+        return tuple(parse_range(DEFAULT_AIRSPEEDS, "--airspeeds"))
+    low, high = airspeed_range_m_s(vehicle)
+    speeds = (round(f * vehicle.reference_airspeed_m_s) for f in REFERENCE_AIRSPEED_FRACTIONS)
+    return tuple(sorted({float(v) for v in speeds if low < v <= high}))
+
+
 def envelope_free_flight(args, criteria, execution) -> int:
     """``envelope --aircraft FREE_FLIGHT_VEHICLE``: trim, modes and roll performance graded at
     each airspeed; writes OUT/envelope.csv, envelope.png, summary.json."""
@@ -68,7 +89,11 @@ def envelope_free_flight(args, criteria, execution) -> int:
     _refuse_rig_flags(args, _ENVELOPE_RIG_ONLY)
     vehicle = args.aircraft_vehicle
     vehicle.check_supports("plasma", "--aircraft")
-    speeds = parse_range(args.airspeeds, "--airspeeds")
+    speeds = (
+        parse_range(args.airspeeds, "--airspeeds")
+        if given(args, "airspeeds")
+        else default_airspeeds_m_s(vehicle)
+    )
     study = FreeFlightEnvelopeStudy(
         vehicle,
         speeds,
