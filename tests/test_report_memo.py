@@ -89,3 +89,34 @@ def test_figures_drawn_by_forked_workers_are_the_figures_drawn_here(tmp_path):
         files[workers] = {name: path.read_bytes() for name, path in paths.items()}
     assert files[1] == files[2]
     assert files[1]["built"][:8] == b"\x89PNG\r\n\x1a\n" and files[1]["built"] == files[1]["lazy"]
+
+
+def _figure_in_a_quiet_worker():
+    """A figure drawn only where SIGTERM ends the process quietly (a forked worker)."""
+    import signal
+
+    from plasma_fcs.plot.model import plot_model
+
+    handler = signal.getsignal(signal.SIGTERM)
+    assert handler == signal.SIG_DFL, f"a figure worker inherited the stop handler {handler}"
+    return plot_model()
+
+
+def test_figure_workers_do_not_inherit_the_commands_stop_handler(tmp_path):
+    """The pool's end sends SIGTERM to its workers: with the command's stop handler inherited by
+    the fork, a worker still putting its result raised `Stopped` and printed a traceback after
+    "report written" (seen on a --runs 2 report)."""
+    import signal
+
+    from plasma_fcs.cli.errors import install_stop_signals
+    from plasma_fcs.report.build import _draw_figures
+
+    before = signal.getsignal(signal.SIGTERM)
+    install_stop_signals()  # as the command line does before a report
+    try:
+        figures = {name: _figure_in_a_quiet_worker for name in ("a", "b")}
+        paths = {name: tmp_path / f"{name}.png" for name in figures}
+        _draw_figures(figures, paths, 2)
+    finally:
+        signal.signal(signal.SIGTERM, before)
+    assert all(path.read_bytes()[:4] == b"\x89PNG" for path in paths.values())

@@ -444,14 +444,19 @@ def _assemble(parts_in_order: list[dict[str, dict[str, np.ndarray]]]) -> dict[st
     }
 
 
-def _worker_init() -> None:
-    # Ctrl-C and the other stop signals go to the whole process group: the parent alone handles
-    # them (and ends the workers with SIGTERM).
+def worker_signals() -> None:
+    """A forked worker's signals: Ctrl-C and the other stop signals go to the whole process
+    group, and the parent alone handles them (it ends the workers with SIGTERM, which must end a
+    worker quietly, not raise the parent's inherited `Stopped` there and print a traceback)."""
     signal.signal(signal.SIGINT, signal.SIG_IGN)
     for name in ("SIGHUP", "SIGQUIT", "SIGUSR1", "SIGUSR2", "SIGALRM"):
         if hasattr(signal, name):
             signal.signal(getattr(signal, name), signal.SIG_IGN)
     signal.signal(signal.SIGTERM, signal.SIG_DFL)
+
+
+def _worker_init() -> None:
+    worker_signals()
     _die_with_parent()
     from plasma_fcs.execution import runner
 

@@ -25,7 +25,12 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.execution.campaign import Execution, folder_lock, prepare_out_dir
+from plasma_fcs.execution.campaign import (
+    Execution,
+    folder_lock,
+    prepare_out_dir,
+    worker_signals,
+)
 from plasma_fcs.execution.shared import SharedRuns
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.plot.runs import save_png
@@ -271,9 +276,19 @@ def _draw_figures(figures: dict, paths: dict, workers: int) -> None:
         return
     _DRAWING = (figures, paths)
     try:
-        with multiprocessing.get_context("fork").Pool(workers) as pool:
+        # the workers take the campaign's signals: the parent's stop handler, inherited by the
+        # fork, printed a traceback from a worker the pool ended at its exit
+        pool = multiprocessing.get_context("fork").Pool(workers, initializer=worker_signals)
+        try:
             # one figure at a time, the costliest first would need their costs: in page order
             pool.map(_draw_one, names, chunksize=1)
+        except BaseException:
+            pool.terminate()
+            raise
+        else:
+            pool.close()  # every figure drawn: the workers end of themselves, no SIGTERM
+        finally:
+            pool.join()
     finally:
         _DRAWING = ({}, {})
 
