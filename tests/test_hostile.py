@@ -397,33 +397,38 @@ def test_a_script_that_would_never_end_is_refused(tmp_path):
 # --- 4. report never deletes what it did not write -------------------------------------------
 
 
+SMALL_REPORT = ("--runs", "2", "--gust-seeds", "1")
+
+
 def test_report_refuses_a_folder_it_did_not_write_and_force_keeps_the_users_studies(tmp_path):
+    # the smallest report (1 gust field a point): what is checked is the folder, not the numbers
     (tmp_path / "studies").mkdir()
     made = cli("montecarlo", "--runs", "4", "--out", "studies/mine", cwd=tmp_path)
     assert made.returncode == 0, made.stderr
     (tmp_path / "studies" / "mine" / "NOTES.txt").write_text("x\n")
     before = sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*"))
 
-    line = one_line_error(cli("report", "--runs", "2", "--out", ".", cwd=tmp_path), 2)
+    line = one_line_error(cli("report", *SMALL_REPORT, "--out", ".", cwd=tmp_path), 2)
     assert "--out" in line and "--resume" in line and "--force" in line
     assert sorted(p.relative_to(tmp_path) for p in tmp_path.rglob("*")) == before
 
     forced = cli(
-        "report", "--runs", "2", "--out", ".", "--force", "--json", cwd=tmp_path, timeout=1800
+        "report", *SMALL_REPORT, "--out", ".", "--force", "--json", cwd=tmp_path, timeout=1800
     )
     assert forced.returncode == 0, forced.stderr
     assert (tmp_path / "studies" / "mine" / "NOTES.txt").read_text() == "x\n"  # before: deleted
     assert (tmp_path / "studies" / "mine" / "runs.csv").is_file()
     assert (tmp_path / "index.html").is_file()
 
-    again = cli("report", "--runs", "2", "--out", ".", cwd=tmp_path)
+    again = cli("report", *SMALL_REPORT, "--out", ".", cwd=tmp_path)
     assert "earlier report" in one_line_error(again, 2)
     resumed = cli(
-        "report", "--runs", "2", "--out", ".", "--resume", "--json", cwd=tmp_path, timeout=1800
+        "report", *SMALL_REPORT, "--out", ".", "--resume", "--json", cwd=tmp_path, timeout=1800
     )
     assert resumed.returncode == 0, resumed.stderr
     assert json.loads(resumed.stdout) == json.loads(forced.stdout)
     assert (tmp_path / "studies" / "mine" / "NOTES.txt").is_file()
+    assert "Traceback" not in forced.stderr + resumed.stderr  # a figure worker's, once
 
 
 # --- 7. write failures: one line naming the file and the OS's reason --------------------------
