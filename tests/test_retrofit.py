@@ -367,9 +367,8 @@ def test_simulate_flies_a_retrofitted_cessna_and_writes_its_history(tmp_path):
         (["simulate", "--aircraft", "plasma_uav"], "plasma banks of its own"),
         (["simulate"], "the default vehicle, plasma_wing"),
         (["trim", "--aircraft", "c172x", "--airspeed", "50"], "banks.toml:"),
-        # check grades within 5-40 m/s: a left-out --airspeed (c172x's reference, 44.66 m/s)
-        # is named as such, not as a value the user never typed (round-4 review)
-        (["check", "--aircraft", "c172x"], "left out, it is the aircraft's reference airspeed"),
+        # check grades a retrofit at the aircraft's own speeds (was the UAVs' 5-40 m/s)
+        (["check", "--aircraft", "c172x", "--airspeed", "2000"], "--airspeed must be in [1, 1000]"),
         # the library's keyword is this flag (was "plasma: Short_S23's ...")
         (["trim", "--aircraft", "Short_S23", "--airspeed", "60"], f"--plasma {BANKS}: Short_S23"),
     ],
@@ -389,6 +388,31 @@ def test_the_cli_refuses_in_one_line(tmp_path, args, words):
     assert words in done.stderr and "Traceback" not in done.stderr
     assert len(done.stderr.strip().splitlines()) == 1
     assert not out.exists()
+
+
+def test_check_grades_a_retrofit_at_its_own_cruise(tmp_path):
+    """50 m/s, the c172x's cruise, was refused as beyond the plasma UAVs' 5-40 m/s."""
+    import json
+
+    done = _cli(
+        "check",
+        "--aircraft",
+        "c172x",
+        "--plasma",
+        str(BANKS),
+        "--airspeed",
+        "50",
+        "--json",
+        cwd=tmp_path,
+    )
+    assert done.returncode == 0, done.stderr
+    rows = {row["criterion"]: row for row in json.loads(done.stdout)}
+    # 0.09 deg in the Level 1 time (docs/plasma-retrofit.md): no Level of roll performance
+    assert (
+        rows["roll_performance"]["level"] == "beyond 3"
+        and rows["roll_performance"]["beyond_level_3"]
+    )
+    assert rows["tau_R"]["level"] == "1"  # 0.22 s, far inside Class I's 1.0 s
 
 
 def test_a_retrofitted_aircraft_that_does_not_load_is_one_line_exit_2(tmp_path):

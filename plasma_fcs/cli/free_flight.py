@@ -22,7 +22,8 @@ def _add_airspeed(parser) -> None:
         type=_float,
         default=None,  # the vehicle's reference airspeed (cli/aircraft.py)
         metavar="M_S",
-        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] (default: the aircraft's reference airspeed)",
+        help=f"trim airspeed, m/s, in [{low:g}, {high:g}] on the plasma UAVs, any a JSBSim "
+        "aircraft trims at (default: the aircraft's reference airspeed)",
     )
 
 
@@ -70,16 +71,19 @@ def _airspeed(value: float, flag: str = "--airspeed") -> float:
 
 
 def _given_airspeed(args) -> float:
-    """``--airspeed`` checked; where it was left out (the aircraft's reference airspeed, e.g. a
-    retrofitted c172x's 44.7 m/s), the refusal says so instead of quoting a value never typed."""
-    from plasma_fcs.runs.free_flight import AIRSPEED_RANGE_M_S
+    """``--airspeed`` checked against the vehicle's own range (the UAVs' 5-40 m/s; a JSBSim
+    aircraft with plasma retrofitted, whatever its trim takes: a c172x at 50 m/s was refused);
+    where it was left out (the aircraft's reference airspeed), the refusal says so instead of
+    quoting a value never typed."""
+    from plasma_fcs.errors import check_range
+    from plasma_fcs.runs.case import airspeed_range_m_s
 
+    low, high = airspeed_range_m_s(getattr(args, "aircraft_vehicle", None))
     try:
-        return _airspeed(args.airspeed)
+        return check_range("--airspeed", args.airspeed, low, high)
     except InputError:
         if not getattr(args, "airspeed_defaulted", False):
             raise
-        low, high = AIRSPEED_RANGE_M_S
         raise InputError(
             f"--airspeed must be in [{low:g}, {high:g}] m/s here; left out, it is the "
             f"aircraft's reference airspeed, {args.airspeed:.4g} m/s: give --airspeed"

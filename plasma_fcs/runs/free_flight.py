@@ -32,6 +32,7 @@ from plasma_fcs.grading.modes import (
     response_roots,
 )
 from plasma_fcs.grading.scaling import UNSCALED, CriteriaScaling
+from plasma_fcs.runs.case import airspeed_range_m_s
 from plasma_fcs.units import DEG_PER_RAD
 from plasma_fcs.vehicles.builtin import choose, plasma_uav
 from plasma_fcs.vehicles.vehicle import Vehicle
@@ -121,7 +122,8 @@ def uav(
     chosen.check_kind("free_flight", "aircraft")
     if airspeed_m_s is None:
         airspeed_m_s = chosen.reference_airspeed_m_s
-    check_range("airspeed_m_s", airspeed_m_s, *AIRSPEED_RANGE_M_S)
+    # the vehicle's own range: the UAVs' tunnel-data speeds, a retrofit's whatever it trims at
+    check_range("airspeed_m_s", airspeed_m_s, *airspeed_range_m_s(chosen))
     return FreeFlight(
         airspeed_m_s=airspeed_m_s,
         dt_s=FREE_FLIGHT_DT_S,
