@@ -193,8 +193,15 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
         "sine_freq_hz": case.authority.sine_freq_hz,
     }
     if spec.series is None and spec.hold_command is None:
+        # the vehicle's own plasma power (a description's or a retrofit's), not the paper's
+        vehicle = case.vehicle
         metrics = step_metrics_arrays(
-            columns["time_s"], columns["phi_deg"], row["target_deg"], columns["u"]
+            columns["time_s"],
+            columns["phi_deg"],
+            row["target_deg"],
+            columns["u"],
+            vehicle.plasma_power_W,
+            vehicle.plasma_power_right_W,
         )
         if spec.until_t63:  # the run ended at the crossing: t63 only
             row.update({name: np.nan for name in METRIC_COLUMNS}, t63_s=metrics.t63_s)
