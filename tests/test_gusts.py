@@ -243,7 +243,9 @@ def test_limit_search_stopping_at_each_seeds_first_failure_changes_no_number_sho
 def test_gusts_aircraft_flies_a_description_as_the_built_in_uav(tmp_path):
     """``gusts --aircraft FILE.toml`` flies the description's own JSBSim root (passed down as a
     `Vehicle`, never re-resolved): built from airframes/plasma_uav.toml it is the built-in UAV,
-    so every number equals the built-in's, which ``GustStudy()`` flies by default."""
+    so every number equals the built-in's, which ``GustStudy()`` flies by default, but the
+    plasma energy: the description's own power per side (900 W/m over its banks), not the
+    paper's 180 W the built-in keeps."""
     sizes = dict(levels=("light",), seeds=1, window_s=2.0, limit_grid_kt=(2.0, 30.0), dt_s=0.002)
     cache = tmp_path / "cache"
     done = subprocess.run(
@@ -284,9 +286,14 @@ def test_gusts_aircraft_flies_a_description_as_the_built_in_uav(tmp_path):
     builtin = run_gust_study(
         GustStudy(series="0:5", **sizes), None, Execution(workers=1, progress=False)
     ).runs
-    numbers = built.select_dtypes("number").columns
+    numbers = built.select_dtypes("number").columns.drop("plasma_energy_J")
     assert len(built) == len(builtin) and len(numbers) > 10
     np.testing.assert_allclose(built[numbers], builtin[numbers], rtol=0, atol=1e-9)
+    power_W = flown["plasma_power_W"]
+    assert power_W != pytest.approx(180.0)  # else the energy below would not tell
+    np.testing.assert_allclose(
+        built["plasma_energy_J"], builtin["plasma_energy_J"] * power_W / 180.0, rtol=1e-12
+    )
 
 
 def test_gusts_cli_rejects_bad_input_in_one_line(tmp_path):

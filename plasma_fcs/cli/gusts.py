@@ -161,7 +161,9 @@ def add_gust_command(sub) -> None:
         "--coordination",
         default=coordination,
         metavar="on|off",
-        help=f"rudder turn coordinator (default {coordination})",
+        help=f"rudder turn coordinator, one of the UAV's inner loops (default {coordination}); "
+        "a JSBSim aircraft with plasma retrofitted flies none: its elevator, throttle and rudder "
+        "stay at the trim's",
     )
     parser.add_argument(
         "--dt", type=_float, default=default("dt_s"), metavar="S", help="JSBSim step, s"
@@ -254,28 +256,60 @@ def _gusts(args) -> int:
     if args.json:
         print(json.dumps(summary, allow_nan=False))
     else:
-        print(summary["verdict"])
-        for row in summary["holds"]:
-            print(
-                f"  {row['turbulence']:>9s} bank {row['target_deg']:>4g} deg "
-                f"{row['control']:>11s}: RMS error {row['rms_error_median_deg']:.2f} deg "
-                f"(p10-p90 {row['rms_error_p10_deg']:.2f}-{row['rms_error_p90_deg']:.2f}), "
-                f"peak {row['peak_error_median_deg']:.2f} deg, duty {row['duty_mean']:.2f}, "
-                f"{row['plasma_energy_mean_J']:.0f} J, {row['switches_per_s_mean']:.1f} "
-                f"switches/s, {100 * row['hold_fraction']:.0f} % hold"
-            )
-        limit, series = summary["intensity_limit"], summary["series"]
-        if limit.get("seeds"):
-            print(
-                f"intensity limit: wings level held in every gust field up to W20 "
-                f"{limit['median_kt']:g} kt (median over {limit['seeds']} seeds, "
-                f"{limit['min_kt']:g}-{limit['max_kt']:g} kt)"
-            )
-        if series["rms_error_median_deg"] is not None:
-            print(
-                f"series {args.series} in {args.series_turbulence} turbulence: RMS error "
-                f"{series['rms_error_median_deg']:.2f} deg (median), peak "
-                f"{series['peak_error_max_deg']:.2f} deg (max)"
-            )
-        print(f"written to {args.out}")
+        _print_summary(summary, args)
     return EXIT_OK
+
+
+def _shown(value, spec: str) -> str:
+    """``value`` formatted by ``spec``, or "n/a" where the summary has none (a diverged run's
+    statistics: null in summary.json, NaN in the tables).
+
+    >>> _shown(1.234, ".2f"), _shown(None, ".2f"), _shown(float("nan"), ".0f")
+    ('1.23', 'n/a', 'n/a')
+    """
+    if value is None or (isinstance(value, float) and value != value):
+        return "n/a"
+    return format(value, spec)
+
+
+def _print_summary(summary: dict, args) -> None:
+    print(summary["verdict"])
+    loops = summary["inner_loops"]
+    if not loops["flown"]:
+        print(loops["note"])
+    for row in summary["holds"]:
+        line = (
+            f"  {row['turbulence']:>9s} bank {row['target_deg']:>4g} deg "
+            f"{row['control']:>11s}: RMS error {_shown(row['rms_error_median_deg'], '.2f')} deg "
+            f"(p10-p90 {_shown(row['rms_error_p10_deg'], '.2f')}-"
+            f"{_shown(row['rms_error_p90_deg'], '.2f')}), "
+            f"peak {_shown(row['peak_error_median_deg'], '.2f')} deg, "
+            f"duty {_shown(row['duty_mean'], '.2f')}, "
+            f"{_shown(row['plasma_energy_mean_J'], '.0f')} J, "
+            f"{_shown(row['switches_per_s_mean'], '.1f')} switches/s, "
+            f"{_shown(100 * row['hold_fraction'], '.0f')} % hold"
+        )
+        if not loops["flown"]:  # nothing held them: how far they drifted
+            line += (
+                f", airspeed drift {_shown(row['airspeed_error_max_m_s'], '.1f')} m/s, "
+                f"pitch drift {_shown(row['pitch_error_max_deg'], '.1f')} deg (max)"
+            )
+        if row["diverged_runs"]:
+            line += f", {row['diverged_runs']} of {row['seeds']} runs diverged"
+        print(line)
+    limit, series = summary["intensity_limit"], summary["series"]
+    if limit.get("seeds"):
+        print(
+            f"intensity limit: wings level held in every gust field up to W20 "
+            f"{_shown(limit['median_kt'], 'g')} kt (median over {limit['seeds']} seeds, "
+            f"{_shown(limit['min_kt'], 'g')}-{_shown(limit['max_kt'], 'g')} kt)"
+        )
+    where = f"series {args.series} in {args.series_turbulence} turbulence"
+    if series["diverged_runs"]:
+        print(f"{where}: {series['diverged_runs']} run(s) diverged, no statistics")
+    elif series["rms_error_median_deg"] is not None:
+        print(
+            f"{where}: RMS error {_shown(series['rms_error_median_deg'], '.2f')} deg (median), "
+            f"peak {_shown(series['peak_error_max_deg'], '.2f')} deg (max)"
+        )
+    print(f"written to {args.out}")

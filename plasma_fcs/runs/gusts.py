@@ -6,6 +6,12 @@ A gust run flies the trimmed UAV (`plasma_fcs.fdm.free_flight.FreeFlight`) in JS
 the plasma's alone, commanded by one of the project's laws from Python, one evaluation per
 JSBSim step, or left alone (``law="none"``: no roll control, the baseline).
 
+A JSBSim aircraft with plasma retrofitted (`plasma_fcs.vehicles.retrofit`, e.g. the c172x) flies
+no inner loops (`flies_inner_loops`): the UAV's inner-loop gains are not this aircraft's: its
+elevator and throttle are held at the trim's (and its rudder, the coordinator being one of the
+loops); its airspeed and pitch drift with the gusts and are reported (``airspeed_error_m_s``,
+``pitch_error_deg``). The project's own UAVs, built in or described by a TOML file, fly the loops.
+
 Assumptions a flight-test engineer would ask about, all stated here and in the report:
 
 * The laws' model is the free-flight roll mode: the nominal plasma authority M / I_x of the UAV's
@@ -20,7 +26,11 @@ Assumptions a flight-test engineer would ask about, all stated here and in the r
   hold starts from trim.
 * Holding the bank means |φ - φ_T| <= 5 deg throughout the window and RMS <= 2 deg
   (`HOLD_PEAK_DEG`, `HOLD_RMS_DEG`).
-* Plasma energy: 180 W per bank while on (the paper's figure), both banks never on together.
+* Plasma energy: the vehicle's power per side while on (`Vehicle.plasma_power_W`: the paper's
+  180 W for the built-in UAVs), both sides never on together.
+* A run whose JSBSim state stops being finite (a departed aircraft's integration blowing up) has
+  diverged: its error, sideslip, airspeed and pitch figures are NaN (undefined, never a number
+  of the rows before), ``diverged_s`` the time of its first non-finite row, and it does not hold.
 """
 
 from __future__ import annotations
@@ -40,10 +50,12 @@ from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import NONE, Turbulence
 from plasma_fcs.units import RAD_PER_DEG
 from plasma_fcs.vehicles.builtin import plasma_uav
+from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
 from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "CONTROLS",
+    "flies_inner_loops",
     "fly_gust",
     "GUST_HISTORY_COLUMNS",
     "gust_law",
@@ -63,6 +75,13 @@ __all__ = [
     "vehicle_for",
     "WINDOW_RANGE_S",
 ]
+
+#: What a study says of a vehicle that flies no inner loops (`flies_inner_loops`).
+NO_INNER_LOOPS = (
+    "no inner loops: the UAV's inner-loop gains are not this aircraft's: its elevator and "
+    "throttle (and rudder) are held at the trim's; its airspeed and pitch drift with the gusts "
+    "and are reported"
+)
 
 #: The bank-hold criterion of the issue: peak and RMS bank error over the window, deg.
 HOLD_PEAK_DEG = 5.0
@@ -181,6 +200,22 @@ class GustCase:
         return targets
 
 
+def flies_inner_loops(aircraft: Vehicle) -> bool:
+    """Whether the UAV's inner loops (``Systems/uav_autopilot.xml``: pitch by the elevator,
+    airspeed by the throttle, the rudder coordinator) fly ``aircraft`` in a gust run.
+
+    Their gains were designed for the plasma UAV (the file's comment), which the project's own
+    UAVs share, built in or described by a TOML file; a JSBSim aircraft with plasma retrofitted
+    (a `JSBSimVehicle`) carries the same file but is not that airframe (the c172x's elevator and
+    engine are not the UAV's): it flies with elevator, throttle and rudder held at its trim's.
+
+    >>> from plasma_fcs.vehicles.builtin import plasma_uav
+    >>> flies_inner_loops(plasma_uav)
+    True
+    """
+    return not isinstance(aircraft, JSBSimVehicle)
+
+
 def check_gust_vehicle(aircraft) -> None:
     """Refuse, in one line, anything but a free-flight `Vehicle` with plasma banks (a gust run
     holds the bank with the plasma alone, in free flight)."""
@@ -201,13 +236,21 @@ class GustMetrics:
     duty : float
         Fraction of the window with a plasma bank on.
     plasma_energy_J : float
-        Electrical energy over the window, J (180 W per bank on).
+        Electrical energy over the window, J: the vehicle's plasma power (the paper's 180 W for
+        the built-ins, a retrofit's banks' own) times the time a side is on.
     switches_per_s : float
         Changes of the plasma command per second over the window.
     holds : bool
-        peak <= 5 deg and RMS <= 2 deg.
+        peak <= 5 deg and RMS <= 2 deg (False for a diverged run).
     rms_beta_deg, airspeed_error_m_s : float
-        RMS sideslip and largest |V - V_trim| over the window (the inner loops' quality).
+        RMS sideslip, deg, and largest |V - V_trim|, m/s, over the window (the inner loops'
+        quality, or, with none, the drift).
+    pitch_error_deg : float
+        Largest |theta - theta_trim| over the window, deg (NaN when no pitch was given).
+    diverged_s : float
+        Time of the run's first row with a non-finite bank, rate, sideslip, airspeed or pitch, s
+        (JSBSim's integration blew up: every figure above but the plasma's is then NaN); NaN
+        when it did not diverge.
     """
 
     rms_error_deg: float
@@ -218,6 +261,21 @@ class GustMetrics:
     holds: bool
     rms_beta_deg: float
     airspeed_error_m_s: float
+    pitch_error_deg: float = np.nan
+    diverged_s: float = np.nan
+
+
+def first_non_finite_s(time_s: np.ndarray, *columns: np.ndarray) -> float:
+    """The time of the first row where any of ``columns`` is not finite, s; NaN if none is.
+
+    >>> first_non_finite_s(np.arange(3.0), np.array([0.0, np.nan, 1.0]))
+    1.0
+    """
+    bad = np.zeros(time_s.shape, dtype=bool)
+    for column in columns:
+        bad |= ~np.isfinite(column)
+    rows = np.flatnonzero(bad)
+    return float(time_s[rows[0]]) if rows.size else np.nan
 
 
 def gust_metrics(
@@ -229,8 +287,18 @@ def gust_metrics(
     airspeed_m_s: np.ndarray,
     window_start_s: float,
     trim_airspeed_m_s: float,
+    plasma_power_W: float = PLASMA_POWER_W,
+    plasma_power_right_W: float | None = None,
+    theta_deg: np.ndarray | None = None,
+    trim_theta_deg: float = 0.0,
 ) -> GustMetrics:
     """`GustMetrics` of the rows at and after ``window_start_s`` (pure: arrays in, numbers out).
+
+    ``plasma_power_W`` is the vehicle's electrical power while one side's banks are on, W
+    (`~plasma_fcs.vehicles.vehicle.Vehicle.plasma_power_W`: the paper's 180 W for the built-ins),
+    the left's (a positive command) when ``plasma_power_right_W`` (a negative command's) differs.
+    ``theta_deg`` (deg, one per row) and ``trim_theta_deg`` give the pitch drift; a non-finite
+    row of the run (from its start, lead-in included) makes it diverged (`GustMetrics`).
 
     >>> t = np.arange(0.0, 2.0, 0.5)
     >>> m = gust_metrics(t, np.array([9., 1., -1., 3.]), np.zeros(4), np.array([0, 1, 1, -1]),
@@ -246,17 +314,37 @@ def gust_metrics(
     dt = float(np.median(np.diff(t)))
     span_s = t[-1] - t[0] + dt
     on_s = float(np.count_nonzero(command[:-1]) * dt)
-    rms = float(np.sqrt(np.mean(error**2)))
-    peak = float(np.max(np.abs(error)))
+    if plasma_power_right_W is None:
+        energy_J = plasma_power_W * on_s
+    else:  # each side's power times its own time on, as `step_metrics_arrays`
+        left_s = float(np.count_nonzero(command[:-1] > 0.0) * dt)
+        energy_J = plasma_power_W * left_s + plasma_power_right_W * (on_s - left_s)
+    pitch = [] if theta_deg is None else [theta_deg]
+    diverged_s = first_non_finite_s(time_s, phi_deg, beta_deg, airspeed_m_s, *pitch)
+    if not np.isnan(diverged_s):
+        # numbers of the rows before the blow-up would flatter it: none, and it does not hold
+        rms = peak = rms_beta = airspeed_error = pitch_error = np.nan
+    else:
+        rms = float(np.sqrt(np.mean(error**2)))
+        peak = float(np.max(np.abs(error)))
+        rms_beta = float(np.sqrt(np.mean(beta_deg[inside] ** 2)))
+        airspeed_error = float(np.max(np.abs(airspeed_m_s[inside] - trim_airspeed_m_s)))
+        pitch_error = (
+            np.nan
+            if theta_deg is None
+            else float(np.max(np.abs(theta_deg[inside] - trim_theta_deg)))
+        )
     return GustMetrics(
         rms_error_deg=rms,
         peak_error_deg=peak,
         duty=on_s / (span_s - dt),
-        plasma_energy_J=PLASMA_POWER_W * on_s,
+        plasma_energy_J=energy_J,
         switches_per_s=float(np.count_nonzero(np.diff(command))) / span_s,
         holds=bool(peak <= HOLD_PEAK_DEG and rms <= HOLD_RMS_DEG),
-        rms_beta_deg=float(np.sqrt(np.mean(beta_deg[inside] ** 2))),
-        airspeed_error_m_s=float(np.max(np.abs(airspeed_m_s[inside] - trim_airspeed_m_s))),
+        rms_beta_deg=rms_beta,
+        airspeed_error_m_s=airspeed_error,
+        pitch_error_deg=pitch_error,
+        diverged_s=diverged_s,
     )
 
 
@@ -356,7 +444,9 @@ def fly_gust(case: GustCase, vehicle=None) -> GustRun:
     law = gust_law(case, vehicle)  # first: the model is read at the trim, before any run
     turbulence = case.turbulence
     vehicle.set_turbulence(turbulence.w20_fps, turbulence.severity, case.seed)
-    vehicle.set_autopilot(True, case.coordination)
+    # off (elevator, throttle and rudder at the trim's) where the UAV's gains are not the
+    # aircraft's; the coordinator is a loop of the same channel: off with it
+    vehicle.set_autopilot(flies_inner_loops(case.aircraft), case.coordination)
     vehicle.set_initial_bank(case.target_deg)
     time_s = np.arange(case.n_steps + 1) * case.dt_s
     try:
@@ -375,6 +465,10 @@ def fly_gust(case: GustCase, vehicle=None) -> GustRun:
         columns["airspeed_m_s"],
         case.lead_in_s,
         trim_v,
+        case.aircraft.plasma_power_W,
+        case.aircraft.plasma_power_right_W,
+        columns["theta_deg"],
+        vehicle.trim.theta_deg,
     )
     return GustRun(case=case, columns=columns, metrics=metrics, trim_airspeed_m_s=trim_v)
 
@@ -421,7 +515,9 @@ def _run_tables(
         "w20_kt": case.turbulence.w20_kt,
         "target_deg": case.target_deg,
         "control": case.control,
-        "coordination": case.coordination,
+        # what flew: the coordinator is one of the inner loops (`flies_inner_loops`)
+        "coordination": case.coordination and flies_inner_loops(case.aircraft),
+        "inner_loops": flies_inner_loops(case.aircraft),
         "window_s": case.window_s,
         "dt_s": case.dt_s,
         "airspeed_m_s": case.airspeed_m_s,

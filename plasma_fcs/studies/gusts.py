@@ -39,10 +39,12 @@ from plasma_fcs.runs.gusts import (
     HOLD_PEAK_DEG,
     HOLD_RMS_DEG,
     LIMIT_HELD_TABLE,
+    NO_INNER_LOOPS,
     GustCase,
     GustSpec,
     LimitSearchSpec,
     check_gust_vehicle,
+    flies_inner_loops,
 )
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import LEVELS, Turbulence, parse_turbulence, turbulence_from_w20
@@ -243,10 +245,37 @@ class GustResult:
         return self.histories[self.histories["index"] == index].reset_index(drop=True)
 
 
+#: The hold table's columns that a diverged run leaves undefined (`diverged_rows`).
+_DIVERGED_UNDEFINED = (
+    "rms_error_median_deg",
+    "rms_error_p10_deg",
+    "rms_error_p90_deg",
+    "peak_error_median_deg",
+    "peak_error_max_deg",
+    "rms_beta_mean_deg",
+    "airspeed_error_max_m_s",
+    "pitch_error_max_deg",
+)
+
+
+def _diverged(runs: pd.DataFrame) -> pd.Series:
+    """Whether each run diverged (`plasma_fcs.runs.gusts.GustMetrics.diverged_s` a time); a
+    table without the column (a study begun before it) has none."""
+    if "diverged_s" not in runs:
+        return pd.Series(False, index=runs.index)
+    return runs["diverged_s"].notna()
+
+
 def hold_table(runs: pd.DataFrame) -> pd.DataFrame:
     """Per intensity, target and control: the bank-error distribution over seeds and the plasma
-    cost (means), and the fraction of seeds that hold."""
-    parts = runs[runs["label"].str.startswith("hold")]
+    cost (means), the fraction of seeds that hold, the largest airspeed and pitch drifts, and
+    how many runs diverged. A group with a diverged run has no error statistics (NaN: the
+    summary's null, the command's "n/a"): a median of the runs that survived would flatter it."""
+    parts = runs[runs["label"].str.startswith("hold")].copy()
+    parts["diverged"] = _diverged(parts)
+    for column in ("pitch_error_deg",):  # a study begun before the column
+        if column not in parts:
+            parts[column] = np.nan
     grouped = parts.groupby(["turbulence", "w20_kt", "target_deg", "control"], sort=False)
     table = grouped.agg(
         seeds=("seed", "size"),
@@ -260,7 +289,11 @@ def hold_table(runs: pd.DataFrame) -> pd.DataFrame:
         switches_per_s_mean=("switches_per_s", "mean"),
         hold_fraction=("holds", "mean"),
         rms_beta_mean_deg=("rms_beta_deg", "mean"),
+        airspeed_error_max_m_s=("airspeed_error_m_s", "max"),
+        pitch_error_max_deg=("pitch_error_deg", "max"),
+        diverged_runs=("diverged", "sum"),
     )
+    table.loc[table["diverged_runs"] > 0, list(_DIVERGED_UNDEFINED)] = np.nan
     return table.reset_index()
 
 
@@ -366,12 +399,14 @@ def verdict(result: GustResult) -> str:
         return _listed(groups, conjunction) if groups else "no turbulence flown"
 
     limit = result.limit
+    # a retrofit is no UAV (and flies none of the UAV's inner loops)
+    noun = "UAV" if flies_inner_loops(study.aircraft) else "aircraft"
     return (
-        f"No: plasma alone ({law} law) {answer} hold this UAV's bank within "
+        f"No: plasma alone ({law} law) {answer} hold this {noun}'s bank within "
         f"+-{HOLD_PEAK_DEG:g} deg (RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in "
         + where("or")
         if answer != "does"
-        else f"Yes: plasma alone ({law} law) holds this UAV's bank within +-{HOLD_PEAK_DEG:g} deg "
+        else f"Yes: plasma alone ({law} law) holds this {noun}'s bank within +-{HOLD_PEAK_DEG:g} deg "
         f"(RMS <= {HOLD_RMS_DEG:g} deg) for {study.window_s:g} s in " + where("and")
     ) + (
         (
@@ -401,6 +436,22 @@ def _clean(value):
     return value
 
 
+def inner_loops_summary(aircraft: Vehicle) -> dict:
+    """What held the pitch and airspeed of the study's runs (`flies_inner_loops`).
+
+    >>> from plasma_fcs.vehicles.builtin import plasma_uav
+    >>> inner_loops_summary(plasma_uav)["flown"]
+    True
+    """
+    if flies_inner_loops(aircraft):
+        return {
+            "flown": True,
+            "note": "pitch by the elevator, airspeed by the throttle, the rudder coordinating "
+            "(aircraft/plasma_uav/Systems/uav_autopilot.xml)",
+        }
+    return {"flown": False, "note": NO_INNER_LOOPS}
+
+
 def write_gust_outputs(result: GustResult, out_dir: Path) -> dict:
     """runs.csv, holds.csv, histories.csv (seed 0), summary.json; returns the summary."""
     out_dir = Path(out_dir)
@@ -409,17 +460,19 @@ def write_gust_outputs(result: GustResult, out_dir: Path) -> dict:
     if result.histories is not None:
         replace_atomically(out_dir / "histories.csv", result.histories.to_csv(index=False))
     series = result.runs[result.runs["label"] == "series"]
+    # a diverged run leaves the series' statistics undefined (None), as a hold's
+    defined = len(series) and not _diverged(series).any()
     summary = {
         "study": "gusts",
         "parameters": result.study.parameters(),
         "verdict": verdict(result),
+        "inner_loops": inner_loops_summary(result.study.aircraft),
         "intensity_limit": result.limit,
         "holds": result.holds.to_dict(orient="records"),
         "series": {
-            "rms_error_median_deg": float(series["rms_error_deg"].median())
-            if len(series)
-            else None,
-            "peak_error_max_deg": float(series["peak_error_deg"].max()) if len(series) else None,
+            "rms_error_median_deg": float(series["rms_error_deg"].median()) if defined else None,
+            "peak_error_max_deg": float(series["peak_error_deg"].max()) if defined else None,
+            "diverged_runs": int(_diverged(series).sum()),
         },
     }
     summary = _clean(summary)
