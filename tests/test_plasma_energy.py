@@ -9,6 +9,7 @@ from __future__ import annotations
 from pathlib import Path
 
 import numpy as np
+import pandas as pd
 import pytest
 
 from plasma_fcs.runs.case import Case
@@ -63,3 +64,18 @@ def test_a_description_without_a_stated_power_pays_the_papers_per_metre(name):
     vehicle = vehicle_of_airframe(load_airframe(REPO / "airframes" / f"{name}.toml"), None)
     assert vehicle.plasma_power_W == pytest.approx(180.0 / 0.2 * 0.75, rel=1e-12)
     assert np.isfinite(vehicle.to_dict()["plasma_power_W"])
+
+
+def test_a_study_run_pays_its_vehicles_power_as_a_single_run_does():
+    """A campaign worker's run (`plasma_fcs.execution.runner.execute`: the envelope, Monte Carlo
+    and sweep runs) of the rig built from airframes/plasma_wing.toml: 675 W, not the paper's 180
+    W, times the seconds on of the history it keeps at full rate."""
+    from plasma_fcs.execution.runner import RunSpec, execute
+
+    wing = vehicle_of_airframe(load_airframe(REPO / "airframes" / "plasma_wing.toml"), None)
+    case = Case(aircraft=wing, alpha_deg=12.0, target_deg=10.0, duration_s=2.0)
+    tables = execute(RunSpec(index=0, case=case, history_stride=1))
+    on_s = _seconds_on(pd.DataFrame(tables["history"]))
+    assert on_s > 0.5
+    (energy,) = tables["metrics"]["plasma_energy_J"]
+    assert energy == pytest.approx(180.0 / 0.2 * 0.75 * on_s, rel=1e-9)
