@@ -184,3 +184,31 @@ def test_the_summary_prints_na_for_an_undefined_figure(capsys):
     assert "RMS error n/a deg (p10-p90 n/a-n/a)" in printed
     assert "1 of 1 runs diverged" in printed and "airspeed drift n/a m/s" in printed
     assert "4314 J" in printed and "run(s) diverged, no statistics" in printed
+
+
+def test_simulate_in_turbulence_flies_the_retrofit_without_the_uav_loops(cessna):
+    """``simulate --aircraft c172x --plasma ... --turbulence`` (`simulate_uav`) is the same flight
+    as the door's with the autopilot off, to round-off, and far from the one with it on."""
+    from plasma_fcs.fdm.free_flight import FreeFlight
+    from plasma_fcs.runs.case import Case
+    from plasma_fcs.runs.simulate import law_for
+    from plasma_fcs.runs.simulate_free_flight import free_flight_case, simulate_uav
+
+    light = parse_turbulence("light")
+    case = free_flight_case(
+        Case(aircraft=cessna, airspeed_m_s=AIRSPEED_M_S, dt_s=0.002, duration_s=3.0)
+    )
+    flown = np.radians(simulate_uav(case, turbulence=light, seed=4).history["phi_deg"].to_numpy())
+    door = FreeFlight(
+        aircraft=cessna, airspeed_m_s=AIRSPEED_M_S, dt_s=0.002, plasma_lag_s=case.lag_s
+    )
+    # the law's model first, at the trim with the loops off (a linearisation with them on is
+    # not what any run does)
+    law = law_for(case, door)
+    door.set_turbulence(light.w20_fps, light.severity, 4)
+    phi = {}
+    for on in (False, True):
+        door.set_autopilot(on)
+        phi[on] = door.fly(law, np.full(flown.shape, case.target_rad)).phi_rad
+    assert np.abs(flown - phi[False]).max() < 1e-9
+    assert np.abs(phi[True] - phi[False]).max() > 1e-4  # the loops would have shown

@@ -246,6 +246,7 @@ def _simulate(args: argparse.Namespace) -> int:
                 f"{case.airspeed_m_s:g} m/s, {result.history['altitude_m'].iloc[0]:.0f} m (alpha {result.history['alpha_deg'].iloc[0]:.3f} "
                 f"deg), dt = {case.dt_s:g} s, plasma lag {case.lag_s:g} s, {case.law} law"
             )
+            _say_no_inner_loops(case, turbulence["turbulence"])
         else:
             print(
                 f"roll 0 -> {case.target_deg:g} deg at alpha = {case.alpha_deg:g} deg, "
@@ -360,6 +361,15 @@ def _simulate_hold(args: argparse.Namespace, turbulence: dict) -> int:
     for key, value in metrics.items():
         print(f"  {key:20s} {value:.4f}" if isinstance(value, float) else f"  {key:20s} {value}")
     return EXIT_OK
+
+
+def _say_no_inner_loops(case, turbulence) -> None:
+    """In turbulence, say when no inner loops held the pitch and airspeed (a retrofit)."""
+    from plasma_fcs.runs.gusts import NO_INNER_LOOPS
+    from plasma_fcs.runs.simulate_free_flight import free_flight_vehicle
+
+    if turbulence.active and not free_flight_vehicle(case).flies_uav_inner_loops:
+        print(f"  in {turbulence.name} turbulence with {NO_INNER_LOOPS}")
 
 
 #: The two times whose bands differ, said beside them: settling can come before arrival.

@@ -50,7 +50,6 @@ from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import NONE, Turbulence
 from plasma_fcs.units import RAD_PER_DEG
 from plasma_fcs.vehicles.builtin import plasma_uav
-from plasma_fcs.vehicles.jsbsim_vehicle import JSBSimVehicle
 from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
@@ -206,14 +205,15 @@ def flies_inner_loops(aircraft: Vehicle) -> bool:
 
     Their gains were designed for the plasma UAV (the file's comment), which the project's own
     UAVs share, built in or described by a TOML file; a JSBSim aircraft with plasma retrofitted
-    (a `JSBSimVehicle`) carries the same file but is not that airframe (the c172x's elevator and
-    engine are not the UAV's): it flies with elevator, throttle and rudder held at its trim's.
+    (a `~plasma_fcs.vehicles.jsbsim_vehicle.JSBSimVehicle`) carries the same file but is not that
+    airframe (the c172x's elevator and engine are not the UAV's): it flies with elevator,
+    throttle and rudder held at its trim's (`Vehicle.flies_uav_inner_loops`).
 
     >>> from plasma_fcs.vehicles.builtin import plasma_uav
     >>> flies_inner_loops(plasma_uav)
     True
     """
-    return not isinstance(aircraft, JSBSimVehicle)
+    return aircraft.flies_uav_inner_loops
 
 
 def check_gust_vehicle(aircraft) -> None:

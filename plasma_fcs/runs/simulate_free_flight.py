@@ -70,7 +70,9 @@ def simulate_uav(
     With a ``turbulence`` (`plasma_fcs.runs.turbulence.Turbulence`, active) the UAV flies in JSBSim's
     MIL-F-8785C gusts of field ``seed`` with its inner loops on (pitch and airspeed holds, and the
     rudder turn coordinator when ``coordination``; `plasma_fcs.runs.gusts`); without, the elevator and
-    throttle stay at trim, as in issue 12.
+    throttle stay at trim, as in issue 12. A JSBSim aircraft with plasma retrofitted flies the
+    gusts without them, as the gust study does (`Vehicle.flies_uav_inner_loops`: the UAV's gains
+    are not its own).
 
     Examples
     --------
@@ -97,7 +99,9 @@ def simulate_uav(
     tau = vehicle.roll_time_constant_s()
     if turbulence is not None and turbulence.active:
         vehicle.set_turbulence(turbulence.w20_fps, turbulence.severity, seed)
-        vehicle.set_autopilot(True, coordination)
+        # the UAV's gains fly only the vehicles they were designed for (elevator and throttle
+        # at the trim's otherwise)
+        vehicle.set_autopilot(flown.flies_uav_inner_loops, coordination)
     history = history_frame(fly_trace(vehicle, case), vehicle.trim.alpha_deg)
     t_min = minimum_time_damped_s(case.target_rad, authority, tau) if tau > 0 else math.nan
     return RunResult(

@@ -95,6 +95,12 @@ class JSBSimVehicle(Vehicle):
         return super().default_plasma_lag_s(airspeed_m_s)
 
     @property
+    def flies_uav_inner_loops(self) -> bool:
+        """False: the UAV's inner-loop gains are not this aircraft's (a retrofit carries the
+        file, `plasma_fcs.vehicles.retrofit`, but its elevator and engine are not the UAV's)."""
+        return False
+
+    @property
     def in_root(self) -> bool:
         """Whether the folder sits in its root as ``root/aircraft/<model>`` (load_model finds
         it); else the door loads it with explicit paths."""

@@ -211,6 +211,14 @@ class Vehicle:
         if not self.supports(feature):
             self.refuse(keyword or feature, f"has no {FEATURES[feature]}")
 
+    @property
+    def flies_uav_inner_loops(self) -> bool:
+        """Whether the plasma UAV's inner loops (``Systems/uav_autopilot.xml``: pitch by the
+        elevator, airspeed by the throttle, the rudder coordinator), whose gains were designed
+        for it, may fly this vehicle in turbulence: the project's own vehicles, built in or
+        described by a TOML file, share them; a JSBSim aircraft's are not its own (False)."""
+        return True
+
     def check_kind(self, kind: str, keyword: str) -> None:
         """Refuse the setting ``keyword`` unless the vehicle is of ``kind`` (one of `KINDS`).
 
