@@ -94,8 +94,9 @@ def add_gust_command(sub) -> None:
         default=plasma_uav,
         jsbsim_aircraft=True,
         help_text="the free-flight vehicle with plasma banks: plasma_uav (default), "
-        "plasma_uav_tailless, or an airframe description FILE.toml (docs/airframes.md); a rig "
-        "or an aircraft without plasma is refused",
+        "plasma_uav_tailless, an airframe description FILE.toml (docs/airframes.md), or a "
+        "JSBSim aircraft with --plasma FILE.toml (flown without the UAV's inner loops: "
+        "elevator and throttle at the trim's); a rig or an aircraft without plasma is refused",
     )
     parser.add_argument(
         "--turbulence",
