@@ -54,6 +54,7 @@ from plasma_fcs.vehicles.vehicle import Vehicle
 
 __all__ = [
     "CONTROLS",
+    "first_non_finite_s",
     "flies_inner_loops",
     "fly_gust",
     "GUST_HISTORY_COLUMNS",
@@ -69,6 +70,7 @@ __all__ = [
     "LEAD_IN_S",
     "LIMIT_HELD_TABLE",
     "LimitSearchSpec",
+    "NO_INNER_LOOPS",
     "roll_model",
     "RollModel",
     "vehicle_for",

@@ -489,6 +489,7 @@ __all__ = [
     "write_gust_outputs",
     "intensity_limit",
     "hold_table",
+    "inner_loops_summary",
     "verdict",
     "GUST_HISTORY_COLUMNS",
 ]
