@@ -89,6 +89,7 @@ def test_the_retrofit_gust_command_runs_and_writes_its_outputs(tmp_path):
     summary = _strict_json((out / "summary.json").read_text())
     assert summary["inner_loops"]["flown"] is False
     assert summary["parameters"]["aircraft"]["name"] == "c172x+plasma"
+    assert summary["parameters"]["coordination"] is False  # what flew (was recorded true)
     runs = pd.read_csv(out / "runs.csv")
     assert len(runs) == 6 and not runs["inner_loops"].any() and not runs["coordination"].any()
     holds = pd.read_csv(out / "holds.csv")

@@ -16,6 +16,10 @@ import sys
 import pytest
 
 from plasma_fcs.cli.main import build_parser
+from plasma_fcs.vehicles.root import jsbsim_root
+
+#: The shipped example of a --plasma file (the Cessna's banks).
+BANKS = str(jsbsim_root() / "airframes" / "plasma_banks_c172.toml")
 
 #: command -> its hostile cases: (arguments after the command, text the one line must hold).
 HOSTILE: dict[str, list[tuple[list[str], str]]] = {
@@ -26,6 +30,11 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "c172x", "--plasma", "nope.toml"], "nope.toml: cannot read the plasma"),
         (["--plasma", "nope.toml"], "--plasma nope.toml: the default vehicle"),
         (["--aircraft", "plasma_uav", "--plasma", "nope.toml"], "plasma banks of its own"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--turbulence", "light"]
+            + ["--coordination", "on", "--out", "h.csv"],
+            "--coordination on: c172x+plasma flies none of the UAV's inner loops",
+        ),
         # --altitude: out of its range; on the rig, whose freestream is the tunnel's
         (["--aircraft", "plasma_uav", "--altitude", "-5"], "--altitude must be in [0, 30000]"),
         (["--altitude", "1000"], "--altitude: the vehicle 'plasma_wing' flies on the roll rig"),
@@ -107,6 +116,11 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--seeds", "100000", "--out", "g"], "--seeds"),
         (["--aircraft", "plasma_wing", "--out", "g"], "--aircraft plasma_wing"),
         (["--aircraft", "c172x", "--out", "g"], "--aircraft: the vehicle 'c172x' has no plasma"),
+        # a retrofit flies none of the UAV's inner loops: the coordinator is refused, not ignored
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--coordination", "on", "--out", "g"],
+            "--coordination on: c172x+plasma flies none of the UAV's inner loops",
+        ),
     ],
     # the deeper cases are in test_airframe_hostile.py (each bad key of a description)
     "build-aircraft": [

@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import json
 
-from plasma_fcs.cli.common import EXIT_OK, _float, _int, default_of, shown
+from plasma_fcs.cli.common import EXIT_OK, _float, _int, default_of, given, shown
 from plasma_fcs.errors import InputError
 
 __all__ = ["add_gust_command", "add_turbulence_flags", "turbulence_from_flags"]
@@ -41,6 +41,24 @@ def add_turbulence_flags(parser) -> None:
     )
 
 
+def refuse_coordination_without_loops(args) -> None:
+    """``--coordination on`` given for a vehicle that flies none of the UAV's inner loops (a
+    JSBSim aircraft with plasma retrofitted: its rudder stays at the trim's) is refused, not
+    ignored."""
+    vehicle = getattr(args, "aircraft_vehicle", None)
+    if (
+        given(args, "coordination")
+        and _on_off(args.coordination)
+        and vehicle is not None
+        and not vehicle.flies_uav_inner_loops
+    ):
+        raise InputError(
+            f"--coordination on: {vehicle.name} flies none of the UAV's inner loops (their "
+            "gains are not this aircraft's: its elevator, throttle and rudder stay at the "
+            "trim's); leave --coordination out or give off"
+        )
+
+
 def turbulence_from_flags(args) -> dict:
     """The keyword arguments of `simulate_uav` from the flags; checks them for the rig too."""
     from plasma_fcs.errors import check_range
@@ -48,6 +66,7 @@ def turbulence_from_flags(args) -> dict:
 
     turbulence = parse_turbulence(args.turbulence)
     coordination = _on_off(args.coordination)
+    refuse_coordination_without_loops(args)
     check_range("--turbulence-seed", args.turbulence_seed, 0, 2**31 - 2)
     if turbulence.active and getattr(args, "vehicle", "uav") != "uav":
         raise InputError(
@@ -218,6 +237,7 @@ def _gusts(args) -> int:
     from plasma_fcs.studies.gusts import GustStudy, run_gust_study, write_gust_outputs
 
     levels = tuple(x.strip() for x in str(args.turbulence).split(",") if x.strip())
+    refuse_coordination_without_loops(args)
     try:
         study = GustStudy(
             levels=levels,

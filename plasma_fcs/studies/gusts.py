@@ -68,7 +68,9 @@ class GustStudy:
     """What ``plasma-fcs gusts`` flies (every field is recorded in the study's manifest).
 
     ``aircraft`` is any free-flight `Vehicle` with plasma (default the built-in plasma_uav);
-    ``airspeed_m_s`` None is its reference airspeed; ``limit_search`` one of `LIMIT_SEARCHES`.
+    ``airspeed_m_s`` None is its reference airspeed; ``limit_search`` one of `LIMIT_SEARCHES`;
+    ``coordination`` the rudder turn coordinator of the UAV's inner loops, recorded False for a
+    vehicle that flies none of them (`flies_inner_loops`: a retrofit).
     """
 
     kind = "gusts"
@@ -89,6 +91,9 @@ class GustStudy:
 
     def __post_init__(self) -> None:
         check_gust_vehicle(self.aircraft)
+        if not self.aircraft.flies_uav_inner_loops:
+            # no inner loops, so no turn coordinator: the manifest records what flies
+            object.__setattr__(self, "coordination", False)
         if self.airspeed_m_s is None:
             object.__setattr__(self, "airspeed_m_s", self.aircraft.reference_airspeed_m_s)
         check_choice("limit_search", self.limit_search, LIMIT_SEARCHES)
