@@ -15,6 +15,7 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from plasma_fcs.errors import InputError
 from plasma_fcs.runs.gusts import GustCase, flies_inner_loops, fly_gust, gust_metrics, vehicle_for
 from plasma_fcs.runs.turbulence import parse_turbulence
 from plasma_fcs.studies.gusts import hold_table
@@ -207,9 +208,13 @@ def test_simulate_in_turbulence_flies_the_retrofit_without_the_uav_loops(cessna)
     # not what any run does)
     law = law_for(case, door)
     door.set_turbulence(light.w20_fps, light.severity, 4)
+    with pytest.raises(InputError, match="flies none of the UAV's inner loops"):
+        door.set_autopilot(True)  # refused: on the c172x they depart it
     phi = {}
     for on in (False, True):
-        door.set_autopilot(on)
+        door.set_autopilot(False)
+        # the loops forced on behind the refusal, to show they would have changed the flight
+        door._autopilot = (on, on)
         phi[on] = door.fly(law, np.full(flown.shape, case.target_rad)).phi_rad
     assert np.abs(flown - phi[False]).max() < 1e-9
     assert np.abs(phi[True] - phi[False]).max() > 1e-4  # the loops would have shown

@@ -11,7 +11,7 @@ from pathlib import Path
 import jsbsim
 import numpy as np
 
-from plasma_fcs.errors import JSBSimError
+from plasma_fcs.errors import InputError, JSBSimError
 from plasma_fcs.fdm.aircraft_flight import open_aircraft, restart_aircraft, trim_aircraft
 from plasma_fcs.fdm.door import _check_scaling, _Door
 from plasma_fcs.fdm.history import Trace
@@ -226,7 +226,16 @@ class FreeFlight(_Door):
     def set_autopilot(self, enabled: bool, coordination: bool = True) -> None:
         """The JSBSim inner loops of Systems/uav_autopilot.xml for every later run: pitch
         attitude by the elevator and airspeed by the throttle, held at the trim's, and the rudder
-        turn coordinator when ``coordination``. Off: elevator and throttle held at trim."""
+        turn coordinator when ``coordination``. Off: elevator and throttle held at trim.
+
+        A vehicle that flies none of them (`Vehicle.flies_uav_inner_loops`: a JSBSim aircraft
+        with plasma retrofitted, whose copy carries the UAV's gains) refuses ``enabled``: on
+        the c172x the loops departed it, and its linearisation with them on did not return."""
+        if enabled and not self.vehicle.flies_uav_inner_loops:
+            raise InputError(
+                f"{self.vehicle.name} flies none of the UAV's inner loops (their gains are not "
+                "this aircraft's): enabled must be False"
+            )
         self._autopilot = (bool(enabled), bool(coordination))
 
     def start(self, command: float) -> None:
