@@ -103,8 +103,26 @@ def _interrupt_study(tmp_path, sig, runs):
     return args, process, out, err, saved, total
 
 
+@pytest.fixture(scope="module")
+def uninterrupted(tmp_path_factory):
+    """The uninterrupted study's runs.csv for a set of arguments, flown once per module (the
+    three signals compare against the same study)."""
+    flown = {}
+
+    def runs_of(args):
+        key = tuple(args)
+        if key not in flown:
+            folder = tmp_path_factory.mktemp("whole")
+            whole = cli(*args, "--out", "whole", cwd=folder)
+            assert whole.returncode == 0, whole.stderr
+            flown[key] = pd.read_csv(folder / "whole" / "runs.csv")
+        return flown[key]
+
+    return runs_of
+
+
 @pytest.mark.parametrize("sig", [signal.SIGINT, signal.SIGTERM, signal.SIGKILL])
-def test_interrupt_keeps_finished_runs_and_resume_completes_them(tmp_path, sig):
+def test_interrupt_keeps_finished_runs_and_resume_completes_them(tmp_path, sig, uninterrupted):
     # On a loaded machine this test's own process can be starved long enough for the whole
     # study to end before the signal is sent (exit 0, every chunk saved): that is no
     # interruption, so fly a study four times longer rather than grade it as one.
@@ -123,11 +141,7 @@ def test_interrupt_keeps_finished_runs_and_resume_completes_them(tmp_path, sig):
     assert not (tmp_path / "cut" / "runs.csv").exists()  # no half study presented as whole
     resumed = cli(*args, "--out", "cut", "--resume", cwd=tmp_path)
     assert resumed.returncode == 0, resumed.stderr
-    whole = cli(*args, "--out", "whole", cwd=tmp_path)
-    assert whole.returncode == 0, whole.stderr
-    pd.testing.assert_frame_equal(
-        pd.read_csv(tmp_path / "cut" / "runs.csv"), pd.read_csv(tmp_path / "whole" / "runs.csv")
-    )
+    pd.testing.assert_frame_equal(pd.read_csv(tmp_path / "cut" / "runs.csv"), uninterrupted(args))
 
 
 @pytest.mark.parametrize(
