@@ -82,6 +82,12 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "plasma_uav", "--alphas", "4:8:2", "--out", "e"], "--alphas"),
         (["--aircraft", "plasma_uav", "--law", "hold", "--out", "e"], "--law"),
         (["--aircraft", "plasma_uav", "--airspeeds", "10:nan:1", "--out", "e"], "--airspeeds"),
+        # a speed range where no table has one (Class I) is refused, not ignored: rig and retrofit
+        (["--speed-range", "L", "--out", "e"], "--speed-range applies only to Class III and IV"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--speed-range", "L", "--out", "e"],
+            "--speed-range applies only to Class III and IV",
+        ),
     ],
     "size": [
         (["--level", "4"], "--level"),
@@ -94,10 +100,24 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "plasma_uav", "--workers", "2"], "--workers"),
         (["--aircraft", "plasma_uav", "--altitude", "40000"], "--altitude must be in [0, 30000]"),
         (["--altitude", "1000"], "--altitude: the vehicle 'plasma_wing' flies on the roll rig"),
+        (["--speed-range", "20:60"], "--speed-range applies only to Class III and IV"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--speed-range", "L"],
+            "--speed-range applies only to Class III and IV",
+        ),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--class", "IV", "--category", "C"]
+            + ["--speed-range", "M"],
+            "Class IV Category C takes none",
+        ),
     ],
     "check": [
         (["--history", "missing.csv"], "--history"),
         (["--history", "h.csv", "--class", "V"], "--class"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--airspeed", "50", "--speed-range", "L"],
+            "--speed-range applies only to Class III and IV",
+        ),
     ],
     "report": [(["--runs", "0", "--out", "r"], "--runs"), (["--category", "Z"], "--category")],
     "trim": [

@@ -19,6 +19,7 @@ __all__ = [
     "check_sensor_seed",
     "check_simulate",
     "check_size",
+    "check_speed_range_applies",
     "check_study_vehicle",
 ]
 
@@ -61,6 +62,45 @@ def check_simulate(args: argparse.Namespace, turbulence_active: bool) -> None:
         raise InputError(
             f"--hold-band applies to --law hold only (the {args.law} law has no hold band)"
         )
+
+
+def check_speed_range_applies(
+    args: argparse.Namespace, flight_class: str | None, categories
+) -> None:
+    """Refuse ``--speed-range`` where no graded Category's table has speed ranges.
+
+    Only Classes III and IV, in Categories A and B, have more than one roll-performance row
+    (MIL-F-8785C Tables IXb, IXf); anywhere else the speed range given would be silently
+    ignored (`plasma_fcs.grading.milspec.check_speed_range`).
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The command's arguments (``speed_range``; on a free-flight vehicle,
+        ``aircraft_vehicle``).
+    flight_class : str or None
+        The Class graded; None: a free-flight vehicle's own, by its weight and kind (the
+        Class its study will grade, `plasma_fcs.runs.flight_class.vehicle_class`).
+    categories : iterable of str
+        The Categories the command grades.
+
+    Raises
+    ------
+    InputError
+        A bad Class or Category, or a speed range that no Category graded uses.
+    """
+    from plasma_fcs.grading.milspec import check_class, check_speed_range
+
+    if args.speed_range is None:
+        return
+    if flight_class is None:
+        from plasma_fcs.runs.flight_class import vehicle_class
+
+        flight_class = vehicle_class(args.aircraft_vehicle).flight_class
+    categories = tuple(categories)
+    for category in categories:  # a bad Class is named as such, not as a speed range's
+        check_class(flight_class, category)
+    check_speed_range(flight_class, categories, args.speed_range)
 
 
 def check_sensor_seed(args: argparse.Namespace, sensors) -> None:

@@ -283,6 +283,9 @@ def _envelope(args) -> int:
         from plasma_fcs.cli.envelope_free_flight import envelope_free_flight
 
         return envelope_free_flight(args, _criteria, _execution)
+    from plasma_fcs.cli.applies import check_speed_range_applies
+
+    check_speed_range_applies(args, args.flight_class, (args.category,))
     study = EnvelopeStudy(
         airspeeds_m_s=parse_range(args.airspeeds, "--airspeeds"),
         alphas_deg=parse_range(args.alphas, "--alphas"),
@@ -321,7 +324,7 @@ def _envelope(args) -> int:
 
 
 def _size(args) -> int:
-    from plasma_fcs.cli.applies import check_size
+    from plasma_fcs.cli.applies import check_size, check_speed_range_applies
     from plasma_fcs.errors import InputError
     from plasma_fcs.studies.definitions import parse_range
     from plasma_fcs.studies.sizing import ACHIEVABLE_DELTA_CZ, SizingProblem, size_point
@@ -336,6 +339,7 @@ def _size(args) -> int:
             "--altitude", "flies on the roll rig, whose freestream is the tunnel's"
         )
     check_size(args)
+    check_speed_range_applies(args, args.flight_class, (args.category,))
     achievable = (
         ACHIEVABLE_DELTA_CZ if args.achievable_delta_cz is None else args.achievable_delta_cz
     )

@@ -7,6 +7,7 @@ from __future__ import annotations
 import json
 import math
 
+from plasma_fcs.cli.applies import check_speed_range_applies
 from plasma_fcs.cli.common import EXIT_OK, given
 from plasma_fcs.errors import InputError
 
@@ -89,6 +90,7 @@ def envelope_free_flight(args, criteria, execution) -> int:
     _refuse_rig_flags(args, _ENVELOPE_RIG_ONLY)
     vehicle = args.aircraft_vehicle
     vehicle.check_supports("plasma", "--aircraft")
+    check_speed_range_applies(args, _free_flight_class(args), (args.category,))
     speeds = (
         parse_range(args.airspeeds, "--airspeeds")
         if given(args, "airspeeds")
@@ -152,6 +154,7 @@ def size_free_flight_command(args, criteria) -> int:
     altitude_m = 100.0 if args.altitude is None else args.altitude
     check_range("--altitude", altitude_m, *ALTITUDE_RANGE_M)
     categories = (args.category,) if given(args, "category") else ("A", "B", "C")
+    check_speed_range_applies(args, _free_flight_class(args), categories)
     results = [
         size_free_flight(
             vehicle,

@@ -322,17 +322,21 @@ def _modes(args: argparse.Namespace) -> int:
 def check_uav(args: argparse.Namespace) -> int:
     """``plasma-fcs check --vehicle uav``: the UAV's lateral-directional grading, one Category or
     all of them."""
-    from plasma_fcs.grading.milspec import CATEGORIES, check_class
+    from plasma_fcs.grading.milspec import CATEGORIES, check_class, check_speed_range
     from plasma_fcs.runs.free_flight import grade_free_flight, uav
 
     categories = CATEGORIES if args.category == "all" else (args.category,)
     for category in categories:
         check_class(args.flight_class, category)
+    # given, it is graded (Classes III and IV, Categories A and B) or refused, never ignored
+    check_speed_range(args.flight_class, categories, args.speed_range)
     if args.span is not None:
         raise InputError("--span applies only with --history (the aircraft's span is known)")
     scaling = scaling_from_args(args, _span_m(args))
     vehicle = uav(_given_airspeed(args), aircraft=args.aircraft)
-    table = grade_free_flight(vehicle, args.flight_class, categories, scaling)
+    table = grade_free_flight(
+        vehicle, args.flight_class, categories, scaling, speed_range=args.speed_range
+    )
     if args.json:
         print(
             json.dumps(

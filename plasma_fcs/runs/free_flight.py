@@ -470,9 +470,14 @@ def grade_free_flight(
     flight_class: str = "I",
     categories=milspec.CATEGORIES,
     scaling: CriteriaScaling = UNSCALED,
+    speed_range: str | None = None,
 ) -> pd.DataFrame:
     """Every criterion for each Category: the modes, and the held-command roll in free flight
-    (``scaling``: the limits as written or Froude-scaled)."""
+    (``scaling``: the limits as written or Froude-scaled).
+
+    ``speed_range`` is MIL-F-8785C's for Classes III and IV (L, M, H; IV also VL): their roll
+    performance in Categories A and B has one row per speed range (Tables IXb, IXf), so it is
+    passed to the roll performance's grading; the modes' tables have none."""
     modes = linear_modes(vehicle)
     history = held_roll_history(vehicle)
     rows = []
@@ -482,7 +487,7 @@ def grade_free_flight(
         # mixes the roll with the Dutch roll and the turn: no first-order fit describes it)
         criteria += [
             c
-            for c in evaluate(history, flight_class, category, scaling=scaling)
+            for c in evaluate(history, flight_class, category, speed_range, scaling)
             if c.criterion == "roll_performance"
         ]
         for c in criteria:

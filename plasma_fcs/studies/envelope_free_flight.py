@@ -207,7 +207,9 @@ class _PointSpec:
             flight = _flight(s.aircraft, self.airspeed_m_s, s.dt_s, s.plasma_scaling)
         except JSBSimError as exc:  # no trim at this airspeed: one row that says why
             return {"metrics": {k: np.array([v]) for k, v in self._untrimmed(str(exc)).items()}}
-        table = grade_free_flight(flight, s.flight_class, (s.category,), s.scaling())
+        table = grade_free_flight(
+            flight, s.flight_class, (s.category,), s.scaling(), speed_range=s.speed_range
+        )
         rows = len(table)
         labels = table["level"].astype(str)  # grade_free_flight's: "1".."3", "beyond 3", "-"
         level = labels.map(lambda v: float(v) if v in ("1", "2", "3") else math.nan)
