@@ -5,6 +5,9 @@ airspeeds are the aircraft's own (0.6 to 1.4 times its reference airspeed, not t
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -58,3 +61,22 @@ def test_envelope_on_a_retrofit_grades_its_trim(tmp_path, monkeypatch, capsys):
     summary = json.loads((tmp_path / "env" / "summary.json").read_text())
     assert "c172x" in json.dumps(summary)
     assert "Class I" in capsys.readouterr().out
+
+
+def test_an_envelope_where_no_airspeed_trims_prints_no_warning(tmp_path):
+    # 300 m/s: the Cessna's throttle cannot trim it. Its figure has no graded criterion, and its
+    # empty legend was matplotlib's "No artists with labels found" warning on the terminal.
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "envelope", "--aircraft", "c172x", "--plasma"]
+        + [str(BANKS), "--airspeeds", "300", "--out", "env", "--json"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "PLASMA_FCS_CACHE": str(tmp_path / "cache")},
+    )
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == ""  # --json: no progress line either
+    summary = json.loads(run.stdout)
+    assert [row["level_label"] for row in summary["rows"]] == ["no trim"]
+    assert (tmp_path / "env" / "envelope.png").stat().st_size > 0

@@ -55,7 +55,10 @@ def plot_levels_against_airspeed(table: pd.DataFrame, name: str, flight_class: s
     top.set_ylabel("Level")
     top.set_title(f"{name}: MIL-F-8785C Levels in free flight, Class {flight_class}")
     top.grid(alpha=0.3)
-    top.legend(fontsize=7, loc="lower right")
+    if top.get_legend_handles_labels()[0]:
+        top.legend(fontsize=7, loc="lower right")
+    else:  # no airspeed trimmed: an empty legend would be matplotlib's warning on the terminal
+        top.text(0.5, 0.5, "no airspeed trimmed", transform=top.transAxes, ha="center")
     trims = table.drop_duplicates("airspeed_m_s")
     bottom.plot(trims["airspeed_m_s"], trims["trim_alpha_deg"], "o-")
     bottom.set_ylabel("trim alpha, deg")
