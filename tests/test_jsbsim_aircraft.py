@@ -248,3 +248,42 @@ def test_a_property_only_flightgear_defines_is_held_at_zero_and_named():
     point = aircraft.trim(48.0, 1000.0)
     assert point.assumed_zero == ("fcs/flaps-pos-deg",)
     assert abs(point.wdot_m_s2) < 3e-3
+
+
+@pytest.mark.parametrize("gamma_deg", [5.0, -3.0])
+def test_a_climb_or_descent_is_trimmed_at_the_flight_path_angle_given(gamma_deg):
+    # Before: the trim's initial condition set ic/gamma-deg before the airspeed, which JSBSim
+    # takes as a climb rate of the airspeed already set (none, on a fresh model): every powered
+    # aircraft was trimmed level whatever --flight-path-deg said (flight path 0, the level
+    # trim's alpha, theta and throttle), and modes linearised about that level state.
+    _, level = trim_aircraft(resolve("c172x"), 50.0, 1000.0)
+    _, point = trim_aircraft(resolve("c172x"), 50.0, 1000.0, gamma_deg)
+    assert point.mode == "full"
+    assert point.flight_path_deg == pytest.approx(gamma_deg, abs=1e-3)
+    assert point.theta_deg - point.alpha_deg == pytest.approx(gamma_deg, abs=1e-3)
+    assert abs(point.udot_m_s2) < 3e-3 and abs(point.wdot_m_s2) < 3e-3
+    # a climb needs more power than level flight at the same airspeed, a descent less
+    assert (point.throttle > level.throttle) == (gamma_deg > 0)
+
+
+def test_trim_of_a_retrofit_prints_the_flight_path_angle_given(tmp_path):
+    from plasma_fcs.vehicles.root import jsbsim_root
+
+    banks = str(jsbsim_root() / "airframes" / "plasma_banks_c172.toml")
+    run = cli(
+        "trim",
+        "--aircraft",
+        "c172x",
+        "--plasma",
+        banks,
+        "--airspeed",
+        "50",
+        "--flight-path-deg",
+        "5",
+        "--json",
+        cwd=tmp_path,
+    )
+    assert run.returncode == 0, run.stderr
+    point = json.loads(run.stdout)
+    assert point["flight_path_deg"] == pytest.approx(5.0, abs=1e-3)
+    assert point["theta_deg"] - point["alpha_deg"] == pytest.approx(5.0, abs=1e-3)

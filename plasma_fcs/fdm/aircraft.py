@@ -346,8 +346,11 @@ class Aircraft(_Door):
         self._set(props.IC_P, 0.0)
         self._set(ap.IC_Q, 0.0)
         self._set(ap.IC_R, 0.0)
-        self._set(props.IC_GAMMA, gamma_deg)
+        # the airspeed first: JSBSim sets ic/gamma-deg as a climb rate of the airspeed already
+        # set (FGInitialCondition::SetClimbRateFpsIC), and the airspeed set after a zero one
+        # (a fresh model's) points the velocity along the body axis: the angle given was lost
         self._set(props.IC_VT, airspeed_m_s / M_PER_FT)
+        self._set(props.IC_GAMMA, gamma_deg)
         for prop in (props.PITCH_TRIM_CMD, props.ELEVATOR_CMD, ap.AILERON_CMD, props.RUDDER_CMD):
             self._set(prop, 0.0)
         self._run_ic()
