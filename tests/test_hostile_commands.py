@@ -141,6 +141,12 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
             ["--aircraft", "c172x", "--plasma", BANKS, "--coordination", "on", "--out", "g"],
             "--coordination on: c172x+plasma flies none of the UAV's inner loops",
         ),
+        # an airspeed the vehicle cannot trim at: refused before the study's folder is made
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--airspeed", "5", "--out", "g"],
+            "trim of c172x+plasma at 5 m/s, 100 m did not converge",
+        ),
+        (["--airspeed", "5", "--out", "g"], "trim at 5 m/s did not converge"),
     ],
     # the deeper cases are in test_airframe_hostile.py (each bad key of a description)
     "build-aircraft": [

@@ -331,10 +331,46 @@ def intensity_limit(runs: pd.DataFrame) -> dict:
     }
 
 
+def check_trims(study: GustStudy) -> None:
+    """Trim the study's vehicle once, as its runs start (`vehicle_for`: the airspeed, step and
+    plasma lag of its first case), so that an airspeed it cannot trim at (a Cessna at 5 m/s) is
+    refused in one line before the campaign makes the study's folder; every run would fail the
+    same way inside it, leaving the folder behind.
+
+    Raises
+    ------
+    JSBSimError
+        FGTrim's reason, as the runs would say it.
+    """
+    from plasma_fcs.fdm.free_flight import FreeFlight
+
+    case = GustCase(
+        control=study.law,
+        target_deg=study.bank_deg,
+        window_s=study.window_s,
+        dt_s=study.dt_s,
+        airspeed_m_s=study.airspeed_m_s,
+        aircraft=study.aircraft,
+    )
+    FreeFlight(
+        aircraft=case.aircraft,
+        airspeed_m_s=case.airspeed_m_s,
+        dt_s=case.dt_s,
+        plasma_lag_s=case.law_case().lag_s,
+    )
+
+
 def run_gust_study(
     study: GustStudy, out_dir: Path, execution: Execution = Execution()
 ) -> GustResult:
-    """Fly the study (the missing runs on resume) and summarise it."""
+    """Fly the study (the missing runs on resume) and summarise it.
+
+    Raises
+    ------
+    JSBSimError
+        If the vehicle does not trim at the study's airspeed: before ``out_dir`` is made.
+    """
+    check_trims(study)
     tables = run_campaign(out_dir, study.kind, study.parameters(), study.specs(), execution)
     runs = tables["metrics"]
     if LIMIT_HELD_TABLE in tables:  # the limit searches' runs before their last (first_failure)
