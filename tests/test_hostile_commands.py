@@ -114,6 +114,9 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
     "check": [
         (["--history", "missing.csv"], "--history"),
         (["--history", "h.csv", "--class", "V"], "--class"),
+        # a history and a vehicle: the refusal names the flag given (--aircraft, not --vehicle)
+        (["--history", "h.csv", "--aircraft", "c172x", "--plasma", BANKS], "and --aircraft"),
+        (["--history", "h.csv", "--vehicle", "uav"], "--history and --vehicle uav exclude"),
         (
             ["--aircraft", "c172x", "--plasma", BANKS, "--airspeed", "50", "--speed-range", "L"],
             "--speed-range applies only to Class III and IV",

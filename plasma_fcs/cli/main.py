@@ -18,6 +18,7 @@ from plasma_fcs.cli.common import (
     _float,
     _int,
     _Parser,
+    given,
 )
 from plasma_fcs.cli.envelope import add_envelope_commands
 from plasma_fcs.cli.free_flight import add_free_flight_commands
@@ -171,7 +172,13 @@ def _check(args: argparse.Namespace) -> int:
 
     if args.vehicle == "uav":
         if args.history is not None:
-            raise InputError("--history and --vehicle uav exclude each other")
+            # the flag the user gave: --aircraft sets args.vehicle too (resolve_aircraft)
+            flag = "--vehicle uav" if given(args, "vehicle") else "--aircraft"
+            name = args.aircraft_vehicle.name  # resolve_aircraft's, for either flag
+            raise InputError(
+                f"--history and {flag} exclude each other (a history is graded as it is; the "
+                f"vehicle {name!r} would be trimmed and flown)"
+            )
         from plasma_fcs.cli.free_flight import check_uav
 
         return check_uav(args)
