@@ -127,6 +127,8 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--sweep", "10:inf:1"], "--sweep"),
         (["--sweep", "10:30:1e-300"], "--sweep"),
         (["--aircraft", "c172x", "--plasma", "nope.toml"], "nope.toml: cannot read the plasma"),
+        # a file without end: read bounded, refused by its size (read whole, it exhausted memory)
+        (["--aircraft", "c172x", "--plasma", "/dev/zero"], "/dev/zero: a plasma description is"),
     ],
     "modes": [
         (["--airspeed", "nan"], "--airspeed"),

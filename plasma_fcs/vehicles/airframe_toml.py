@@ -15,6 +15,7 @@ from __future__ import annotations
 
 import difflib
 import math
+import os
 import re
 import tomllib
 from collections.abc import Mapping
@@ -130,6 +131,10 @@ class TomlSource:
         return InputError(f"{self.where(table, key, index)}: {message}")
 
 
+#: The largest description read, bytes (1 MB): a description is a page of keys.
+MAX_DESCRIPTION_BYTES = 1_000_000
+
+
 def read_toml(path: str | Path) -> TomlSource:
     """Read a description file.
 
@@ -140,13 +145,20 @@ def read_toml(path: str | Path) -> TomlSource:
     """
     path = Path(path)
     try:
-        raw = path.read_bytes()
+        with path.open("rb") as file:
+            # bounded: a device or a pipe (--plasma /dev/zero) never ends, and reading it whole
+            # would exhaust the memory before the size could be refused
+            raw = file.read(MAX_DESCRIPTION_BYTES + 1)
+            size = os.fstat(file.fileno()).st_size  # 0 for a device or a pipe
     except OSError as error:
         raise InputError(
             f"{path}: cannot read the airframe description ({error.strerror})"
         ) from None
-    if len(raw) > 1_000_000:
-        raise InputError(f"{path}: an airframe description is at most 1 MB, got {len(raw)} bytes")
+    if len(raw) > MAX_DESCRIPTION_BYTES:
+        # a regular file's size is known; a device's or a pipe's only as far as it was read
+        limit = MAX_DESCRIPTION_BYTES
+        got = f"{size} bytes" if size > limit else f"more than {limit} bytes (not a regular file)"
+        raise InputError(f"{path}: an airframe description is at most 1 MB, got {got}")
     try:
         text = raw.decode("utf-8")
         data = tomllib.loads(text)
