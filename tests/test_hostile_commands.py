@@ -73,6 +73,11 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--alphas", "1:0:1", "--out", "c"], "--alphas"),
         (["--hold-band", "inf", "--out", "c"], "--hold-band"),
         (["--aircraft", "plasma_uav", "--out", "c"], "flies rig vehicles"),
+        # the refusal names every command that flies a retrofit (it named four of twelve)
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--out", "c"],
+            "check, qualities, size, envelope, gusts, montecarlo, sweep, disturbance and series",
+        ),
     ],
     "envelope": [
         (["--airspeeds=-1e308:1e308:1", "--out", "e"], "--airspeeds"),

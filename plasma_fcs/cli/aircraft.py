@@ -207,7 +207,8 @@ def _retrofitted(
     if "free_flight" not in kinds:
         raise InputError(
             f"--plasma {path}: this command flies the roll rig, and a retrofitted aircraft flies "
-            "free (simulate, trim, modes and qualities fly one)"
+            "free (simulate, trim, modes, check, qualities, size, envelope, gusts, montecarlo, "
+            "sweep, disturbance and series fly one)"
         )
 
     if not isinstance(chosen, JSBSimVehicle) or chosen.plasma:
