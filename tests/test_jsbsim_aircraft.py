@@ -287,3 +287,10 @@ def test_trim_of_a_retrofit_prints_the_flight_path_angle_given(tmp_path):
     point = json.loads(run.stdout)
     assert point["flight_path_deg"] == pytest.approx(5.0, abs=1e-3)
     assert point["theta_deg"] - point["alpha_deg"] == pytest.approx(5.0, abs=1e-3)
+
+
+def test_a_descent_that_does_not_trim_is_named_with_its_flight_path_angle():
+    # at 50 m/s the c172x cannot descend 10 deg (idle thrust still too much): the refusal says
+    # which flight path failed, not only the airspeed and altitude of a level trim
+    with pytest.raises(JSBSimError, match=r"at 50 m/s, 1000 m, flight path -10 deg did not"):
+        trim_aircraft(resolve("c172x"), 50.0, 1000.0, -10.0)

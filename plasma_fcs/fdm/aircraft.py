@@ -280,6 +280,8 @@ class Aircraft(_Door):
                 "trim finds",
             )
         where = f"{self.vehicle.name} at {airspeed:g} m/s, {altitude:g} m"
+        if gamma_deg:  # a climb or a descent that does not trim says which
+            where += f", flight path {gamma_deg:g} deg"
         failures: list[str] = []
         attempts: list[str] = []
         if not self.powered:
