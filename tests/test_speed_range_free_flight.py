@@ -75,3 +75,26 @@ def test_envelope_of_a_retrofit_grades_the_class_iii_speed_range_given(tmp_path)
     (roll,) = [line for line in table.splitlines() if ",roll_performance," in line]
     # Table IXf's Class III Category A, L: 30 deg, Level 3 in 3 s (Class I's would be 60, 2.6)
     assert "30 deg not reached" in roll and "Level 3 allows 3 s" in roll
+
+
+def test_check_of_a_retrofit_grades_its_own_class_when_none_is_given(tmp_path):
+    # Before: check graded any free-flight vehicle in the parser's default Class I, while modes,
+    # envelope and size grade its own: a T-38 (5205 kg, thrust/weight 0.51) is Class IV, whose
+    # roll performance (Table IXb) needs a speed range.
+    banks = tmp_path / "t38_banks.toml"
+    text = (jsbsim_root() / "airframes" / "plasma_banks_c172.toml").read_text()
+    banks.write_text(text.replace("outer_m = 5.4", "outer_m = 3.5"))  # its semi-span is 3.85 m
+    t38 = ["check", "--aircraft", "T38", "--plasma", str(banks)]
+    run = _run(tmp_path, *t38)
+    assert run.returncode == 2
+    assert "Class IV Category A needs --speed-range, one of VL, L, M, H" in run.stderr
+    run = _run(tmp_path, *t38, "--speed-range", "M", "--json")
+    assert run.returncode == 0, run.stderr
+    rows = json.loads(run.stdout)
+    assert {row["class"] for row in rows} == {"IV"}
+    (roll,) = [r for r in rows if r["criterion"] == "roll_performance"]
+    assert "Table IXb" in roll["reference"]
+    # --class given is graded as given
+    run = _run(tmp_path, *t38, "--class", "I", "--json")
+    assert run.returncode == 0, run.stderr
+    assert {row["class"] for row in json.loads(run.stdout)} == {"I"}

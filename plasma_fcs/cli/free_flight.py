@@ -6,7 +6,7 @@ import argparse
 import json
 import math
 
-from plasma_fcs.cli.common import EXIT_OK, _float
+from plasma_fcs.cli.common import EXIT_OK, _float, given
 from plasma_fcs.cli.criteria import add_criteria_flags, scaling_from_args
 from plasma_fcs.errors import InputError
 
@@ -322,20 +322,35 @@ def _modes(args: argparse.Namespace) -> int:
 def check_uav(args: argparse.Namespace) -> int:
     """``plasma-fcs check --vehicle uav``: the UAV's lateral-directional grading, one Category or
     all of them."""
-    from plasma_fcs.grading.milspec import CATEGORIES, check_class, check_speed_range
+    from plasma_fcs.grading.milspec import (
+        CATEGORIES,
+        check_class,
+        check_speed_range,
+        roll_performance,
+    )
+    from plasma_fcs.runs.flight_class import vehicle_class
     from plasma_fcs.runs.free_flight import grade_free_flight, uav
 
     categories = CATEGORIES if args.category == "all" else (args.category,)
+    # --class left out: the vehicle's own Class by its weight and kind, as modes, envelope and
+    # size grade it (the parser's default I is a history's; a T-38 retrofit is Class IV, the
+    # plasma UAVs are I)
+    rule = vehicle_class(
+        args.aircraft_vehicle, args.flight_class if given(args, "flight_class") else None
+    )
+    flight_class = rule.flight_class
     for category in categories:
-        check_class(args.flight_class, category)
+        check_class(flight_class, category)
+        # a Class III or IV table without its speed range: refused before the vehicle is flown
+        roll_performance(flight_class, category, args.speed_range)
     # given, it is graded (Classes III and IV, Categories A and B) or refused, never ignored
-    check_speed_range(args.flight_class, categories, args.speed_range)
+    check_speed_range(flight_class, categories, args.speed_range)
     if args.span is not None:
         raise InputError("--span applies only with --history (the aircraft's span is known)")
     scaling = scaling_from_args(args, _span_m(args))
     vehicle = uav(_given_airspeed(args), aircraft=args.aircraft)
     table = grade_free_flight(
-        vehicle, args.flight_class, categories, scaling, speed_range=args.speed_range
+        vehicle, flight_class, categories, scaling, speed_range=args.speed_range
     )
     if args.json:
         print(
@@ -352,7 +367,7 @@ def check_uav(args: argparse.Namespace) -> int:
         )
         return EXIT_OK
     print(
-        f"MIL-F-8785C lateral-directional criteria, Class {args.flight_class}, Category "
+        f"MIL-F-8785C lateral-directional criteria, {rule}, Category "
         f"{', '.join(categories)}: the {_label(args.aircraft)} in free flight at "
         f"{args.airspeed:g} m/s; {scaling.describe()}"
     )

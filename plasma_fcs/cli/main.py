@@ -83,17 +83,19 @@ def _categories(category: str) -> tuple[str, ...]:
     return (check_choice("--category", category, (*CATEGORIES, "all")),)
 
 
-def _add_class_flags(parser, category_default: str) -> None:
-    """--class, --category and --speed-range: which MIL-F-8785C rows apply."""
+def _add_class_flags(parser, category_default: str, vehicle_class: bool = False) -> None:
+    """--class, --category and --speed-range: which MIL-F-8785C rows apply (``vehicle_class``:
+    the command also grades a free-flight vehicle, whose Class left out is its own)."""
     from plasma_fcs.grading.milspec import CATEGORIES, CLASSES
 
     choices = ", ".join(CATEGORIES) + " or all"
+    own = "; a free-flight vehicle's by its weight and kind" if vehicle_class else ""
     parser.add_argument(
         "--class",
         dest="flight_class",
         default="I",
         metavar="CLASS",
-        help=f"MIL-F-8785C airplane Class, one of {', '.join(CLASSES)} (default I)",
+        help=f"MIL-F-8785C airplane Class, one of {', '.join(CLASSES)} (default I{own})",
     )
     parser.add_argument(
         "--category",
@@ -150,7 +152,7 @@ def _add_check(sub) -> None:
         metavar="M_S",
         help="with a free-flight aircraft: the trim airspeed, m/s (default: its reference airspeed)",
     )
-    _add_class_flags(parser, category_default="A")
+    _add_class_flags(parser, category_default="A", vehicle_class=True)
     from plasma_fcs.cli.criteria import add_criteria_flags
 
     add_criteria_flags(parser, span_flag=True)
