@@ -13,7 +13,8 @@ build cache does, `plasma_fcs.vehicles.airframe_build`), a JSBSim root holding:
   the UAV's autopilot as ``<system>`` includes; the C_mu scaling and the nominal roll
   coefficient at the top of its ``<aerodynamics>``; the plasma rolling moment in its ``ROLL``
   axis (`plasma_fcs.vehicles.retrofit_model` says how it is computed). Its ``<output>``
-  elements are removed (c172x's would write a CSV and open sockets at every initialisation).
+  elements are removed (c172x's would write a CSV and open sockets at every initialisation), and
+  so are its ``<input port=...>`` sockets (the 737's: binding them failed, error 98, and the run).
 * ``aircraft/<model>/plasma_fcs/``: the hand-written systems (copied from the package's own
   root: the rig's ``bang_bang_law``, ``compensated_law``, ``plasma_actuator``; the UAV's
   ``uav_autopilot``) and the generated ``retrofit_controls`` (the trim angle of attack the law
@@ -75,6 +76,9 @@ _COMMENT = re.compile(r"<!--.*?-->", re.S)
 #: A top-level <output> element: it has attributes (name, type); a flight-control
 #: component's <output> never has.
 _OUTPUT = re.compile(r"[ \t]*<output\s[^>]*?(/>|>.*?</output\s*>)[ \t]*\n?", re.S)
+#: A top-level <input> element: a socket JSBSim listens on (the 737's telnet port 5137 and its
+#: QTJSBSIM port 5139), named by its port attribute; a component's <input> has no attribute.
+_INPUT = re.compile(r"[ \t]*<input\s[^>]*?\bport\s*=[^>]*?(/>|>.*?</input\s*>)[ \t]*\n?", re.S)
 
 
 @dataclasses.dataclass(frozen=True)
@@ -159,12 +163,15 @@ def _edited_model(text: str, vehicle: JSBSimVehicle, model: PlasmaModel, where: 
         )
         parts.append(text[closing[0].start() :])
     edited = "".join(parts)
-    # the model's own outputs (files, sockets) go: outputs are the door's
+    # the model's own outputs (files, sockets) and input sockets go: outputs are the door's,
+    # and a socket listening is a side effect no run may have (the 737's failed to bind,
+    # EADDRINUSE, and JSBSim's error failed the run)
     spans = [m.span() for m in _COMMENT.finditer(edited)]
     kept, last = [], 0
-    for m in _OUTPUT.finditer(edited):
-        if any(a <= m.start() < b for a, b in spans):
-            continue
+    found = sorted([*_OUTPUT.finditer(edited), *_INPUT.finditer(edited)], key=lambda m: m.start())
+    for m in found:
+        if m.start() < last or any(a <= m.start() < b for a, b in spans):
+            continue  # inside one removed already, or commented out
         kept.append(edited[last : m.start()])
         last = m.end()
     kept.append(edited[last:])
