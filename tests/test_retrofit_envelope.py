@@ -80,3 +80,22 @@ def test_an_envelope_where_no_airspeed_trims_prints_no_warning(tmp_path):
     summary = json.loads(run.stdout)
     assert [row["level_label"] for row in summary["rows"]] == ["no trim"]
     assert (tmp_path / "env" / "envelope.png").stat().st_size > 0
+
+
+def test_resuming_a_finished_free_flight_envelope_flies_nothing_again(tmp_path):
+    # Before: a free-flight point keeps one metrics row per criterion graded, and the resume's
+    # chunk check counted rows as runs: "chunks/chunk-000000.npz is unreadable ([7] metrics rows
+    # instead of 1); flying its 1 runs again", at every resume of every free-flight envelope.
+    argv = [sys.executable, "-m", "plasma_fcs", "envelope", "--aircraft", "c172x", "--plasma"]
+    argv += [str(BANKS), "--airspeeds", "50", "--out", "env", "--json"]
+    env = {**os.environ, "PLASMA_FCS_CACHE": str(tmp_path / "cache")}
+    first = subprocess.run(argv, cwd=tmp_path, capture_output=True, text=True, env=env)
+    assert first.returncode == 0, first.stderr
+    (chunk,) = (tmp_path / "env" / "chunks").iterdir()
+    flown = chunk.stat().st_mtime_ns
+    again = subprocess.run(
+        [*argv, "--resume"], cwd=tmp_path, capture_output=True, text=True, env=env
+    )
+    assert again.returncode == 0, again.stderr
+    assert again.stderr == "" and again.stdout == first.stdout
+    assert chunk.stat().st_mtime_ns == flown  # read, not flown again

@@ -364,13 +364,17 @@ def _checked_chunk(path: Path, n_runs: int) -> tuple[str | None, dict | None]:
     the chunk's tables when it can (a resume reads each chunk once)."""
     try:
         tables = _read_chunk(path)
-        lengths = {len(v) for v in tables["metrics"].values()}
+        metrics = tables["metrics"]
+        lengths = {len(v) for v in metrics.values()}
+        # a run may keep several rows, all of its index (the free-flight envelope: one per
+        # criterion graded); the runs are counted by their indices, else one row each
+        runs = len(set(metrics["index"].tolist())) if "index" in metrics else min(lengths)
     except KeyError:
         return "no metrics table", None
     except Exception as exc:  # noqa: BLE001 - BadZipFile, EOFError, ValueError, OSError, ...
         return f"{type(exc).__name__}: {' '.join(str(exc).split()) or 'no detail'}", None
-    if lengths != {n_runs}:
-        return f"{sorted(lengths)} metrics rows instead of {n_runs}", None
+    if len(lengths) != 1 or runs != n_runs:
+        return f"{sorted(lengths)} metrics rows of {runs} runs instead of {n_runs}", None
     return None, tables
 
 
