@@ -73,6 +73,11 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--alphas", "1:0:1", "--out", "c"], "--alphas"),
         (["--hold-band", "inf", "--out", "c"], "--hold-band"),
         (["--aircraft", "plasma_uav", "--out", "c"], "flies rig vehicles"),
+        # the refusal names every command that flies a retrofit (it named four of twelve)
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--out", "c"],
+            "check, qualities, size, envelope, gusts, montecarlo, sweep, disturbance and series",
+        ),
     ],
     "envelope": [
         (["--airspeeds=-1e308:1e308:1", "--out", "e"], "--airspeeds"),
@@ -82,6 +87,12 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "plasma_uav", "--alphas", "4:8:2", "--out", "e"], "--alphas"),
         (["--aircraft", "plasma_uav", "--law", "hold", "--out", "e"], "--law"),
         (["--aircraft", "plasma_uav", "--airspeeds", "10:nan:1", "--out", "e"], "--airspeeds"),
+        # a speed range where no table has one (Class I) is refused, not ignored: rig and retrofit
+        (["--speed-range", "L", "--out", "e"], "--speed-range applies only to Class III and IV"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--speed-range", "L", "--out", "e"],
+            "--speed-range applies only to Class III and IV",
+        ),
     ],
     "size": [
         (["--level", "4"], "--level"),
@@ -94,16 +105,35 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
         (["--aircraft", "plasma_uav", "--workers", "2"], "--workers"),
         (["--aircraft", "plasma_uav", "--altitude", "40000"], "--altitude must be in [0, 30000]"),
         (["--altitude", "1000"], "--altitude: the vehicle 'plasma_wing' flies on the roll rig"),
+        (["--speed-range", "20:60"], "--speed-range applies only to Class III and IV"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--speed-range", "L"],
+            "--speed-range applies only to Class III and IV",
+        ),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--class", "IV", "--category", "C"]
+            + ["--speed-range", "M"],
+            "Class IV Category C takes none",
+        ),
     ],
     "check": [
         (["--history", "missing.csv"], "--history"),
         (["--history", "h.csv", "--class", "V"], "--class"),
+        # a history and a vehicle: the refusal names the flag given (--aircraft, not --vehicle)
+        (["--history", "h.csv", "--aircraft", "c172x", "--plasma", BANKS], "and --aircraft"),
+        (["--history", "h.csv", "--vehicle", "uav"], "--history and --vehicle uav exclude"),
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--airspeed", "50", "--speed-range", "L"],
+            "--speed-range applies only to Class III and IV",
+        ),
     ],
     "report": [(["--runs", "0", "--out", "r"], "--runs"), (["--category", "Z"], "--category")],
     "trim": [
         (["--sweep", "10:inf:1"], "--sweep"),
         (["--sweep", "10:30:1e-300"], "--sweep"),
         (["--aircraft", "c172x", "--plasma", "nope.toml"], "nope.toml: cannot read the plasma"),
+        # a file without end: read bounded, refused by its size (read whole, it exhausted memory)
+        (["--aircraft", "c172x", "--plasma", "/dev/zero"], "/dev/zero: a plasma description is"),
     ],
     "modes": [
         (["--airspeed", "nan"], "--airspeed"),
@@ -121,6 +151,12 @@ HOSTILE: dict[str, list[tuple[list[str], str]]] = {
             ["--aircraft", "c172x", "--plasma", BANKS, "--coordination", "on", "--out", "g"],
             "--coordination on: c172x+plasma flies none of the UAV's inner loops",
         ),
+        # an airspeed the vehicle cannot trim at: refused before the study's folder is made
+        (
+            ["--aircraft", "c172x", "--plasma", BANKS, "--airspeed", "5", "--out", "g"],
+            "trim of c172x+plasma at 5 m/s, 100 m did not converge",
+        ),
+        (["--airspeed", "5", "--out", "g"], "trim at 5 m/s did not converge"),
     ],
     # the deeper cases are in test_airframe_hostile.py (each bad key of a description)
     "build-aircraft": [

@@ -5,6 +5,9 @@ airspeeds are the aircraft's own (0.6 to 1.4 times its reference airspeed, not t
 from __future__ import annotations
 
 import json
+import os
+import subprocess
+import sys
 from pathlib import Path
 
 import pandas as pd
@@ -58,3 +61,41 @@ def test_envelope_on_a_retrofit_grades_its_trim(tmp_path, monkeypatch, capsys):
     summary = json.loads((tmp_path / "env" / "summary.json").read_text())
     assert "c172x" in json.dumps(summary)
     assert "Class I" in capsys.readouterr().out
+
+
+def test_an_envelope_where_no_airspeed_trims_prints_no_warning(tmp_path):
+    # 300 m/s: the Cessna's throttle cannot trim it. Its figure has no graded criterion, and its
+    # empty legend was matplotlib's "No artists with labels found" warning on the terminal.
+    run = subprocess.run(
+        [sys.executable, "-m", "plasma_fcs", "envelope", "--aircraft", "c172x", "--plasma"]
+        + [str(BANKS), "--airspeeds", "300", "--out", "env", "--json"],
+        cwd=tmp_path,
+        capture_output=True,
+        text=True,
+        timeout=300,
+        env={**os.environ, "PLASMA_FCS_CACHE": str(tmp_path / "cache")},
+    )
+    assert run.returncode == 0, run.stderr
+    assert run.stderr == ""  # --json: no progress line either
+    summary = json.loads(run.stdout)
+    assert [row["level_label"] for row in summary["rows"]] == ["no trim"]
+    assert (tmp_path / "env" / "envelope.png").stat().st_size > 0
+
+
+def test_resuming_a_finished_free_flight_envelope_flies_nothing_again(tmp_path):
+    # Before: a free-flight point keeps one metrics row per criterion graded, and the resume's
+    # chunk check counted rows as runs: "chunks/chunk-000000.npz is unreadable ([7] metrics rows
+    # instead of 1); flying its 1 runs again", at every resume of every free-flight envelope.
+    argv = [sys.executable, "-m", "plasma_fcs", "envelope", "--aircraft", "c172x", "--plasma"]
+    argv += [str(BANKS), "--airspeeds", "50", "--out", "env", "--json"]
+    env = {**os.environ, "PLASMA_FCS_CACHE": str(tmp_path / "cache")}
+    first = subprocess.run(argv, cwd=tmp_path, capture_output=True, text=True, env=env)
+    assert first.returncode == 0, first.stderr
+    (chunk,) = (tmp_path / "env" / "chunks").iterdir()
+    flown = chunk.stat().st_mtime_ns
+    again = subprocess.run(
+        [*argv, "--resume"], cwd=tmp_path, capture_output=True, text=True, env=env
+    )
+    assert again.returncode == 0, again.stderr
+    assert again.stderr == "" and again.stdout == first.stdout
+    assert chunk.stat().st_mtime_ns == flown  # read, not flown again

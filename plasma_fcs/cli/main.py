@@ -18,6 +18,7 @@ from plasma_fcs.cli.common import (
     _float,
     _int,
     _Parser,
+    given,
 )
 from plasma_fcs.cli.envelope import add_envelope_commands
 from plasma_fcs.cli.free_flight import add_free_flight_commands
@@ -82,17 +83,19 @@ def _categories(category: str) -> tuple[str, ...]:
     return (check_choice("--category", category, (*CATEGORIES, "all")),)
 
 
-def _add_class_flags(parser, category_default: str) -> None:
-    """--class, --category and --speed-range: which MIL-F-8785C rows apply."""
+def _add_class_flags(parser, category_default: str, vehicle_class: bool = False) -> None:
+    """--class, --category and --speed-range: which MIL-F-8785C rows apply (``vehicle_class``:
+    the command also grades a free-flight vehicle, whose Class left out is its own)."""
     from plasma_fcs.grading.milspec import CATEGORIES, CLASSES
 
     choices = ", ".join(CATEGORIES) + " or all"
+    own = "; a free-flight vehicle's by its weight and kind" if vehicle_class else ""
     parser.add_argument(
         "--class",
         dest="flight_class",
         default="I",
         metavar="CLASS",
-        help=f"MIL-F-8785C airplane Class, one of {', '.join(CLASSES)} (default I)",
+        help=f"MIL-F-8785C airplane Class, one of {', '.join(CLASSES)} (default I{own})",
     )
     parser.add_argument(
         "--category",
@@ -149,7 +152,7 @@ def _add_check(sub) -> None:
         metavar="M_S",
         help="with a free-flight aircraft: the trim airspeed, m/s (default: its reference airspeed)",
     )
-    _add_class_flags(parser, category_default="A")
+    _add_class_flags(parser, category_default="A", vehicle_class=True)
     from plasma_fcs.cli.criteria import add_criteria_flags
 
     add_criteria_flags(parser, span_flag=True)
@@ -171,7 +174,13 @@ def _check(args: argparse.Namespace) -> int:
 
     if args.vehicle == "uav":
         if args.history is not None:
-            raise InputError("--history and --vehicle uav exclude each other")
+            # the flag the user gave: --aircraft sets args.vehicle too (resolve_aircraft)
+            flag = "--vehicle uav" if given(args, "vehicle") else "--aircraft"
+            name = args.aircraft_vehicle.name  # resolve_aircraft's, for either flag
+            raise InputError(
+                f"--history and {flag} exclude each other (a history is graded as it is; the "
+                f"vehicle {name!r} would be trimmed and flown)"
+            )
         from plasma_fcs.cli.free_flight import check_uav
 
         return check_uav(args)
