@@ -98,3 +98,15 @@ def test_check_of_a_retrofit_grades_its_own_class_when_none_is_given(tmp_path):
     run = _run(tmp_path, *t38, "--class", "I", "--json")
     assert run.returncode == 0, run.stderr
     assert {row["class"] for row in json.loads(run.stdout)} == {"I"}
+
+
+def test_the_reports_free_flight_section_grades_the_reports_speed_range():
+    """``report --class III --speed-range L``: the free-flight section graded its UAV and rig
+    rows without the speed range and stopped there ("Class III Category A needs speed_range ...
+    none given")."""
+    from plasma_fcs.report.free_flight import _fly
+
+    levels = _fly("III", ("A",), "L")["levels"]
+    rows = levels[levels["criterion"] == "roll_performance"]
+    assert set(rows["vehicle"]) == {"UAV, free flight", "rig"}
+    assert rows["reference"].str.contains("MIL-F-8785C 3.3.4").all()

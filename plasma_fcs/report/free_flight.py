@@ -84,20 +84,23 @@ def envelope_caption(envelope: pd.DataFrame) -> str:
     return f"Level trim from {low:g} to {high:g} m/s, throttle {top:.0%} at {high:g} m/s{below}."
 
 
-def _fly(flight_class: str, categories) -> dict:
+def _fly(flight_class: str, categories, speed_range: str | None = None) -> dict:
     """Everything the section shows, flown: its frames and numbers (plain values, so that the
-    report's memo keeps them for ``--resume``)."""
+    report's memo keeps them for ``--resume``); ``speed_range`` the report's (Classes III and
+    IV: their roll performance's row of Tables IXb and IXf)."""
     envelope = free_flight.trim_sweep(ENVELOPE_M_S)
     check = free_flight.modes_check(AIRSPEED_M_S)
     vehicle = free_flight.uav(AIRSPEED_M_S)
     alpha = vehicle.trim.alpha_deg
-    grades = free_flight.grade_free_flight(vehicle, flight_class, categories)
+    grades = free_flight.grade_free_flight(
+        vehicle, flight_class, categories, speed_range=speed_range
+    )
     free_hold = free_flight.held_roll_history(vehicle)
     rig_case = Case(alpha_deg=alpha, airspeed_m_s=AIRSPEED_M_S, dynamics="physical")
     rig_hold = simulate_hold(rig_case, 1.0, free_flight.ROLL_HOLD_S)
     rig_rows = []
     for category in categories:
-        for c in evaluate(rig_hold, flight_class, category):
+        for c in evaluate(rig_hold, flight_class, category, speed_range):
             if c.criterion in ("tau_R", "roll_performance"):
                 rig_rows.append(
                     dict(c.to_dict(), category=category, level=c.level_label, vehicle="rig")
@@ -180,19 +183,21 @@ def _fly(flight_class: str, categories) -> dict:
 
 
 def free_flight_report(
-    flight_class: str = "I", categories=("A", "B", "C"), memo=None
+    flight_class: str = "I", categories=("A", "B", "C"), memo=None, speed_range=None
 ) -> FreeFlightReport:
     """Fly the free-flight section's runs (through the report's ``memo``,
-    `plasma_fcs.report.memo.RunMemo`: read back on ``--resume``) and return its content."""
+    `plasma_fcs.report.memo.RunMemo`: read back on ``--resume``) and return its content,
+    graded at ``flight_class`` and, for Classes III and IV, ``speed_range`` (L, M, H; IV also
+    VL)."""
     from plasma_fcs.plot.free_flight import plot_trim_envelope
 
     categories = tuple(categories)
+    # a speed range joins the memo's key only when given: a report without one resumes as before
+    key = (flight_class, categories) + (() if speed_range is None else (speed_range,))
     flown = (
-        _fly(flight_class, categories)
+        _fly(flight_class, categories, speed_range)
         if memo is None
-        else memo.part(
-            "free_flight", (flight_class, categories), lambda: _fly(flight_class, categories)
-        )
+        else memo.part("free_flight", key, lambda: _fly(flight_class, categories, speed_range))
     )
     envelope, modes, levels = flown["envelope"], flown["modes"], flown["levels"]
     free_hold, rig_hold = flown["free_hold"], flown["rig_hold"]

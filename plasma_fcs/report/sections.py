@@ -374,7 +374,12 @@ def free_flight(data: ReportData) -> Section:
     its held roll against the rig's."""
     from plasma_fcs.report.free_flight import free_flight_report
 
-    part = free_flight_report(data.options.flight_class, data.options.categories, data.memo)
+    part = free_flight_report(
+        data.options.flight_class,
+        data.options.categories,
+        data.memo,
+        speed_range=data.options.speed_range,
+    )
     for name, figure in part.figures.items():
         data.add_figure(name, figure)
     for name, frame in part.tables.items():
