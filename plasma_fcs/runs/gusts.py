@@ -128,7 +128,8 @@ class GustCase:
     airspeed_m_s : float or None
         Trim airspeed, m/s; None (default): the aircraft's reference airspeed.
     coordination : bool
-        Rudder turn coordinator on.
+        Rudder turn coordinator on; False for a vehicle that flies none of the UAV's inner loops
+        (`flies_inner_loops`: the coordinator is one of them), so the case says what flies.
     series : CommandSeries or None
         A command series (times from the start of the window) instead of one held target.
     lead_in_s : float
@@ -158,6 +159,8 @@ class GustCase:
 
     def __post_init__(self) -> None:
         check_gust_vehicle(self.aircraft)
+        if not flies_inner_loops(self.aircraft):
+            object.__setattr__(self, "coordination", False)
         if self.airspeed_m_s is None:
             object.__setattr__(self, "airspeed_m_s", self.aircraft.reference_airspeed_m_s)
         if not isinstance(self.turbulence, Turbulence):
@@ -351,8 +354,8 @@ def gust_metrics(
 
 
 def vehicle_for(case: GustCase):
-    """A freshly trimmed vehicle (``case.aircraft``) for the case (37 ms: cheap beside a run), carrying the roll model of
-    its configuration, which is measured once per thread.
+    """A freshly trimmed vehicle (``case.aircraft``) for the case (37 ms: cheap beside a run),
+    carrying the roll model of its configuration, which is measured once per thread.
 
     Fresh, not reused: JSBSim's initial condition object rebuilds its orientation from the Euler
     angles of the last one at every ic/phi or ic/theta write, so a reused FDM starts each run a
@@ -517,8 +520,7 @@ def _run_tables(
         "w20_kt": case.turbulence.w20_kt,
         "target_deg": case.target_deg,
         "control": case.control,
-        # what flew: the coordinator is one of the inner loops (`flies_inner_loops`)
-        "coordination": case.coordination and flies_inner_loops(case.aircraft),
+        "coordination": case.coordination,  # what flew (`GustCase`)
         "inner_loops": flies_inner_loops(case.aircraft),
         "window_s": case.window_s,
         "dt_s": case.dt_s,

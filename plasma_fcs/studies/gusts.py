@@ -113,15 +113,7 @@ class GustStudy:
         if self.law == "none":
             raise InputError("law must be a plasma law (none is flown beside it anyway)")
         CommandSeries.parse(self.series)
-        # one case validates window, dt, airspeed, law and bank
-        case = GustCase(
-            control=self.law,
-            target_deg=self.bank_deg,
-            window_s=self.window_s,
-            dt_s=self.dt_s,
-            airspeed_m_s=self.airspeed_m_s,
-            aircraft=self.aircraft,
-        )
+        case = self.nominal_case()  # one case validates window, dt, airspeed, law and bank
         # the cost, from the counts alone, before a run is described: every run flies the same
         # lead-in and window; seed 0 of each group keeps every HISTORY_STRIDE-th row
         groups = 4 * len(self.levels) + len(self.limit_grid_kt) + 1
@@ -130,6 +122,18 @@ class GustStudy:
             groups * self.seeds,
             groups * math.ceil((case.n_steps + 1) / HISTORY_STRIDE),
             advice="lower seeds, shorten window_s, raise dt_s, or fewer levels or limit_grid_kt",
+        )
+
+    def nominal_case(self) -> GustCase:
+        """The study's still-air hold at its bank, law, window, step and airspeed: what every
+        run shares (the trim, the step, the plasma lag)."""
+        return GustCase(
+            control=self.law,
+            target_deg=self.bank_deg,
+            window_s=self.window_s,
+            dt_s=self.dt_s,
+            airspeed_m_s=self.airspeed_m_s,
+            aircraft=self.aircraft,
         )
 
     def _case(
@@ -278,9 +282,8 @@ def hold_table(runs: pd.DataFrame) -> pd.DataFrame:
     summary's null, the command's "n/a"): a median of the runs that survived would flatter it."""
     parts = runs[runs["label"].str.startswith("hold")].copy()
     parts["diverged"] = _diverged(parts)
-    for column in ("pitch_error_deg",):  # a study begun before the column
-        if column not in parts:
-            parts[column] = np.nan
+    if "pitch_error_deg" not in parts:  # a study begun before the column
+        parts["pitch_error_deg"] = np.nan
     grouped = parts.groupby(["turbulence", "w20_kt", "target_deg", "control"], sort=False)
     table = grouped.agg(
         seeds=("seed", "size"),
@@ -344,14 +347,7 @@ def check_trims(study: GustStudy) -> None:
     """
     from plasma_fcs.fdm.free_flight import FreeFlight
 
-    case = GustCase(
-        control=study.law,
-        target_deg=study.bank_deg,
-        window_s=study.window_s,
-        dt_s=study.dt_s,
-        airspeed_m_s=study.airspeed_m_s,
-        aircraft=study.aircraft,
-    )
+    case = study.nominal_case()
     FreeFlight(
         aircraft=case.aircraft,
         airspeed_m_s=case.airspeed_m_s,
