@@ -19,6 +19,10 @@ from plasma_fcs.vehicles.airframe_xml import (
     table_xml,
 )
 
+#: Where a strip's table is cut in two (deg): the last breakpoint at or below it that is a whole
+#: degree (exact in binary, so the comparison's value and the table's row parse to one double)
+SPLIT_DEG = 0.0
+
 __all__ = ["physical_system", "PHYSICAL_TEMPLATE", "RigGeometry"]
 
 
@@ -109,6 +113,50 @@ class RigGeometry:
         return any(i - 1e-9 <= abs(y_m) <= o + 1e-9 for i, o in self.banks)
 
 
+def split_table_xml(var: str, alpha: np.ndarray, values: np.ndarray, indent: str) -> str:
+    """A strip's 1-D table cut in two at a breakpoint, for a shorter search, same values.
+
+    JSBSim's `FGTable` finds a key's segment by a linear search from the first row (about 73
+    comparisons at 12 deg on the 121 rows from -180 deg), and the strips look up 36 tables a step.
+    Cut at breakpoint ``x_s``: ``<ifthen>`` key <= x_s picks the rows up to ``x_(s+1)``, else the
+    rows from ``x_s``. Either half holds the very segment the whole table would have used (and
+    the whole table's end values at its ends), so the interpolation is the same arithmetic on the
+    same four numbers: the value is the same double. A grid without a whole-degree breakpoint at
+    or below `SPLIT_DEG` with two rows on either side keeps its one table.
+
+    Parameters
+    ----------
+    var : str
+        The property the table is looked up by.
+    alpha : numpy.ndarray
+        The breakpoints, deg, increasing.
+    values : numpy.ndarray
+        The table's values at ``alpha``.
+    indent : str
+        Indentation of the element.
+
+    Returns
+    -------
+    str
+        An ``<ifthen>`` of two ``<table>`` elements, or one ``<table>``.
+    """
+    rows = " " * (len(indent) + 4)
+    cuts = [
+        s
+        for s, a in enumerate(alpha)
+        if a <= SPLIT_DEG and f"{a:.1f}" == f"{round(a):.1f}" and 1 <= s <= len(alpha) - 3
+    ]
+    if not cuts:
+        return table_xml(var, table_rows(alpha, values, indent=rows), indent)
+    s = cuts[-1]
+    low = table_xml(var, table_rows(alpha[: s + 2], values[: s + 2], indent=rows), indent + "  ")
+    high = table_xml(var, table_rows(alpha[s:], values[s:], indent=rows), indent + "  ")
+    return (
+        f"{indent}<ifthen>\n{indent}  <le><property>{var}</property><value>{alpha[s]:.1f}</value>"
+        f"</le>\n{low}\n{high}\n{indent}</ifthen>"
+    )
+
+
 def physical_system(
     geo: RigGeometry, alpha: np.ndarray, cz_off: np.ndarray, dcz: np.ndarray, calibration: float
 ) -> str:
@@ -133,11 +181,11 @@ def physical_system(
     n_half = int(round(geo.span_m / 2 / geo.strip_width_m))
     centres = [(i + 0.5) * geo.strip_width_m for i in range(n_half)]
     strips = [-y for y in reversed(centres)] + centres
-    off_rows = table_rows(alpha, cz_off, indent=" " * 16)
-    dcz_rows = table_rows(alpha, dcz, indent=" " * 16)
     alpha_fns, terms = [], []
     for i, y in enumerate(strips):
         name = f"physical/strip-{i:02d}-alpha-deg"
+        # p y_i (57.3 / U): the same three factors, left to right, as when each strip divided
+        # by the speed itself (JSBSim's product is 1.0 times each operand in turn)
         alpha_fns.append(f"""    <fcs_function name="{name}">
       <function>
         <sum>
@@ -145,28 +193,17 @@ def physical_system(
           <product>
             <property>velocities/p-rad_sec</property>
             <value> {y / FT:.10f} </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
     </fcs_function>""")
-        in_bank = geo.in_bank(y)
-        lift = [table_xml(name, off_rows, " " * 12)]
-        if in_bank:
-            state = (
-                "<property>fcs/plasma-state</property>"
-                if y < 0
-                else "<product><value>-1</value><property>fcs/plasma-state</property></product>"
-            )
+        lift = [split_table_xml(name, alpha, cz_off, " " * 12)]
+        if geo.in_bank(y):
+            side = "left" if y < 0 else "right"
             lift.append(f"""            <product>
-              <value> {calibration:.6f} </value>
-              <property>plasma/authority</property>
-              <property>{INCREMENT_SCALE}</property>
-              <max>{state}<value>0</value></max>
-{table_xml(name, dcz_rows, " " * 14)}
+              <property>physical/plasma-{side}</property>
+{split_table_xml(name, alpha, dcz, " " * 14)}
             </product>""")
         body = (
             lift[0]
@@ -192,6 +229,8 @@ def physical_system(
         )
     return text.format(
         n=len(strips),
+        scale=INCREMENT_SCALE,
+        split=f"{SPLIT_DEG:g}",
         width=geo.strip_width_m,
         width_ft=geo.strip_width_m / FT,
         chord_ft=geo.chord_m / FT,
@@ -225,8 +264,11 @@ PHYSICAL_TEMPLATE = """<?xml version="1.0"?>
   of the integral.
 
   The channel runs only when rig/dynamics is non-zero, so the paper dynamics pay nothing for it.
-  The max() in each strip's p y / U keeps the division finite should the speed ever be 0 on a
-  reset pass; at any real speed it is the speed itself.
+  The max() in 57.3 / U (computed once, each strip multiplies it in) keeps the division finite
+  should the speed ever be 0 on a reset pass; at any real speed it is the speed itself. Each
+  strip's table is cut in two at {split} deg (an ifthen on its alpha): JSBSim searches a table's
+  rows linearly, and either half holds the very segment the whole table would use, so the value
+  is the same (plasma_fcs.vehicles.airframe_strips_xml.split_table_xml).
 -->
 <system name="physical_roll">
 
@@ -244,6 +286,37 @@ PHYSICAL_TEMPLATE = """<?xml version="1.0"?>
           </sum>
           <value>0.5</value>
         </pow>
+      </function>
+    </fcs_function>
+
+    <fcs_function name="physical/rad-to-deg-over-speed-sec_ft">
+      <function>
+        <quotient>
+          <value>57.29577951308232</value>
+          <max><property>physical/speed-fps</property><value>1e-9</value></max>
+        </quotient>
+      </function>
+    </fcs_function>
+
+    <!-- K authority g max(+-state, 0), each bank's factor of dC_z, once for all its strips -->
+    <fcs_function name="physical/plasma-left">
+      <function>
+        <product>
+          <value> {calibration:.6f} </value>
+          <property>plasma/authority</property>
+          <property>{scale}</property>
+          <max><property>fcs/plasma-state</property><value>0</value></max>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="physical/plasma-right">
+      <function>
+        <product>
+          <value> {calibration:.6f} </value>
+          <property>plasma/authority</property>
+          <property>{scale}</property>
+          <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
+        </product>
       </function>
     </fcs_function>
 

@@ -21,8 +21,11 @@
   FREE FLIGHT (plasma_fcs.vehicles.airframe_uav): the rig's file with its inputs re-pointed - alpha is
   aero/alpha-deg, p is the stability-axis roll rate relative to the air (uav/ps-aero-rad_sec,
   so turbulence acts on it) and U the airspeed; the channel always runs.
-  The max() in each strip's p y / U keeps the division finite should the speed ever be 0 on a
-  reset pass; at any real speed it is the speed itself.
+  The max() in 57.3 / U (computed once, each strip multiplies it in) keeps the division finite
+  should the speed ever be 0 on a reset pass; at any real speed it is the speed itself. Each
+  strip's table is cut in two at 0 deg (an ifthen on its alpha): JSBSim searches a table's
+  rows linearly, and either half holds the very segment the whole table would use, so the value
+  is the same (plasma_fcs.vehicles.airframe_strips_xml.split_table_xml).
 -->
 <system name="physical_roll">
 
@@ -43,6 +46,37 @@
       </function>
     </fcs_function>
 
+    <fcs_function name="physical/rad-to-deg-over-speed-sec_ft">
+      <function>
+        <quotient>
+          <value>57.29577951308232</value>
+          <max><property>physical/speed-fps</property><value>1e-9</value></max>
+        </quotient>
+      </function>
+    </fcs_function>
+
+    <!-- K authority g max(+-state, 0), each bank's factor of dC_z, once for all its strips -->
+    <fcs_function name="physical/plasma-left">
+      <function>
+        <product>
+          <value> 1.393857 </value>
+          <property>plasma/authority</property>
+          <property>aero/plasma/increment-scale</property>
+          <max><property>fcs/plasma-state</property><value>0</value></max>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="physical/plasma-right">
+      <function>
+        <product>
+          <value> 1.393857 </value>
+          <property>plasma/authority</property>
+          <property>aero/plasma/increment-scale</property>
+          <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
+        </product>
+      </function>
+    </fcs_function>
+
     <fcs_function name="physical/strip-00-alpha-deg">
       <function>
         <sum>
@@ -50,10 +84,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -4.7162073491 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -65,10 +96,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -4.3061023622 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -80,10 +108,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -3.8959973753 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -95,10 +120,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -3.4858923885 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -110,10 +132,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -3.0757874016 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -125,10 +144,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -2.6656824147 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -140,10 +156,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -2.2555774278 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -155,10 +168,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -1.8454724409 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -170,10 +180,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -1.4353674541 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -185,10 +192,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -1.0252624672 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -200,10 +204,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -0.6151574803 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -215,10 +216,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> -0.2050524934 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -230,10 +228,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 0.2050524934 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -245,10 +240,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 0.6151574803 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -260,10 +252,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 1.0252624672 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -275,10 +264,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 1.4353674541 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -290,10 +276,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 1.8454724409 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -305,10 +288,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 2.2555774278 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -320,10 +300,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 2.6656824147 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -335,10 +312,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 3.0757874016 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -350,10 +324,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 3.4858923885 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -365,10 +336,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 3.8959973753 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -380,10 +348,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 4.3061023622 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -395,10 +360,7 @@
           <product>
             <property>uav/ps-aero-rad_sec</property>
             <value> 4.7162073491 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -415,9 +377,11 @@
         <sum>
         <product>
           <value> -4.7162073491 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-00-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-00-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-00-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -480,6 +444,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-00-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -539,14 +510,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -4.3061023622 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-01-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-01-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-01-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -609,6 +583,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-01-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -668,14 +649,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -3.8959973753 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-02-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-02-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-02-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -738,6 +722,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-02-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -797,15 +788,18 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -3.4858923885 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-03-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -868,6 +862,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -927,148 +928,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-03-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -3.0757874016 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-04-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1131,6 +1142,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -1190,148 +1208,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-04-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -2.6656824147 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-05-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1394,6 +1422,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -1453,148 +1488,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-05-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -2.2555774278 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-06-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1657,6 +1702,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -1716,148 +1768,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-06-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -1.8454724409 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-07-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1920,6 +1982,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -1979,148 +2048,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-07-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -1.4353674541 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-08-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2183,6 +2262,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -2242,147 +2328,157 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-08-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -1.0252624672 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-09-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-09-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-09-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2445,6 +2541,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-09-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -2504,14 +2607,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -0.6151574803 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-10-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-10-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-10-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2574,6 +2680,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-10-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -2633,14 +2746,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -0.2050524934 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-11-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-11-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-11-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2703,6 +2819,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-11-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -2762,14 +2885,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 0.2050524934 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-12-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-12-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-12-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2832,6 +2958,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-12-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -2891,14 +3024,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 0.6151574803 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-13-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-13-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-13-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2961,6 +3097,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-13-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -3020,14 +3163,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 1.0252624672 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-14-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-14-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-14-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3090,6 +3236,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-14-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -3149,15 +3302,18 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 1.4353674541 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-15-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3220,6 +3376,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -3279,148 +3442,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-15-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 1.8454724409 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-16-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3483,6 +3656,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -3542,148 +3722,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-16-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 2.2555774278 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-17-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3746,6 +3936,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -3805,148 +4002,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-17-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 2.6656824147 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-18-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4009,6 +4216,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -4068,148 +4282,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-18-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 3.0757874016 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-19-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4272,6 +4496,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -4331,148 +4562,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-19-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 3.4858923885 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-20-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4535,6 +4776,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -4594,147 +4842,157 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 1.393857 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000058
-                  -30.0  -0.003096
-                  -29.0  -0.006834
-                  -28.0  -0.015025
-                  -27.0  -0.032773
-                  -26.0  -0.070329
-                  -25.0  -0.145855
-                  -24.0  -0.282507
-                  -23.0  -0.484238
-                  -22.0  -0.692598
-                  -21.0  -0.799583
-                  -20.0  -0.743351
-                  -19.0  -0.561320
-                  -18.0  -0.354796
-                  -17.0  -0.202929
-                  -16.0  -0.117273
-                  -15.0  -0.075123
-                  -14.0  -0.055030
-                  -13.0  -0.044842
-                  -12.0  -0.038856
-                  -11.0  -0.034604
-                  -10.0  -0.031058
-                   -9.0  -0.027796
-                   -8.0  -0.024647
-                   -7.0  -0.021543
-                   -6.0  -0.018457
-                   -5.0  -0.015378
-                   -4.0  -0.012301
-                   -3.0  -0.009226
-                   -2.0  -0.006150
-                   -1.0  -0.003075
-                    0.0  0.000000
-                    1.0  0.003075
-                    2.0  0.006150
-                    3.0  0.009226
-                    4.0  0.012301
-                    5.0  0.015378
-                    6.0  0.018457
-                    7.0  0.021543
-                    8.0  0.024647
-                    9.0  0.027796
-                   10.0  0.031058
-                   11.0  0.034604
-                   12.0  0.038856
-                   13.0  0.044842
-                   14.0  0.055030
-                   15.0  0.075123
-                   16.0  0.117273
-                   17.0  0.202929
-                   18.0  0.354796
-                   19.0  0.561320
-                   20.0  0.743351
-                   21.0  0.799583
-                   22.0  0.692598
-                   23.0  0.484238
-                   24.0  0.282507
-                   25.0  0.145855
-                   26.0  0.070329
-                   27.0  0.032773
-                   28.0  0.015025
-                   29.0  0.006834
-                   30.0  0.003096
-                   35.0  0.000058
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-20-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000058
+                    -30.0  -0.003096
+                    -29.0  -0.006834
+                    -28.0  -0.015025
+                    -27.0  -0.032773
+                    -26.0  -0.070329
+                    -25.0  -0.145855
+                    -24.0  -0.282507
+                    -23.0  -0.484238
+                    -22.0  -0.692598
+                    -21.0  -0.799583
+                    -20.0  -0.743351
+                    -19.0  -0.561320
+                    -18.0  -0.354796
+                    -17.0  -0.202929
+                    -16.0  -0.117273
+                    -15.0  -0.075123
+                    -14.0  -0.055030
+                    -13.0  -0.044842
+                    -12.0  -0.038856
+                    -11.0  -0.034604
+                    -10.0  -0.031058
+                     -9.0  -0.027796
+                     -8.0  -0.024647
+                     -7.0  -0.021543
+                     -6.0  -0.018457
+                     -5.0  -0.015378
+                     -4.0  -0.012301
+                     -3.0  -0.009226
+                     -2.0  -0.006150
+                     -1.0  -0.003075
+                      0.0  0.000000
+                      1.0  0.003075
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.003075
+                      2.0  0.006150
+                      3.0  0.009226
+                      4.0  0.012301
+                      5.0  0.015378
+                      6.0  0.018457
+                      7.0  0.021543
+                      8.0  0.024647
+                      9.0  0.027796
+                     10.0  0.031058
+                     11.0  0.034604
+                     12.0  0.038856
+                     13.0  0.044842
+                     14.0  0.055030
+                     15.0  0.075123
+                     16.0  0.117273
+                     17.0  0.202929
+                     18.0  0.354796
+                     19.0  0.561320
+                     20.0  0.743351
+                     21.0  0.799583
+                     22.0  0.692598
+                     23.0  0.484238
+                     24.0  0.282507
+                     25.0  0.145855
+                     26.0  0.070329
+                     27.0  0.032773
+                     28.0  0.015025
+                     29.0  0.006834
+                     30.0  0.003096
+                     35.0  0.000058
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 3.8959973753 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-21-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-21-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-21-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4797,6 +5055,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-21-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -4856,14 +5121,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 4.3061023622 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-22-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-22-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-22-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4926,6 +5194,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-22-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -4985,14 +5260,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 4.7162073491 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-23-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-23-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-23-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -5055,6 +5333,13 @@
                    -1.0  -0.090095
                     0.0  0.000000
                     1.0  0.090095
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-23-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.090095
                     2.0  0.180190
                     3.0  0.270284
                     4.0  0.360379
@@ -5114,8 +5399,9 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         </sum>
       </product>

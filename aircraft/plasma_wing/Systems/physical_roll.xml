@@ -19,8 +19,11 @@
   of the integral.
 
   The channel runs only when rig/dynamics is non-zero, so the paper dynamics pay nothing for it.
-  The max() in each strip's p y / U keeps the division finite should the speed ever be 0 on a
-  reset pass; at any real speed it is the speed itself.
+  The max() in 57.3 / U (computed once, each strip multiplies it in) keeps the division finite
+  should the speed ever be 0 on a reset pass; at any real speed it is the speed itself. Each
+  strip's table is cut in two at 0 deg (an ifthen on its alpha): JSBSim searches a table's
+  rows linearly, and either half holds the very segment the whole table would use, so the value
+  is the same (plasma_fcs.vehicles.airframe_strips_xml.split_table_xml).
 -->
 <system name="physical_roll">
 
@@ -41,6 +44,37 @@
       </function>
     </fcs_function>
 
+    <fcs_function name="physical/rad-to-deg-over-speed-sec_ft">
+      <function>
+        <quotient>
+          <value>57.29577951308232</value>
+          <max><property>physical/speed-fps</property><value>1e-9</value></max>
+        </quotient>
+      </function>
+    </fcs_function>
+
+    <!-- K authority g max(+-state, 0), each bank's factor of dC_z, once for all its strips -->
+    <fcs_function name="physical/plasma-left">
+      <function>
+        <product>
+          <value> 2.161412 </value>
+          <property>plasma/authority</property>
+          <property>aero/plasma/increment-scale</property>
+          <max><property>fcs/plasma-state</property><value>0</value></max>
+        </product>
+      </function>
+    </fcs_function>
+    <fcs_function name="physical/plasma-right">
+      <function>
+        <product>
+          <value> 2.161412 </value>
+          <property>plasma/authority</property>
+          <property>aero/plasma/increment-scale</property>
+          <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
+        </product>
+      </function>
+    </fcs_function>
+
     <fcs_function name="physical/strip-00-alpha-deg">
       <function>
         <sum>
@@ -48,10 +82,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -4.7162073491 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -63,10 +94,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -4.3061023622 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -78,10 +106,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -3.8959973753 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -93,10 +118,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -3.4858923885 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -108,10 +130,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -3.0757874016 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -123,10 +142,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -2.6656824147 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -138,10 +154,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -2.2555774278 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -153,10 +166,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -1.8454724409 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -168,10 +178,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -1.4353674541 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -183,10 +190,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -1.0252624672 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -198,10 +202,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -0.6151574803 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -213,10 +214,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> -0.2050524934 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -228,10 +226,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 0.2050524934 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -243,10 +238,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 0.6151574803 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -258,10 +250,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 1.0252624672 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -273,10 +262,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 1.4353674541 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -288,10 +274,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 1.8454724409 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -303,10 +286,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 2.2555774278 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -318,10 +298,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 2.6656824147 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -333,10 +310,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 3.0757874016 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -348,10 +322,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 3.4858923885 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -363,10 +334,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 3.8959973753 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -378,10 +346,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 4.3061023622 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -393,10 +358,7 @@
           <product>
             <property>velocities/p-rad_sec</property>
             <value> 4.7162073491 </value>
-            <quotient>
-              <value>57.29577951308232</value>
-              <max><property>physical/speed-fps</property><value>1e-9</value></max>
-            </quotient>
+            <property>physical/rad-to-deg-over-speed-sec_ft</property>
           </product>
         </sum>
       </function>
@@ -413,9 +375,11 @@
         <sum>
         <product>
           <value> -4.7162073491 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-00-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-00-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-00-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -478,6 +442,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-00-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -537,14 +508,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -4.3061023622 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-01-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-01-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-01-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -607,6 +581,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-01-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -666,14 +647,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -3.8959973753 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-02-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-02-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-02-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -736,6 +720,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-02-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -795,15 +786,18 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -3.4858923885 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-03-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -866,6 +860,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -925,148 +926,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-03-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-03-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -3.0757874016 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-04-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1129,6 +1140,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -1188,148 +1206,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-04-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-04-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -2.6656824147 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-05-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1392,6 +1420,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -1451,148 +1486,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-05-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-05-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -2.2555774278 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-06-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1655,6 +1700,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -1714,148 +1766,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-06-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-06-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -1.8454724409 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-07-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -1918,6 +1980,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -1977,148 +2046,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-07-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-07-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -1.4353674541 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-08-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2181,6 +2260,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -2240,147 +2326,157 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><property>fcs/plasma-state</property><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-left</property>
+              <ifthen>
+                <le><property>physical/strip-08-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-08-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> -1.0252624672 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-09-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-09-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-09-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2443,6 +2539,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-09-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -2502,14 +2605,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -0.6151574803 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-10-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-10-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-10-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2572,6 +2678,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-10-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -2631,14 +2744,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> -0.2050524934 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-11-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-11-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-11-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2701,6 +2817,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-11-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -2760,14 +2883,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 0.2050524934 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-12-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-12-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-12-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2830,6 +2956,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-12-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -2889,14 +3022,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 0.6151574803 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-13-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-13-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-13-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -2959,6 +3095,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-13-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -3018,14 +3161,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 1.0252624672 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-14-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-14-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-14-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3088,6 +3234,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-14-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -3147,15 +3300,18 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 1.4353674541 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-15-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3218,6 +3374,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -3277,148 +3440,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-15-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-15-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 1.8454724409 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-16-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3481,6 +3654,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -3540,148 +3720,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-16-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-16-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 2.2555774278 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-17-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -3744,6 +3934,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -3803,148 +4000,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-17-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-17-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 2.6656824147 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-18-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4007,6 +4214,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -4066,148 +4280,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-18-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-18-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 3.0757874016 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-19-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4270,6 +4494,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -4329,148 +4560,158 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-19-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-19-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 3.4858923885 </value>
           <sum>
-            <table>
-              <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-20-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4533,6 +4774,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -4592,147 +4840,157 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
-            <product>
-              <value> 2.161412 </value>
-              <property>plasma/authority</property>
-              <property>aero/plasma/increment-scale</property>
-              <max><product><value>-1</value><property>fcs/plasma-state</property></product><value>0</value></max>
-              <table>
-                <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
-                <tableData>
-                 -180.0  0.000000
-                 -175.0  0.000000
-                 -170.0  0.000000
-                 -165.0  0.000000
-                 -160.0  0.000000
-                 -155.0  0.000000
-                 -150.0  0.000000
-                 -145.0  0.000000
-                 -140.0  0.000000
-                 -135.0  0.000000
-                 -130.0  0.000000
-                 -125.0  0.000000
-                 -120.0  0.000000
-                 -115.0  0.000000
-                 -110.0  0.000000
-                 -105.0  0.000000
-                 -100.0  0.000000
-                  -95.0  0.000000
-                  -90.0  -0.000000
-                  -85.0  0.000000
-                  -80.0  0.000000
-                  -75.0  0.000000
-                  -70.0  0.000000
-                  -65.0  -0.000000
-                  -60.0  -0.000000
-                  -55.0  -0.000000
-                  -50.0  -0.000000
-                  -45.0  -0.000000
-                  -40.0  -0.000001
-                  -35.0  -0.000030
-                  -30.0  -0.001582
-                  -29.0  -0.003473
-                  -28.0  -0.007597
-                  -27.0  -0.016488
-                  -26.0  -0.035209
-                  -25.0  -0.072671
-                  -24.0  -0.140107
-                  -23.0  -0.239117
-                  -22.0  -0.340716
-                  -21.0  -0.392315
-                  -20.0  -0.364673
-                  -19.0  -0.276793
-                  -18.0  -0.177717
-                  -17.0  -0.105083
-                  -16.0  -0.064059
-                  -15.0  -0.043670
-                  -14.0  -0.033689
-                  -13.0  -0.028362
-                  -12.0  -0.025000
-                  -11.0  -0.022447
-                  -10.0  -0.020221
-                   -9.0  -0.018127
-                   -8.0  -0.016085
-                   -7.0  -0.014064
-                   -6.0  -0.012051
-                   -5.0  -0.010041
-                   -4.0  -0.008032
-                   -3.0  -0.006024
-                   -2.0  -0.004016
-                   -1.0  -0.002008
-                    0.0  0.000000
-                    1.0  0.002008
-                    2.0  0.004016
-                    3.0  0.006024
-                    4.0  0.008032
-                    5.0  0.010041
-                    6.0  0.012051
-                    7.0  0.014064
-                    8.0  0.016085
-                    9.0  0.018127
-                   10.0  0.020221
-                   11.0  0.022447
-                   12.0  0.025000
-                   13.0  0.028362
-                   14.0  0.033689
-                   15.0  0.043670
-                   16.0  0.064059
-                   17.0  0.105083
-                   18.0  0.177717
-                   19.0  0.276793
-                   20.0  0.364673
-                   21.0  0.392315
-                   22.0  0.340716
-                   23.0  0.239117
-                   24.0  0.140107
-                   25.0  0.072671
-                   26.0  0.035209
-                   27.0  0.016488
-                   28.0  0.007597
-                   29.0  0.003473
-                   30.0  0.001582
-                   35.0  0.000030
-                   40.0  0.000001
-                   45.0  0.000000
-                   50.0  0.000000
-                   55.0  0.000000
-                   60.0  0.000000
-                   65.0  0.000000
-                   70.0  0.000000
-                   75.0  0.000000
-                   80.0  0.000000
-                   85.0  0.000000
-                   90.0  0.000000
-                   95.0  0.000000
-                  100.0  0.000000
-                  105.0  0.000000
-                  110.0  0.000000
-                  115.0  0.000000
-                  120.0  0.000000
-                  125.0  0.000000
-                  130.0  0.000000
-                  135.0  0.000000
-                  140.0  0.000000
-                  145.0  0.000000
-                  150.0  0.000000
-                  155.0  0.000000
-                  160.0  0.000000
-                  165.0  0.000000
-                  170.0  0.000000
-                  175.0  0.000000
-                  180.0  0.000000
                 </tableData>
               </table>
+            </ifthen>
+            <product>
+              <property>physical/plasma-right</property>
+              <ifthen>
+                <le><property>physical/strip-20-alpha-deg</property><value>0.0</value></le>
+                <table>
+                  <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                  <tableData>
+                   -180.0  0.000000
+                   -175.0  0.000000
+                   -170.0  0.000000
+                   -165.0  0.000000
+                   -160.0  0.000000
+                   -155.0  0.000000
+                   -150.0  0.000000
+                   -145.0  0.000000
+                   -140.0  0.000000
+                   -135.0  0.000000
+                   -130.0  0.000000
+                   -125.0  0.000000
+                   -120.0  0.000000
+                   -115.0  0.000000
+                   -110.0  0.000000
+                   -105.0  0.000000
+                   -100.0  0.000000
+                    -95.0  0.000000
+                    -90.0  -0.000000
+                    -85.0  0.000000
+                    -80.0  0.000000
+                    -75.0  0.000000
+                    -70.0  0.000000
+                    -65.0  -0.000000
+                    -60.0  -0.000000
+                    -55.0  -0.000000
+                    -50.0  -0.000000
+                    -45.0  -0.000000
+                    -40.0  -0.000001
+                    -35.0  -0.000030
+                    -30.0  -0.001582
+                    -29.0  -0.003473
+                    -28.0  -0.007597
+                    -27.0  -0.016488
+                    -26.0  -0.035209
+                    -25.0  -0.072671
+                    -24.0  -0.140107
+                    -23.0  -0.239117
+                    -22.0  -0.340716
+                    -21.0  -0.392315
+                    -20.0  -0.364673
+                    -19.0  -0.276793
+                    -18.0  -0.177717
+                    -17.0  -0.105083
+                    -16.0  -0.064059
+                    -15.0  -0.043670
+                    -14.0  -0.033689
+                    -13.0  -0.028362
+                    -12.0  -0.025000
+                    -11.0  -0.022447
+                    -10.0  -0.020221
+                     -9.0  -0.018127
+                     -8.0  -0.016085
+                     -7.0  -0.014064
+                     -6.0  -0.012051
+                     -5.0  -0.010041
+                     -4.0  -0.008032
+                     -3.0  -0.006024
+                     -2.0  -0.004016
+                     -1.0  -0.002008
+                      0.0  0.000000
+                      1.0  0.002008
+                  </tableData>
+                </table>
+                <table>
+                  <independentVar lookup="row">physical/strip-20-alpha-deg</independentVar>
+                  <tableData>
+                      0.0  0.000000
+                      1.0  0.002008
+                      2.0  0.004016
+                      3.0  0.006024
+                      4.0  0.008032
+                      5.0  0.010041
+                      6.0  0.012051
+                      7.0  0.014064
+                      8.0  0.016085
+                      9.0  0.018127
+                     10.0  0.020221
+                     11.0  0.022447
+                     12.0  0.025000
+                     13.0  0.028362
+                     14.0  0.033689
+                     15.0  0.043670
+                     16.0  0.064059
+                     17.0  0.105083
+                     18.0  0.177717
+                     19.0  0.276793
+                     20.0  0.364673
+                     21.0  0.392315
+                     22.0  0.340716
+                     23.0  0.239117
+                     24.0  0.140107
+                     25.0  0.072671
+                     26.0  0.035209
+                     27.0  0.016488
+                     28.0  0.007597
+                     29.0  0.003473
+                     30.0  0.001582
+                     35.0  0.000030
+                     40.0  0.000001
+                     45.0  0.000000
+                     50.0  0.000000
+                     55.0  0.000000
+                     60.0  0.000000
+                     65.0  0.000000
+                     70.0  0.000000
+                     75.0  0.000000
+                     80.0  0.000000
+                     85.0  0.000000
+                     90.0  0.000000
+                     95.0  0.000000
+                    100.0  0.000000
+                    105.0  0.000000
+                    110.0  0.000000
+                    115.0  0.000000
+                    120.0  0.000000
+                    125.0  0.000000
+                    130.0  0.000000
+                    135.0  0.000000
+                    140.0  0.000000
+                    145.0  0.000000
+                    150.0  0.000000
+                    155.0  0.000000
+                    160.0  0.000000
+                    165.0  0.000000
+                    170.0  0.000000
+                    175.0  0.000000
+                    180.0  0.000000
+                  </tableData>
+                </table>
+              </ifthen>
             </product>
           </sum>
         </product>
         <product>
           <value> 3.8959973753 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-21-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-21-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-21-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4795,6 +5053,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-21-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -4854,14 +5119,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 4.3061023622 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-22-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-22-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-22-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -4924,6 +5192,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-22-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -4983,14 +5258,17 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         <product>
           <value> 4.7162073491 </value>
-            <table>
-              <independentVar lookup="row">physical/strip-23-alpha-deg</independentVar>
-              <tableData>
+            <ifthen>
+              <le><property>physical/strip-23-alpha-deg</property><value>0.0</value></le>
+              <table>
+                <independentVar lookup="row">physical/strip-23-alpha-deg</independentVar>
+                <tableData>
                  -180.0  0.000000
                  -175.0  0.163226
                  -170.0  0.321492
@@ -5053,6 +5331,13 @@
                    -1.0  -0.058831
                     0.0  0.000000
                     1.0  0.058831
+                </tableData>
+              </table>
+              <table>
+                <independentVar lookup="row">physical/strip-23-alpha-deg</independentVar>
+                <tableData>
+                    0.0  0.000000
+                    1.0  0.058831
                     2.0  0.117661
                     3.0  0.176492
                     4.0  0.235322
@@ -5112,8 +5397,9 @@
                   170.0  -0.321492
                   175.0  -0.163226
                   180.0  -0.000000
-              </tableData>
-            </table>
+                </tableData>
+              </table>
+            </ifthen>
         </product>
         </sum>
       </product>
