@@ -99,7 +99,16 @@ def _stock_scripts(tree: Path, out: Path) -> dict[str, np.ndarray]:
 
 
 def _worker_env(tree: Path) -> dict[str, str]:
-    return {**os.environ, "PYTHONPATH": str(tree)}
+    return {**os.environ, "PYTHONPATH": str(tree), "XML_COST_TREE": str(tree)}
+
+
+def _check_tree() -> None:
+    """Worker: refuse to run on another tree's package than the one the parent asked for."""
+    import plasma_fcs
+
+    tree = Path(os.environ["XML_COST_TREE"])
+    if Path(plasma_fcs.__file__).resolve().parents[1] != tree:
+        raise RuntimeError(f"the worker imported {plasma_fcs.__file__}, not {tree}'s package")
 
 
 def identity(old: Path, new: Path) -> bool:
@@ -111,6 +120,7 @@ def identity(old: Path, new: Path) -> bool:
             subprocess.run(
                 [sys.executable, str(HERE), "--worker-fly", str(out)],
                 env=_worker_env(tree),
+                cwd=tmp,
                 check=True,
             )
             with np.load(out) as data:
@@ -170,6 +180,7 @@ def timing(old: Path, new: Path, steps: int, repeats: int) -> None:
             proc = subprocess.Popen(
                 [sys.executable, str(HERE), "--worker-step", vehicle],
                 env=_worker_env(tree),
+                cwd=tempfile.gettempdir(),
                 stdin=subprocess.PIPE,
                 stdout=subprocess.PIPE,
                 text=True,
@@ -227,8 +238,10 @@ def main() -> None:
     parser.add_argument("--worker-step", choices=VEHICLES, help=argparse.SUPPRESS)
     args = parser.parse_args()
     if args.worker_fly is not None:
+        _check_tree()
         return _fly_all(args.worker_fly)
     if args.worker_step is not None:
+        _check_tree()
         return _worker_step(args.worker_step)
     if args.old is None:
         parser.error("--old is required")

@@ -20,6 +20,7 @@ from plasma_fcs.laws.bang_bang import paper_law
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S, CommandSeries, tracking
 from plasma_fcs.runs.simulate import simulate, simulate_series
+from plasma_fcs.vehicles import properties as props
 from plasma_fcs.vehicles.resources import jsbsim_root, script_file, script_names
 
 REPO = Path(__file__).resolve().parents[1]
@@ -116,6 +117,45 @@ def test_xml_law_equals_python_law(tmp_path, name, amplitude, freq_hz):
     assert difference.max() < EQUIVALENCE_10DEG_RAD
     # the script records the actuator state, one row after the Python law's command
     np.testing.assert_array_equal(xml["u"].to_numpy()[1:rows], python.u[: rows - 1])
+
+
+def _enabled_mid_run(xml: bool):
+    """The rig at alpha 12 deg: the left bank on open loop for 0.5 s (past the switching curve of
+    the 3 deg target, so the law's first decision is the reversal), then the paper law for 1 s, flown by
+    the XML law (law/enabled set to 1 at 0.5 s, between two steps) or by the Python law."""
+    rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001)
+    rig._set(props.LAW_TARGET, 3.0)
+    python = paper_law(rig.nominal_authority_rad_s2)
+    calls = [-2]  # the step index: fly() asks once before its first step (-1), then at 0, 1, ...
+
+    def law(phi_rad, p_rad_s, target_rad):
+        calls[0] += 1
+        if calls[0] < 500:
+            return 1.0
+        if xml and calls[0] == 500:
+            rig._set(props.LAW_ENABLED, 1.0)  # the XML law drives from this step on
+        return python(phi_rad, p_rad_s, target_rad)
+
+    try:
+        trace = rig.fly(law, np.full(1501, math.radians(3.0)))
+    finally:
+        rig._set(props.LAW_ENABLED, 0.0)
+    return trace
+
+
+def test_xml_law_enabled_mid_run_equals_the_python_law_from_then_on():
+    """The XML law acts on the sample held one frame earlier even when a run enables it midway
+    (its sample hold runs every frame; only its decision is gated by law/enabled): from 0.5 s on
+    it flies what the Python law flies, to the bound of the whole-run comparison."""
+    xml, python = _enabled_mid_run(True), _enabled_mid_run(False)
+    # the first decision is the reversal (a stale sample, phi = p = 0, would say +1)
+    assert python.u[499] == 1.0 and python.u[500] == -1.0
+    np.testing.assert_array_equal(xml.phi_rad[:501], python.phi_rad[:501])
+    assert np.abs(xml.phi_rad - python.phi_rad).max() < EQUIVALENCE_10DEG_RAD
+    assert np.abs(xml.p_rad_s - python.p_rad_s).max() < EQUIVALENCE_10DEG_RAD
+    # the law switched: the roll rate reversed after 0.5 s and the run settles near the target
+    assert xml.p_rad_s[1500] < xml.p_rad_s[500]
+    assert abs(xml.phi_rad[-1] - math.radians(3.0)) < math.radians(0.5)
 
 
 def test_series_xml_law_equals_python_law_and_tracks_within_half_a_second(tmp_path):

@@ -31,6 +31,16 @@
 
   This system must come BEFORE the plasma actuator in the aircraft file, so that the actuator sees
   the command computed in the same frame.
+
+  Three channels, so that the Python law does not pay for this one (issue 22: about 0.7 us of a
+  5-6 us paper-dynamics step). The first and the last run every frame: law/authority-rad_sec2
+  (the Python path reads it too) and law/target-rad, and the one-frame sample hold law/*-prev,
+  so the held sample is the previous frame's whenever a script or the Python side sets
+  law/enabled, mid-run included. Only the stateless decision between them (samples, s,
+  law/command) is gated by execute="law/enabled" (non-zero: runs; the actuator's switch takes
+  law/command from 0.5 up, so it never reads a command this channel did not compute in the same
+  frame). While the law is disabled law/command, law/switching-rad and law/*-sample hold the
+  values of the last frame it was enabled (0 if it never was): read them only with the law on.
 -->
 <system name="bang_bang_law">
 
@@ -40,7 +50,7 @@
   <property value="0"> law/p-prev-rad </property>
   <property value="0"> law/target-prev-rad </property>
 
-  <channel name="bang-bang law">
+  <channel name="bang-bang law inputs">
 
     <fcs_function name="law/authority-rad_sec2">
       <function>
@@ -66,6 +76,10 @@
         </product>
       </function>
     </fcs_function>
+
+  </channel>
+
+  <channel name="bang-bang law" execute="law/enabled">
 
     <!-- The sample the law acts on: the previous frame's, or the current one at t = 0. -->
     <fcs_function name="law/phi-sample-rad">
@@ -142,7 +156,12 @@
       </function>
     </fcs_function>
 
-    <!-- One-frame sample hold: these run after the law, so the law reads last frame's state. -->
+  </channel>
+
+  <channel name="bang-bang law sample hold">
+
+    <!-- One-frame sample hold: these run after the law, so the law reads last frame's state;
+         every frame, enabled or not, so that the law enabled mid-run starts from the held one. -->
     <pure_gain name="law/phi-prev-rad">
       <input>attitude/phi-rad</input>
       <gain>1</gain>
