@@ -45,8 +45,9 @@ def _rig_cases():
     for dynamics in ("paper", "physical"):
         for alpha in (4.0, 12.0, 20.0):
             for law in ("paper", "damped", "hold", "compensated", "adaptive"):
-                yield f"rig-{dynamics}-a{alpha:g}-{law}", Case(
-                    alpha_deg=alpha, target_deg=10.0, law=law, dynamics=dynamics
+                yield (
+                    f"rig-{dynamics}-a{alpha:g}-{law}",
+                    Case(alpha_deg=alpha, target_deg=10.0, law=law, dynamics=dynamics),
                 )
 
 
