@@ -12,7 +12,9 @@ every recorded array is compared with `numpy.array_equal`::
 main, unpacked). The cases: the rig in the paper and the physical dynamics at alpha 4, 12 and
 20 deg with the paper, damped, hold, compensated and adaptive laws (`simulate`'s histories),
 two UAV gust runs (`fly_gust` in W20 = 6 kt turbulence, seed 0, to 0 deg and to 20 deg), one
-UAV `simulate_uav` and the CSV outputs of the stock scripts (``scripts/*.xml`` through the
+UAV `simulate_uav`, a tapered rig built from a description (the built-in's with
+``taper_ratio = 0.5``: the strips' own chords; physical dynamics, the paper and compensated
+laws) and the CSV outputs of the stock scripts (``scripts/*.xml`` through the
 ``jsbsim`` runner at 1000 Hz, docs/stock-jsbsim.md).
 
 Then the cost: one long-lived process per tree and vehicle (rig paper dynamics, rig physical
@@ -58,12 +60,34 @@ def _fly_all(out: Path) -> None:
     from plasma_fcs.runs.simulate import simulate
     from plasma_fcs.runs.simulate_free_flight import simulate_uav
     from plasma_fcs.runs.turbulence import turbulence_from_w20
+    from plasma_fcs.vehicles.resources import vehicle_of
 
     arrays = {}
     for name, case in _rig_cases():
         history = simulate(case).history
         for column in history.columns:
             arrays[f"{name}/{column}"] = history[column].to_numpy()
+    # an airframe from a description, tapered: the same generators, its strips' own chords
+    tree = Path(os.environ["XML_COST_TREE"])
+    toml = (tree / "airframes" / "plasma_wing.toml").read_text()
+    toml = toml.replace('name = "plasma_wing"', 'name = "tapered_wing"')
+    toml = toml.replace("chord_m = 0.3\n", "chord_m = 0.3\ntaper_ratio = 0.5\n", 1)
+    if "taper_ratio = 0.5" not in toml:
+        raise RuntimeError("plasma_wing.toml no longer has the chord line this taper replaces")
+    folder = Path(tempfile.mkdtemp(dir=Path.cwd()))
+    (folder / "sections").symlink_to(tree / "airframes" / "sections")
+    (folder / "tapered_wing.toml").write_text(toml)
+    for law in ("paper", "compensated"):
+        case = Case(
+            alpha_deg=12.0,
+            target_deg=10.0,
+            law=law,
+            dynamics="physical",
+            aircraft=vehicle_of(str(folder / "tapered_wing.toml")),
+        )
+        history = simulate(case).history
+        for column in history.columns:
+            arrays[f"tapered-{law}/{column}"] = history[column].to_numpy()
     for target in (0.0, 20.0):
         run = fly_gust(GustCase(turbulence_from_w20(6.0), seed=0, target_deg=target))
         for column, values in run.columns.items():
@@ -100,7 +124,13 @@ def _stock_scripts(tree: Path, out: Path) -> dict[str, np.ndarray]:
 
 
 def _worker_env(tree: Path) -> dict[str, str]:
-    return {**os.environ, "PYTHONPATH": str(tree), "XML_COST_TREE": str(tree)}
+    return {
+        **os.environ,
+        "PYTHONPATH": str(tree),
+        "XML_COST_TREE": str(tree),
+        # a description's build is cached by its content and its generator's: each its own
+        "PLASMA_FCS_CACHE": tempfile.mkdtemp(prefix="xml-cost-cache-"),
+    }
 
 
 def _check_tree() -> None:
