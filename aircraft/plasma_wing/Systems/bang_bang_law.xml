@@ -32,11 +32,11 @@
   This system must come BEFORE the plasma actuator in the aircraft file, so that the actuator sees
   the command computed in the same frame.
 
-  Three channels, so that the Python law does not pay for this one (issue 22: about 0.7 us of a
-  5-6 us paper-dynamics step). The first and the last run every frame: law/authority-rad_sec2
-  (the Python path reads it too) and law/target-rad, and the one-frame sample hold law/*-prev,
-  so the held sample is the previous frame's whenever a script or the Python side sets
-  law/enabled, mid-run included. Only the stateless decision between them (samples, s,
+  Three channels, so that the Python law does not pay for this one's decision (issue 22: 0.94 of
+  the 6 us paper-dynamics step it was, benchmarks/xml_cost.py, docs/report-sizes.md). The first
+  and the last channel run every frame: law/authority-rad_sec2 (the Python path reads it too)
+  and law/target-rad, and the one-frame sample hold law/*-prev, so the held sample is the
+  previous frame's whenever a script or the Python side sets law/enabled, mid-run included. Only the stateless decision between them (samples, s,
   law/command) is gated by execute="law/enabled" (non-zero: runs; the actuator's switch takes
   law/command from 0.5 up, so it never reads a command this channel did not compute in the same
   frame). While the law is disabled law/command, law/switching-rad and law/*-sample hold the
