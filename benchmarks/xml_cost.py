@@ -123,13 +123,13 @@ def _stock_scripts(tree: Path, out: Path) -> dict[str, np.ndarray]:
     return arrays
 
 
-def _worker_env(tree: Path) -> dict[str, str]:
+def _worker_env(tree: Path, cache: Path) -> dict[str, str]:
     return {
         **os.environ,
         "PYTHONPATH": str(tree),
         "XML_COST_TREE": str(tree),
         # a description's build is cached by its content and its generator's: each its own
-        "PLASMA_FCS_CACHE": tempfile.mkdtemp(prefix="xml-cost-cache-"),
+        "PLASMA_FCS_CACHE": str(cache),
     }
 
 
@@ -150,7 +150,7 @@ def identity(old: Path, new: Path) -> bool:
             out = Path(tmp) / f"{label}.npz"
             subprocess.run(
                 [sys.executable, str(HERE), "--worker-fly", str(out)],
-                env=_worker_env(tree),
+                env=_worker_env(tree, Path(tmp) / f"{label}-cache"),
                 cwd=tmp,
                 check=True,
             )
@@ -205,13 +205,18 @@ def _worker_step(vehicle: str) -> None:
 
 def timing(old: Path, new: Path, steps: int, repeats: int) -> None:
     """Interleaved bare-stepping CPU time of both trees on each vehicle; print the table."""
+    with tempfile.TemporaryDirectory() as tmp:
+        _timing(old, new, steps, repeats, tmp)
+
+
+def _timing(old: Path, new: Path, steps: int, repeats: int, tmp: str) -> None:
     workers = {}
     for vehicle in VEHICLES:
         for label, tree in (("old", old), ("new", new)):
             proc = subprocess.Popen(
                 [sys.executable, str(HERE), "--worker-step", vehicle],
-                env=_worker_env(tree),
-                cwd=tempfile.gettempdir(),
+                env=_worker_env(tree, Path(tmp) / f"{label}-cache"),
+                cwd=tmp,
                 stdin=subprocess.PIPE,
                 stdout=subprocess.PIPE,
                 text=True,
