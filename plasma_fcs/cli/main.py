@@ -227,6 +227,8 @@ def _add_report(sub) -> None:
     from plasma_fcs.studies.sizes import (
         DEFAULT_GUST_SEEDS,
         DEFAULT_RUNS,
+        DEFAULT_SCENARIO_RUNS,
+        DEFAULT_SWEEP_RUNS,
         FULL_GUST_SEEDS,
         FULL_RUNS,
     )
@@ -255,8 +257,9 @@ def _add_report(sub) -> None:
         type=_int,
         default=None,
         metavar="N",
-        help=f"Monte Carlo runs, runs per sweep point and per law scenario (default "
-        f"{DEFAULT_RUNS}; {FULL_RUNS} with --full)",
+        help=f"Monte Carlo runs, runs per sweep point and per law scenario, all three (default "
+        f"{DEFAULT_RUNS}, {DEFAULT_SWEEP_RUNS} and {DEFAULT_SCENARIO_RUNS}; {FULL_RUNS} each "
+        "with --full)",
     )
     parser.add_argument(
         "--gust-seeds",

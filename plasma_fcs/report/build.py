@@ -70,11 +70,11 @@ __all__ = ["build_report", "HOLDS_FILE"]
 def _studies(options: ReportOptions) -> dict:
     return {
         "montecarlo": MonteCarloStudy(runs=options.runs, spread=0.2, seed=options.seed),
-        "sweep": SweepStudy(runs=options.runs, spread=0.2, seed=options.seed),
+        "sweep": SweepStudy(runs=options.sweep_runs, spread=0.2, seed=options.seed),
         "disturbance": DisturbanceStudy(freqs_hz=(1.0, 30.0), amplitude=0.2),
         "series": SeriesStudy(CommandSeries.parse(SERIES_COMMANDS), amplitude=0.2, freq_hz=1.0),
         "laws": LawComparisonStudy(),
-        "scenarios": report_laws.study(options.runs, options.seed),  # issue 9
+        "scenarios": report_laws.study(options.scenario_runs, options.seed),  # issue 9
     }
 
 

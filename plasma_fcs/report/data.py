@@ -12,11 +12,13 @@ from plasma_fcs.errors import InputError, check_choice
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import CRITERIA_SCALINGS, REFERENCE_SPAN_M, CriteriaScaling
-from plasma_fcs.studies.definitions import MonteCarloStudy
+from plasma_fcs.studies.definitions import MAX_RUNS, MonteCarloStudy, _check_count
 from plasma_fcs.studies.results import StudyResult, run_study
 from plasma_fcs.studies.sizes import (
     DEFAULT_GUST_SEEDS,
     DEFAULT_RUNS,
+    DEFAULT_SCENARIO_RUNS,
+    DEFAULT_SWEEP_RUNS,
     FULL_GUST_SEEDS,
     FULL_RUNS,
     MAX_GUST_SEEDS,
@@ -47,8 +49,8 @@ class ReportOptions:
     speed_range : str or None
         For Classes III and IV.
     runs : int or None
-        Monte Carlo runs, runs per sweep point and per law scenario; None: `DEFAULT_RUNS`, or
-        the paper's `FULL_RUNS` with ``full``.
+        Monte Carlo runs; None: `DEFAULT_RUNS`, or the paper's `FULL_RUNS` with ``full``. Given,
+        it is also the runs per sweep point and per law scenario unless those are given.
     seed : int
     execution : Execution
     force : bool
@@ -58,12 +60,16 @@ class ReportOptions:
         own reading); the tables show both columns.
     reference_span_m : float
         The Froude reference span, m (default 11, a Cessna 172).
+    sweep_runs, scenario_runs : int or None
+        Runs per sweep point and Monte Carlo runs per law of the law scenarios; None: ``runs``
+        if given, else `DEFAULT_SWEEP_RUNS` / `DEFAULT_SCENARIO_RUNS`, or `FULL_RUNS` with
+        ``full``.
     gust_seeds : int or None
         Gust fields per point of the turbulence section; None: `DEFAULT_GUST_SEEDS`, or
         `FULL_GUST_SEEDS` with ``full``.
     full : bool
         The full sizes (`FULL_RUNS`, `FULL_GUST_SEEDS`, the whole W20 grid of the intensity
-        limit) for what ``runs`` and ``gust_seeds`` leave unset; docs/report-sizes.md shows what
+        limit) for what the sizes given leave unset; docs/report-sizes.md shows what
         the smaller default sizes change, against a stated tolerance.
 
     Examples
@@ -72,6 +78,11 @@ class ReportOptions:
     ('A',)
     >>> ReportOptions(full=True).runs, ReportOptions(full=True, runs=10).runs
     (100, 10)
+    >>> options = ReportOptions()
+    >>> options.runs, options.sweep_runs, options.scenario_runs
+    (100, 100, 100)
+    >>> ReportOptions(runs=10).sweep_runs, ReportOptions(runs=10, sweep_runs=20).sweep_runs
+    (10, 20)
     """
 
     flight_class: str = "I"
@@ -85,10 +96,19 @@ class ReportOptions:
     reference_span_m: float = REFERENCE_SPAN_M
     gust_seeds: int | None = None
     full: bool = False
+    sweep_runs: int | None = None
+    scenario_runs: int | None = None
 
     def __post_init__(self) -> None:
-        if self.runs is None:
-            object.__setattr__(self, "runs", FULL_RUNS if self.full else DEFAULT_RUNS)
+        given = self.runs  # --runs N is every study's size, unless one is given its own
+        for name, default in (
+            ("runs", DEFAULT_RUNS),
+            ("sweep_runs", DEFAULT_SWEEP_RUNS),
+            ("scenario_runs", DEFAULT_SCENARIO_RUNS),
+        ):
+            if getattr(self, name) is None:
+                size = given if given is not None else FULL_RUNS if self.full else default
+                object.__setattr__(self, name, size)
         if self.gust_seeds is None:
             seeds = FULL_GUST_SEEDS if self.full else DEFAULT_GUST_SEEDS
             object.__setattr__(self, "gust_seeds", seeds)
@@ -110,6 +130,9 @@ class ReportOptions:
             milspec.check_class(self.flight_class, category)
             milspec.roll_performance(self.flight_class, category, self.speed_range)
         MonteCarloStudy(runs=self.runs, seed=self.seed)
+        # the bounds of `SweepStudy` and `ScenarioComparisonStudy`, refused before any folder
+        _check_count("sweep_runs", self.sweep_runs, 1, MAX_RUNS)
+        _check_count("scenario_runs", self.scenario_runs, 1, 100_000)
         check_choice("criteria", self.criteria, CRITERIA_SCALINGS)
         self.froude_scaling()
 

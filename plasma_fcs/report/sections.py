@@ -160,8 +160,9 @@ def about_section(data: ReportData) -> Section:
         .p(
             f"Nominal case: M = {nominal.nominal_moment_Nm:.4f} N m at alpha = 12 deg, "
             f"a = M / I_x = {nominal.authority_rad_s2:.4f} rad/s^2, minimum time for 10 deg "
-            f"T* = {nominal.minimum_time_s:.3f} s. Runs: {data.options.runs} Monte Carlo runs and "
-            f"{data.options.runs} per sweep point (plus one nominal run each), seed "
+            f"T* = {nominal.minimum_time_s:.3f} s. Runs: {data.options.runs} Monte Carlo runs, "
+            f"{data.options.sweep_runs} per sweep point (plus one nominal run each) and "
+            f"{data.options.scenario_runs} Monte Carlo runs per law of the law scenarios, seed "
             f"{data.options.seed}."
         )
     )

@@ -13,6 +13,8 @@ from __future__ import annotations
 __all__ = [
     "DEFAULT_GUST_SEEDS",
     "DEFAULT_RUNS",
+    "DEFAULT_SCENARIO_RUNS",
+    "DEFAULT_SWEEP_RUNS",
     "FULL_GUST_SEEDS",
     "FULL_RUNS",
     "MAX_GUST_SEEDS",
@@ -22,8 +24,17 @@ __all__ = [
 #: law scenario, and the 5 gust fields per point the report flew before issue 22.
 FULL_RUNS = 100
 FULL_GUST_SEEDS = 5
-#: The default report's sizes (docs/report-sizes.md: what they change, against what tolerance).
+#: The default report's sizes (docs/report-sizes.md: what they change, against what tolerance),
+#: each study its own: the Monte Carlo keeps the paper's 100 (claim R2 quotes them).
 DEFAULT_RUNS = 100
+#: Runs per sweep point: 100, since a sweep flown at 75 (its own draws: a sweep's run draws
+#: from its place in the sweep, so a smaller one is not the full one's first runs) moves its
+#: worst point's mean t63 by 1.1 % and its 95th percentile by 1.5 %, beyond the 1 %.
+DEFAULT_SWEEP_RUNS = 100
+#: Monte Carlo runs per law of the law scenarios: 100, since a smaller study's sensor-noise row
+#: is another noise draw (its runs too draw from their place in the study), which moves its
+#: figures by up to 48 %, though its Monte Carlo rows would pass at 50.
+DEFAULT_SCENARIO_RUNS = 100
 DEFAULT_GUST_SEEDS = 2
 #: Gust fields per point at most (each field is 23 runs of 70 s of free flight).
 MAX_GUST_SEEDS = 100
