@@ -97,7 +97,8 @@ def fly_studies(folder: Path, workers: int | None = None) -> None:
 
 def _read(folder: Path, kind: str) -> StudyResult:
     """The full-size study kept in ``folder/studies/KIND`` (a --full report's, or
-    `fly_studies`'), read back: a study of another size there is refused, not read."""
+    `fly_studies`'), read back (flown if it is missing): a study of another size there is
+    refused, not read."""
     return run_study(_full_studies()[kind], folder / "studies" / kind, _quiet(True, 1))
 
 
