@@ -2,8 +2,10 @@
 
 ``plasma-fcs report --full`` flies the full sizes; the default report flies the smaller ones,
 each chosen from the tolerance evidence of docs/report-sizes.md (``benchmarks/report_sizes.py``
-measures it from a full report's own runs: run i of a study draws from (seed, i), and gust field
-k is seed + k, so a smaller study flies exactly the first runs and fields of the full one).
+measures it from the full size's own runs: a Monte Carlo run i draws from (seed, i) and gust
+field k is seed + k, so there a smaller study flies exactly the first runs and fields of the
+full one; a sweep's runs and the law scenarios' sensor-noise runs draw from their place in the
+study, so there a smaller study is flown).
 
 A light module (no numpy, no JSBSim): the CLI states these numbers in its help.
 """
