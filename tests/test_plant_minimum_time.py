@@ -109,9 +109,10 @@ def test_the_law_comparison_measures_arrival_against_the_plants_own_minimum(tmp_
 
 
 def test_the_law_comparisons_plant_times_spread_over_workers_are_those_of_one_process(tmp_path):
-    """Issue 22: the plant minimum times are flown by the campaign's workers, one spec per alpha,
-    instead of one after the other in the study's process; every number is the one the serial
-    computation (one rig per alpha, its targets in order) gives, bit for bit."""
+    """Issue 22: the plant minimum times are flown by the campaign's workers, one spec per
+    (alpha, target), the longest first, instead of one after the other in the study's process;
+    every number is the one `plant_minimum_time` gives for that target alone (on its own fresh
+    rig), bit for bit, and the times are those of one rig flying an alpha's targets in order."""
     from plasma_fcs.execution.campaign import Execution
     from plasma_fcs.fdm.rig import Rig
     from plasma_fcs.studies.definitions import LawComparisonStudy
@@ -121,10 +122,10 @@ def test_the_law_comparisons_plant_times_spread_over_workers_are_those_of_one_pr
         targets_deg=(10.0, 30.0), alphas_deg=(8.0,), laws=("damped",), lags_s=(0.0,)
     )
     result = run_study(study, tmp_path / "laws", Execution(workers=2, progress=False))
-    # the serial computation of before, on the study's own targets (its metrics' |target_deg|:
-    # 30 deg is 29.999999999999996 there, through radians and back)
+    # the study's own targets (its metrics' |target_deg|: 30 deg is 29.999999999999996 there,
+    # through radians and back)
     metrics = result.metrics
-    serial = {}
+    alone, one_rig = {}, {}
     for alpha in sorted(set(float(a) for a in metrics["alpha_deg"])):
         rig = Rig(
             alpha_deg=alpha,
@@ -136,9 +137,21 @@ def test_the_law_comparisons_plant_times_spread_over_workers_are_those_of_one_pr
         )
         rows = metrics[metrics["alpha_deg"] == alpha]
         for target in sorted({abs(float(t)) for t in rows["target_deg"]}):
-            serial[(alpha, target)] = plant_minimum_time(
+            alone[(alpha, target)] = plant_minimum_time(
+                math.radians(target),
+                alpha_deg=alpha,
+                airspeed_m_s=study.airspeed_m_s,
+                plasma_scaling=study.plasma_scaling,
+                dt_s=study.dt_s,
+            )
+            one_rig[(alpha, target)] = plant_minimum_time(
                 math.radians(target), alpha_deg=alpha, dynamics="physical", rig=rig
             )
-    assert len(serial) == 3  # the target line at 12 deg (10, 30) and the alpha line at 8 deg (10)
-    assert result.plant_minimum_time == serial
-    assert list(result.plant_minimum_time) == list(serial)  # the saved file's order too
+    assert len(alone) == 3  # the target line at 12 deg (10, 30) and the alpha line at 8 deg (10)
+    assert result.plant_minimum_time == alone
+    assert list(result.plant_minimum_time) == list(alone)  # the saved file's order too
+    for key, found in result.plant_minimum_time.items():
+        assert (found.time_s, found.switch_time_s) == (
+            one_rig[key].time_s,
+            one_rig[key].switch_time_s,
+        )

@@ -301,26 +301,33 @@ def run_study(
     if study.kind == "laws":
         plant = _saved_plant_minimum_time(out_dir, execution.resume)
     if study.kind == "laws" and not plant:
-        # one spec per alpha, spread over the workers (issue 22: it was the law comparison's
-        # serial tail); each flies its targets on one rig, as this process did before
+        # one spec per (alpha, target), spread over the workers (issue 22: it was the law
+        # comparison's serial tail, then one spec per alpha, whose 12-deg line of nine targets
+        # was two thirds of the work, flown alone on one core at the end). Each flies on its
+        # own fresh rig, as plant_minimum_time does given none: time_s and switch_time_s are
+        # those of one rig flying an alpha's targets in order, bit for bit (a reused rig flies
+        # as a fresh one); linear_time_s, the closed form saved beside them (the law table
+        # computes its own), is now the fresh rig's, where a reused one read a and tau from
+        # the state its last run left (1 ulp apart at 12 deg, 20 deg). The longest first (a
+        # run's length grows with its target), so that no long one is left for the end.
+        pairs = sorted(
+            {
+                (float(alpha), abs(float(target)))
+                for alpha, target in zip(metrics["alpha_deg"], metrics["target_deg"])
+            },
+            key=lambda pair: (-pair[1], pair[0]),
+        )
         plant_specs = [
             PlantMinimumTimeSpec(
                 index=i,
                 alpha_deg=alpha,
-                targets_deg=tuple(
-                    sorted(
-                        {
-                            abs(float(t))
-                            for t in metrics[metrics["alpha_deg"] == alpha]["target_deg"]
-                        }
-                    )
-                ),
+                targets_deg=(target,),
                 airspeed_m_s=speed,
                 dt_s=study.dt_s,
                 plasma_scaling=scaling,
                 wing=wing,
             )
-            for i, alpha in enumerate(alphas)
+            for i, (alpha, target) in enumerate(pairs)
         ]
         found = run_campaign(
             None,
@@ -329,14 +336,17 @@ def run_study(
             plant_specs,
             replace(execution, resume=False, force=False),
         )["plant"]
+        # in (alpha, target) order, as the saved file and the serial computation have them
         plant = {
             (float(alpha), float(target)): PlantMinimumTime(float(t), float(switch), float(lin))
-            for alpha, target, t, switch, lin in zip(
-                found["alpha_deg"],
-                found["target_deg"],
-                found["time_s"],
-                found["switch_time_s"],
-                found["linear_time_s"],
+            for alpha, target, t, switch, lin in sorted(
+                zip(
+                    found["alpha_deg"],
+                    found["target_deg"],
+                    found["time_s"],
+                    found["switch_time_s"],
+                    found["linear_time_s"],
+                )
             )
         }
         _save_plant_minimum_time(out_dir, plant)
