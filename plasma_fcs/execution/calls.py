@@ -6,18 +6,26 @@ Some of the report's tables are rows computed one after the other, each from its
 `CallSpec` per row, on the same workers (local processes or Dask), and returns the rows in
 order. Each row depends on its argument only, so the numbers are those of the serial loop, bit
 for bit, for any worker count.
+
+`map_calls` is the same for a few calls whose results are not rows (a run's whole history): the
+report's nominal rolls and held commands, flown in forked local processes instead of one after
+the other while the other core idles.
 """
 
 from __future__ import annotations
 
+import multiprocessing
+import os
 from collections.abc import Callable, Sequence
+from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
 
 import numpy as np
 
-from plasma_fcs.execution.campaign import Execution, run_campaign
+from plasma_fcs import tally
+from plasma_fcs.execution.campaign import Execution, _worker_init, run_campaign
 
-__all__ = ["CallSpec", "map_rows"]
+__all__ = ["CallSpec", "map_calls", "map_rows"]
 
 
 @dataclass(frozen=True)
@@ -56,3 +64,47 @@ def map_rows(
         {key: value for key, value in row.items() if key != "index"}
         for row in tables["metrics"].to_dict("records")
     ]
+
+
+def _counted_call(call: Callable):
+    """``call()`` in a worker, with the steps and flights it cost and the process that flew it
+    (the parent counts them, as the campaign counts its chunks': `plasma_fcs.tally`)."""
+    before = tally.snapshot()
+    result = call()
+    return result, tally.since(before), os.getpid()
+
+
+def map_calls(calls: Sequence[Callable], execution: Execution) -> list:
+    """``[call() for call in calls]``, spread over up to ``execution.workers`` forked local
+    processes (None: one per core) where the platform forks and there is more than one call;
+    else here, one after the other.
+
+    Each call is a picklable callable of no argument (a `functools.partial` of a module-level
+    function) whose result pickles; each must depend on nothing but its own arguments (a run on
+    its own fresh rig), so that the results are those of the serial loop, bit for bit. The
+    steps and flights the workers count are added to this process's tally. A dead worker ends
+    the map with `concurrent.futures.process.BrokenProcessPool`, not a hang.
+    """
+    calls = list(calls)
+    workers = min(execution.workers or os.cpu_count() or 1, len(calls))
+    if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        return [call() for call in calls]
+    executor = ProcessPoolExecutor(
+        workers, mp_context=multiprocessing.get_context("fork"), initializer=_worker_init
+    )
+    try:
+        done = list(executor.map(_counted_call, calls))
+    except BaseException:
+        # an error or an interrupt: end the workers here, as the campaign does (its comments)
+        for process in list(getattr(executor, "_processes", {}).values()):
+            if process.is_alive():
+                process.terminate()
+        executor.shutdown(wait=False)
+        raise
+    executor.shutdown(wait=True)
+    results = []
+    for result, (steps, runs), pid in done:
+        if pid != os.getpid():
+            tally.add(steps, runs)
+        results.append(result)
+    return results

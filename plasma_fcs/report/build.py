@@ -20,11 +20,13 @@ import multiprocessing
 import os
 import sys
 from collections.abc import Sequence
+from functools import partial
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.execution.calls import map_calls
 from plasma_fcs.execution.campaign import (
     Execution,
     folder_lock,
@@ -32,6 +34,7 @@ from plasma_fcs.execution.campaign import (
     worker_signals,
 )
 from plasma_fcs.execution.shared import SharedRuns
+from plasma_fcs.fdm.model_check import ensure_model_loads
 from plasma_fcs.outputs import OutputFiles, replace_atomically
 from plasma_fcs.plot.runs import save_png
 from plasma_fcs.report import laws as report_laws
@@ -53,7 +56,7 @@ from plasma_fcs.report.tables import (
 )
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.series import CommandSeries
-from plasma_fcs.runs.simulate import simulate_hold
+from plasma_fcs.runs.simulate import simulate, simulate_hold
 from plasma_fcs.studies.budget import check_study_budget
 from plasma_fcs.studies.definitions import (
     DisturbanceStudy,
@@ -90,50 +93,90 @@ SECTIONS_STAGE = "other sections and figures"
 FLYING_SECTIONS = ("model_choices", "envelope", "free_flight", "free_flight_gusts")
 
 
-def _held_commands(work: Path, resume: bool) -> dict:
-    """The held full commands: (dynamics, command) -> history, for "paper", "physical" and
-    "lag-free" (physical with the plasma lag at 0, the tau_R cross-check).
+#: The held full commands the report flies: (dynamics, command) -> (case, duration in s), for
+#: "paper", "physical" and "lag-free" (physical with the plasma lag at 0, the tau_R cross-check).
+HELD_PLAN = {
+    ("paper", 1.0): (Case(), HOLD_S),
+    ("paper", -1.0): (Case(), HOLD_S),
+    ("physical", 1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
+    ("physical", -1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
+    ("lag-free", 1.0): (Case(dynamics="physical", plasma_lag_s=0.0), LAG_FREE_HOLD_S),
+}
 
-    Saved in ``work/HOLDS_FILE`` with the parameters they were flown with; a resume with the same
-    parameters reads them back instead of flying them again.
-    """
+
+def _held_stamp() -> str:
     from plasma_fcs.version import VERSION as __version__
 
-    plan = {
-        ("paper", 1.0): (Case(), HOLD_S),
-        ("paper", -1.0): (Case(), HOLD_S),
-        ("physical", 1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
-        ("physical", -1.0): (Case(dynamics="physical"), PHYSICAL_HOLD_S),
-        ("lag-free", 1.0): (Case(dynamics="physical", plasma_lag_s=0.0), LAG_FREE_HOLD_S),
-    }
-    stamp = repr((__version__, sorted((k, repr(c), s) for k, (c, s) in plan.items())))
+    return repr((__version__, sorted((k, repr(c), s) for k, (c, s) in HELD_PLAN.items())))
+
+
+def _kept_held_commands(work: Path, resume: bool) -> dict | None:
+    """The held full commands saved in ``work/HOLDS_FILE`` with the parameters they were flown
+    with (`HELD_PLAN`), on a resume: (dynamics, command) -> history; None if they are to be flown
+    (a fresh report, or a file unreadable or stamped otherwise)."""
     path = work / HOLDS_FILE
-    if resume and path.exists():
-        try:
-            with np.load(path, allow_pickle=False) as data:
-                if str(data["stamp"]) == stamp:
-                    return {
-                        key: pd.DataFrame(
-                            {
-                                name.split("|", 2)[2]: data[name]
-                                for name in data.files
-                                if name.startswith(f"{key[0]}|{key[1]:+g}|")
-                            }
-                        )
-                        for key in plan
-                    }
-        except (OSError, ValueError, KeyError):
-            pass  # unreadable or stale: fly them again
-    holds = {key: simulate_hold(case, key[1], duration) for key, (case, duration) in plan.items()}
+    if not (resume and path.exists()):
+        return None
+    try:
+        with np.load(path, allow_pickle=False) as data:
+            if str(data["stamp"]) == _held_stamp():
+                return {
+                    key: pd.DataFrame(
+                        {
+                            name.split("|", 2)[2]: data[name]
+                            for name in data.files
+                            if name.startswith(f"{key[0]}|{key[1]:+g}|")
+                        }
+                    )
+                    for key in HELD_PLAN
+                }
+    except (OSError, ValueError, KeyError):
+        pass  # unreadable or stale: fly them again
+    return None
+
+
+def _save_held_commands(work: Path, holds: dict) -> None:
     buffer = io.BytesIO()
     columns = {
         f"{k[0]}|{k[1]:+g}|{column}": frame[column].to_numpy()
         for k, frame in holds.items()
         for column in frame
     }
-    np.savez(buffer, stamp=np.array(stamp), **columns)
-    replace_atomically(path, buffer.getvalue())
-    return holds
+    np.savez(buffer, stamp=np.array(_held_stamp()), **columns)
+    replace_atomically(work / HOLDS_FILE, buffer.getvalue())
+
+
+def _nominal_runs(memo: RunMemo, work: Path, execution: Execution) -> tuple:
+    """The nominal rolls of both dynamics (through ``memo``) and the held full commands
+    (`HELD_PLAN`, kept in ``work/HOLDS_FILE``): (nominal, physical, holds), holds mapping
+    (dynamics, command) -> history.
+
+    What is not kept already is flown at once, spread over ``execution``'s workers
+    (`plasma_fcs.execution.calls.map_calls`; issue 22: these seven flights were a serial stage
+    while the other core idled). Each is flown on its own fresh rig, so the numbers are those of
+    flying them one after the other here, bit for bit.
+    """
+    cases = (Case(), Case(dynamics="physical"))
+    # checked here, once, before the workers fork (they, and every later campaign's, inherit
+    # the check instead of each forking one of its own)
+    ensure_model_loads(cases[0].aircraft)
+    runs = {case: memo.known(case) for case in cases}
+    missing = [case for case, run in runs.items() if run is None]
+    holds = _kept_held_commands(work, execution.resume)
+    calls = [partial(simulate, case) for case in missing]
+    if holds is None:
+        calls += [
+            partial(simulate_hold, case, key[1], duration)
+            for key, (case, duration) in HELD_PLAN.items()
+        ]
+    flown = map_calls(calls, execution)
+    for case, result in zip(missing, flown):
+        memo.keep(case, result)
+        runs[case] = result
+    if holds is None:
+        holds = dict(zip(HELD_PLAN, flown[len(missing) :]))
+        _save_held_commands(work, holds)
+    return runs[cases[0]], runs[cases[1]], holds
 
 
 def _say(options: ReportOptions, text: str) -> None:
@@ -318,9 +361,7 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
 
     memo = RunMemo(work / MEMO_FOLDER, options.execution.resume)
     with meter.stage(NOMINAL_STAGE):
-        nominal = memo.simulate(Case())
-        physical = memo.simulate(Case(dynamics="physical"))
-        flown = _held_commands(work, options.execution.resume)
+        nominal, physical, flown = _nominal_runs(memo, work, options.execution)
     results = {}
     shared = SharedRuns()  # a run two studies fly alike is flown once (the laws and scenarios)
     for kind, study in studies.items():

@@ -95,18 +95,31 @@ class RunMemo:
     # --- single rig runs ------------------------------------------------------------------
     def simulate(self, case: Case) -> RunResult:
         """`plasma_fcs.runs.simulate.simulate` of ``case``, flown at most once per report."""
-        stamp = self._stamp(repr(case))
-        if stamp in self._runs:
-            self.reused += 1
-            return self._runs[stamp]
-        result = self._read_run(stamp, case)
+        result = self.known(case)
         if result is None:
             result = simulate(case)
-            self._write_run(stamp, result)
-        else:
-            self.reused += 1
-        self._runs[stamp] = result
+            self.keep(case, result)
         return result
+
+    def known(self, case: Case) -> RunResult | None:
+        """``case``'s run if this report has it (flown already, or kept in the folder on a
+        resume: counted in `reused`); None if it is still to be flown (then `keep` it)."""
+        stamp = self._stamp(repr(case))
+        result = self._runs.get(stamp)
+        if result is None:
+            result = self._read_run(stamp, case)
+            if result is None:
+                return None
+            self._runs[stamp] = result
+        self.reused += 1
+        return result
+
+    def keep(self, case: Case, result: RunResult) -> None:
+        """Keep ``result``, `plasma_fcs.runs.simulate.simulate` of ``case`` flown elsewhere (a
+        worker process), as `simulate` keeps the runs it flies."""
+        stamp = self._stamp(repr(case))
+        self._write_run(stamp, result)
+        self._runs[stamp] = result
 
     def _path(self, stamp: str, prefix: str, suffix: str) -> Path | None:
         if self.folder is None:
