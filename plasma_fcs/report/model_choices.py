@@ -29,11 +29,13 @@ __all__ = [
     "airspeed_table",
     "ALPHA_DEG",
     "BANK_DEG",
+    "both_tables",
     "held_roll",
     "main",
     "model_choices_section",
     "SPEEDS_M_S",
     "wing_table",
+    "WINGS",
 ]
 
 #: The airspeeds the issue asks about, m/s.
@@ -89,30 +91,31 @@ def _rows(cases: list[Case], execution: Execution | None) -> list[dict]:
     return map_rows(_row, cases, execution, kind="model choices")
 
 
-def airspeed_table(speeds_m_s=SPEEDS_M_S, execution: Execution | None = None) -> pd.DataFrame:
-    """Both plasma scalings across airspeed, AR-3 wing, physical dynamics at 12 deg
-    (``execution``: the rows spread over its workers; None: flown here)."""
+def _airspeed_cases(speeds_m_s) -> tuple[list, list[Case]]:
     points = [(scaling, speed) for scaling in ("cmu", "constant") for speed in speeds_m_s]
     cases = [
         Case(alpha_deg=ALPHA_DEG, airspeed_m_s=speed, dynamics="physical", plasma_scaling=scaling)
         for scaling, speed in points
     ]
-    rows = [
-        {"plasma_scaling": scaling, "airspeed_m_s": speed, **row}
-        for (scaling, speed), row in zip(points, _rows(cases, execution))
-    ]
-    return pd.DataFrame(rows).drop(columns=["C_l_p"])
+    return points, cases
 
 
-def wing_table(execution: Execution | None = None) -> pd.DataFrame:
-    """The two readings of the tunnel data side by side, 15 m/s, physical dynamics at 12 deg
-    (``execution`` as for `airspeed_table`)."""
+def _airspeed_frame(points: list, rows: list[dict]) -> pd.DataFrame:
+    frame = [{"plasma_scaling": s, "airspeed_m_s": u, **row} for (s, u), row in zip(points, rows)]
+    return pd.DataFrame(frame).drop(columns=["C_l_p"])
+
+
+#: The two readings of the tunnel data the wing table compares.
+WINGS = ("ar3", "ar10")
+
+
+def _wing_cases() -> list[Case]:
+    return [Case(alpha_deg=ALPHA_DEG, dynamics="physical", wing=wing) for wing in WINGS]
+
+
+def _wing_frame(flown: list[dict]) -> pd.DataFrame:
     rows = []
-    wings = ("ar3", "ar10")
-    flown = _rows(
-        [Case(alpha_deg=ALPHA_DEG, dynamics="physical", wing=wing) for wing in wings], execution
-    )
-    for wing, row in zip(wings, flown):
+    for wing, row in zip(WINGS, flown):
         alpha, cz = model_data.table("aero/coefficient/Cz-off", wing)
         mask = (alpha >= 0) & (alpha <= 8)
         x = np.radians(alpha[mask])
@@ -125,6 +128,28 @@ def wing_table(execution: Execution | None = None) -> pd.DataFrame:
             }
         )
     return pd.DataFrame(rows)
+
+
+def airspeed_table(speeds_m_s=SPEEDS_M_S, execution: Execution | None = None) -> pd.DataFrame:
+    """Both plasma scalings across airspeed, AR-3 wing, physical dynamics at 12 deg
+    (``execution``: the rows spread over its workers; None: flown here)."""
+    points, cases = _airspeed_cases(speeds_m_s)
+    return _airspeed_frame(points, _rows(cases, execution))
+
+
+def wing_table(execution: Execution | None = None) -> pd.DataFrame:
+    """The two readings of the tunnel data side by side, 15 m/s, physical dynamics at 12 deg
+    (``execution`` as for `airspeed_table`)."""
+    return _wing_frame(_rows(_wing_cases(), execution))
+
+
+def both_tables(execution: Execution | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(`airspeed_table`, `wing_table`), their ten rows flown as one map over ``execution``'s
+    workers (issue 22: two maps one after the other left a core idle at the end of each); each
+    row is its own fresh rig's, so the tables are those of the two calls, bit for bit."""
+    points, cases = _airspeed_cases(SPEEDS_M_S)
+    rows = _rows(cases + _wing_cases(), execution)
+    return _airspeed_frame(points, rows[: len(cases)]), _wing_frame(rows[len(cases) :])
 
 
 def model_choices_section(

@@ -323,16 +323,19 @@ def model_choices(data: ReportData) -> Section:
     """Issue 11's section (its own module): airspeed scaling and the AR-10 reading, flown."""
     from plasma_fcs.report import model_choices as choices
 
+    flown: dict = {}
+
+    def table(name: str):
+        # both tables' rows in one map over the report's workers (issue 22), flown at the first
+        # table not kept (a resume that kept both flies nothing)
+        if not flown:
+            flown.update(zip(("airspeed", "wing"), choices.both_tables(data.options.execution)))
+        return flown[name]
+
     return _beyond(
         choices.model_choices_section(
-            # the rows spread over the report's workers (issue 22)
-            data.kept(
-                "model_choices_airspeed",
-                lambda: choices.airspeed_table(execution=data.options.execution),
-            ),
-            data.kept(
-                "model_choices_wing", lambda: choices.wing_table(execution=data.options.execution)
-            ),
+            data.kept("model_choices_airspeed", lambda: table("airspeed")),
+            data.kept("model_choices_wing", lambda: table("wing")),
         )
     )
 
