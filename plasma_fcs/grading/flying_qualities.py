@@ -211,11 +211,16 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
     tau_max = 10 * UNBOUNDED_TAU_FACTOR * span
     tb, yb, weight = decimate_log(t, y)
 
-    def sse(tau: float, delay: float) -> tuple[float, float]:
-        basis = -np.expm1(-np.maximum(tb - delay, 0.0) / tau)
-        norm = float(np.sum(weight * basis * basis))
-        gain = float(np.sum(weight * basis * yb)) / norm if norm > 0 else 0.0
-        return float(np.sum(weight * (yb - gain * basis) ** 2)), gain
+    def sse(tau: float, lag: np.ndarray) -> tuple[float, float]:
+        # ``lag`` is -max(t - t_d, 0), computed once per delay (`best_tau` tries some 20 taus
+        # at each): the same operations on the same numbers as computing it here, bit for bit,
+        # with weight * basis formed once for both sums (issue 22: the fits were most of the
+        # envelope's cost beside stepping)
+        basis = -np.expm1(lag / tau)
+        weighted = weight * basis
+        norm = float((weighted * basis).sum())
+        gain = float((weighted * yb).sum()) / norm if norm > 0 else 0.0
+        return float((weight * (yb - gain * basis) ** 2).sum()), gain
 
     if not (0.0 < step and span < MAX_FIT_SPAN_S and np.isfinite(y).all()):
         # a crafted record (time beyond any flight, non-finite rates): no fit, and the
@@ -224,14 +229,20 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
         return RateFit(tau_s=nan, delay_s=nan, gain_deg_s=nan, r_squared=nan, unbounded=False)
     low, high = math.log(step), math.log(tau_max)
 
+    searched: dict[float, tuple[float, float]] = {}
+
     def best_tau(delay: float) -> tuple[float, float]:
-        found = minimize_scalar(
-            lambda x: sse(math.exp(x), delay)[0],
-            method="bounded",
-            bounds=(low, high),
-            options={"xatol": FIT_LOG_TAU_TOL},
-        )
-        return float(found.fun), math.exp(float(found.x))
+        # a delay searched already (the grid's best, the final one) is not searched again
+        if delay not in searched:
+            lag = -np.maximum(tb - delay, 0.0)
+            found = minimize_scalar(
+                lambda x: sse(math.exp(x), lag)[0],
+                method="bounded",
+                bounds=(low, high),
+                options={"xatol": FIT_LOG_TAU_TOL},
+            )
+            searched[delay] = float(found.fun), math.exp(float(found.x))
+        return searched[delay]
 
     delays = np.linspace(0.0, min(0.25 * span, 0.5), 26)
     best = int(np.argmin([best_tau(d)[0] for d in delays]))
