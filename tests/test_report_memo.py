@@ -120,3 +120,28 @@ def test_figure_workers_do_not_inherit_the_commands_stop_handler(tmp_path):
     finally:
         signal.signal(signal.SIGTERM, before)
     assert all(path.read_bytes()[:4] == b"\x89PNG" for path in paths.values())
+
+
+def test_calls_spread_over_forked_workers_are_the_calls_flown_here():
+    """Issue 22: `map_calls` (the report's nominal rolls and held commands) flies each call in
+    a forked worker; each on its own fresh rig, so the histories are the serial loop's, bit for
+    bit, and the workers' steps and flights are counted here."""
+    from functools import partial
+
+    from plasma_fcs.execution.calls import map_calls
+    from plasma_fcs.execution.campaign import Execution
+    from plasma_fcs.runs.simulate import simulate_hold
+
+    calls = [
+        partial(simulate_hold, Case(), 1.0, 0.3),
+        partial(simulate_hold, Case(dynamics="physical"), -1.0, 0.2),
+        partial(simulate_hold, Case(dynamics="physical", plasma_lag_s=0.0), 1.0, 0.1),
+    ]
+    before = tally.snapshot()
+    serial = [call() for call in calls]
+    counted = tally.since(before)
+    before = tally.snapshot()
+    spread = map_calls(calls, Execution(workers=2, progress=False))
+    assert tally.since(before) == counted == (600, 3)
+    for a, b in zip(spread, serial):
+        pd.testing.assert_frame_equal(a, b, check_exact=True)

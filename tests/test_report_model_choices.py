@@ -6,7 +6,12 @@ from __future__ import annotations
 import pandas as pd
 import pytest
 
-from plasma_fcs.report.model_choices import airspeed_table, model_choices_section, wing_table
+from plasma_fcs.report.model_choices import (
+    airspeed_table,
+    both_tables,
+    model_choices_section,
+    wing_table,
+)
 from plasma_fcs.report.render import to_markdown
 
 #: The issue's bounds (tests/test_airspeed.py): moment within 1 %, tau_R U within 2 %.
@@ -46,7 +51,10 @@ def test_the_rows_spread_over_workers_are_the_rows_flown_here():
     from plasma_fcs.execution.campaign import Execution
 
     execution = Execution(workers=2, progress=False)
-    pd.testing.assert_frame_equal(
-        airspeed_table((10.0, 30.0), execution=execution), airspeed_table((10.0, 30.0))
-    )
-    pd.testing.assert_frame_equal(wing_table(execution=execution), wing_table())
+    speeds, wings = airspeed_table((10.0, 30.0)), wing_table()
+    pd.testing.assert_frame_equal(airspeed_table((10.0, 30.0), execution=execution), speeds)
+    pd.testing.assert_frame_equal(wing_table(execution=execution), wings)
+    # the report's form: both tables' rows in one map
+    both = both_tables(execution, speeds_m_s=(10.0, 30.0))
+    pd.testing.assert_frame_equal(both[0], speeds)
+    pd.testing.assert_frame_equal(both[1], wings)

@@ -143,11 +143,13 @@ def wing_table(execution: Execution | None = None) -> pd.DataFrame:
     return _wing_frame(_rows(_wing_cases(), execution))
 
 
-def both_tables(execution: Execution | None = None) -> tuple[pd.DataFrame, pd.DataFrame]:
-    """(`airspeed_table`, `wing_table`), their ten rows flown as one map over ``execution``'s
+def both_tables(
+    execution: Execution | None = None, speeds_m_s=SPEEDS_M_S
+) -> tuple[pd.DataFrame, pd.DataFrame]:
+    """(`airspeed_table`, `wing_table`), their rows flown as one map over ``execution``'s
     workers (issue 22: two maps one after the other left a core idle at the end of each); each
     row is its own fresh rig's, so the tables are those of the two calls, bit for bit."""
-    points, cases = _airspeed_cases(SPEEDS_M_S)
+    points, cases = _airspeed_cases(speeds_m_s)
     rows = _rows(cases + _wing_cases(), execution)
     return _airspeed_frame(points, rows[: len(cases)]), _wing_frame(rows[len(cases) :])
 
