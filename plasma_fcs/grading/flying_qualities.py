@@ -24,6 +24,7 @@ from __future__ import annotations
 
 import math
 from dataclasses import asdict, dataclass, field
+from functools import cache
 
 import numpy as np
 import pandas as pd
@@ -212,10 +213,8 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
     tb, yb, weight = decimate_log(t, y)
 
     def sse(tau: float, lag: np.ndarray) -> tuple[float, float]:
-        # ``lag`` is -max(t - t_d, 0), computed once per delay (`best_tau` tries some 20 taus
-        # at each): the same operations on the same numbers as computing it here, bit for bit,
-        # with weight * basis formed once for both sums (issue 22: the fits were most of the
-        # envelope's cost beside stepping)
+        # lag = -max(t - t_d, 0) once per delay, weight * basis once for both sums (issue 22):
+        # the same operations on the same numbers as before, bit for bit
         basis = -np.expm1(lag / tau)
         weighted = weight * basis
         norm = float((weighted * basis).sum())
@@ -229,20 +228,16 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
         return RateFit(tau_s=nan, delay_s=nan, gain_deg_s=nan, r_squared=nan, unbounded=False)
     low, high = math.log(step), math.log(tau_max)
 
-    searched: dict[float, tuple[float, float]] = {}
-
+    @cache  # the grid's best delay and the final one: searched once
     def best_tau(delay: float) -> tuple[float, float]:
-        # a delay searched already (the grid's best, the final one) is not searched again
-        if delay not in searched:
-            lag = -np.maximum(tb - delay, 0.0)
-            found = minimize_scalar(
-                lambda x: sse(math.exp(x), lag)[0],
-                method="bounded",
-                bounds=(low, high),
-                options={"xatol": FIT_LOG_TAU_TOL},
-            )
-            searched[delay] = float(found.fun), math.exp(float(found.x))
-        return searched[delay]
+        lag = -np.maximum(tb - delay, 0.0)
+        found = minimize_scalar(
+            lambda x: sse(math.exp(x), lag)[0],
+            method="bounded",
+            bounds=(low, high),
+            options={"xatol": FIT_LOG_TAU_TOL},
+        )
+        return float(found.fun), math.exp(float(found.x))
 
     delays = np.linspace(0.0, min(0.25 * span, 0.5), 26)
     best = int(np.argmin([best_tau(d)[0] for d in delays]))

@@ -157,9 +157,6 @@ def _nominal_runs(memo: RunMemo, work: Path, execution: Execution) -> tuple:
     flying them one after the other here, bit for bit.
     """
     cases = (Case(), Case(dynamics="physical"))
-    # checked here, once, before the workers fork (they, and every later campaign's, inherit
-    # the check instead of each forking one of its own)
-    ensure_model_loads(cases[0].aircraft)
     runs = {case: memo.known(case) for case in cases}
     missing = [case for case, run in runs.items() if run is None]
     holds = _kept_held_commands(work, execution.resume)
@@ -169,6 +166,10 @@ def _nominal_runs(memo: RunMemo, work: Path, execution: Execution) -> tuple:
             partial(simulate_hold, case, key[1], duration)
             for key, (case, duration) in HELD_PLAN.items()
         ]
+    if calls:
+        # checked here, once, before the workers fork (they, and every later campaign's,
+        # inherit the check instead of each forking one of its own; a resume flies nothing)
+        ensure_model_loads(cases[0].aircraft)
     flown = map_calls(calls, execution)
     for case, result in zip(missing, flown):
         memo.keep(case, result)
