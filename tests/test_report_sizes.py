@@ -71,6 +71,13 @@ def test_bad_study_sizes_are_refused(name, value):
         ReportOptions(**{name: value})
 
 
+def test_a_size_taken_from_runs_is_refused_as_runs():
+    # 10^6 passes the Monte Carlo's bound and fails the scenarios': the error names the field
+    # given (the CLI's --runs), not scenario_runs, which no flag sets
+    with pytest.raises(InputError, match=r"^runs must be an integer in \[1, 100000\]"):
+        ReportOptions(runs=1_000_000)
+
+
 def test_a_sweep_flown_at_another_size_is_refused_on_resume(tmp_path):
     # a changed size is a changed study: the report's resume refuses its folder, as for --runs
     quiet = Execution(workers=1, progress=False)

@@ -101,14 +101,19 @@ class ReportOptions:
 
     def __post_init__(self) -> None:
         given = self.runs  # --runs N is every study's size, unless one is given its own
+        # a size taken from ``runs`` is refused under that name (the CLI's --runs), not its own
+        named = {}
         for name, default in (
             ("runs", DEFAULT_RUNS),
             ("sweep_runs", DEFAULT_SWEEP_RUNS),
             ("scenario_runs", DEFAULT_SCENARIO_RUNS),
         ):
+            named[name] = name
             if getattr(self, name) is None:
                 size = given if given is not None else FULL_RUNS if self.full else default
                 object.__setattr__(self, name, size)
+                if given is not None:
+                    named[name] = "runs"
         if self.gust_seeds is None:
             seeds = FULL_GUST_SEEDS if self.full else DEFAULT_GUST_SEEDS
             object.__setattr__(self, "gust_seeds", seeds)
@@ -131,8 +136,8 @@ class ReportOptions:
             milspec.roll_performance(self.flight_class, category, self.speed_range)
         MonteCarloStudy(runs=self.runs, seed=self.seed)
         # the bounds of `SweepStudy` and `ScenarioComparisonStudy`, refused before any folder
-        _check_count("sweep_runs", self.sweep_runs, 1, MAX_RUNS)
-        _check_count("scenario_runs", self.scenario_runs, 1, 100_000)
+        _check_count(named["sweep_runs"], self.sweep_runs, 1, MAX_RUNS)
+        _check_count(named["scenario_runs"], self.scenario_runs, 1, 100_000)
         check_choice("criteria", self.criteria, CRITERIA_SCALINGS)
         self.froude_scaling()
 
