@@ -27,7 +27,6 @@ import math
 from dataclasses import dataclass
 
 import numpy as np
-from scipy.optimize import brentq
 
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.metrics import minimum_time_damped_s
@@ -152,6 +151,9 @@ def plant_minimum_time(
     def short_of_target(t1: float) -> float:
         rate_1 = _interp(t1, time, p)
         return _interp(t1, time, phi) + float(np.interp(rate_1, rate, brake_distance)) - distance
+
+    # imported here: scipy.optimize is half a second of every command's start otherwise
+    from scipy.optimize import brentq
 
     t1 = brentq(short_of_target, 0.0, float(time[-1]), xtol=SWITCH_XTOL_S)
     t_min = t1 + float(np.interp(_interp(t1, time, p), rate, brake_time))
