@@ -37,35 +37,64 @@ False
 'tau_R'
 """
 
-from plasma_fcs.errors import InputError, JSBSimError, PlasmaFcsError
-from plasma_fcs.execution.campaign import Execution, Interrupted
-from plasma_fcs.grading.flying_qualities import Criterion, evaluate
-from plasma_fcs.grading.metrics import StepMetrics, step_metrics
-from plasma_fcs.grading.modes import Modes, Oscillation
-from plasma_fcs.runs.authority import Authority, AuthorityModel
-from plasma_fcs.runs.case import Case
-from plasma_fcs.runs.free_flight import grade_modes, modes, trim
-from plasma_fcs.runs.series import CommandSeries
-from plasma_fcs.runs.simulate import (
-    RunResult,
-    SeriesResult,
-    simulate,
-    simulate_hold,
-    simulate_series,
-)
-from plasma_fcs.studies.definitions import (
-    DisturbanceStudy,
-    LawComparisonStudy,
-    MonteCarloStudy,
-    SeriesStudy,
-    SweepStudy,
-)
-from plasma_fcs.studies.envelope import envelope
-from plasma_fcs.studies.results import StudyResult, run_study, write_outputs
-from plasma_fcs.studies.sizing_map import size
-from plasma_fcs.vehicles.builtin import vehicle
-from plasma_fcs.vehicles.vehicle import Vehicle
+import importlib
+
 from plasma_fcs.version import VERSION as __version__
+
+#: The package's face, imported on first use (PEP 562): ``import plasma_fcs`` and the CLI's
+#: start pay for pandas, scipy and JSBSim only when a name that needs them is asked for.
+_EXPORTS = {
+    "InputError": "plasma_fcs.errors",
+    "JSBSimError": "plasma_fcs.errors",
+    "PlasmaFcsError": "plasma_fcs.errors",
+    "Execution": "plasma_fcs.execution.campaign",
+    "Interrupted": "plasma_fcs.execution.campaign",
+    "Criterion": "plasma_fcs.grading.flying_qualities",
+    "evaluate": "plasma_fcs.grading.flying_qualities",
+    "StepMetrics": "plasma_fcs.grading.metrics",
+    "step_metrics": "plasma_fcs.grading.metrics",
+    "Modes": "plasma_fcs.grading.modes",
+    "Oscillation": "plasma_fcs.grading.modes",
+    "Authority": "plasma_fcs.runs.authority",
+    "AuthorityModel": "plasma_fcs.runs.authority",
+    "Case": "plasma_fcs.runs.case",
+    "grade_modes": "plasma_fcs.runs.free_flight",
+    "modes": "plasma_fcs.runs.free_flight",
+    "trim": "plasma_fcs.runs.free_flight",
+    "CommandSeries": "plasma_fcs.runs.series",
+    "RunResult": "plasma_fcs.runs.simulate",
+    "SeriesResult": "plasma_fcs.runs.simulate",
+    "simulate": "plasma_fcs.runs.simulate",
+    "simulate_hold": "plasma_fcs.runs.simulate",
+    "simulate_series": "plasma_fcs.runs.simulate",
+    "DisturbanceStudy": "plasma_fcs.studies.definitions",
+    "LawComparisonStudy": "plasma_fcs.studies.definitions",
+    "MonteCarloStudy": "plasma_fcs.studies.definitions",
+    "SeriesStudy": "plasma_fcs.studies.definitions",
+    "SweepStudy": "plasma_fcs.studies.definitions",
+    "envelope": "plasma_fcs.studies.envelope",
+    "StudyResult": "plasma_fcs.studies.results",
+    "run_study": "plasma_fcs.studies.results",
+    "write_outputs": "plasma_fcs.studies.results",
+    "size": "plasma_fcs.studies.sizing_map",
+    "vehicle": "plasma_fcs.vehicles.builtin",
+    "Vehicle": "plasma_fcs.vehicles.vehicle",
+}
+
+
+def __getattr__(name: str):
+    try:
+        module = _EXPORTS[name]
+    except KeyError:
+        raise AttributeError(f"module 'plasma_fcs' has no attribute {name!r}") from None
+    value = getattr(importlib.import_module(module), name)
+    globals()[name] = value  # asked once
+    return value
+
+
+def __dir__() -> list[str]:
+    return sorted({*globals(), *_EXPORTS})
+
 
 __all__ = [
     "Authority",
