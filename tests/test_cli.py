@@ -186,3 +186,46 @@ def test_version():
         timeout=60,
     )
     assert run.returncode == 0 and run.stdout.strip() == f"plasma-fcs {plasma_fcs.__version__}"
+
+
+# --- one command's parser at a time ------------------------------------------------------------
+
+
+def _registered(builder) -> list[str]:
+    import argparse
+
+    sub = argparse.ArgumentParser().add_subparsers(dest="command")
+    builder(sub)
+    return list(sub.choices)
+
+
+def test_the_builders_table_names_what_each_builder_registers():
+    from plasma_fcs.cli.main import _BUILDERS, build_parser
+
+    for names, builder in _BUILDERS:
+        assert _registered(builder) == list(names), builder.__name__
+    sub = next(a for a in build_parser()._actions if a.dest == "command")
+    assert list(sub.choices) == [name for names, _ in _BUILDERS for name in names]
+
+
+@pytest.mark.parametrize("command", ["simulate", "montecarlo", "sweep", "compare", "report"])
+def test_a_command_parser_loads_neither_pandas_nor_jsbsim(command, tmp_path):
+    # a refusal of a flag is parsed before any flight: it must not pay the engine's start
+    code = (
+        "import sys\n"
+        "from plasma_fcs.cli.main import build_parser\n"
+        f"build_parser({command!r})\n"
+        "print(sorted(m for m in ('pandas', 'jsbsim', 'scipy', 'matplotlib') if m in sys.modules))"
+    )
+    run = subprocess.run(
+        [sys.executable, "-c", code], cwd=tmp_path, capture_output=True, text=True, timeout=120
+    )
+    assert run.returncode == 0, run.stderr
+    assert run.stdout.strip() == "[]"
+
+
+def test_one_command_parsed_alone_parses_as_among_all():
+    from plasma_fcs.cli.main import build_parser
+
+    argv = ["sweep", "--runs", "3", "--targets", "10:20:10", "--out", "o"]
+    assert vars(build_parser("sweep").parse_args(argv)) == vars(build_parser().parse_args(argv))

@@ -9,6 +9,7 @@ from __future__ import annotations
 
 import argparse
 import os
+import sys
 from collections.abc import Sequence
 
 from plasma_fcs import json_out
@@ -382,8 +383,29 @@ def report_lines(summary: dict, out: str) -> list[str]:
     return lines
 
 
-def build_parser() -> argparse.ArgumentParser:
-    """The ``plasma-fcs`` argument parser."""
+#: The commands each builder registers. Only the command being run has its parser built: a
+#: builder imports its command's modules (the studies', with pandas and JSBSim: about a second of
+#: every refusal's start), and one command's flags never need another's. ``--help``, a leading
+#: option and an unknown command build them all (tests/test_cli.py checks this table against what
+#: the builders register).
+_BUILDERS = (
+    (("simulate",), _add_simulate),
+    (("script",), _add_script),
+    (("montecarlo", "sweep", "disturbance", "series", "compare"), add_study_commands),
+    (("envelope", "size"), add_envelope_commands),
+    (("check",), _add_check),
+    (("report",), _add_report),
+    (("trim", "modes"), add_free_flight_commands),
+    (("gusts",), add_gust_command),
+    (("qualities",), add_qualities_command),
+    (("build-aircraft",), add_build_aircraft_command),
+)
+COMMANDS = tuple(name for names, _ in _BUILDERS for name in names)
+
+
+def build_parser(command: str | None = None) -> argparse.ArgumentParser:
+    """The ``plasma-fcs`` argument parser: every command's, or with ``command`` that one's in
+    full and the others' names alone (a command line that runs ``command`` parses the same)."""
     from plasma_fcs.version import VERSION as __version__
 
     parser = _Parser(
@@ -397,16 +419,12 @@ def build_parser() -> argparse.ArgumentParser:
     )
     sub = parser.add_subparsers(dest="command", metavar="COMMAND", parser_class=_Parser)
     sub.required = True
-    _add_simulate(sub)
-    _add_script(sub)
-    add_study_commands(sub)
-    add_envelope_commands(sub)
-    _add_check(sub)
-    _add_report(sub)
-    add_free_flight_commands(sub)
-    add_gust_command(sub)
-    add_qualities_command(sub)
-    add_build_aircraft_command(sub)
+    for names, builder in _BUILDERS:
+        if command is None or command in names:
+            builder(sub)
+        else:  # never parsed: the command line runs another command
+            for name in names:
+                sub.add_parser(name)
     return parser
 
 
@@ -414,7 +432,9 @@ def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the exit status (`plasma_fcs.cli.errors` says which and why)."""
     from plasma_fcs.cli.errors import exit_unless_stuck, guarded, install_stop_signals
 
-    parser = build_parser()
+    argv = sys.argv[1:] if argv is None else list(argv)
+    # the command is the first word (the top level has no option that takes a value)
+    parser = build_parser(argv[0] if argv and argv[0] in COMMANDS else None)
     args, extras = parser.parse_known_args(argv)
     if extras:  # named by the command, as its other errors are ("plasma-fcs modes: error: ...")
         sub = next(a for a in parser._actions if isinstance(a, argparse._SubParsersAction))

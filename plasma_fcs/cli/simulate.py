@@ -18,7 +18,7 @@ from plasma_fcs.cli.common import (
     shown,
 )
 from plasma_fcs.errors import InputError
-from plasma_fcs.grading.metrics import ARRIVAL_BAND, SETTLING_BAND
+from plasma_fcs.grading.bands import ARRIVAL_BAND, SETTLING_BAND
 
 __all__ = []
 

@@ -35,6 +35,7 @@ from plasma_fcs.errors import InputError, JSBSimError
 from plasma_fcs.fdm.history import Trace
 from plasma_fcs.units import KGM2_PER_SLUGFT2, M_PER_FT, NM_PER_LBFFT, PA_PER_PSF
 from plasma_fcs.vehicles import properties as props
+from plasma_fcs.vehicles.actuator import PLASMA_SCALINGS
 from plasma_fcs.vehicles.resources import jsbsim_root
 from plasma_fcs.vehicles.retrofit_lines import to_original
 from plasma_fcs.vehicles.vehicle import Vehicle
@@ -46,9 +47,6 @@ __all__ = ["Law", "PLASMA_SCALINGS", "sim_time_grid"]
 #: builds them; the door needs only the call, and a ``reset()``/``fast_call`` when the law has
 #: memory).
 Law = Callable[[float, float, float], float]
-#: Plasma authority against airspeed: the increment scaled with the actuator's momentum
-#: coefficient C_mu ~ 1/qbar ("cmu"), or the 15 m/s coefficient at every speed ("constant").
-PLASMA_SCALINGS = ("cmu", "constant")
 
 
 class _CapturingLogger(jsbsim.FGLogger):

@@ -12,6 +12,8 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
+from plasma_fcs.grading.bands import ARRIVAL_BAND, SETTLING_BAND
+
 __all__ = [
     "after_arrival",
     "AFTER_ARRIVAL_DELAY_S",
@@ -33,11 +35,6 @@ __all__ = [
 
 #: The paper's figure of merit: fraction of the commanded change that defines t63.
 T63_FRACTION = 0.632
-#: Arrival band, as a fraction of the commanded change. A band, not the first crossing of the
-#: target: approached with p -> 0, the crossing moves by tens of ms when a switch lands a step late.
-ARRIVAL_BAND = 0.001
-#: Settling band, as a fraction of the commanded change (enter it and stay).
-SETTLING_BAND = 0.02
 #: Electrical power of one plasma bank while on, W (the paper: 22 kV, 180 W, 4.7 kHz): the
 #: default of the metrics; a vehicle's own is `Vehicle.plasma_power_W`, which the runs pass.
 PLASMA_POWER_W = 180.0

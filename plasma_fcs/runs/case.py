@@ -10,10 +10,10 @@ import math
 from dataclasses import dataclass
 
 from plasma_fcs.errors import InputError, check_choice, check_range
-from plasma_fcs.fdm.door import PLASMA_SCALINGS
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority
 from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.vehicles.actuator import PLASMA_SCALINGS
 from plasma_fcs.vehicles.builtin import BUILTIN, DEFAULT, WING_OF_VEHICLE, choose
 from plasma_fcs.vehicles.resources import WINGS
 from plasma_fcs.vehicles.vehicle import LAG_CONVECTIVE_TIMES, Vehicle

@@ -31,14 +31,17 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass
+from typing import TYPE_CHECKING
 
 import numpy as np
-import pandas as pd
 
 from plasma_fcs.errors import InputError, check_range
-from plasma_fcs.grading.metrics import ARRIVAL_BAND, first_crossing_time
+from plasma_fcs.grading.bands import ARRIVAL_BAND
 from plasma_fcs.runs.case import TARGET_RANGE_DEG
 from plasma_fcs.units import RAD_PER_DEG
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "CommandSeries",
@@ -162,6 +165,11 @@ def tracking(history: pd.DataFrame, series: CommandSeries, authority_rad_s2: flo
         One row per command: ``command_time_s, target_deg, start_phi_deg, start_p_deg_s,
         reached, arrival_time_s, response_time_s, ideal_response_time_s, delay_s, t50_s``.
     """
+    # here, not at the top: a series is parsed (by the CLI too) without pandas and the metrics
+    import pandas as pd
+
+    from plasma_fcs.grading.metrics import first_crossing_time
+
     time = history["time_s"].to_numpy()
     phi = history["phi_deg"].to_numpy() * RAD_PER_DEG
     p = history["p_deg_s"].to_numpy() * RAD_PER_DEG

@@ -16,7 +16,7 @@ from dataclasses import asdict, dataclass, field, replace
 import numpy as np
 
 from plasma_fcs.errors import InputError, check_range
-from plasma_fcs.execution.runner import NOMINAL_RUN, RunSpec
+from plasma_fcs.execution.spec import NOMINAL_RUN, RunSpec
 from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors

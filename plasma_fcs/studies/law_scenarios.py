@@ -12,19 +12,19 @@ from __future__ import annotations
 
 import math
 from dataclasses import dataclass, field, replace
-
-import pandas as pd
+from typing import TYPE_CHECKING
 
 from plasma_fcs.errors import InputError
-from plasma_fcs.execution.runner import RunSpec
-from plasma_fcs.grading.metrics import minimum_time_damped_s, minimum_time_s
+from plasma_fcs.execution.spec import RunSpec
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.authority import Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
-from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
 from plasma_fcs.studies.definitions import _check_count, run_sensors
 from plasma_fcs.studies.flight import check_flight, flight, flight_field
+
+if TYPE_CHECKING:
+    import pandas as pd
 
 __all__ = [
     "NOISE",
@@ -113,6 +113,9 @@ class ScenarioComparisonStudy:
 
 def true_minimum_time_s(row: pd.Series, authority_rad_s2: float, tau_s: float) -> float:
     """The run's true minimum time: T* with its constant authority, or the damped roll's."""
+    # here, not at the top: the study is defined (by the CLI too) without the metrics' pandas
+    from plasma_fcs.grading.metrics import minimum_time_damped_s, minimum_time_s
+
     change = math.radians(float(row["target_deg"]))
     if row["dynamics"] == "physical":
         return minimum_time_damped_s(change, authority_rad_s2, tau_s) if tau_s > 0 else math.nan
@@ -131,6 +134,8 @@ def scenario_table(metrics: pd.DataFrame, authority_rad_s2: float, tau_s: float)
     tau_s : float
         The physical model's roll-mode time constant there, s.
     """
+    import pandas as pd
+
     frame = metrics.copy()
     frame["arrival_over_minimum"] = [
         row["arrival_time_s"] / true_minimum_time_s(row, authority_rad_s2, tau_s)
@@ -160,6 +165,8 @@ def scenario_table(metrics: pd.DataFrame, authority_rad_s2: float, tau_s: float)
 
 def result_table(result) -> pd.DataFrame:
     """The comparison table of a flown `ScenarioComparisonStudy` (its `StudyResult`)."""
+    from plasma_fcs.runs.simulate import nominal_authority_rad_s2, physical_roll_time_constant_s
+
     study = result.study
     alpha = study.alpha_deg
     return scenario_table(

@@ -32,8 +32,13 @@ from dataclasses import dataclass
 
 from plasma_fcs.errors import InputError, check_range
 
+#: Plasma authority against airspeed: the increment scaled with the actuator's momentum
+#: coefficient C_mu ~ 1/qbar ("cmu"), or the 15 m/s coefficient at every speed ("constant").
+PLASMA_SCALINGS = ("cmu", "constant")
+
 __all__ = [
     "ACTUATOR_KEYS",
+    "PLASMA_SCALINGS",
     "BANK_KEYS",
     "Calibration",
     "check_keys",
