@@ -23,7 +23,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from plasma_fcs import tally
-from plasma_fcs.execution.campaign import Execution, _worker_init, run_campaign
+from plasma_fcs.execution.campaign import Execution, _worker_init, end_workers, run_campaign
 
 __all__ = ["CallSpec", "map_calls", "map_rows"]
 
@@ -95,11 +95,7 @@ def map_calls(calls: Sequence[Callable], execution: Execution) -> list:
     try:
         done = list(executor.map(_counted_call, calls))
     except BaseException:
-        # an error or an interrupt: end the workers here, as the campaign does (its comments)
-        for process in list(getattr(executor, "_processes", {}).values()):
-            if process.is_alive():
-                process.terminate()
-        executor.shutdown(wait=False)
+        end_workers(executor)  # an error or an interrupt: the campaign's way
         raise
     executor.shutdown(wait=True)
     results = []

@@ -42,6 +42,7 @@ __all__ = [
     "chunk_size_for",
     "CHUNKS",
     "CHUNKS_PER_STUDY",
+    "end_workers",
     "Execution",
     "folder_lock",
     "FORMAT_VERSION",
@@ -532,20 +533,27 @@ def _run_local(
                 finished(futures[future], future.result())
             in_flight |= {f for f in waiting if f.running()}
     except BaseException:
-        # stopped early (an error, an interrupt, a lost worker): end the workers ourselves. The
-        # futures are left to the executor, which fails them as broken and lets its thread end
-        # (cancelling them here first makes that thread raise InvalidStateError and hang exit).
-        processes = list(getattr(executor, "_processes", {}).values())
-        for process in processes:
-            if process.is_alive():
-                process.terminate()  # an interrupted chunk is flown again on --resume
-        executor.shutdown(wait=False)
-        for process in processes:
-            process.join(WORKER_EXIT_S)
-            if process.is_alive():
-                process.kill()
+        end_workers(executor)  # an interrupted chunk is flown again on --resume
         raise
     executor.shutdown(wait=True)
+
+
+def end_workers(executor: ProcessPoolExecutor) -> None:
+    """End a process pool stopped early (an error, an interrupt, a lost worker) ourselves:
+    terminate its workers, then kill any that has not exited within `WORKER_EXIT_S`.
+
+    The futures are left to the executor, which fails them as broken and lets its thread end
+    (cancelling them here first makes that thread raise InvalidStateError and hang exit).
+    """
+    processes = list(getattr(executor, "_processes", {}).values())
+    for process in processes:
+        if process.is_alive():
+            process.terminate()
+    executor.shutdown(wait=False)
+    for process in processes:
+        process.join(WORKER_EXIT_S)
+        if process.is_alive():
+            process.kill()
 
 
 #: How long to wait for a dead worker's exit status, s: the pool sees the death when its pipe

@@ -13,6 +13,7 @@ from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import CRITERIA_SCALINGS, REFERENCE_SPAN_M, CriteriaScaling
 from plasma_fcs.studies.definitions import MAX_RUNS, MonteCarloStudy, _check_count
+from plasma_fcs.studies.law_scenarios import MAX_RUNS as MAX_SCENARIO_RUNS
 from plasma_fcs.studies.results import StudyResult, run_study
 from plasma_fcs.studies.sizes import (
     DEFAULT_GUST_SEEDS,
@@ -102,18 +103,16 @@ class ReportOptions:
     def __post_init__(self) -> None:
         given = self.runs  # --runs N is every study's size, unless one is given its own
         # a size taken from ``runs`` is refused under that name (the CLI's --runs), not its own
-        named = {}
+        named = {"sweep_runs": "sweep_runs", "scenario_runs": "scenario_runs"}
         for name, default in (
             ("runs", DEFAULT_RUNS),
             ("sweep_runs", DEFAULT_SWEEP_RUNS),
             ("scenario_runs", DEFAULT_SCENARIO_RUNS),
         ):
-            named[name] = name
             if getattr(self, name) is None:
                 size = given if given is not None else FULL_RUNS if self.full else default
                 object.__setattr__(self, name, size)
-                if given is not None:
-                    named[name] = "runs"
+                named[name] = "runs" if given is not None else name
         if self.gust_seeds is None:
             seeds = FULL_GUST_SEEDS if self.full else DEFAULT_GUST_SEEDS
             object.__setattr__(self, "gust_seeds", seeds)
@@ -137,7 +136,7 @@ class ReportOptions:
         MonteCarloStudy(runs=self.runs, seed=self.seed)
         # the bounds of `SweepStudy` and `ScenarioComparisonStudy`, refused before any folder
         _check_count(named["sweep_runs"], self.sweep_runs, 1, MAX_RUNS)
-        _check_count(named["scenario_runs"], self.scenario_runs, 1, 100_000)
+        _check_count(named["scenario_runs"], self.scenario_runs, 1, MAX_SCENARIO_RUNS)
         check_choice("criteria", self.criteria, CRITERIA_SCALINGS)
         self.froude_scaling()
 

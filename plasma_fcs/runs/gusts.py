@@ -73,6 +73,7 @@ __all__ = [
     "NO_INNER_LOOPS",
     "roll_model",
     "RollModel",
+    "trimmed_vehicle",
     "vehicle_for",
     "WINDOW_RANGE_S",
 ]
@@ -354,24 +355,27 @@ def gust_metrics(
 
 
 def vehicle_for(case: GustCase):
-    """A freshly trimmed vehicle (``case.aircraft``) for the case (37 ms: cheap beside a run),
-    carrying the roll model of its configuration, which is measured once per thread.
-
-    Fresh, not reused: JSBSim's initial condition object rebuilds its orientation from the Euler
-    angles of the last one at every ic/phi or ic/theta write, so a reused FDM starts each run a
-    few ulps away from the last (psi 0 becomes 2 pi), and a bang-bang loop in turbulence
-    amplifies that to visible differences: a run must not depend on what its worker flew before.
-    """
-    from plasma_fcs.fdm.free_flight import FreeFlight
-
-    lag_s = case.law_case().lag_s
-    vehicle = FreeFlight(
-        aircraft=case.aircraft, airspeed_m_s=case.airspeed_m_s, dt_s=case.dt_s, plasma_lag_s=lag_s
-    )
+    """`trimmed_vehicle` (37 ms: cheap beside a run) with the roll model of its configuration,
+    measured once per thread. Fresh, not reused: JSBSim's initial condition object rebuilds its
+    orientation from the Euler angles of the last one at every ic/phi or ic/theta write, so a
+    reused FDM starts each run a few ulps away from the last (psi 0 becomes 2 pi), and a
+    bang-bang loop in turbulence amplifies that: a run must not depend on its worker's last."""
+    vehicle = trimmed_vehicle(case)
     vehicle._gust_roll_model = _thread_model(
-        threading.get_ident(), case.aircraft, case.airspeed_m_s, case.dt_s, lag_s
+        threading.get_ident(), case.aircraft, case.airspeed_m_s, case.dt_s, case.law_case().lag_s
     )
     return vehicle
+
+
+def trimmed_vehicle(case: GustCase):
+    """``case.aircraft`` trimmed at the case's airspeed, step and plasma lag, as its run starts
+    (a `JSBSimError`, FGTrim's reason, if it does not trim)."""
+    from plasma_fcs.fdm.free_flight import FreeFlight
+
+    speed, lag_s = case.airspeed_m_s, case.law_case().lag_s
+    return FreeFlight(
+        aircraft=case.aircraft, airspeed_m_s=speed, dt_s=case.dt_s, plasma_lag_s=lag_s
+    )
 
 
 @lru_cache(maxsize=8)

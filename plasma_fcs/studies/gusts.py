@@ -45,6 +45,7 @@ from plasma_fcs.runs.gusts import (
     LimitSearchSpec,
     check_gust_vehicle,
     flies_inner_loops,
+    trimmed_vehicle,
 )
 from plasma_fcs.runs.series import CommandSeries
 from plasma_fcs.runs.turbulence import LEVELS, Turbulence, parse_turbulence, turbulence_from_w20
@@ -91,7 +92,7 @@ class GustStudy:
 
     def __post_init__(self) -> None:
         check_gust_vehicle(self.aircraft)
-        if not self.aircraft.flies_uav_inner_loops:
+        if not flies_inner_loops(self.aircraft):
             # no inner loops, so no turn coordinator: the manifest records what flies
             object.__setattr__(self, "coordination", False)
         if self.airspeed_m_s is None:
@@ -345,15 +346,7 @@ def check_trims(study: GustStudy) -> None:
     JSBSimError
         FGTrim's reason, as the runs would say it.
     """
-    from plasma_fcs.fdm.free_flight import FreeFlight
-
-    case = study.nominal_case()
-    FreeFlight(
-        aircraft=case.aircraft,
-        airspeed_m_s=case.airspeed_m_s,
-        dt_s=case.dt_s,
-        plasma_lag_s=case.law_case().lag_s,
-    )
+    trimmed_vehicle(study.nominal_case())
 
 
 def run_gust_study(

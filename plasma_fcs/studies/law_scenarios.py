@@ -27,6 +27,7 @@ if TYPE_CHECKING:
     import pandas as pd
 
 __all__ = [
+    "MAX_RUNS",
     "NOISE",
     "result_table",
     "scenario_table",
@@ -36,6 +37,8 @@ __all__ = [
     "true_minimum_time_s",
 ]
 
+#: Monte Carlo runs per law at most.
+MAX_RUNS = 100_000
 #: The scenarios, in table order.
 SCENARIOS = ("nominal", "MC +-20 %", "1 Hz +-20 %", "30 Hz +-20 %", "physical, lag", "sensor noise")
 #: The issue's sensor noise: 0.05 deg on phi, 0.2 deg/s on p.
@@ -88,7 +91,7 @@ class ScenarioComparisonStudy:
                 f"laws must name laws among {', '.join(LAW_NAMES)}, "
                 f"got {', '.join(self.laws) or 'none'}"
             )
-        _check_count("runs", self.runs, 1, 100_000)
+        _check_count("runs", self.runs, 1, MAX_RUNS)
         _check_count("seed", self.seed, 0, 2**63 - 1)
         check_flight(self)
 
