@@ -2,7 +2,9 @@
 
 Two studies may describe the same run: the law comparison and the law scenarios both fly the
 paper's, the damped and the hold law on the physical dynamics at the nominal case with the
-default plasma lag. `SharedRuns` recognises such runs by their content (the `RunSpec` without
+default plasma lag, and the scenarios' paper-law nominal and Monte Carlo runs are the Monte Carlo
+study's (run i draws from (seed, i) in both; the Monte Carlo keeps every 10th history row, the
+scenarios none, and a run's metrics do not depend on that). `SharedRuns` recognises such runs by their content (the `RunSpec` without
 its place in its study: index, label and run number) and hands a later study the earlier one's
 tables (`KnownRun`, a spec that returns them instead of flying), renumbered as its own. The same
 spec flies to the same numbers wherever and whenever it flies (a run's random numbers come from
@@ -24,8 +26,19 @@ __all__ = ["KnownRun", "SharedRuns"]
 
 
 def _key(spec: RunSpec) -> str:
-    """What a run flies, without where it sits in its study."""
-    return repr(dataclasses.replace(spec, index=0, label="", run=0))
+    """What a run flies, without where it sits in its study or how much of its history the
+    study keeps (a run's metrics do not depend on its history stride)."""
+    return repr(dataclasses.replace(spec, index=0, label="", run=0, history_stride=0))
+
+
+def _tables_kept(spec: RunSpec, flown_stride: int) -> tuple[str, ...] | None:
+    """The tables of a run flown with history stride ``flown_stride`` that ``spec`` takes over,
+    or None when the flown run did not keep the history ``spec`` asks for."""
+    if spec.history_stride == flown_stride:
+        return ("metrics", "history", "tracking")
+    if spec.history_stride == 0:
+        return ("metrics", "tracking")  # a study that keeps no history takes none
+    return None
 
 
 @dataclass(frozen=True)
@@ -78,7 +91,7 @@ class SharedRuns:
     """The runs the report's studies have flown, by content, for the studies flown after them."""
 
     def __init__(self) -> None:
-        self._known: dict[str, tuple[dict, int, dict]] = {}
+        self._known: dict[str, tuple[dict, int, dict, int]] = {}
         #: How many runs were handed over instead of flown.
         self.reused = 0
 
@@ -87,16 +100,17 @@ class SharedRuns:
         out = []
         for spec in specs:
             found = self._known.get(_key(spec)) if isinstance(spec, RunSpec) else None
-            if found is None:
+            kept = None if found is None else _tables_kept(spec, found[3])
+            if kept is None:
                 out.append(spec)
                 continue
-            tables, index, columns = found
+            tables, index, columns, _ = found
             # the flown run's rows, taken out only now: a study records thousands of runs and
             # another asks for a few (the report: 3 of the law comparison's 114)
             rows = {
                 name: _row_arrays(frame, index, columns[name])
                 for name, frame in tables.items()
-                if "index" in frame.columns and (frame["index"] == index).any()
+                if name in kept and "index" in frame.columns and (frame["index"] == index).any()
             }
             out.append(KnownRun(spec.index, spec.label, spec.run, spec, rows))
             self.reused += 1
@@ -109,4 +123,6 @@ class SharedRuns:
         columns = {name: tuple(frame.columns) for name, frame in tables.items()}
         for spec in specs:
             if isinstance(spec, RunSpec):
-                self._known.setdefault(_key(spec), (tables, spec.index, columns))
+                self._known.setdefault(
+                    _key(spec), (tables, spec.index, columns, spec.history_stride)
+                )
