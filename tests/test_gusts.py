@@ -15,13 +15,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from plasma_fcs.errors import InputError
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.gusts import GustCase, fly_gust, gust_metrics
 from plasma_fcs.runs.simulate_free_flight import simulate_uav
 from plasma_fcs.runs.turbulence import NONE, parse_turbulence
-from plasma_fcs.studies.gusts import GustStudy, intensity_limit, run_gust_study
+from plasma_fcs.studies.gusts import GustStudy, intensity_limit, run_gust_study, verdict
 
 #: The issue's bound on JSBSim's gust statistics against the specification.
 GUST_SIGMA_RTOL = 0.20
@@ -237,6 +238,50 @@ def test_limit_search_stopping_at_each_seeds_first_failure_changes_no_number_sho
         assert rows["holds"].iloc[:-1].all()  # held up to the last run flown
         grid_top = rows["w20_kt"].iloc[-1] == max(sizes["limit_grid_kt"])
         assert grid_top or not rows["holds"].iloc[-1]  # which failed, or is the grid's top
+
+
+@pytest.mark.freeflight
+def test_holds_climbing_to_each_fields_first_failure_change_no_verdict_and_no_run_flown():
+    """Issue 22: each field's and target's holds stop after the first intensity at which the
+    law fails. Against every level flown, on the real engine: every run flown is the same bit
+    for bit, every hold the search left out fails when flown, so every level's share of fields
+    held (and the verdict) is the same, and runs were saved."""
+    sizes = dict(
+        levels=("2", "8", "45"),
+        seeds=2,
+        window_s=2.0,
+        limit_grid_kt=(2.0,),
+        dt_s=0.002,
+        series="0:5",
+    )
+    every = run_gust_study(GustStudy(**sizes), None, Execution(workers=1, progress=False))
+    climbed = run_gust_study(
+        GustStudy(hold_search="first_failure", **sizes), None, Execution(workers=2, progress=False)
+    )
+    flown = every.runs[every.runs["index"].isin(climbed.runs["index"])].reset_index(drop=True)
+    pd.testing.assert_frame_equal(climbed.runs, flown)
+    left_out = every.runs[~every.runs["index"].isin(climbed.runs["index"])]
+    assert len(left_out) and left_out["label"].str.startswith("hold").all()
+    law_left_out = left_out[left_out["control"] != "none"]
+    assert len(law_left_out) and not law_left_out["holds"].any()  # decided right: they fail
+    law = "compensated"
+    for holds in (every.holds, climbed.holds):
+        assert set(holds["control"]) == {law, "none"}
+    shares = every.holds[every.holds["control"] == law].set_index(["w20_kt", "target_deg"])
+    for (w20, target), row in shares.iterrows():
+        mine = climbed.holds[
+            (climbed.holds["control"] == law)
+            & (climbed.holds["w20_kt"] == w20)
+            & (climbed.holds["target_deg"] == target)
+        ]
+        # a level not flown at all counts as failing for every field
+        share = float(mine["hold_fraction"].iloc[0]) if len(mine) else 0.0
+        assert share == row["hold_fraction"]
+        if len(mine):
+            assert int(mine["seeds"].iloc[0] + mine["fields_decided"].iloc[0]) == sizes["seeds"]
+    assert verdict(climbed).split(" (")[0] == verdict(every).split(" (")[0]
+    with pytest.raises(InputError, match="own W20"):
+        GustStudy(hold_search="first_failure", levels=("light", "15"))
 
 
 @pytest.mark.freeflight

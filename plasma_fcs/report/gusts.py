@@ -17,7 +17,7 @@ from matplotlib.patches import Patch
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.report.render import Section
 from plasma_fcs.runs.gusts import HOLD_PEAK_DEG, HOLD_RMS_DEG, LEAD_IN_S
-from plasma_fcs.runs.turbulence import LEVELS
+from plasma_fcs.runs.turbulence import LEVELS, parse_turbulence
 from plasma_fcs.studies.gusts import GustResult, GustStudy, run_gust_study, verdict
 from plasma_fcs.studies.sizes import DEFAULT_GUST_SEEDS
 
@@ -151,7 +151,8 @@ def gust_section(result: GustResult) -> Section:
             "with the plasma off. Seed k is the same gust field for every point, with and without "
             f"plasma ({study.seeds} seeds)."
         )
-        .table(holds[columns])
+        .table(holds[columns + (["fields_decided"] if holds["fields_decided"].any() else [])])
+        .p(_climb_words(result))
         .figure(
             "figures/gust_distributions.png",
             "Left and middle: RMS bank error over the window against intensity, plasma (blue) and "
@@ -212,16 +213,55 @@ def gust_section(result: GustResult) -> Section:
     return section
 
 
+def _climb_words(result: GustResult) -> str:
+    """What the holds' and the limit's searches left unflown, and how to fly it ('' if none)."""
+    study = result.study
+    if study.hold_search != "first_failure":
+        return ""
+    flown = set(result.holds["turbulence"])
+    skipped = [
+        name
+        for name in (parse_turbulence(level).name for level in study.levels)
+        if name not in flown
+    ]
+    return (
+        "Each gust field's holds climb the intensities, weakest first, with and without plasma, "
+        "and stop after the first at which the law fails: that field's gusts at a stronger "
+        "intensity are the same random numbers through the same filters, scaled up with W20, "
+        "and its hold is counted as failing there"
+        + (
+            f" ({' and '.join(skipped)} turbulence not flown: every field had failed at a weaker "
+            "intensity)"
+            if skipped
+            else ""
+        )
+        + ". The limit search stops at each field's first failure the same way. "
+        "`plasma-fcs report --full` flies every intensity and the whole W20 grid."
+    )
+
+
+def report_study(seeds: int = REPORT_SEEDS, full: bool = False) -> GustStudy:
+    """The section's gust study: ``seeds`` fields per point. Each field's holds stop at the
+    first intensity at which the law fails and its limit search at its first failure
+    (`plasma_fcs.runs.gust_searches`); ``full`` (the report's ``--full``) flies every level
+    and the whole W20 grid."""
+    if full:
+        return GustStudy(seeds=seeds, limit_search="whole_grid", hold_search="every_level")
+    return GustStudy(seeds=seeds, hold_search="first_failure")
+
+
 def gust_report(
     work_dir: Path,
     execution: Execution = Execution(),
     seeds: int = REPORT_SEEDS,
     study: GustStudy | None = None,
+    full: bool = False,
 ):
-    """Fly the section's gust study in ``work_dir`` and return its content."""
+    """Fly the section's gust study (``study``, default `report_study` of ``seeds`` and
+    ``full``) in ``work_dir`` and return its content."""
     from plasma_fcs.report.free_flight import FreeFlightReport
 
-    study = study if study is not None else GustStudy(seeds=seeds)
+    study = study if study is not None else report_study(seeds, full)
     result = run_gust_study(study, work_dir, execution)
     summary = {
         "verdict": verdict(result),
@@ -239,4 +279,4 @@ def gust_report(
     )
 
 
-__all__ = ["gust_report", "gust_section", "representative_runs", "REPORT_SEEDS"]
+__all__ = ["gust_report", "gust_section", "report_study", "representative_runs", "REPORT_SEEDS"]

@@ -398,7 +398,12 @@ def free_flight_gusts(data: ReportData) -> Section:
     from plasma_fcs.report.gusts import gust_report
 
     options = data.options
-    part = gust_report(data.out_dir / "studies" / "gusts", options.execution, options.gust_seeds)
+    part = gust_report(
+        data.out_dir / "studies" / "gusts",
+        options.execution,
+        options.gust_seeds,
+        full=options.full,
+    )
     for name, figure in part.figures.items():
         data.add_figure(name, figure)
     for name, frame in part.tables.items():

@@ -68,10 +68,9 @@ __all__ = [
     "HOLD_PEAK_DEG",
     "HOLD_RMS_DEG",
     "LEAD_IN_S",
-    "LIMIT_HELD_TABLE",
-    "LimitSearchSpec",
     "NO_INNER_LOOPS",
     "roll_model",
+    "run_tables",
     "RollModel",
     "trimmed_vehicle",
     "vehicle_for",
@@ -508,10 +507,10 @@ class GustSpec:
 
     def execute(self) -> dict[str, dict[str, np.ndarray]]:
         row = self.index if self.row_index is None else self.row_index
-        return _run_tables(row, self.label, self.case, self.history_stride)
+        return run_tables(row, self.label, self.case, self.history_stride)
 
 
-def _run_tables(
+def run_tables(
     index: int, label: str, case: GustCase, history_stride: int
 ) -> dict[str, dict[str, np.ndarray]]:
     """One gust run flown: its metrics row and, with a stride, its kept history."""
@@ -536,65 +535,3 @@ def _run_tables(
         kept = {c: run.columns[c][::history_stride] for c in GUST_HISTORY_COLUMNS}
         tables["history"] = {"index": np.full(len(kept["time_s"]), index), **kept}
     return tables
-
-
-#: The table of a `LimitSearchSpec`'s result holding the runs that held before its last one.
-LIMIT_HELD_TABLE = "limit_held"
-
-
-@dataclass(frozen=True)
-class LimitSearchSpec:
-    """One seed's intensity-limit search, as a campaign worker runs it: the wings-level holds on
-    the W20 grid, in increasing order, up to the first that fails (the seed's limit is decided
-    there: `plasma_fcs.studies.gusts.intensity_limit` reads no run beyond it).
-
-    Attributes
-    ----------
-    index : int
-        Position in the study (the campaign's).
-    cases : tuple of GustCase
-        The grid's runs, W20 increasing.
-    row_indices : tuple of int
-        Each run's ``index`` in the study's tables: the position it has in the whole grid's
-        layout, so that the runs flown are numbered as they would be if the whole grid flew.
-    label : str
-    history_stride : int
-        Keep every n-th history row (0: none).
-
-    ``execute()`` returns the campaign's one ``metrics`` row per spec, the search's last run (the
-    first failure, or the grid's top when every run held), and the runs before it, which held,
-    in `LIMIT_HELD_TABLE` (same columns).
-    """
-
-    index: int
-    cases: tuple[GustCase, ...]
-    row_indices: tuple[int, ...]
-    label: str = "limit"
-    history_stride: int = 0
-
-    def __post_init__(self) -> None:
-        if not self.cases or len(self.cases) != len(self.row_indices):
-            raise InputError("cases and row_indices must be non-empty and of the same length")
-        w20 = [case.turbulence.w20_kt for case in self.cases]
-        if w20 != sorted(set(w20)):
-            raise InputError("the cases of a limit search must be in increasing W20")
-
-    def execute(self) -> dict[str, dict[str, np.ndarray]]:
-        flown = []
-        for index, case in zip(self.row_indices, self.cases):
-            flown.append(_run_tables(index, self.label, case, self.history_stride))
-            if not bool(flown[-1]["metrics"]["holds"][0]):
-                break  # decided: the limit is the grid value below this one
-        *held, last = flown
-        tables = {name: dict(columns) for name, columns in last.items()}
-        if held:
-            tables[LIMIT_HELD_TABLE] = {
-                name: np.concatenate([run["metrics"][name] for run in held])
-                for name in last["metrics"]
-            }
-        histories = [run["history"] for run in flown if "history" in run]
-        if histories:
-            tables["history"] = {
-                name: np.concatenate([h[name] for h in histories]) for name in histories[0]
-            }
-        return tables

@@ -10,11 +10,16 @@ resumable, local processes or Dask):
   seed; the intensity limit of a seed is the largest grid W20 up to which every run holds
   (|error| <= 5 deg, RMS <= 2 deg over the window): its spread over the seeds is the answer's.
   Each seed's search climbs the grid and stops at its first failure, where its limit is decided
-  (``limit_search="first_failure"``, one `plasma_fcs.runs.gusts.LimitSearchSpec` per seed;
+  (``limit_search="first_failure"``, one `plasma_fcs.runs.gust_searches.GustSearchSpec` per seed;
   issue 22): the limit and every number the report shows of the runs flown are those of the
   whole grid (tests/test_gusts.py), only the runs above a failure are not flown.
   ``"whole_grid"`` flies them all;
 * ``series``: a command series (R5 in free flight) in the series intensity, one run per seed.
+
+With ``hold_search="first_failure"`` (the report's default; ``"every_level"`` is the study's and
+``--full``'s) the holds of each gust field and target climb the intensities weakest first and stop
+after the first at which the law fails (`plasma_fcs.runs.gust_searches`): a stronger intensity is
+that field's gusts scaled up, counted as failing too (`hold_table`'s ``fields_decided``).
 
 Seed k of the study flies JSBSim's gust field ``seed + k`` in every part, so the parts see the
 same gusts (common random numbers: the plasma/no-plasma difference is not seed noise).
@@ -34,15 +39,14 @@ from plasma_fcs.budget import check_study
 from plasma_fcs.errors import InputError, check_choice, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
 from plasma_fcs.outputs import replace_atomically
+from plasma_fcs.runs.gust_searches import SEARCHED_TABLE, GustSearchSpec, fields_decided
 from plasma_fcs.runs.gusts import (
     GUST_HISTORY_COLUMNS,
     HOLD_PEAK_DEG,
     HOLD_RMS_DEG,
-    LIMIT_HELD_TABLE,
     NO_INNER_LOOPS,
     GustCase,
     GustSpec,
-    LimitSearchSpec,
     check_gust_vehicle,
     flies_inner_loops,
     trimmed_vehicle,
@@ -62,6 +66,9 @@ HISTORY_STRIDE = 10
 #: How the limit search flies the grid: each seed up to its first failure (where its limit is
 #: decided), or the whole grid.
 LIMIT_SEARCHES = ("first_failure", "whole_grid")
+#: How the holds fly the intensities: every level, or each field and target up to the first level
+#: at which the law fails (the stronger ones counted as failing, `plasma_fcs.runs.gust_searches`).
+HOLD_SEARCHES = ("every_level", "first_failure")
 
 
 @dataclass(frozen=True)
@@ -89,6 +96,7 @@ class GustStudy:
     coordination: bool = True
     limit_search: str = "first_failure"
     aircraft: Vehicle = plasma_uav
+    hold_search: str = "every_level"
 
     def __post_init__(self) -> None:
         check_gust_vehicle(self.aircraft)
@@ -98,6 +106,7 @@ class GustStudy:
         if self.airspeed_m_s is None:
             object.__setattr__(self, "airspeed_m_s", self.aircraft.reference_airspeed_m_s)
         check_choice("limit_search", self.limit_search, LIMIT_SEARCHES)
+        check_choice("hold_search", self.hold_search, HOLD_SEARCHES)
         check_range("seeds", self.seeds, 1, 100_000)
         if not self.levels:  # an empty list would fly the limit search and the series alone
             raise InputError(
@@ -111,6 +120,12 @@ class GustStudy:
             turbulence_from_w20(w20)
         if list(self.limit_grid_kt) != sorted(set(self.limit_grid_kt)):
             raise InputError("limit_grid_kt must be strictly increasing")
+        w20s = [parse_turbulence(level).w20_kt for level in self.levels]
+        if self.hold_search == "first_failure" and len(set(w20s)) != len(w20s):
+            raise InputError(
+                "hold_search='first_failure' climbs the levels by W20: each level must have its "
+                f"own W20, got {', '.join(f'{w:g}' for w in w20s)} kt"
+            )
         if self.law == "none":
             raise InputError("law must be a plasma law (none is flown beside it anyway)")
         CommandSeries.parse(self.series)
@@ -158,33 +173,44 @@ class GustStudy:
             aircraft=self.aircraft,
         )
 
-    def specs(self) -> list[GustSpec | LimitSearchSpec]:
+    def specs(self) -> list[GustSpec | GustSearchSpec]:
         """The campaign's runs. Each run's ``index`` in the tables is its place in the whole
         layout (`layout`: the holds, the limit grid W20 by W20, the series), whichever search
-        flies. With ``limit_search="first_failure"`` the seeds' searches come first (the longest
-        specs: started first, they share out best among the workers), then the other runs."""
+        flies. The searches (`plasma_fcs.runs.gust_searches`: each seed's limit with
+        ``limit_search="first_failure"``, each seed's and target's holds with
+        ``hold_search="first_failure"``) come first, the limit's (the longest specs: started
+        first, they share out best among the workers), then the other runs."""
         layout = self.layout()
-        if self.limit_search == "whole_grid":
+        if self.limit_search == "whole_grid" and self.hold_search == "every_level":
             return [
                 GustSpec(index=i, case=case, label=label, history_stride=self._stride(case))
                 for i, (label, case) in enumerate(layout)
             ]
-        searches: dict[int, list[tuple[int, GustCase]]] = {}
+        searches: dict[tuple[str, int], list[tuple[int, GustCase, bool]]] = {}
         others = []
         for i, (label, case) in enumerate(layout):
-            if label == "limit":
-                searches.setdefault(case.seed, []).append((i, case))
+            if label == "limit" and self.limit_search == "first_failure":
+                searches.setdefault((label, case.seed), []).append((i, case, True))
+            elif label.startswith("hold") and self.hold_search == "first_failure":
+                # the plasma-off run decides nothing: flown beside the law's, before it
+                searches.setdefault((label, case.seed), []).append(
+                    (i, case, case.control != "none")
+                )
             else:
                 others.append((i, label, case))
-        specs: list[GustSpec | LimitSearchSpec] = [
-            LimitSearchSpec(
-                index=n,
-                cases=tuple(case for _, case in runs),
-                row_indices=tuple(i for i, _ in runs),
-                history_stride=self._stride(runs[0][1]),
+        specs: list[GustSpec | GustSearchSpec] = []
+        for (label, _), runs in sorted(searches.items(), key=lambda item: item[0][0] != "limit"):
+            runs.sort(key=lambda run: (run[1].turbulence.w20_kt, run[2]))  # weakest first
+            specs.append(
+                GustSearchSpec(
+                    index=len(specs),
+                    cases=tuple(case for _, case, _ in runs),
+                    row_indices=tuple(i for i, _, _ in runs),
+                    label=label,
+                    history_stride=self._stride(runs[0][1]),
+                    deciding=tuple(decides for _, _, decides in runs),
+                )
             )
-            for n, runs in enumerate(searches.values())
-        ]
         return specs + [
             GustSpec(
                 index=len(specs) + n,
@@ -236,6 +262,9 @@ class GustStudy:
         values["limit_grid_kt"] = list(self.limit_grid_kt)
         # the vehicle as plain values (its root a string): the manifest is JSON
         values["aircraft"] = self.aircraft.to_dict()
+        if self.hold_search == "every_level":
+            # the runs of a study begun before the field: its folder resumes as it was
+            del values["hold_search"]
         return values
 
 
@@ -303,7 +332,18 @@ def hold_table(runs: pd.DataFrame) -> pd.DataFrame:
         diverged_runs=("diverged", "sum"),
     )
     table.loc[table["diverged_runs"] > 0, list(_DIVERGED_UNDEFINED)] = np.nan
-    return table.reset_index()
+    table = table.reset_index()
+    # hold_search="first_failure": a field whose law hold failed at a weaker intensity is not
+    # flown at this one and counts as failing here (`plasma_fcs.runs.gust_searches`); the error
+    # statistics are those of the fields flown
+    decided = fields_decided(parts, table)
+    table.insert(table.columns.get_loc("seeds") + 1, "fields_decided", decided)
+    some = table["fields_decided"] > 0  # elsewhere the mean as it is, to the bit
+    held = table.loc[some, "hold_fraction"] * table.loc[some, "seeds"]
+    table.loc[some, "hold_fraction"] = held / (
+        table.loc[some, "seeds"] + table.loc[some, "fields_decided"]
+    )
+    return table
 
 
 def intensity_limit(runs: pd.DataFrame) -> dict:
@@ -362,8 +402,8 @@ def run_gust_study(
     check_trims(study)
     tables = run_campaign(out_dir, study.kind, study.parameters(), study.specs(), execution)
     runs = tables["metrics"]
-    if LIMIT_HELD_TABLE in tables:  # the limit searches' runs before their last (first_failure)
-        runs = pd.concat([runs, tables[LIMIT_HELD_TABLE]], ignore_index=True)
+    if SEARCHED_TABLE in tables:  # the searches' runs before their last (first_failure)
+        runs = pd.concat([runs, tables[SEARCHED_TABLE]], ignore_index=True)
     # in the whole layout's order, whichever search flew (`GustStudy.layout`)
     runs = runs.sort_values("index", kind="stable").reset_index(drop=True)
     histories = tables.get("history")
@@ -401,6 +441,15 @@ def verdict(result: GustResult) -> str:
     rows = holds[holds["control"] == law]
     flown = rows.drop_duplicates("turbulence").sort_values("w20_kt", kind="stable")
     flown = list(zip(flown["turbulence"], flown["w20_kt"]))
+    # hold_search="first_failure": a level not flown at a target is one at which every field
+    # had failed at a weaker intensity, counted as failing (`plasma_fcs.runs.gust_searches`)
+    climbed = study.hold_search == "first_failure"
+    if climbed:
+        levels = {parse_turbulence(level).name: parse_turbulence(level) for level in study.levels}
+        flown = sorted(
+            {**dict(flown), **{name: t.w20_kt for name, t in levels.items()}}.items(),
+            key=lambda item: item[1],
+        )
     parts, fractions = [], []
     for target in sorted(set(rows["target_deg"])):
         words = []
@@ -410,6 +459,9 @@ def verdict(result: GustResult) -> str:
                 fraction = float(row["hold_fraction"].iloc[0])
                 fractions.append(fraction)
                 words.append(f"{_level_words(level, w20)}: {100 * fraction:.0f} %")
+            elif climbed:
+                fractions.append(0.0)
+                words.append(f"{_level_words(level, w20)}: 0 % (failed at a weaker intensity)")
         what = "wings level" if target == 0 else f"a {target:g} deg bank"
         parts.append(f"{what} in " + ", ".join(words))
     answer = (
