@@ -137,6 +137,21 @@ def test_sweep_t63_below_level3_and_best_near_20_deg(tmp_path):
     assert len(table) == 5  # (12, 10) is shared by both lines and flown once
 
 
+def test_a_smaller_sweep_flies_the_first_runs_of_each_point_of_a_larger_one():
+    """A sweep's run j of point k draws from (seed, k, j): at R runs per point it flies the
+    first R runs of every point of a larger sweep (the report's smaller default is then the
+    full sweep's first runs, as the Monte Carlo's are), on the real engine."""
+    lines = dict(targets_deg=(10.0, 30.0), alphas_deg=(8.0,), seed=3)
+    small = run_study(SweepStudy(runs=2, **lines), None, SERIAL).metrics
+    large = run_study(SweepStudy(runs=4, **lines), None, SERIAL).metrics
+    columns = ["alpha_deg", "target_deg", "label", "run", "authority_scale", "t63_s"]
+    first = large[large["run"] < 2].reset_index(drop=True)[columns]
+    pd.testing.assert_frame_equal(small[columns].reset_index(drop=True), first)
+    # and the points do not share their draws
+    scales = large[large["label"] == "mc"].groupby(["alpha_deg", "target_deg"])["authority_scale"]
+    assert len({tuple(values) for _, values in scales}) == 3
+
+
 def test_resume_flies_only_missing_chunks_and_matches(tmp_path):
     study = MonteCarloStudy(runs=40, history_stride=50)
     full = run_study(study, tmp_path / "full", SERIAL)

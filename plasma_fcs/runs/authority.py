@@ -95,14 +95,21 @@ class AuthorityModel:
         check_range("spread", self.spread, *SPREAD_RANGE, high_open=True)
         Authority(self.scale, self.sine_amplitude, self.sine_freq_hz)  # validates the rest
 
-    def draw(self, seed: int, run_index: int) -> Authority:
-        """The authority of run ``run_index`` of a study seeded with ``seed``."""
+    def draw(self, seed: int, run_index: int, point: int | None = None) -> Authority:
+        """The authority of run ``run_index`` of a study seeded with ``seed`` (of its point
+        ``point``, for a study of several points: a sweep)."""
         factor = 1.0
         if self.spread > 0.0:
-            factor = float(run_rng(seed, run_index).uniform(1.0 - self.spread, 1.0 + self.spread))
+            rng = run_rng(seed, run_index, point)
+            factor = float(rng.uniform(1.0 - self.spread, 1.0 + self.spread))
         return Authority(self.scale * factor, self.sine_amplitude, self.sine_freq_hz)
 
 
-def run_rng(seed: int, run_index: int) -> np.random.Generator:
-    """The random generator of one run: seeded by (seed, run index) and nothing else."""
-    return np.random.default_rng(np.random.SeedSequence([int(seed), int(run_index)]))
+def run_rng(seed: int, run_index: int, point: int | None = None) -> np.random.Generator:
+    """The random generator of one run: seeded by (seed, run index) and nothing else, or by
+    (seed, point, run index) for run ``run_index`` of a study's point ``point``: then the first
+    R runs of a point are the same in a study of R runs as in a larger one."""
+    entropy = (
+        [int(seed), int(run_index)] if point is None else [int(seed), int(point), int(run_index)]
+    )
+    return np.random.default_rng(np.random.SeedSequence(entropy))

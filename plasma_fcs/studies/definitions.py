@@ -105,13 +105,15 @@ def parse_range(text: str, name: str, max_points: int = MAX_RANGE_POINTS) -> tup
 # --- study descriptions -------------------------------------------------------------------
 
 
-def run_sensors(sensors: Sensors, seed: int, index: int) -> Sensors:
+def run_sensors(sensors: Sensors, seed: int, index: int, point: int | None = None) -> Sensors:
     """The sensors of run ``index`` of a study seeded with ``seed``: the same noise levels, a
-    noise seed drawn from (seed, index, sensors.seed) only, so that it does not depend on the
-    worker or the order."""
+    noise seed drawn from (seed, index, sensors.seed) only (from (seed, point, index,
+    sensors.seed) for run ``index`` of a study's point ``point``), so that it does not depend on
+    the worker or the order."""
     if not sensors.active:
         return sensors
-    state = np.random.SeedSequence([int(seed), int(index), int(sensors.seed)]).generate_state(1)
+    where = [int(index)] if point is None else [int(point), int(index)]
+    state = np.random.SeedSequence([int(seed), *where, int(sensors.seed)]).generate_state(1)
     return replace(sensors, seed=int(state[0]) & 0x7FFFFFFF)
 
 
@@ -325,9 +327,12 @@ class SweepStudy:
         return _line_points(self)
 
     def specs(self) -> list[RunSpec]:
+        """The runs, point by point: each point's nominal run, then its random ones. Run j of
+        point k draws its authority (and its sensor noise) from (seed, k, j), so that a sweep of
+        R runs per point flies the first R runs of a larger one (docs/report-sizes.md)."""
         model = AuthorityModel(spread=self.spread)
         specs: list[RunSpec] = []
-        for alpha, target in self.points():
+        for point, (alpha, target) in enumerate(self.points()):
             index = len(specs)
             specs.append(
                 RunSpec(
@@ -336,7 +341,7 @@ class SweepStudy:
                         self,
                         alpha_deg=alpha,
                         target_deg=target,
-                        sensors=run_sensors(self.sensors, self.seed, index),
+                        sensors=run_sensors(self.sensors, self.seed, 0, point),
                     ),
                     "nominal",
                     NOMINAL_RUN,
@@ -353,8 +358,8 @@ class SweepStudy:
                             self,
                             alpha_deg=alpha,
                             target_deg=target,
-                            authority=model.draw(self.seed, index),
-                            sensors=run_sensors(self.sensors, self.seed, index),
+                            authority=model.draw(self.seed, run, point),
+                            sensors=run_sensors(self.sensors, self.seed, run + 1, point),
                         ),
                         "mc",
                         run,

@@ -2,10 +2,10 @@
 
 ``plasma-fcs report --full`` flies the full sizes; the default report flies the smaller ones,
 each chosen from the tolerance evidence of docs/report-sizes.md (``benchmarks/report_sizes.py``
-measures it from the full size's own runs: a Monte Carlo run i draws from (seed, i) and gust
-field k is seed + k, so there a smaller study flies exactly the first runs and fields of the
-full one; a sweep's runs and the law scenarios' sensor-noise runs draw from their place in the
-study, so there a smaller study is flown).
+measures it from the full size's own runs: a Monte Carlo run i draws from (seed, i), a sweep's
+run j of point k from (seed, k, j) and gust field k is seed + k, so there a smaller study flies
+exactly the first runs and fields of the full one; the law scenarios' sensor-noise runs draw
+from their place in the study, so there a smaller study is flown).
 
 A light module (no numpy, no JSBSim): the CLI states these numbers in its help.
 """
@@ -29,10 +29,11 @@ FULL_GUST_SEEDS = 5
 #: The default report's sizes (docs/report-sizes.md: what they change, against what tolerance),
 #: each study its own: the Monte Carlo keeps the paper's 100 (claim R2 quotes them).
 DEFAULT_RUNS = 100
-#: Runs per sweep point: 100, since a sweep flown at 75 (its own draws: a sweep's run draws
-#: from its place in the sweep, so a smaller one is not the full one's first runs) moves its
-#: worst point's mean t63 by 1.1 % and its 95th percentile by 1.5 %, beyond the 1 %.
-DEFAULT_SWEEP_RUNS = 100
+#: Runs per sweep point: 75. A sweep's run j of point k draws from (seed, k, j), so a 75-run
+#: sweep is the full one's first 75 runs per point: its worst point's t63 mean moves 0.65 %, its
+#: 5th and 95th percentiles 0.46 % and 0.69 %, within the 1 %, every Level 3 verdict and R3
+#: unchanged (docs/report-sizes.md, 2026-12-25); 50 moves the mean 1.30 %.
+DEFAULT_SWEEP_RUNS = 75
 #: Monte Carlo runs per law of the law scenarios: 100, since a smaller study's sensor-noise row
 #: is another noise draw (its runs too draw from their place in the study), which moves its
 #: figures by up to 48 %, though its Monte Carlo rows would pass at 50.
