@@ -25,7 +25,11 @@ For each candidate size this prints what the report shows against the full size:
   full size's seed range (the tolerance: the median within it), whether every hold's verdict
   (the share of fields held being 0, partial or 1) is unchanged, and how many holds' median RMS
   error lies within the full size's 10th-90th percentile range over its fields (the seed
-  spread).
+  spread);
+* ``hold climb`` (a report folder only): the default report's hold search
+  (`plasma_fcs.runs.gust_searches`) on the full folder's runs at every level: the hold runs it
+  leaves out, and whether every law hold it counts as failing fails when flown (the tolerance:
+  all of them, so that every hold verdict is unchanged).
 
 ::
 
@@ -299,6 +303,27 @@ def gust_lines(folder: Path) -> list[str]:
     return lines
 
 
+def climb_lines(runs: pd.DataFrame) -> list[str]:
+    """The default report's hold search (`plasma_fcs.runs.gust_searches`) read from a full
+    folder's runs at every level: which runs it would not fly, and whether each law hold it
+    would count as failing does fail when flown."""
+    holds = runs[runs["label"].str.startswith("hold")]
+    law = holds[holds["control"] != "none"]
+    left_out, wrong = [], 0
+    for (_, _), rows in law.groupby(["target_deg", "seed"]):
+        failed = rows.loc[~rows["holds"].astype(bool), "w20_kt"]
+        if len(failed):
+            above = rows[rows["w20_kt"] > failed.min()]
+            left_out.append(len(above))
+            wrong += int(above["holds"].astype(bool).sum())
+    saved = 2 * sum(left_out)  # each with its plasma-off run
+    return [
+        f"hold climb: {saved} of {len(holds)} hold runs not flown; of the {sum(left_out)} law "
+        f"holds counted as failing, {wrong} hold when flown; every verdict unchanged: "
+        f"{'yes' if wrong == 0 else 'no'}"
+    ]
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folder", nargs="?", type=Path, help="a report flown with --full")
@@ -336,6 +361,8 @@ def main() -> None:
         lines += scenario_lines(*scenario_tables(folder, args.workers))
         if (folder / "gust_runs.csv").exists():
             lines += gust_lines(folder)
+            gusts = pd.read_csv(folder / "gust_runs.csv")
+            lines += climb_lines(gusts.assign(label=gusts["label"].astype(str)))
         for line in lines:
             print(line)
 

@@ -19,6 +19,7 @@ from plasma_fcs.errors import InputError
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.runs.case import Case
+from plasma_fcs.runs.gust_searches import GustSearchSpec
 from plasma_fcs.runs.gusts import GustCase, fly_gust, gust_metrics
 from plasma_fcs.runs.simulate_free_flight import simulate_uav
 from plasma_fcs.runs.turbulence import NONE, parse_turbulence
@@ -238,6 +239,44 @@ def test_limit_search_stopping_at_each_seeds_first_failure_changes_no_number_sho
         assert rows["holds"].iloc[:-1].all()  # held up to the last run flown
         grid_top = rows["w20_kt"].iloc[-1] == max(sizes["limit_grid_kt"])
         assert grid_top or not rows["holds"].iloc[-1]  # which failed, or is the grid's top
+
+
+@pytest.mark.freeflight
+def test_limit_bisection_finds_the_whole_grids_limit_with_fewer_runs():
+    """The report's limit search bisects the W20 grid. Against the whole grid flown, on the real
+    engine: each field holds up to its limit and fails above it (the property the bisection
+    takes), the limits are the same, every run flown is the same bit for bit, and fewer fly."""
+    sizes = dict(
+        levels=("light",),
+        seeds=2,
+        window_s=2.0,
+        limit_grid_kt=(1.0, 2.0, 4.0, 6.0, 8.0, 12.0, 16.0, 30.0, 45.0),
+        dt_s=0.002,
+        series="0:5",
+    )
+    whole = run_gust_study(
+        GustStudy(limit_search="whole_grid", **sizes), None, Execution(workers=1, progress=False)
+    )
+    bisected = run_gust_study(
+        GustStudy(limit_search="bisection", **sizes), None, Execution(workers=2, progress=False)
+    )
+    grid = whole.runs[whole.runs["label"] == "limit"]
+    for _, rows in grid.groupby("seed"):
+        held = rows.sort_values("w20_kt")["holds"].to_numpy()
+        assert held[0] and not held[-1] and (np.diff(held.astype(int)) <= 0).all()  # monotone
+    assert bisected.limit == whole.limit
+    flown = whole.runs[whole.runs["index"].isin(bisected.runs["index"])].reset_index(drop=True)
+    pd.testing.assert_frame_equal(bisected.runs, flown)
+    limit = bisected.runs[bisected.runs["label"] == "limit"]
+    assert len(limit) <= 2 * 4 < len(grid)  # log2(9 + 1) rounded up per field
+    with pytest.raises(InputError, match="every case deciding"):
+        GustSearchSpec(
+            0,
+            tuple(grid_case for _, grid_case in GustStudy(**sizes).layout()[:2]),
+            (0, 1),
+            deciding=(True, False),
+            bisect=True,
+        )
 
 
 @pytest.mark.freeflight

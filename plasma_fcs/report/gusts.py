@@ -158,9 +158,8 @@ def gust_section(result: GustResult) -> Section:
             "Left and middle: RMS bank error over the window against intensity, plasma (blue) and "
             "no roll control (grey), wings level and in the bank hold, over the seeds. Right: RMS "
             "bank error of the wings-level hold with plasma against the wind speed at 20 ft, one "
-            "line per seed; the intensity limit is where it crosses 2 deg (or the peak 5 deg). "
-            "Each seed's search stops at its first failure, where its limit is decided: a line "
-            "ends there.",
+            "line per seed through the grid values its search flew; the intensity limit is "
+            "where it crosses 2 deg (or the peak 5 deg).",
         )
         .p(
             f"Intensity limit of plasma alone (wings level, |error| <= {HOLD_PEAK_DEG:g} deg and RMS "
@@ -216,38 +215,44 @@ def gust_section(result: GustResult) -> Section:
 def _climb_words(result: GustResult) -> str:
     """What the holds' and the limit's searches left unflown, and how to fly it ('' if none)."""
     study = result.study
-    if study.hold_search != "first_failure":
-        return ""
-    flown = set(result.holds["turbulence"])
-    skipped = [
-        name
-        for name in (parse_turbulence(level).name for level in study.levels)
-        if name not in flown
-    ]
-    return (
-        "Each gust field's holds climb the intensities, weakest first, with and without plasma, "
-        "and stop after the first at which the law fails: that field's gusts at a stronger "
-        "intensity are the same random numbers through the same filters, scaled up with W20, "
-        "and its hold is counted as failing there"
-        + (
-            f" ({' and '.join(skipped)} turbulence not flown: every field had failed at a weaker "
-            "intensity)"
-            if skipped
-            else ""
+    words = []
+    if study.hold_search == "first_failure":
+        flown = set(result.holds["turbulence"])
+        skipped = [
+            name
+            for name in (parse_turbulence(level).name for level in study.levels)
+            if name not in flown
+        ]
+        words.append(
+            "Each gust field's holds climb the intensities, weakest first, with and without "
+            "plasma, and stop after the first at which the law fails: that field's gusts at a "
+            "stronger intensity are the same random numbers through the same filters, scaled up "
+            "with W20, and its hold is counted as failing there"
+            + (
+                f" ({' and '.join(skipped)} turbulence not flown: every field had failed at a "
+                "weaker intensity)."
+                if skipped
+                else "."
+            )
         )
-        + ". The limit search stops at each field's first failure the same way. "
-        "`plasma-fcs report --full` flies every intensity and the whole W20 grid."
-    )
+    if study.limit_search == "bisection":
+        words.append(
+            "The intensity limit bisects the W20 grid, taking a field that holds at a W20 to "
+            "hold at every weaker one (true of every field of the full-size runs)."
+        )
+    if words:
+        words.append("`plasma-fcs report --full` flies every intensity and the whole W20 grid.")
+    return " ".join(words)
 
 
 def report_study(seeds: int = REPORT_SEEDS, full: bool = False) -> GustStudy:
     """The section's gust study: ``seeds`` fields per point. Each field's holds stop at the
-    first intensity at which the law fails and its limit search at its first failure
+    first intensity at which the law fails and its limit is found by bisecting the W20 grid
     (`plasma_fcs.runs.gust_searches`); ``full`` (the report's ``--full``) flies every level
     and the whole W20 grid."""
     if full:
         return GustStudy(seeds=seeds, limit_search="whole_grid", hold_search="every_level")
-    return GustStudy(seeds=seeds, hold_search="first_failure")
+    return GustStudy(seeds=seeds, limit_search="bisection", hold_search="first_failure")
 
 
 def gust_report(

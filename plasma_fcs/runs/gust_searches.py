@@ -6,7 +6,9 @@ Two searches use it (`plasma_fcs.studies.gusts.GustStudy`):
 
 * the intensity limit of one gust field: its wings-level holds on the W20 grid, weakest first.
   The field's limit is the largest grid W20 up to which every run holds, so it is decided at the
-  first failure: the runs above it would change nothing the study reports;
+  first failure: the runs above it would change nothing the study reports. Its cheaper form, a
+  bisection of the grid (the report's), takes a field that holds at a W20 to hold at every
+  weaker one;
 * the bank holds of one gust field and target (``hold_search="first_failure"``): the
   intensities weakest first, each flown with the law and with the plasma off. After the first
   intensity at which the law fails to hold, the stronger ones are not flown: that field's gusts
@@ -55,6 +57,13 @@ class GustSearchSpec:
         Which cases end the search when they fail to hold (empty: every case). The hold search's
         runs with the plasma off decide nothing: they are flown beside the law's at each
         intensity, before it.
+    bisect : bool
+        Bisect the cases (every one deciding) instead of climbing them: fly the middle one of
+        those not yet decided, and count every weaker case as holding when it holds and every
+        stronger one as failing when it fails. The limit search's cheaper form, with the
+        climb's answer wherever a field that holds at a W20 holds at every weaker one
+        (docs/report-sizes.md: so in every field of the full-size runs). The runs flown are
+        then in bisection order, not the grid's.
 
     ``execute()`` returns the campaign's one ``metrics`` row per spec, the search's last run (the
     first deciding failure, or the last case when none failed), and the runs before it in
@@ -67,6 +76,7 @@ class GustSearchSpec:
     label: str = "limit"
     history_stride: int = 0
     deciding: tuple[bool, ...] = ()
+    bisect: bool = False
 
     def __post_init__(self) -> None:
         if not self.cases or len(self.cases) != len(self.row_indices):
@@ -79,16 +89,36 @@ class GustSearchSpec:
             raise InputError(
                 "the cases of a search must be in increasing W20 (one deciding case per W20)"
             )
+        if self.bisect and not all(self._decides()):
+            raise InputError("a bisection needs every case deciding")
 
     def _decides(self) -> tuple[bool, ...]:
         return self.deciding or (True,) * len(self.cases)
 
-    def execute(self) -> dict[str, dict[str, np.ndarray]]:
+    def _fly(self, k: int) -> dict:
+        return run_tables(self.row_indices[k], self.label, self.cases[k], self.history_stride)
+
+    def _bisected(self) -> list[dict]:
         flown = []
-        for index, case, decides in zip(self.row_indices, self.cases, self._decides()):
-            flown.append(run_tables(index, self.label, case, self.history_stride))
-            if decides and not bool(flown[-1]["metrics"]["holds"][0]):
-                break  # decided: the rest would change nothing the study reports
+        held, failed = -1, len(self.cases)  # below held every case holds, from failed none
+        while failed - held > 1:
+            middle = (held + failed) // 2
+            flown.append(self._fly(middle))
+            if bool(flown[-1]["metrics"]["holds"][0]):
+                held = middle
+            else:
+                failed = middle
+        return flown
+
+    def execute(self) -> dict[str, dict[str, np.ndarray]]:
+        if self.bisect:
+            flown = self._bisected()
+        else:
+            flown = []
+            for k, decides in enumerate(self._decides()):
+                flown.append(self._fly(k))
+                if decides and not bool(flown[-1]["metrics"]["holds"][0]):
+                    break  # decided: the rest would change nothing the study reports
         *before, last = flown
         tables = {name: dict(columns) for name, columns in last.items()}
         if before:

@@ -64,8 +64,9 @@ FREE_FLIGHT_SERIES = "0:10,20:-10,40:5"
 #: History rows kept for seed 0 (every 10th: 100 Hz at dt = 1 ms).
 HISTORY_STRIDE = 10
 #: How the limit search flies the grid: each seed up to its first failure (where its limit is
-#: decided), or the whole grid.
-LIMIT_SEARCHES = ("first_failure", "whole_grid")
+#: decided), the whole grid, or a bisection of the grid (the report's: a field that holds at a
+#: W20 taken to hold at every weaker one, `plasma_fcs.runs.gust_searches`).
+LIMIT_SEARCHES = ("first_failure", "whole_grid", "bisection")
 #: How the holds fly the intensities: every level, or each field and target up to the first level
 #: at which the law fails (the stronger ones counted as failing, `plasma_fcs.runs.gust_searches`).
 HOLD_SEARCHES = ("every_level", "first_failure")
@@ -177,7 +178,7 @@ class GustStudy:
         """The campaign's runs. Each run's ``index`` in the tables is its place in the whole
         layout (`layout`: the holds, the limit grid W20 by W20, the series), whichever search
         flies. The searches (`plasma_fcs.runs.gust_searches`: each seed's limit with
-        ``limit_search="first_failure"``, each seed's and target's holds with
+        ``limit_search="first_failure"`` or ``"bisection"``, each seed's and target's holds with
         ``hold_search="first_failure"``) come first, the limit's (the longest specs: started
         first, they share out best among the workers), then the other runs."""
         layout = self.layout()
@@ -189,7 +190,7 @@ class GustStudy:
         searches: dict[tuple[str, int], list[tuple[int, GustCase, bool]]] = {}
         others = []
         for i, (label, case) in enumerate(layout):
-            if label == "limit" and self.limit_search == "first_failure":
+            if label == "limit" and self.limit_search != "whole_grid":
                 searches.setdefault((label, case.seed), []).append((i, case, True))
             elif label.startswith("hold") and self.hold_search == "first_failure":
                 # the plasma-off run decides nothing: flown beside the law's, before it
@@ -209,6 +210,7 @@ class GustStudy:
                     label=label,
                     history_stride=self._stride(runs[0][1]),
                     deciding=tuple(decides for _, _, decides in runs),
+                    bisect=label == "limit" and self.limit_search == "bisection",
                 )
             )
         return specs + [
