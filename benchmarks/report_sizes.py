@@ -47,6 +47,7 @@ import sys
 import tempfile
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 from plasma_fcs.execution.campaign import Execution
@@ -290,15 +291,18 @@ def gust_lines(folder: Path) -> list[str]:
         inside = full_limit["min_kt"] <= limit["median_kt"] <= full_limit["max_kt"]
         same = _verdicts(holds) == _verdicts(full_holds)
         median = holds["rms_error_median_deg"]
+        # a hold with a diverged run has no error figures (NaN) at either size: not compared
+        figured = median.notna() & full_holds["rms_error_median_deg"].notna()
         spread = (median >= full_holds["rms_error_p10_deg"]) & (
             median <= full_holds["rms_error_p90_deg"]
         )
+        spread = spread[figured]
         lines.append(
             f"gust_seeds {count}: limit median {limit['median_kt']:g} kt, range "
             f"{limit['min_kt']:g}-{limit['max_kt']:g} kt, median within the full range: "
             f"{'yes' if inside else 'no'}; every hold verdict unchanged: "
             f"{'yes' if same else 'no'}; median RMS errors within the full size's p10-p90: "
-            f"{int(spread.sum())} of {len(spread)} holds"
+            f"{int(spread.sum())} of {len(spread)} holds with figures at both sizes"
         )
     return lines
 
@@ -317,10 +321,19 @@ def climb_lines(runs: pd.DataFrame) -> list[str]:
             left_out.append(len(above))
             wrong += int(above["holds"].astype(bool).sum())
     saved = 2 * sum(left_out)  # each with its plasma-off run
+    # the limit's bisection takes each field to hold up to its limit and fail above it
+    limit = runs[runs["label"] == "limit"]
+    monotone = [
+        bool((np.diff(rows.sort_values("w20_kt")["holds"].astype(int).to_numpy()) <= 0).all())
+        for _, rows in limit.groupby("seed")
+    ]
     return [
         f"hold climb: {saved} of {len(holds)} hold runs not flown; of the {sum(left_out)} law "
         f"holds counted as failing, {wrong} hold when flown; every verdict unchanged: "
-        f"{'yes' if wrong == 0 else 'no'}"
+        f"{'yes' if wrong == 0 else 'no'}",
+        f"limit bisection: {sum(monotone)} of {len(monotone)} fields hold up to their limit and "
+        f"fail above it on the grid flown (the bisection's limit is the climb's: "
+        f"{'yes' if all(monotone) else 'no'}; a whole grid needs --full)",
     ]
 
 
