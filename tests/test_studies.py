@@ -152,6 +152,21 @@ def test_a_smaller_sweep_flies_the_first_runs_of_each_point_of_a_larger_one():
     assert len({tuple(values) for _, values in scales}) == 3
 
 
+def test_a_sweep_folder_of_the_older_draws_is_not_resumed(tmp_path):
+    # before round 6 of issue 22 a sweep's run drew from its place in the sweep: its study.json
+    # has no "draws", and resuming it would mix two draws in one table
+    import json
+
+    study = SweepStudy(targets_deg=(10.0,), alphas_deg=(), runs=1)
+    run_study(study, tmp_path, SERIAL)
+    manifest = json.loads((tmp_path / "study.json").read_text())
+    assert manifest["parameters"]["draws"] == "seed, point, run"
+    del manifest["parameters"]["draws"]
+    (tmp_path / "study.json").write_text(json.dumps(manifest))
+    with pytest.raises(InputError, match="different study"):
+        run_study(study, tmp_path, Execution(workers=1, progress=False, resume=True))
+
+
 def test_resume_flies_only_missing_chunks_and_matches(tmp_path):
     study = MonteCarloStudy(runs=40, history_stride=50)
     full = run_study(study, tmp_path / "full", SERIAL)

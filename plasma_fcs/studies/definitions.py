@@ -536,6 +536,10 @@ class LawComparisonStudy:
 def parameters(study) -> dict:
     """The study's defining numbers, JSON-able (recorded in study.json, compared on resume)."""
     values = vehicle_parameters(asdict(study), study)
+    if isinstance(study, SweepStudy):
+        # what its runs draw from (since round 6 of issue 22): a folder of the older draws,
+        # from each run's place in the sweep, is another study, not one to resume
+        values["draws"] = "seed, point, run"
     if isinstance(study, SeriesStudy):
         values["series"] = {
             "times_s": list(study.series.times_s),
