@@ -6,6 +6,7 @@ from __future__ import annotations
 import json
 import subprocess
 import sys
+from dataclasses import replace
 
 import numpy as np
 import pandas as pd
@@ -14,6 +15,7 @@ import pytest
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.runs.sensors import Sensors
+from plasma_fcs.runs.simulate import simulate
 from plasma_fcs.studies.definitions import MonteCarloStudy
 from plasma_fcs.studies.law_scenarios import SCENARIOS, ScenarioComparisonStudy
 from plasma_fcs.studies.results import run_study
@@ -118,6 +120,32 @@ def test_compare_scenarios_tabulates_every_law_on_every_case(tmp_path):
     assert rows.loc[("nominal", "paper"), "switch_rate_after_arrival_hz"] > 50.0
     assert rows.loc[("sensor noise", "compensated"), "switch_rate_after_arrival_hz"] <= 5.0
     assert np.isfinite(table["arrival_over_minimum"]).all()
+
+
+def _noise_runs(study, metrics=None):
+    """The sensor-noise runs of a scenarios study: their specs, or their rows of ``metrics``."""
+    if metrics is None:
+        return [spec for spec in study.specs() if spec.label == SCENARIOS[5]]
+    rows = metrics[metrics["label"] == SCENARIOS[5]]
+    return rows.drop(columns="index").reset_index(drop=True)
+
+
+def test_the_sensor_noise_runs_are_the_same_at_every_size(tmp_path):
+    # their draw comes from (seed, the law), not from their place in the study, so a smaller
+    # study's sensor-noise row is the full one's (docs/report-sizes.md); on the real engine
+    quiet = Execution(workers=2, progress=False)
+    laws = ("paper", "compensated")
+    small, large = (ScenarioComparisonStudy(laws=laws, runs=r, seed=2) for r in (3, 7))
+    flown = {study.runs: run_study(study, None, quiet).metrics for study in (small, large)}
+    pd.testing.assert_frame_equal(_noise_runs(small, flown[3]), _noise_runs(large, flown[7]))
+    # the same with any subset of the laws
+    alone = ScenarioComparisonStudy(laws=("compensated",), runs=3, seed=2)
+    assert _noise_runs(alone)[0].case == _noise_runs(small)[1].case
+    # and one draw per law: the paper law flown with the compensated law's noise is another run
+    paper, compensated = (spec.case for spec in _noise_runs(small))
+    assert paper.sensors.seed != compensated.sensors.seed
+    own, swapped = simulate(paper), simulate(replace(paper, sensors=compensated.sensors))
+    assert not own.history["u"].equals(swapped.history["u"])
 
 
 def test_scenario_study_validates_its_parameters():

@@ -29,6 +29,7 @@ if TYPE_CHECKING:
 __all__ = [
     "MAX_RUNS",
     "NOISE",
+    "noise_sensors",
     "result_table",
     "scenario_table",
     "ScenarioComparisonStudy",
@@ -55,6 +56,28 @@ TABLE_COLUMNS = (
 )
 
 
+def noise_sensors(seed: int, law: str) -> Sensors:
+    """The sensors of ``law``'s sensor-noise run in a study seeded with ``seed``: `NOISE`, its
+    noise seed drawn (`plasma_fcs.studies.definitions.run_sensors`) from (seed, MAX_RUNS + the
+    law's place in `LAW_NAMES`).
+
+    So the draw is the same at every number of Monte Carlo runs (a smaller study's sensor-noise
+    runs are the full one's), the same with any subset of the laws, and one per law. The index
+    lies past every Monte Carlo run's (run i < MAX_RUNS draws its authority from (seed, i)):
+    numpy's `SeedSequence` mixes missing entropy words in as zeros, so (seed, i, 0), the noise
+    of index i, is the very seed sequence of Monte Carlo run i's authority draw (seed, i).
+
+    Examples
+    --------
+    >>> def noise_seeds(runs):
+    ...     specs = ScenarioComparisonStudy(runs=runs).specs()
+    ...     return [spec.case.sensors.seed for spec in specs if spec.label == "sensor noise"]
+    >>> noise_seeds(3) == noise_seeds(100), len(set(noise_seeds(3)))  # one draw per law
+    (True, 5)
+    """
+    return run_sensors(NOISE, seed, MAX_RUNS + LAW_NAMES.index(law))
+
+
 @dataclass(frozen=True)
 class ScenarioComparisonStudy:
     """Each law on each scenario (module docstring).
@@ -66,7 +89,8 @@ class ScenarioComparisonStudy:
     runs : int
         Monte Carlo runs per law, in [1, 1e5] (the issue: 100).
     seed : int
-        Seed of the Monte Carlo draws and of the sensor noise, >= 0.
+        Seed of the Monte Carlo draws (run i from (seed, i)) and of the sensor noise (each law's
+        from (seed, its place in `LAW_NAMES`): `noise_sensors`, the same at every ``runs``), >= 0.
     alpha_deg, target_deg, dt_s : float
         The case (the paper's nominal one by default).
     airspeed_m_s, plasma_scaling, wing : float, str, str
@@ -110,7 +134,7 @@ class ScenarioComparisonStudy:
             for scenario, freq in ((SCENARIOS[2], 1.0), (SCENARIOS[3], 30.0)):
                 add(replace(base, authority=Authority(1.0, 0.2, freq)), scenario)
             add(replace(base, dynamics="physical"), SCENARIOS[4])
-            add(replace(base, sensors=run_sensors(NOISE, self.seed, len(specs))), SCENARIOS[5])
+            add(replace(base, sensors=noise_sensors(self.seed, law)), SCENARIOS[5])
         return specs
 
 

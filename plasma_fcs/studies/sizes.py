@@ -4,8 +4,8 @@
 each chosen from the tolerance evidence of docs/report-sizes.md (``benchmarks/report_sizes.py``
 measures it from the full size's own runs: a Monte Carlo run i draws from (seed, i) and gust
 field k is seed + k, so there a smaller study flies exactly the first runs and fields of the
-full one; a sweep's runs and the law scenarios' sensor-noise runs draw from their place in the
-study, so there a smaller study is flown).
+full one, and the law scenarios' sensor-noise runs draw from (seed, the law), the same at every
+size; a sweep's runs draw from their place in the sweep, so there a smaller study is flown).
 
 A light module (no numpy, no JSBSim): the CLI states these numbers in its help.
 """
@@ -34,8 +34,9 @@ DEFAULT_RUNS = 100
 #: worst point's mean t63 by 1.1 % and its 95th percentile by 1.5 %, beyond the 1 %.
 DEFAULT_SWEEP_RUNS = 100
 #: Monte Carlo runs per law of the law scenarios: 100, since a smaller study's sensor-noise row
-#: is another noise draw (its runs too draw from their place in the study), which moves its
-#: figures by up to 48 %, though its Monte Carlo rows would pass at 50.
+#: was another noise draw (its runs drew from their place in the study, until they drew from
+#: (seed, the law)), which moved its figures by up to 48 %, though its Monte Carlo rows would
+#: pass at 50.
 DEFAULT_SCENARIO_RUNS = 100
 DEFAULT_GUST_SEEDS = 2
 #: Gust fields per point at most (each field is 23 runs of 70 s of free flight).
