@@ -1,10 +1,11 @@
 """Do the default report's smaller sizes move its answers? Measured on a full report's own runs.
 
 Run i of a Monte Carlo study draws from (seed, i) and gust field k is seed + k, so the first R
-runs (the first S fields) of a full report are a smaller study's runs. Not so for the sweep (its
-run draws from its place among every point's runs) and the law scenarios' sensor-noise runs
-(each draws from its place in the study, which moves with R): there a smaller study is flown.
-For each candidate size this prints what the report shows against the full size:
+runs (the first S fields) of a full report are a smaller study's runs; the law scenarios'
+sensor-noise runs draw from (seed, the law), the same at every R, and their other runs are
+deterministic. Not so for the sweep (its run draws from its place among every point's runs):
+there a smaller study is flown. For each candidate size this prints what the report shows
+against the full size:
 
 * ``runs R``: over the sweep's points, the largest relative change of the t63 mean (also in
   standard errors of the full size's mean), 5th and 95th percentiles, min and max of the
@@ -16,11 +17,11 @@ For each candidate size this prints what the report shows against the full size:
   what the report at that size shows), and for the full size flown at the next seed (what
   another draw of the same size does);
 * ``scenarios runs R``: the law scenarios' table (`plasma_fcs.studies.law_scenarios`) of the
-  R-run study exactly (its sensor-noise runs flown, the rest the full study's): the Monte Carlo
-  row's worst-run figures within 1 % (a figure the report prints as 0 to 4 decimals held to
-  1e-4), its mean energies within 1 % or one standard error of the full size's mean, the
-  deterministic rows identical, the sensor-noise row within 1 %, and every law order (the
-  section's comparisons) unchanged;
+  R-run study exactly (every run the full study's, handed over; any other would be flown and
+  is counted): the Monte Carlo row's worst-run figures within 1 % (a figure the report prints
+  as 0 to 4 decimals held to 1e-4), its mean energies within 1 % or one standard error of the
+  full size's mean, the deterministic rows and the sensor-noise row identical (within 1 %
+  before their draws were per law), and every law order (the section's comparisons) unchanged;
 * ``gust_seeds S`` (a report folder only): the intensity limit's median and range against the
   full size's seed range (the tolerance: the median within it), whether every hold's verdict
   (the share of fields held being 0, partial or 1) is unchanged, and how many holds' median RMS
@@ -33,14 +34,19 @@ For each candidate size this prints what the report shows against the full size:
     python benchmarks/report_sizes.py --fly           # flies one (minutes) into a temporary folder
     python benchmarks/report_sizes.py --fly-studies DIR --flown-sweep 75   # the sweep, Monte
                                       # Carlo and law scenarios at the full size only (~45 CPU-s)
+    python benchmarks/report_sizes.py --time-scenarios 50 --repeats 3   # the scenarios' CPU-s
+                                      # at 100 runs and at 50, interleaved, nothing else
 """
 
 from __future__ import annotations
 
 import argparse
+import os
+import resource
 import subprocess
 import sys
 import tempfile
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -184,24 +190,27 @@ def _orders(table: pd.DataFrame) -> dict:
 
 
 def scenario_tables(folder: Path, workers: int | None = None) -> tuple[dict, pd.Series]:
-    """The law scenarios' table at each candidate size, as that size's study gives it, and the
-    full size's standard error of each law's Monte Carlo mean energy, J.
+    """The law scenarios' table at each candidate size, as that size's study gives it, the
+    full size's standard error of each law's Monte Carlo mean energy, J, and per size the runs
+    that had to be flown (none: every run is the full study's).
 
     The R-run study's Monte Carlo runs are the full one's first R exactly (run i draws
-    (seed, i)), and its nominal, sinusoid and physical runs are the same deterministic runs;
-    its sensor-noise runs are not (each draws from (seed, its place in the study), which moves
-    with R), so those five runs are flown: every other run is handed over from the full study
-    (`SharedRuns`) and the table is the one the R-run study would give, exactly."""
+    (seed, i)), its nominal, sinusoid and physical runs are the same deterministic runs, and its
+    sensor-noise runs the same draws (seed, the law; `law_scenarios.noise_sensors`): each is
+    handed over from the full study (`SharedRuns`, by content), so the table is the one the
+    R-run study gives, exactly. A run that is not the full study's is flown, and counted."""
     full = _read(folder, "scenarios")
     shared = SharedRuns()
     shared.record(full.study.specs(), {"metrics": full.metrics})
-    tables = {FULL_RUNS: result_table(full)}
+    tables, flown = {FULL_RUNS: result_table(full)}, {}
     for runs in CANDIDATES:
         study = ScenarioComparisonStudy(runs=runs, seed=full.study.seed)
+        before = shared.reused
         tables[runs] = result_table(run_study(study, None, _quiet(False, workers), shared=shared))
+        flown[runs] = len(study.specs()) - (shared.reused - before)
     mc = full.metrics[full.metrics["label"] == SCENARIOS[1]]
     energy = mc.groupby("law")["plasma_energy_J"]
-    return tables, energy.std(ddof=1) / energy.count() ** 0.5
+    return tables, energy.std(ddof=1) / energy.count() ** 0.5, flown
 
 
 def _changes(full: pd.DataFrame, part: pd.DataFrame, scenario: str, columns) -> dict:
@@ -224,8 +233,9 @@ def _largest(changes: dict) -> str:
     return f"{100 * value:.2f} % ({column}, {law})"
 
 
-def scenario_lines(tables: dict, energy_se: pd.Series) -> list[str]:
-    """Per candidate size: the scenarios' table against the full size's (module docstring)."""
+def scenario_lines(tables: dict, energy_se: pd.Series, flown: dict) -> list[str]:
+    """Per candidate size: the scenarios' table against the full size's (module docstring);
+    ``flown``: per size, its runs that are not the full study's."""
     full = tables[FULL_RUNS].set_index(["scenario", "law"])
     worst_run = [c for c in SCENARIO_FIGURES if c != "plasma_energy_J"]
     lines = []
@@ -241,7 +251,7 @@ def scenario_lines(tables: dict, energy_se: pd.Series) -> list[str]:
             mc_mean[(law, "plasma_energy_J")] <= SCENARIO_TOLERANCE or in_se[law] <= 1.0
             for law in in_se
         )
-        fixed = [SCENARIOS[0], *SCENARIOS[2:5]]
+        fixed = [SCENARIOS[0], *SCENARIOS[2:]]  # the sensor noise too: the same draws
         fixed_same = all(
             part.loc[s, list(SCENARIO_FIGURES)].equals(full.loc[s, list(SCENARIO_FIGURES)])
             for s in fixed
@@ -260,9 +270,10 @@ def scenario_lines(tables: dict, energy_se: pd.Series) -> list[str]:
         lines.append(
             f"scenarios runs {runs}: MC worst-run figures {_largest(mc_worst)}, mean energy "
             f"{_largest(mc_mean)}, at most {in_se[law_se]:.2f} standard errors ({law_se}); "
-            f"nominal, sinusoids, physical identical: {'yes' if fixed_same else 'no'}; sensor "
-            f"noise (another noise draw) {_largest(noise)}; law orders moved in: "
-            f"{', '.join(moved) or 'none'}; within tolerance: {'yes' if passed else 'no'}"
+            f"nominal, sinusoids, physical, sensor noise identical: "
+            f"{'yes' if fixed_same else 'no'} (sensor noise {_largest(noise)}); runs not the "
+            f"full study's: {flown[runs]}; law orders moved in: {', '.join(moved) or 'none'}; "
+            f"within tolerance: {'yes' if passed else 'no'}"
         )
     return lines
 
@@ -299,6 +310,39 @@ def gust_lines(folder: Path) -> list[str]:
     return lines
 
 
+def _cpu_s() -> float:
+    """CPU seconds of this process and of its ended children (a campaign's workers end with
+    their study), as the report's cost table counts a stage (`plasma_fcs.report.cost`)."""
+    children = resource.getrusage(resource.RUSAGE_CHILDREN)
+    return time.process_time() + children.ru_utime + children.ru_stime
+
+
+def time_scenarios(runs: int, repeats: int, workers: int | None = None) -> list[str]:
+    """The law scenarios at the full size and at ``runs``, flown in memory one after the other
+    ``repeats`` times (interleaved, so the machine's load falls on both alike): each flight's
+    CPU-s and wall s, and the ratios of the sums."""
+    sums: dict[int, list[float]] = {FULL_RUNS: [0.0, 0.0], runs: [0.0, 0.0]}
+    lines = [f"load average at the start: {os.getloadavg()[0]:.2f}"]
+    for repeat in range(repeats):
+        for size in (FULL_RUNS, runs):
+            study = ScenarioComparisonStudy(runs=size)
+            cpu, wall = _cpu_s(), time.perf_counter()
+            run_study(study, None, _quiet(False, workers))
+            cpu, wall = _cpu_s() - cpu, time.perf_counter() - wall
+            sums[size][0] += cpu
+            sums[size][1] += wall
+            lines.append(
+                f"scenarios at {size} runs ({len(study.specs())} flights), repeat {repeat + 1}: "
+                f"{cpu:.2f} CPU-s, {wall:.2f} s wall"
+            )
+    lines.append(
+        f"scenarios {runs} / {FULL_RUNS} runs: CPU {sums[runs][0] / sums[FULL_RUNS][0]:.2f}, "
+        f"wall {sums[runs][1] / sums[FULL_RUNS][1]:.2f}; load average at the end: "
+        f"{os.getloadavg()[0]:.2f}"
+    )
+    return lines
+
+
 def main() -> None:
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("folder", nargs="?", type=Path, help="a report flown with --full")
@@ -317,8 +361,20 @@ def main() -> None:
         metavar="R",
         help="also fly the sweep at R runs per point (its own draws) against the full one",
     )
+    parser.add_argument(
+        "--time-scenarios",
+        type=int,
+        default=None,
+        metavar="R",
+        help="only time the law scenarios at the full size and at R runs, interleaved",
+    )
+    parser.add_argument("--repeats", type=int, default=3, help="--time-scenarios' repeats")
     parser.add_argument("--workers", type=int, default=None, help="worker processes")
     args = parser.parse_args()
+    if args.time_scenarios is not None:
+        for line in time_scenarios(args.time_scenarios, args.repeats, args.workers):
+            print(line, flush=True)
+        return
     if sum((args.folder is not None, args.fly, args.fly_studies is not None)) != 1:
         parser.error("give a report folder, --fly or --fly-studies DIR")
     with tempfile.TemporaryDirectory() as tmp:
