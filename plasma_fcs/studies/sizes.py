@@ -33,11 +33,11 @@ DEFAULT_RUNS = 100
 #: from its place in the sweep, so a smaller one is not the full one's first runs) moves its
 #: worst point's mean t63 by 1.1 % and its 95th percentile by 1.5 %, beyond the 1 %.
 DEFAULT_SWEEP_RUNS = 100
-#: Monte Carlo runs per law of the law scenarios: 100, since a smaller study's sensor-noise row
-#: was another noise draw (its runs drew from their place in the study, until they drew from
-#: (seed, the law)), which moved its figures by up to 48 %, though its Monte Carlo rows would
-#: pass at 50.
-DEFAULT_SCENARIO_RUNS = 100
+#: Monte Carlo runs per law of the law scenarios: 50, since every run of a smaller study is the
+#: full one's (Monte Carlo run i draws (seed, i), each sensor-noise run (seed, the law)) and at
+#: 50 the table is within the tolerance: the Monte Carlo row's worst-run figures within 0.59 %,
+#: its mean energies within 0.80 standard errors, every other row identical, no law order moved.
+DEFAULT_SCENARIO_RUNS = 50
 DEFAULT_GUST_SEEDS = 2
 #: Gust fields per point at most (each field is 23 runs of 70 s of free flight).
 MAX_GUST_SEEDS = 100
