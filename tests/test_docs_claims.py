@@ -12,6 +12,7 @@ from plasma_fcs.cli.main import build_parser
 from plasma_fcs.laws.bang_bang import LAW_NAMES
 from plasma_fcs.report.gusts import REPORT_SEEDS
 from plasma_fcs.studies.gusts import GustStudy
+from plasma_fcs.studies.sizes import DEFAULT_RUNS, DEFAULT_SCENARIO_RUNS, DEFAULT_SWEEP_RUNS
 
 DOCS = Path(__file__).resolve().parents[1] / "docs"
 
@@ -61,6 +62,12 @@ def test_the_study_flags_page_says_which_studies_take_the_law_and_the_sensors():
             assert flag in flags, (command, flag)
         for flag in re.findall(r"`(--[a-z-]+)`", machinery.split("(no ")[1]):
             assert flag not in flags, (command, flag)
+
+
+def test_the_report_page_states_the_default_sizes():
+    claim = _sentence("cli.md", "`--runs N`: Monte Carlo runs, runs per sweep point")
+    sizes = f"{DEFAULT_RUNS}, {DEFAULT_SWEEP_RUNS} and {DEFAULT_SCENARIO_RUNS} today"
+    assert f"`plasma_fcs/studies/sizes.py`: {sizes}" in claim, claim
 
 
 def test_the_gust_answer_says_how_many_seeds_each_flies():
