@@ -320,19 +320,29 @@ def _cpu_s() -> float:
 def time_scenarios(runs: int, repeats: int, workers: int | None = None) -> list[str]:
     """The law scenarios at the full size and at ``runs``, flown in memory one after the other
     ``repeats`` times (interleaved, so the machine's load falls on both alike): each flight's
-    CPU-s and wall s, and the ratios of the sums."""
+    CPU-s, wall s and runs flown, and the ratios of the sums.
+
+    As the report flies them: after its Monte Carlo study (flown once, first), whose runs the
+    scenarios are handed where they are the same runs (`SharedRuns`, a fresh one per flight, so
+    that no flight is handed the last one's runs). The law comparison's three physical nominal
+    runs, which the report hands over too, are flown here."""
+    montecarlo = MonteCarloStudy(runs=FULL_RUNS, spread=0.2, seed=0)
+    mc_metrics = run_study(montecarlo, None, _quiet(False, workers)).metrics
     sums: dict[int, list[float]] = {FULL_RUNS: [0.0, 0.0], runs: [0.0, 0.0]}
     lines = [f"load average at the start: {os.getloadavg()[0]:.2f}"]
     for repeat in range(repeats):
         for size in (FULL_RUNS, runs):
             study = ScenarioComparisonStudy(runs=size)
+            shared = SharedRuns()
+            shared.record(montecarlo.specs(), {"metrics": mc_metrics})
             cpu, wall = _cpu_s(), time.perf_counter()
-            run_study(study, None, _quiet(False, workers))
+            run_study(study, None, _quiet(False, workers), shared=shared)
             cpu, wall = _cpu_s() - cpu, time.perf_counter() - wall
             sums[size][0] += cpu
             sums[size][1] += wall
             lines.append(
-                f"scenarios at {size} runs ({len(study.specs())} flights), repeat {repeat + 1}: "
+                f"scenarios at {size} runs ({len(study.specs())} runs, "
+                f"{len(study.specs()) - shared.reused} flown), repeat {repeat + 1}: "
                 f"{cpu:.2f} CPU-s, {wall:.2f} s wall"
             )
     lines.append(
