@@ -35,7 +35,7 @@ against the full size:
     python benchmarks/report_sizes.py --fly-studies DIR --flown-sweep 75   # the sweep, Monte
                                       # Carlo and law scenarios at the full size only (~45 CPU-s)
     python benchmarks/report_sizes.py --time-scenarios 50 --repeats 3   # the scenarios' CPU-s
-                                      # at 100 runs and at 50, interleaved, nothing else
+                                      # at 100 runs and at 50, interleaved, as the report flies them
 """
 
 from __future__ import annotations
