@@ -3,9 +3,9 @@
 ``plasma-fcs report --full`` flies the full sizes; the default report flies the smaller ones,
 each chosen from the tolerance evidence of docs/report-sizes.md (``benchmarks/report_sizes.py``
 measures it from the full size's own runs: a Monte Carlo run i draws from (seed, i), a sweep's
-run j of point k from (seed, k, j) and gust field k is seed + k, so there a smaller study flies
-exactly the first runs and fields of the full one; the law scenarios' sensor-noise runs draw
-from their place in the study, so there a smaller study is flown).
+run j of point k from (seed, k, j), gust field k is seed + k and the law scenarios'
+sensor-noise runs draw from (seed, the law), so a smaller study flies exactly the first runs and
+fields of the full one).
 
 A light module (no numpy, no JSBSim): the CLI states these numbers in its help.
 """
@@ -34,10 +34,11 @@ DEFAULT_RUNS = 100
 #: 5th and 95th percentiles 0.46 % and 0.69 %, within the 1 %, every Level 3 verdict and R3
 #: unchanged (docs/report-sizes.md, 2026-12-25); 50 moves the mean 1.30 %.
 DEFAULT_SWEEP_RUNS = 75
-#: Monte Carlo runs per law of the law scenarios: 100, since a smaller study's sensor-noise row
-#: is another noise draw (its runs too draw from their place in the study), which moves its
-#: figures by up to 48 %, though its Monte Carlo rows would pass at 50.
-DEFAULT_SCENARIO_RUNS = 100
+#: Monte Carlo runs per law of the law scenarios: 50, since every run of a smaller study is the
+#: full one's (Monte Carlo run i draws (seed, i), each sensor-noise run (seed, the law)) and at
+#: 50 the table is within the tolerance: the Monte Carlo row's worst-run figures within 0.59 %,
+#: its mean energies within 0.80 standard errors, every other row identical, no law order moved.
+DEFAULT_SCENARIO_RUNS = 50
 DEFAULT_GUST_SEEDS = 2
 #: Gust fields per point at most (each field is 23 runs of 70 s of free flight).
 MAX_GUST_SEEDS = 100
