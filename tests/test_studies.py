@@ -147,9 +147,14 @@ def test_a_smaller_sweep_flies_the_first_runs_of_each_point_of_a_larger_one():
     columns = ["alpha_deg", "target_deg", "label", "run", "authority_scale", "t63_s"]
     first = large[large["run"] < 2].reset_index(drop=True)[columns]
     pd.testing.assert_frame_equal(small[columns].reset_index(drop=True), first)
-    # and the points do not share their draws
+    # and the points do not share their draws, nor with the Monte Carlo's runs (numpy pads
+    # (seed, k, 0) to (seed, k): run 0 of point k must not be the Monte Carlo's run k)
     scales = large[large["label"] == "mc"].groupby(["alpha_deg", "target_deg"])["authority_scale"]
     assert len({tuple(values) for _, values in scales}) == 3
+    mc_specs = MonteCarloStudy(runs=10, seed=3).specs()[1:]  # the random runs, not the nominal
+    assert not {spec.case.authority.scale for spec in mc_specs} & set(
+        large.loc[large["label"] == "mc", "authority_scale"]
+    )
 
 
 def test_a_sweep_folder_of_the_older_draws_is_not_resumed(tmp_path):

@@ -105,11 +105,19 @@ class AuthorityModel:
         return Authority(self.scale * factor, self.sine_amplitude, self.sine_freq_hz)
 
 
+#: The spawn key of a draw of one of a study's points (`run_rng`). numpy's SeedSequence pads a
+#: short entropy list with zeros, so (seed, k, 0) would be (seed, k), the Monte Carlo's run k:
+#: the key puts every per-point draw beyond the padding, apart from every other draw.
+_PER_POINT = (1,)
+
+
 def run_rng(seed: int, run_index: int, point: int | None = None) -> np.random.Generator:
     """The random generator of one run: seeded by (seed, run index) and nothing else, or by
     (seed, point, run index) for run ``run_index`` of a study's point ``point``: then the first
     R runs of a point are the same in a study of R runs as in a larger one."""
-    entropy = (
-        [int(seed), int(run_index)] if point is None else [int(seed), int(point), int(run_index)]
-    )
-    return np.random.default_rng(np.random.SeedSequence(entropy))
+    if point is None:
+        sequence = np.random.SeedSequence([int(seed), int(run_index)])
+    else:
+        entropy = [int(seed), int(point), int(run_index)]
+        sequence = np.random.SeedSequence(entropy, spawn_key=_PER_POINT)
+    return np.random.default_rng(sequence)
