@@ -81,7 +81,7 @@ class ReportOptions:
     (100, 10)
     >>> options = ReportOptions()
     >>> options.runs, options.sweep_runs, options.scenario_runs
-    (100, 75, 50)
+    (100, 100, 50)
     >>> ReportOptions(runs=10).sweep_runs, ReportOptions(runs=10, sweep_runs=20).sweep_runs
     (10, 20)
     """

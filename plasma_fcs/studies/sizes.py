@@ -29,11 +29,11 @@ FULL_GUST_SEEDS = 5
 #: The default report's sizes (docs/report-sizes.md: what they change, against what tolerance),
 #: each study its own: the Monte Carlo keeps the paper's 100 (claim R2 quotes them).
 DEFAULT_RUNS = 100
-#: Runs per sweep point: 75. A sweep's run j of point k draws from (seed, k, j), so a 75-run
-#: sweep is the full one's first 75 runs per point: its worst point's t63 mean moves 0.65 %, its
-#: 5th and 95th percentiles 0.46 % and 0.69 %, within the 1 %, every Level 3 verdict and R3
-#: unchanged (docs/report-sizes.md, 2026-12-25); 50 moves the mean 1.30 %.
-DEFAULT_SWEEP_RUNS = 75
+#: Runs per sweep point: 100. A sweep's run j of point k draws from (seed, k, j), so a 75-run
+#: sweep is the full one's first 75 runs per point; its t63 mean and percentiles stay within
+#: 0.85 % of the full size's, but claim R3's largest t63, an extreme value the report prints to
+#: two decimals, moves from 2.84 to 2.82 s (docs/report-sizes.md, round 6), so 100 stays.
+DEFAULT_SWEEP_RUNS = 100
 #: Monte Carlo runs per law of the law scenarios: 50, since every run of a smaller study is the
 #: full one's (Monte Carlo run i draws (seed, i), each sensor-noise run (seed, the law)) and at
 #: 50 the table is within the tolerance: the Monte Carlo row's worst-run figures within 0.59 %,
