@@ -454,7 +454,7 @@ def verdict(result: GustResult) -> str:
         )
     parts, fractions = [], []
     for target in sorted(set(rows["target_deg"])):
-        words = []
+        words, decided = [], []
         for level, w20 in flown:
             row = rows[(rows["turbulence"] == level) & (rows["target_deg"] == target)]
             if len(row):
@@ -463,7 +463,9 @@ def verdict(result: GustResult) -> str:
                 words.append(f"{_level_words(level, w20)}: {100 * fraction:.0f} %")
             elif climbed:
                 fractions.append(0.0)
-                words.append(f"{_level_words(level, w20)}: 0 % (failed at a weaker intensity)")
+                decided.append(_level_words(level, w20))
+        if decided:
+            words.append(f"{_listed(decided, 'and')}: 0 % (failed at a weaker intensity)")
         what = "wings level" if target == 0 else f"a {target:g} deg bank"
         parts.append(f"{what} in " + ", ".join(words))
     answer = (
