@@ -273,10 +273,16 @@ def _phase_points(history: pd.DataFrame, change_deg: float, peak_deg_s: float) -
 
 
 def _directed_distance(a: np.ndarray, b: np.ndarray) -> float:
-    """max over points of a of the distance to the nearest point of b (exact, by a k-d tree)."""
-    from scipy.spatial import cKDTree
-
-    return float(cKDTree(b).query(a, k=1)[0].max())
+    """max over points of a of the distance to the nearest point of b (exact: every pair, in
+    blocks of a's points; at `PHASE_POINTS` points a line, 4 million pairs, a few tens of ms,
+    where importing scipy's k-d tree alone took longer)."""
+    nearest = np.empty(len(a))
+    for start in range(0, len(a), 256):
+        block = a[start : start + 256]
+        dx = block[:, 0, None] - b[None, :, 0]
+        dy = block[:, 1, None] - b[None, :, 1]
+        nearest[start : start + len(block)] = (dx * dx + dy * dy).min(axis=1)
+    return float(np.sqrt(nearest.max()))
 
 
 def response_change(nominal: pd.DataFrame, perturbed: pd.DataFrame) -> ResponseChange:
