@@ -172,12 +172,20 @@ def test_report_says_what_it_cost(report):
     # well before the 2 T* + 1 s a whole run lasts (T* >= 1.5 s: the nominal 10 deg roll's)
     assert by.loc["sweep", "runs_flown"] == 19 * 101
     assert by.loc["sweep", "steps"] < 19 * 101 * (2 * 1.5 + 1.0) / 0.001 / 2
-    # the gusts: 2 fields x (3 levels x 2 targets x 2 controls + 1 series), and each field's
-    # limit search up to its first failure (issue 22: at most the 10 W20s of the grid; the runs
-    # flown are those in gust_runs.csv), each a 10 s lead-in and a 60 s window at 1 ms
-    limit_runs = int((pd.read_csv(folder / "gust_runs.csv")["label"] == "limit").sum())
-    assert 2 <= limit_runs < 2 * 10
-    flown = 2 * 13 + limit_runs
+    # the gusts (issue 22): 2 fields x (the holds of 2 targets, with and without plasma, climbing
+    # the 3 levels up to the law's first failure, + 1 series), and each field's limit by
+    # bisecting the 10 W20s of the grid (at most 4 runs); the runs flown are gust_runs.csv's,
+    # each a 10 s lead-in and a 60 s window at 1 ms
+    runs = pd.read_csv(folder / "gust_runs.csv")
+    limit_runs = int((runs["label"] == "limit").sum())
+    assert 2 <= limit_runs <= 2 * 4
+    holds = runs[runs["label"].str.startswith("hold")]
+    for _, rows in holds[holds["control"] != "none"].groupby(["target_deg", "seed"]):
+        held = rows.sort_values("w20_kt")["holds"].to_numpy()
+        assert held[:-1].all() and (len(rows) == 3 or not held[-1])  # climbed to a failure
+    assert len(holds) == 2 * len(holds[holds["control"] != "none"])  # each with its plasma off
+    flown = len(holds) + limit_runs + 2
+    assert flown == len(runs) and 2 * 2 * 2 <= len(holds) <= 2 * 2 * 2 * 3
     assert by.loc["free_flight_gusts", "runs_flown"] == flown
     assert by.loc["free_flight_gusts", "steps"] == flown * 70_000
     assert "What this report cost" in (folder / "report.md").read_text()
