@@ -17,6 +17,7 @@ from plasma_fcs.studies.definitions import (
     MonteCarloStudy,
     SeriesStudy,
     SweepStudy,
+    parameters,
     parse_range,
 )
 from plasma_fcs.studies.results import run_study, write_outputs
@@ -170,6 +171,10 @@ def test_a_sweep_folder_of_the_older_draws_is_not_resumed(tmp_path):
     (tmp_path / "study.json").write_text(json.dumps(manifest))
     with pytest.raises(InputError, match="different study"):
         run_study(study, tmp_path, Execution(workers=1, progress=False, resume=True))
+    # the law scenarios' sensor noise, drawn per law since then, likewise
+    from plasma_fcs.studies.law_scenarios import ScenarioComparisonStudy
+
+    assert parameters(ScenarioComparisonStudy(runs=1))["noise_draws"] == "seed, law"
 
 
 def test_resume_flies_only_missing_chunks_and_matches(tmp_path):

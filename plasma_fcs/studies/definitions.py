@@ -536,10 +536,12 @@ class LawComparisonStudy:
 def parameters(study) -> dict:
     """The study's defining numbers, JSON-able (recorded in study.json, compared on resume)."""
     values = vehicle_parameters(asdict(study), study)
+    # what their runs draw from (since round 6 of issue 22): a folder of the older draws, from
+    # each run's place in the study, is another study, not one to resume
     if isinstance(study, SweepStudy):
-        # what its runs draw from (since round 6 of issue 22): a folder of the older draws,
-        # from each run's place in the sweep, is another study, not one to resume
         values["draws"] = "seed, point, run"
+    if study.kind == "scenarios":
+        values["noise_draws"] = "seed, law"
     if isinstance(study, SeriesStudy):
         values["series"] = {
             "times_s": list(study.series.times_s),
