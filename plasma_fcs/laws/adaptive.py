@@ -24,6 +24,7 @@ import math
 from plasma_fcs.errors import check_range
 from plasma_fcs.laws.compensated import (
     LATTICE_REST_BAND_RAD,
+    NEAR_LAGS,
     QUANTUM_TOLERANCE,
     CompensatedLaw,
 )
@@ -82,7 +83,6 @@ class AdaptiveLaw(CompensatedLaw):
         super().__init__(authority_rad_s2, dt_s, tau_s, lag_s, rest_band_rad, rest_rate_rad_s)
 
     def reset(self) -> None:
-        super().reset()
         a0 = self.nominal_authority_rad_s2
         d0 = 0.0 if self.nominal_tau_s == math.inf else 1.0 / self.nominal_tau_s
         self._theta = [a0, d0]
@@ -93,14 +93,25 @@ class AdaptiveLaw(CompensatedLaw):
         self._x_prev = 0.0
         self._p_last: float | None = None
         self.estimates: list[float] = []
+        if self.nominal_tau_s != math.inf and self.tau_s != self.nominal_tau_s:
+            # the last run's damping estimate (`_set_damping`) is forgotten too, as the
+            # authority's below: a reused law would otherwise start its next run from it
+            self._set_damping(self.nominal_tau_s)
         if self.authority_rad_s2 != a0:
             self.set_authority(a0)
-        # the estimate changes the law every step: the hot-loop form exists for the lattice
-        # (the paper's dynamics read as they are), the general path does the rest
-        lattice = self._lattice and not self.noisy and not self._gain and not self._delay
-        self.fast_call = (
-            self._lattice_closure() if lattice and self.rest_rate_rad_s == 0.0 else None
-        )
+        # last, with the estimate's state above in place: CompensatedLaw.reset builds the
+        # hot-loop form, this class's `_damped_closure` on the damped roll read as it is
+        super().reset()
+        # the estimate changes the law every step: the hot-loop forms exist for the lattice
+        # (the paper's dynamics read as they are) and the damped roll read as it is (the
+        # physical dynamics, free flight); the general path does the rest (sensors, delay)
+        plain = not self.noisy and not self._gain and not self._delay
+        if not plain or self.rest_rate_rad_s != 0.0:
+            self.fast_call = None
+        elif self._lattice:  # this class's, not CompensatedLaw's lattice closure
+            self.fast_call = self._lattice_closure()
+        # else CompensatedLaw.reset's choice stands: `_damped_closure` (this class's) on the
+        # damped roll, None on the undamped roll with a lag
 
     def _lattice_closure(self):
         """``__call__`` for the lattice law (no damping, no lag, sensors read as they are), with
@@ -182,6 +193,174 @@ class AdaptiveLaw(CompensatedLaw):
             append(a)  # the estimate this call used (the last one is what the law assumes now)
             return u
 
+        return call
+
+    def _damped_closure(self):
+        """``__call__`` for the damped roll read as it is (the physical dynamics, free flight: no
+        observer, no delay, no noise band), with `_update`'s damped branch, `_set_damping`,
+        `_apply_authority` and `CompensatedLaw._general_decision`'s damped form (as
+        `CompensatedLaw._damped_closure` inlines it) in one closure: the same arithmetic in the
+        same order, so the same commands and estimates bit for bit (tests/test_fast_laws.py).
+        Of what `_apply_authority` recomputes it keeps what the damped decision reads (the
+        lattice's units are unused off the lattice). Like `_lattice_closure` it keeps the
+        estimate to itself: the law's attributes stay the nominal ones through the run, and
+        ``estimates`` is the record. A change to any of those methods must be made here too."""
+        dt, lam, lag, beta = self.dt_s, self.forgetting, self.lag_s, self._beta
+        a0, d0 = self.nominal_authority_rad_s2, 1.0 / self.nominal_tau_s
+        # the bounds as `_update` forms them (the same products, so the same numbers)
+        paa_cap, pdd_cap = MAX_COVARIANCE * a0 * a0, MAX_COVARIANCE * d0 * d0
+        a_low, a_high = AUTHORITY_BOUNDS[0] * a0, AUTHORITY_BOUNDS[1] * a0
+        d_low, d_high = DAMPING_BOUNDS[0] * d0, DAMPING_BOUNDS[1] * d0
+        rest_band, tolerance, near_lags = self.rest_band_rad, QUANTUM_TOLERANCE, NEAR_LAGS
+        near_time = max(lag, dt)  # as in _apply_authority
+        half_dt, lagged_start = 0.5 * dt, lag > 0.0
+        isfinite, log1p = math.isfinite, math.log1p
+        append = self.estimates.append
+        a, d = self._theta
+        paa, pad, pdd = self._paa, self._pad, self._pdd
+        tau, inv_tau, c1, c2 = self.tau_s, self._inv_tau, self._c1, self._c2
+        band, near, near_rate, tol = self._band, self._near, self._near_rate, self._tol
+        adt, at, att = a * dt, a * tau, a * tau * tau
+        started, p_last, p_prev, x, x_prev = False, None, 0.0, 0.0, 0.0
+
+        def stop_point(error: float, p: float, x: float) -> float:
+            # _stop_point with damped_switching_function (reads the current a, tau, c1, c2)
+            coasting = p + a * x * c1
+            brake = -1.0 if coasting > 0.0 else 1.0 if coasting < 0.0 else 0.0
+            dx = x - brake
+            p_eq = p + a * dx * c1
+            e_eq = error - a * dx * c2 + half_dt * p_eq
+            sign = 1.0 if p_eq > 0 else -1.0 if p_eq < 0 else 0.0
+            return e_eq + tau * p_eq - att * sign * log1p(abs(p_eq) / at)
+
+        def call(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
+            nonlocal a, d, paa, pad, pdd, tau, inv_tau, c1, c2, band, near, near_rate, tol
+            nonlocal adt, at, att, started, p_last, p_prev, x, x_prev
+            if started:
+                if p_last is not None:
+                    # _update, damped: one RLS step on (a, d) with the regressor (x, -p)
+                    y = (p_rad_s - p_last) / dt
+                    q = -p_last
+                    px, pq = paa * x_prev + pad * q, pad * x_prev + pdd * q
+                    denominator = lam + x_prev * px + q * pq
+                    ka, kd = px / denominator, pq / denominator
+                    residual = y - (a * x_prev + d * q)
+                    a1, d1 = a + ka * residual, d + kd * residual
+                    paa1 = (paa - ka * px) / lam
+                    pad1 = (pad - ka * pq) / lam
+                    pdd1 = (pdd - kd * pq) / lam
+                    # max(paa1 / cap, pdd1 / cap, 1.0) as the builtin compares (later wins on >)
+                    scale = paa1 / paa_cap
+                    other = pdd1 / pdd_cap
+                    if other > scale:
+                        scale = other
+                    if 1.0 > scale:
+                        scale = 1.0
+                    paa1, pad1, pdd1 = paa1 / scale, pad1 / scale, pdd1 / scale
+                    if isfinite(a1) and isfinite(d1) and paa1 * pdd1 - pad1 * pad1 > 0.0:
+                        # (a degenerate sample keeps the previous estimate and covariance)
+                        pad, pdd = pad1, pdd1
+                        # min(max(v, low), high) and min(paa, cap) as the builtins compare
+                        d = d_low if d_low > d1 else d1
+                        d = d_high if d_high < d else d
+                        paa = paa_cap if paa_cap < paa1 else paa1
+                        a = a_low if a_low > a1 else a1
+                        a = a_high if a_high < a else a
+                        if d > 0.0:
+                            tau1 = 1.0 / d
+                            if not tau1 <= lag:  # _set_damping
+                                tau = tau1
+                                inv_tau = 1.0 / tau
+                                ratio = tau / (tau - lag)
+                                c1, c2 = lag * ratio, lag * lag * ratio
+                        # _apply_authority, once: with _set_damping's tau when it took one
+                        # (its second call overwrites everything the first set), else the old
+                        tol = tolerance * a * dt * dt
+                        rest = 0.5 * a * dt * tau
+                        band = rest if rest > rest_band else rest_band
+                        near_rate = near_lags * a * near_time
+                        near = near_rate * tau
+                        adt, at, att = a * dt, a * tau, a * tau * tau
+                p_last = p_rad_s
+            x_now = x
+            if started:
+                psi1 = phi_rad + dt * p_rad_s - half_dt * p_prev
+                p1 = p_rad_s + dt * (a * x_now - p_rad_s * inv_tau)
+            else:  # the command before run_ic: no pending one
+                psi1, p1 = phi_rad, p_rad_s
+            p_prev = p_rad_s
+            error = psi1 - target_rad
+            # _general_decision, damped, as in CompensatedLaw._damped_closure's decide
+            x0 = x_now - x_now * beta
+            p_coast = p1 + a * x0 * lag
+            coast = error + tau * p_coast
+            if -band <= coast <= band and -adt <= p_coast <= adt:
+                u = 0.0
+            elif -near <= coast <= near and -near_rate <= p_coast <= near_rate:
+                u = 1.0 if coast < 0.0 else -1.0
+                x1 = x_now + (u - x_now) * beta
+                p2 = p1 + dt * (a * x1 - p1 * inv_tau)
+                after = error + dt * p1 + tau * (p2 + a * (x1 - x1 * beta) * lag)
+                u = u if after * u <= band else 0.0
+            else:
+                s = stop_point(error, p1, x_now)
+                if s < 0.0 or (s == 0.0 and p1 < 0.0):
+                    ua = 1.0
+                elif s > 0.0 or p1 > 0.0:
+                    ua = -1.0
+                else:
+                    ua = 0.0
+                if ua == 0.0:
+                    u = 0.0
+                else:
+                    moved = error + dt * p1
+                    x1 = x_now + (ua - x_now) * beta
+                    if stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1) * ua <= tol:
+                        u = ua
+                    else:
+                        x1 = x_now + (0.0 - x_now) * beta
+                        coast_stop = stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1)
+                        x1 = x_now + (-ua - x_now) * beta
+                        brake_stop = stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1)
+                        u = 0.0 if abs(coast_stop) < abs(brake_stop) else -ua
+            if not started and lagged_start:
+                x = 0.0  # the lagged plasma starts from off at t = 0 whatever is commanded
+            else:
+                x = x_now + (u - x_now) * beta
+            started = True
+            x_prev = x_now
+            append(a)  # the estimate this call used
+            return u
+
+        def state() -> dict:
+            """The closure's estimate and what it derived from it, under the names of the law's
+            attributes the general path keeps them in, and the products the general path forms
+            where it uses them (a dt, a tau, a tau^2): tests/test_fast_laws.py compares them
+            call by call; the hot loop never calls this."""
+            return {
+                "adt": adt,
+                "at": at,
+                "att": att,
+                "authority_rad_s2": a,
+                "_theta": [a, d],
+                "_paa": paa,
+                "_pad": pad,
+                "_pdd": pdd,
+                "tau_s": tau,
+                "_inv_tau": inv_tau,
+                "_c1": c1,
+                "_c2": c2,
+                "_band": band,
+                "_near": near,
+                "_near_rate": near_rate,
+                "_tol": tol,
+                "_p_last": p_last,
+                "_p_prev": p_prev,
+                "_x": x,
+                "_x_prev": x_prev,
+            }
+
+        call.state = state
         return call
 
     def _update(self, p_rad_s: float) -> None:
