@@ -200,11 +200,17 @@ class AdaptiveLaw(CompensatedLaw):
         observer, no delay, no noise band), with `_update`'s damped branch, `_set_damping`,
         `_apply_authority` and `CompensatedLaw._general_decision`'s damped form (as
         `CompensatedLaw._damped_closure` inlines it) in one closure: the same arithmetic in the
-        same order, so the same commands and estimates bit for bit (tests/test_fast_laws.py).
+        same order, so the same commands and estimates bit for bit (tests/test_fast_laws.py:
+        on the engine, and every number below against the general law's, call by call).
         Of what `_apply_authority` recomputes it keeps what the damped decision reads (the
-        lattice's units are unused off the lattice). Like `_lattice_closure` it keeps the
-        estimate to itself: the law's attributes stay the nominal ones through the run, and
-        ``estimates`` is the record. A change to any of those methods must be made here too."""
+        lattice's units are unused off the lattice); what the rest test reads (tau, 1 / tau,
+        the band, a dt) is recomputed at each sample, as there, the rest (c1, c2, tol, near,
+        near_rate, a tau, a tau^2) by the same expressions from the same a and tau at the first
+        decision after the sample that reads it (`derive`): the rig rests most of a run, and
+        that saves a tenth of the law's cost there (benchmarks/throughput.py --damped).
+        Like `_lattice_closure` it keeps the estimate to itself: the law's attributes stay the
+        nominal ones through the run, and ``estimates`` is the record (``call.state()`` shows
+        the rest, for the tests). A change to any of those methods must be made here too."""
         dt, lam, lag, beta = self.dt_s, self.forgetting, self.lag_s, self._beta
         a0, d0 = self.nominal_authority_rad_s2, 1.0 / self.nominal_tau_s
         # the bounds as `_update` forms them (the same products, so the same numbers)
@@ -221,7 +227,22 @@ class AdaptiveLaw(CompensatedLaw):
         tau, inv_tau, c1, c2 = self.tau_s, self._inv_tau, self._c1, self._c2
         band, near, near_rate, tol = self._band, self._near, self._near_rate, self._tol
         adt, at, att = a * dt, a * tau, a * tau * tau
+        stale = False  # c1, c2, tol, near, near_rate, at and att are those of a and tau
         started, p_last, p_prev, x, x_prev = False, None, 0.0, 0.0, 0.0
+
+        def derive() -> None:
+            # the rest of what `_set_damping` and `_apply_authority` recompute (the rest test
+            # reads none of it), from the a and tau of the last sample by the same expressions,
+            # so the same numbers, when a decision first needs them (not at every sample: the
+            # rig rests most of a run); c1 and c2 depend on tau alone, as `_set_damping` forms them
+            nonlocal c1, c2, tol, near, near_rate, at, att, stale
+            ratio = tau / (tau - lag)
+            c1, c2 = lag * ratio, lag * lag * ratio
+            tol = tolerance * a * dt * dt
+            near_rate = near_lags * a * near_time
+            near = near_rate * tau
+            at, att = a * tau, a * tau * tau
+            stale = False
 
         def stop_point(error: float, p: float, x: float) -> float:
             # _stop_point with damped_switching_function (reads the current a, tau, c1, c2)
@@ -234,8 +255,8 @@ class AdaptiveLaw(CompensatedLaw):
             return e_eq + tau * p_eq - att * sign * log1p(abs(p_eq) / at)
 
         def call(phi_rad: float, p_rad_s: float, target_rad: float) -> float:
-            nonlocal a, d, paa, pad, pdd, tau, inv_tau, c1, c2, band, near, near_rate, tol
-            nonlocal adt, at, att, started, p_last, p_prev, x, x_prev
+            nonlocal a, d, paa, pad, pdd, tau, inv_tau, band, adt, stale
+            nonlocal started, p_last, p_prev, x, x_prev
             if started:
                 if p_last is not None:
                     # _update, damped: one RLS step on (a, d) with the regressor (x, -p)
@@ -254,9 +275,8 @@ class AdaptiveLaw(CompensatedLaw):
                     other = pdd1 / pdd_cap
                     if other > scale:
                         scale = other
-                    if 1.0 > scale:
-                        scale = 1.0
-                    paa1, pad1, pdd1 = paa1 / scale, pad1 / scale, pdd1 / scale
+                    if not scale <= 1.0:  # else max() gives 1.0, and x / 1.0 is x (NaN too)
+                        paa1, pad1, pdd1 = paa1 / scale, pad1 / scale, pdd1 / scale
                     if isfinite(a1) and isfinite(d1) and paa1 * pdd1 - pad1 * pad1 > 0.0:
                         # (a degenerate sample keeps the previous estimate and covariance)
                         pad, pdd = pad1, pdd1
@@ -268,19 +288,16 @@ class AdaptiveLaw(CompensatedLaw):
                         a = a_high if a_high < a else a
                         if d > 0.0:
                             tau1 = 1.0 / d
-                            if not tau1 <= lag:  # _set_damping
+                            if not tau1 <= lag:  # _set_damping (its c1, c2: `derive`)
                                 tau = tau1
                                 inv_tau = 1.0 / tau
-                                ratio = tau / (tau - lag)
-                                c1, c2 = lag * ratio, lag * lag * ratio
                         # _apply_authority, once: with _set_damping's tau when it took one
-                        # (its second call overwrites everything the first set), else the old
-                        tol = tolerance * a * dt * dt
+                        # (its second call overwrites everything the first set), else the old;
+                        # here what the rest test reads, the rest when a decision needs it
                         rest = 0.5 * a * dt * tau
                         band = rest if rest > rest_band else rest_band
-                        near_rate = near_lags * a * near_time
-                        near = near_rate * tau
-                        adt, at, att = a * dt, a * tau, a * tau * tau
+                        adt = a * dt
+                        stale = True
                 p_last = p_rad_s
             x_now = x
             if started:
@@ -296,33 +313,36 @@ class AdaptiveLaw(CompensatedLaw):
             coast = error + tau * p_coast
             if -band <= coast <= band and -adt <= p_coast <= adt:
                 u = 0.0
-            elif -near <= coast <= near and -near_rate <= p_coast <= near_rate:
-                u = 1.0 if coast < 0.0 else -1.0
-                x1 = x_now + (u - x_now) * beta
-                p2 = p1 + dt * (a * x1 - p1 * inv_tau)
-                after = error + dt * p1 + tau * (p2 + a * (x1 - x1 * beta) * lag)
-                u = u if after * u <= band else 0.0
             else:
-                s = stop_point(error, p1, x_now)
-                if s < 0.0 or (s == 0.0 and p1 < 0.0):
-                    ua = 1.0
-                elif s > 0.0 or p1 > 0.0:
-                    ua = -1.0
+                if stale:  # the first decision since the sample that needs more
+                    derive()
+                if -near <= coast <= near and -near_rate <= p_coast <= near_rate:
+                    u = 1.0 if coast < 0.0 else -1.0
+                    x1 = x_now + (u - x_now) * beta
+                    p2 = p1 + dt * (a * x1 - p1 * inv_tau)
+                    after = error + dt * p1 + tau * (p2 + a * (x1 - x1 * beta) * lag)
+                    u = u if after * u <= band else 0.0
                 else:
-                    ua = 0.0
-                if ua == 0.0:
-                    u = 0.0
-                else:
-                    moved = error + dt * p1
-                    x1 = x_now + (ua - x_now) * beta
-                    if stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1) * ua <= tol:
-                        u = ua
+                    s = stop_point(error, p1, x_now)
+                    if s < 0.0 or (s == 0.0 and p1 < 0.0):
+                        ua = 1.0
+                    elif s > 0.0 or p1 > 0.0:
+                        ua = -1.0
                     else:
-                        x1 = x_now + (0.0 - x_now) * beta
-                        coast_stop = stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1)
-                        x1 = x_now + (-ua - x_now) * beta
-                        brake_stop = stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1)
-                        u = 0.0 if abs(coast_stop) < abs(brake_stop) else -ua
+                        ua = 0.0
+                    if ua == 0.0:
+                        u = 0.0
+                    else:
+                        moved = error + dt * p1
+                        x1 = x_now + (ua - x_now) * beta
+                        if stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1) * ua <= tol:
+                            u = ua
+                        else:
+                            x1 = x_now + (0.0 - x_now) * beta
+                            coast_stop = stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1)
+                            x1 = x_now + (-ua - x_now) * beta
+                            brake_stop = stop_point(moved, p1 + dt * (a * x1 - p1 * inv_tau), x1)
+                            u = 0.0 if abs(coast_stop) < abs(brake_stop) else -ua
             if not started and lagged_start:
                 x = 0.0  # the lagged plasma starts from off at t = 0 whatever is commanded
             else:
@@ -337,6 +357,8 @@ class AdaptiveLaw(CompensatedLaw):
             attributes the general path keeps them in, and the products the general path forms
             where it uses them (a dt, a tau, a tau^2): tests/test_fast_laws.py compares them
             call by call; the hot loop never calls this."""
+            if stale:
+                derive()
             return {
                 "adt": adt,
                 "at": at,
