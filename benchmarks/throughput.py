@@ -11,7 +11,7 @@ core). The ratio of each law is printed on a line of its own::
 
     python benchmarks/throughput.py [--steps N] [--repeats R] [--vehicle rig|uav]
                                     [--laws NAME,...] [--turbulence LEVEL]
-                                    [--aircraft NAME|FILE.toml]
+                                    [--aircraft NAME|FILE.toml] [--damped]
 
 ``--aircraft`` flies another vehicle of the chosen kind: a built-in name or an airframe
 description (built on the fly, as ``plasma-fcs --aircraft FILE.toml`` does; issue 19: a built
@@ -21,6 +21,14 @@ records theta, psi, beta, alpha, altitude and airspeed. ``--turbulence light`` (
 both in JSBSim's MIL-F-8785C turbulence with the JSBSim inner loops on, and times bare stepping in
 still air too: target closed_loop/bare_still_air >= 0.85 (turbulence, inner loops, the Python law
 and the history together cost at most 15 % of a still-air JSBSim step).
+
+``--damped`` flies the damped roll: the rig in its physical dynamics (the UAV has no other) with
+the vehicle's default plasma lag at 15 m/s, and the compensated and adaptive laws built on that
+roll mode (its tau, the rig's I_x / -L_p or the UAV's linearisation, and the lag), as the
+physical-dynamics cases and the gust runs build them (`plasma_fcs.runs.simulate.law_for`); without
+it they are built for the paper's dynamics (the lattice), whatever the vehicle. The law
+``adaptive_general`` is the adaptive law through its general ``__call__`` (no hot-loop form),
+for a ratio of the two in the same run.
 
 Targets: closed_loop/bare >= 0.85 for the paper law (the Python law, three property reads, one
 write and the history recording cost at most 15 % of a JSBSim step), >= 0.80 for the compensated
@@ -43,10 +51,20 @@ import numpy as np
 
 from plasma_fcs.fdm.free_flight import FreeFlight
 from plasma_fcs.fdm.rig import Rig
-from plasma_fcs.laws.adaptive import adaptive_law
+from plasma_fcs.laws.adaptive import AdaptiveLaw, adaptive_law
 from plasma_fcs.laws.bang_bang import damped_law, hold_law, paper_law
 from plasma_fcs.laws.compensated import compensated_law
 from plasma_fcs.runs.turbulence import parse_turbulence
+from plasma_fcs.vehicles.builtin import plasma_uav, plasma_wing
+
+
+class _GeneralAdaptive(AdaptiveLaw):
+    """The adaptive law flown through its general ``__call__``: no hot-loop form (the door then
+    calls the law itself, with no wrapper's call in between)."""
+
+    def reset(self) -> None:
+        super().reset()
+        self.fast_call = None
 
 
 def main() -> None:
@@ -64,10 +82,17 @@ def main() -> None:
     )
     parser.add_argument("--aircraft", default=None, metavar="NAME|FILE.toml")
     parser.add_argument(
+        "--damped",
+        action="store_true",
+        help="the damped roll: the rig's physical dynamics with the plasma lag, and the "
+        "compensated and adaptive laws built on that roll mode",
+    )
+    parser.add_argument(
         "--laws",
         default="paper,hold,damped,compensated,adaptive",
         metavar="NAME,...",
-        help="the laws to time, comma-separated (default all five)",
+        help="the laws to time, comma-separated (default all five; adaptive_general: the "
+        "adaptive law's general path)",
     )
     args = parser.parse_args()
     if args.repeats < 1 or args.steps < 1:
@@ -79,9 +104,13 @@ def main() -> None:
         aircraft = vehicle_of(args.aircraft)
 
     calm_rig = None
+    lag = 0.0
+    if args.damped:
+        default = plasma_uav if args.vehicle == "uav" else plasma_wing
+        lag = (aircraft or default).default_plasma_lag_s(15.0)
     if args.vehicle == "uav":
-        bare_rig = FreeFlight(airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
-        loop_rig = FreeFlight(airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
+        bare_rig = FreeFlight(airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft, plasma_lag_s=lag)
+        loop_rig = FreeFlight(airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft, plasma_lag_s=lag)
         if args.turbulence is not None:
             turbulence = parse_turbulence(args.turbulence)
             calm_rig = FreeFlight(airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
@@ -89,15 +118,28 @@ def main() -> None:
                 vehicle.set_turbulence(turbulence.w20_fps, turbulence.severity, 1)
                 vehicle.set_autopilot(True)
     else:
-        bare_rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
-        loop_rig = Rig(alpha_deg=12.0, airspeed_m_s=15.0, dt_s=0.001, aircraft=aircraft)
+        dynamics = "physical" if args.damped else "paper"
+        bare_rig, loop_rig = (
+            Rig(
+                alpha_deg=12.0,
+                airspeed_m_s=15.0,
+                dt_s=0.001,
+                aircraft=aircraft,
+                dynamics=dynamics,
+                plasma_lag_s=lag,
+            )
+            for _ in range(2)
+        )
     a = loop_rig.nominal_authority_rad_s2
+    # the laws' model of the roll: the lattice, or the damped roll mode with the lag
+    tau = loop_rig.roll_time_constant_s() if args.damped else math.inf
     factories = {
         "paper": lambda: paper_law(a),
         "hold": lambda: hold_law(a, math.radians(0.05)),
         "damped": lambda: damped_law(a, 0.2),
-        "compensated": lambda: compensated_law(a, 0.001),
-        "adaptive": lambda: adaptive_law(a, 0.001),
+        "compensated": lambda: compensated_law(a, 0.001, tau, lag),
+        "adaptive": lambda: adaptive_law(a, 0.001, tau, lag),
+        "adaptive_general": lambda: _GeneralAdaptive(a, 0.001, tau, lag),
     }
     names = [name.strip() for name in args.laws.split(",") if name.strip()]
     unknown = sorted(set(names) - set(factories))
