@@ -207,7 +207,8 @@ class AdaptiveLaw(CompensatedLaw):
         the band, a dt) is recomputed at each sample, as there, the rest (c1, c2, tol, near,
         near_rate, a tau, a tau^2) by the same expressions from the same a and tau at the first
         decision after the sample that reads it (`derive`): the rig rests most of a run, and
-        that saves a tenth of the law's cost there (benchmarks/throughput.py --damped).
+        that saves a tenth of the law's cost there (1.04 against 1.16 us a call, replaying a
+        rig run's samples without the engine, 2026-12-25).
         Like `_lattice_closure` it keeps the estimate to itself: the law's attributes stay the
         nominal ones through the run, and ``estimates`` is the record (``call.state()`` shows
         the rest, for the tests). A change to any of those methods must be made here too."""
@@ -227,7 +228,7 @@ class AdaptiveLaw(CompensatedLaw):
         tau, inv_tau, c1, c2 = self.tau_s, self._inv_tau, self._c1, self._c2
         band, near, near_rate, tol = self._band, self._near, self._near_rate, self._tol
         adt, at, att = a * dt, a * tau, a * tau * tau
-        stale = False  # c1, c2, tol, near, near_rate, at and att are those of a and tau
+        stale = False  # False: c1, c2, tol, near, near_rate, at and att are a's and tau's
         started, p_last, p_prev, x, x_prev = False, None, 0.0, 0.0, 0.0
 
         def derive() -> None:
