@@ -367,9 +367,9 @@ def test_report_section_answers_first_and_draws_its_figures(tmp_path):
     assert first.startswith(("Yes:", "No:"))
     assert all(level in first for level in ("light", "moderate", "severe"))
     assert "Free flight in turbulence" in to_markdown("t", [content.section])
-    for name, figure in content.figures.items():
+    for name, build in content.figures.items():
         target = tmp_path / f"{name}.part"  # the report draws into a temporary file first
-        save_png(figure, target)
+        save_png(build(), target)  # each figure is built when it is drawn
         assert target.read_bytes()[:8] == b"\x89PNG\r\n\x1a\n"
     assert content.summary["intensity_limit"]["seeds"] == 2
 

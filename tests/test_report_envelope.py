@@ -42,4 +42,4 @@ def test_section_numbers_come_from_the_runs(part):
     envelope = part.tables["envelope"]
     assert set(envelope["regime"]) == {"attached", "autorotation"}  # 4..16 deg, and 20 deg
     assert envelope[envelope["regime"] == "autorotation"]["tau_R_level"].isna().all()
-    assert type(part.figures["envelope"]).__name__ == "Figure"
+    assert type(part.figures["envelope"]()).__name__ == "Figure"  # built when drawn

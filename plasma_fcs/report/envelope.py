@@ -79,8 +79,9 @@ SIZING_SHOWN = [
 
 @dataclass(frozen=True)
 class EnvelopePart:
-    """What the report adds: ``section``, ``figures`` (name -> Figure, saved as
-    figures/<name>.png) and ``tables`` (name -> DataFrame, saved as <name>.csv)."""
+    """What the report adds: ``section``, ``figures`` (name -> a callable that builds the
+    Figure, saved as figures/<name>.png) and ``tables`` (name -> DataFrame, saved as
+    <name>.csv)."""
 
     section: Section
     figures: dict
@@ -326,7 +327,9 @@ def build(
     )
     return EnvelopePart(
         section=section,
-        figures={"envelope": result.figure()},
+        # built when drawn, by the figure workers (issue 22: building it here was 0.07 CPU-s in
+        # the report's own process, spent even by a resume that keeps the figure)
+        figures={"envelope": result.figure},
         tables={"envelope": table, "sizing": sizing},
     )
 

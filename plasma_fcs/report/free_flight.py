@@ -13,6 +13,7 @@
 from __future__ import annotations
 
 import math
+from collections.abc import Callable
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -47,7 +48,8 @@ class FreeFlightReport:
 
     section: Section
     tables: dict[str, pd.DataFrame]
-    figures: dict[str, Figure] = field(default_factory=dict)
+    #: name -> a callable that builds the Figure when it is drawn
+    figures: dict[str, Callable[[], Figure]] = field(default_factory=dict)
     summary: dict = field(default_factory=dict)
 
 

@@ -8,6 +8,7 @@ writers, summary); `with_gusts` appends it to the free-flight section's, the one
 
 from __future__ import annotations
 
+from functools import partial
 from pathlib import Path
 
 import numpy as np
@@ -231,9 +232,9 @@ def gust_report(
     return FreeFlightReport(
         section=gust_section(result),
         tables={"gust_holds": result.holds, "gust_runs": result.runs.drop(columns=["index"])},
-        figures={
-            "gust_distributions": _plot_distributions(result),
-            "gust_history": _plot_history(result),
+        figures={  # built when drawn (`plasma_fcs.report.data.ReportData.add_figure`; issue 22)
+            "gust_distributions": partial(_plot_distributions, result),
+            "gust_history": partial(_plot_history, result),
         },
         summary=summary,
     )
