@@ -40,6 +40,7 @@ from plasma_fcs.plot.runs import save_png
 from plasma_fcs.report import laws as report_laws
 from plasma_fcs.report.cost import COST_FILE, CostMeter, cost_section
 from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
+from plasma_fcs.report.drawing import EarlyFigures
 from plasma_fcs.report.folder import claim_report_folder
 from plasma_fcs.report.memo import MEMO_FOLDER, RunMemo
 from plasma_fcs.report.render import to_html, to_markdown
@@ -372,8 +373,28 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     with meter.stage(TABLES_STAGE):
         data = _report_data(options, out_dir, nominal, physical, flown, results)
         data.memo = memo
+    figures_dir = out_dir / "figures"
+    figures_dir.mkdir(exist_ok=True)
+    workers = options.execution.workers or os.cpu_count() or 1
+    # a fresh report draws every figure: those of the sections written so far are drawn in the
+    # background while the later sections fly (`plasma_fcs.report.drawing`); a resume may keep
+    # them all, and one worker asks for one core
+    with EarlyFigures(figures_dir, enabled=not options.execution.resume and workers > 1) as early:
+        _write(out_dir, work, options, data, builders, section_stages, meter, early, workers)
+    return {
+        "claims": json_records(data.claims),
+        "milspec": json_records(data.milspec),
+        **data.summary,
+    }
+
+
+def _write(out_dir, work, options, data, builders, section_stages, meter, early, workers):
+    """Build the sections (the flying ones after starting a drawer for the figures so far),
+    then write the figures, the tables and the pages."""
     sections = []
     for build, stage in zip(builders, section_stages):
+        if stage in FLYING_SECTIONS:
+            early.start(data.figures)
         with meter.stage(stage):
             section = build(data)
         if section is not None:
@@ -396,18 +417,19 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         targets["fig-stamp"] = figures_dir / FIGURES_STAMP
     targets.update({f"csv:{k}": out_dir / f"{k}.csv" for k in data.tables})
     targets.update({"index.html": out_dir / "index.html", "report.md": out_dir / "report.md"})
-    figures_dir.mkdir(exist_ok=True)
     what = "keeping" if kept else "writing"
     _say(
         options,
         f"{what} {len(data.figures)} figures, writing {len(data.tables)} tables and the pages",
     )
+    figures = dict(data.figures)  # those left to draw here
     with OutputFiles(targets) as files:
         if not kept:
+            for name, path in early.collect().items():  # the same PNG as drawn below
+                os.replace(path, files.temporary(f"fig:{name}"))
+                del figures[name]
             _draw_figures(
-                data.figures,
-                {name: files.temporary(f"fig:{name}") for name in data.figures},
-                options.execution.workers or os.cpu_count() or 1,
+                figures, {name: files.temporary(f"fig:{name}") for name in figures}, workers
             )
             files.temporary("fig-stamp").write_text(stamp)
         for name, frame in data.tables.items():
@@ -415,8 +437,3 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         files.temporary("report.md").write_text(to_markdown(TITLE, sections))
         files.temporary("index.html").write_text(to_html(TITLE, sections))
         files.commit()  # where it was written is the caller's to say (the CLI's result line)
-    return {
-        "claims": json_records(data.claims),
-        "milspec": json_records(data.milspec),
-        **data.summary,
-    }

@@ -205,7 +205,9 @@ class ReportData:
 
         ``figure`` is a matplotlib ``Figure`` or a callable that draws one: a callable is
         called only when the figures are written, so that a resume that keeps them builds no
-        figure object at all (issue 22: about 0.1 s a figure)."""
+        figure object at all (issue 22: about 0.1 s a figure). A fresh report may draw it in
+        the background as soon as the section that added it returns, while the later sections
+        fly (`plasma_fcs.report.drawing`): what it draws must be final by then."""
         self.figures[name] = figure
         return f"figures/{name}.png"
 
