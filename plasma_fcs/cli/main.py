@@ -8,6 +8,8 @@ through `plasma_fcs.outputs.OutputFiles`).
 from __future__ import annotations
 
 import argparse
+import atexit
+import gc
 import os
 import sys
 from collections.abc import Sequence
@@ -428,9 +430,24 @@ def build_parser(command: str | None = None) -> argparse.ArgumentParser:
     return parser
 
 
+def _no_collection_at_exit() -> None:
+    """At the interpreter's exit, skip the cycle collector's last passes: the process's memory
+    goes back to the system at once anyway (issue 22: after a report they took 0.4-0.6 s of
+    wall, beside 0.05 s without them, measured from the parent on a ``report --resume``).
+
+    Everything a command writes is whole on disk before `main` returns; the exit handlers
+    after this one and the flush of stdout and stderr still run. What is left unfinalised is
+    only objects in reference cycles, which hold no output of ours."""
+    gc.disable()
+    gc.freeze()
+
+
 def main(argv: Sequence[str] | None = None) -> int:
     """Run the CLI; return the exit status (`plasma_fcs.cli.errors` says which and why)."""
     from plasma_fcs.cli.errors import exit_unless_stuck, guarded, install_stop_signals
+
+    atexit.unregister(_no_collection_at_exit)  # once, however often main is called in a process
+    atexit.register(_no_collection_at_exit)
 
     argv = sys.argv[1:] if argv is None else list(argv)
     # the command is the first word (the top level has no option that takes a value)
