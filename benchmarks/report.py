@@ -13,6 +13,10 @@ Prints, each on a line of its own:
 * ``resume_busy_s = X.XX`` - the same while a busy loop keeps another core at 100 %;
 * ``busy/quiet = X.XX`` - their ratio (target <= 1.5: nothing in the report waits on a threaded
   BLAS call that a busy core stalls);
+* with ``--reports N``: N more default reports, each into an empty folder with bare rig stepping
+  measured just before it (``report k: ...``), and their median: on a machine whose pace drifts
+  (a virtual machine's host shared with others: the load average inside it says nothing of
+  that), the bare stepping beside each report says how fast the machine was for it;
 * with ``--full``: ``full_sizes_report_s`` - the report at ``--full`` sizes;
 * with ``--workers-ratio``: ``flying_workers1_s``, ``flying_workers2_s`` and
   ``workers2/workers1`` - the wall time of the report's flying stages with one worker and with
@@ -26,19 +30,22 @@ Each resume is repeated and the best time kept (shared, noisy machines); the loa
 start and the end is printed, since every number here is wall time on a shared machine. The busy
 loop is a child process of this script, ended when the measurement is done::
 
-    python benchmarks/report.py [--repeats R] [--full] [--workers-ratio] [--against SRC]
+    python benchmarks/report.py [--repeats R] [--reports N] [--full] [--workers-ratio]
+                                [--against SRC]
 """
 
 from __future__ import annotations
 
 import argparse
 import os
+import shutil
 import subprocess
 import sys
 import tempfile
 import time
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 BUSY_LOOP = "while True:\n    pass\n"
@@ -97,6 +104,13 @@ def main() -> None:
     parser.add_argument("--repeats", type=int, default=3, help="resumes per condition (default 3)")
     parser.add_argument("--full", action="store_true", help="also time the --full report")
     parser.add_argument(
+        "--reports",
+        type=int,
+        default=0,
+        metavar="N",
+        help="N more reports, each beside bare stepping",
+    )
+    parser.add_argument(
         "--workers-ratio", action="store_true", help="also fly with --workers 1 and 2"
     )
     parser.add_argument(
@@ -133,6 +147,19 @@ def main() -> None:
             busy_loop.wait()
         print(f"resume_busy_s = {busy:.2f}")
         print(f"busy/quiet = {busy / quiet:.2f}")
+        if args.reports:
+            walls = [full]
+            for k in range(args.reports):
+                rig_us, _ = bare_cpu_s_per_million_steps()
+                where = Path(tmp) / f"again{k}"
+                walls.append(timed_report(where))
+                cpu = pd.read_csv(where / "cost.csv").set_index("stage").loc["total", "cpu_s"]
+                print(
+                    f"report {k + 2}: {walls[-1]:.1f} s wall, its stages {cpu:.1f} CPU-s; bare rig "
+                    f"stepping just before: {rig_us:.1f} us/step; load {os.getloadavg()[0]:.2f}"
+                )
+                shutil.rmtree(where)
+            print(f"reports_median_s = {float(np.median(walls)):.1f} (of {len(walls)})")
         if args.full:
             print(f"full_sizes_report_s = {timed_report(Path(tmp) / 'full', '--full'):.1f}")
         if args.workers_ratio:
