@@ -30,22 +30,23 @@ __all__ = ["COST_FILE", "CostMeter", "cost_section", "TYPICAL_SHARES"]
 
 COST_FILE = "cost.csv"
 #: Expected share of the report's wall time per stage, when no earlier ``cost.csv`` says better:
-#: the default report as benchmarks/report.py measured it in issue 22 (docs/report-sizes.md); a
-#: stage not named here counts as 1 %.
+#: the default report as benchmarks/report.py measured it after round 6 of issue 22 (2026-12-25,
+#: the stages' wall seconds over their sum, 29.1 s; docs/report-sizes.md); a stage not named here
+#: counts as 1 %.
 TYPICAL_SHARES = {
-    "nominal and held commands": 0.008,
-    "montecarlo": 0.018,
-    "sweep": 0.16,
-    "disturbance": 0.002,
-    "series": 0.002,
-    "laws": 0.20,
-    "scenarios": 0.084,
-    "MIL-F-8785C criteria and tables": 0.002,
+    "nominal and held commands": 0.023,
+    "montecarlo": 0.033,
+    "sweep": 0.185,
+    "disturbance": 0.004,
+    "series": 0.005,
+    "laws": 0.285,
+    "scenarios": 0.072,
+    "MIL-F-8785C criteria and tables": 0.018,
     "other sections and figures": 0.008,
-    "model_choices": 0.025,
-    "envelope": 0.03,
-    "free_flight": 0.005,
-    "free_flight_gusts": 0.46,
+    "model_choices": 0.044,
+    "envelope": 0.076,
+    "free_flight": 0.019,
+    "free_flight_gusts": 0.228,
 }
 
 
