@@ -291,7 +291,10 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
         len(specs),
         done_runs,
         enabled=execution.progress,
-        label=study_label(kind, len(specs), nominal),
+        # a search (`plasma_fcs.runs.gust_searches`) flies several runs as one job
+        label=study_label(
+            kind, len(specs), nominal, sum(1 for spec in specs if hasattr(spec, "cases"))
+        ),
     )
 
     def finished(i: int, tables: dict) -> None:

@@ -18,8 +18,10 @@ LINE_EVERY_S = 10.0
 LINE_EVERY_FRACTION = 0.1
 
 
-def study_label(kind: str, total: int, nominal: int = 0) -> str:
-    """What a study's progress counts, e.g. ``"montecarlo 301 runs (300 + 1 nominal)"``.
+def study_label(kind: str, total: int, nominal: int = 0, searches: int = 0) -> str:
+    """What a study's progress counts, e.g. ``"montecarlo 301 runs (300 + 1 nominal)"``; a study
+    with ``searches`` (jobs of several runs each that end where their answer is decided, the
+    gust study's) counts jobs.
 
     Examples
     --------
@@ -29,7 +31,14 @@ def study_label(kind: str, total: int, nominal: int = 0) -> str:
     'sweep 1919 runs (1900 + 19 nominal)'
     >>> study_label("laws", 54)
     'laws 54 runs'
+    >>> study_label("gusts", 8, searches=6)
+    'gusts 8 jobs (6 searches of several runs + 2 runs)'
     """
+    if searches:
+        return (
+            f"{kind} {total} jobs ({searches} search{'es' if searches != 1 else ''} of several "
+            f"runs + {total - searches} run{'s' if total - searches != 1 else ''})"
+        )
     plural = "run" if total == 1 else "runs"
     extra = f" ({total - nominal} + {nominal} nominal)" if nominal else ""
     return f"{kind} {total} {plural}{extra}"
