@@ -321,6 +321,8 @@ def test_holds_climbing_to_each_fields_first_failure_change_no_verdict_and_no_ru
     assert verdict(climbed).split(" (")[0] == verdict(every).split(" (")[0]
     with pytest.raises(InputError, match="own W20"):
         GustStudy(hold_search="first_failure", levels=("light", "15"))
+    with pytest.raises(InputError, match="bank_deg must not be 0"):  # two wings-level targets
+        GustStudy(hold_search="first_failure", bank_deg=0.0)
 
 
 @pytest.mark.freeflight

@@ -93,6 +93,9 @@ def test_directed_distance_is_the_brute_force_hausdorff_half():
     a, b = rng.normal(size=(300, 2)), rng.normal(size=(200, 2)) + 0.5
     brute = np.sqrt(((a[:, None, :] - b[None, :, :]) ** 2).sum(axis=2)).min(axis=1).max()
     assert _directed_distance(a, b) == pytest.approx(brute, rel=1e-12)  # rounding only
+    b[7, 1] = np.nan  # a line that is not finite is refused, not measured as NaN
+    with pytest.raises(ValueError, match="finite"):
+        _directed_distance(a, b)
 
 
 def test_damped_minimum_time_tends_to_the_double_integrator_without_rounding_loss():

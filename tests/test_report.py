@@ -271,6 +271,10 @@ def test_resume_flies_nothing_again_and_keeps_the_figures(report):
     folder, summary = report
     figures = {p.name: p.stat().st_mtime_ns for p in (folder / "figures").glob("*.png")}
     page = (folder / "report.md").read_text()
+    # what a killed report's background drawers leave (`plasma_fcs.report.drawing`): removed
+    stale = folder / "figures" / ".early-killed"
+    stale.mkdir()
+    (stale / ".model.part").write_bytes(b"half a png")
     run = subprocess.run(
         [sys.executable, "-m", "plasma_fcs", "report", "--resume", "--json"],
         cwd=folder.parent,
@@ -301,6 +305,7 @@ def test_resume_flies_nothing_again_and_keeps_the_figures(report):
         assert cost.loc[stage, "runs_flown"] == 0, stage
     assert cost.loc["total", "runs_flown"] == 0
     assert {p.name: p.stat().st_mtime_ns for p in (folder / "figures").glob("*.png")} == figures
+    assert not stale.exists()
     # and the page read back is the page flown, but for what it cost (its last section)
     again = (folder / "report.md").read_text()
     heading = "What this report cost"

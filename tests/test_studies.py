@@ -11,6 +11,7 @@ import pytest
 from plasma_fcs.errors import InputError
 from plasma_fcs.execution.campaign import Execution, chunk_size_for
 from plasma_fcs.runs.authority import AuthorityModel
+from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import PAPER_DELAY_BOUND_S, CommandSeries
 from plasma_fcs.studies.definitions import (
     DisturbanceStudy,
@@ -156,6 +157,13 @@ def test_a_smaller_sweep_flies_the_first_runs_of_each_point_of_a_larger_one():
     assert not {spec.case.authority.scale for spec in mc_specs} & set(
         large.loc[large["label"] == "mc", "authority_scale"]
     )
+    # the sensor noise alike: no sweep run's noise seed is a Monte Carlo run's
+    noise = Sensors(noise_phi_deg=0.05)
+    sweep_seeds = {s.case.sensors.seed for s in SweepStudy(runs=4, sensors=noise, **lines).specs()}
+    mc_seeds = {
+        s.case.sensors.seed for s in MonteCarloStudy(runs=10, seed=3, sensors=noise).specs()
+    }
+    assert len(sweep_seeds) == 3 * 5 and not sweep_seeds & mc_seeds
 
 
 def test_a_sweep_folder_of_the_older_draws_is_not_resumed(tmp_path):

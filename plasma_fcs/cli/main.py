@@ -275,8 +275,9 @@ def _add_report(sub) -> None:
     parser.add_argument(
         "--full",
         action="store_true",
-        help=f"the full sizes: {FULL_RUNS} runs, {FULL_GUST_SEEDS} gust fields and the whole W20 "
-        "grid, for what --runs and --gust-seeds leave unset (docs/report-sizes.md)",
+        help=f"the full sizes: {FULL_RUNS} runs and {FULL_GUST_SEEDS} gust fields, for what --runs "
+        "and --gust-seeds leave unset, and every gust intensity and the whole W20 grid "
+        "(docs/report-sizes.md)",
     )
     parser.add_argument(
         "--seed",

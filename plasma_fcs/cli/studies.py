@@ -154,7 +154,7 @@ def _add_law_flags(parser, study: type) -> None:
         default=None,
         metavar="PHI_DEG:P_DEG_S",
         help="Gaussian sensor noise on phi, deg, and p, deg/s (default: none); "
-        "each run's noise is seeded from (--seed, run)",
+        "each run's noise is seeded from (--seed, run), a sweep's from (--seed, point, run)",
     )
     parser.add_argument(
         "--sensor-delay",

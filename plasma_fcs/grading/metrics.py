@@ -276,6 +276,8 @@ def _directed_distance(a: np.ndarray, b: np.ndarray) -> float:
     """max over points of a of the distance to the nearest point of b (exact: every pair, in
     blocks of a's points; at `PHASE_POINTS` points a line, 4 million pairs, a few tens of ms,
     where importing scipy's k-d tree alone took longer)."""
+    if not (np.isfinite(a).all() and np.isfinite(b).all()):
+        raise ValueError("the phase lines must be finite")  # as the k-d tree refused them
     nearest = np.empty(len(a))
     for start in range(0, len(a), 256):
         block = a[start : start + 256]

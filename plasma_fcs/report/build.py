@@ -18,6 +18,7 @@ from __future__ import annotations
 import io
 import multiprocessing
 import os
+import shutil
 import sys
 from collections.abc import Sequence
 from functools import partial
@@ -375,6 +376,10 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         data.memo = memo
     figures_dir = out_dir / "figures"
     figures_dir.mkdir(exist_ok=True)
+    for stale in figures_dir.glob(
+        ".early-*"
+    ):  # a killed report's drawers' folder (we hold the lock)
+        shutil.rmtree(stale, ignore_errors=True)
     workers = options.execution.workers or os.cpu_count() or 1
     # a fresh report draws every figure: those of the sections written so far are drawn in the
     # background while the later sections fly (`plasma_fcs.report.drawing`); a resume may keep

@@ -235,6 +235,12 @@ def _climb_words(result: GustResult) -> str:
                 if skipped
                 else "."
             )
+            + (
+                " A stronger intensity's error figures (and the share held with the plasma off) "
+                "are over the fields flown there (fields_decided counts the others)."
+                if result.holds["fields_decided"].any()
+                else ""
+            )
         )
     if study.limit_search == "bisection":
         words.append(

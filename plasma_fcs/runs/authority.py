@@ -22,6 +22,7 @@ __all__ = [
     "Authority",
     "AuthorityModel",
     "FREQ_RANGE_HZ",
+    "PER_POINT",
     "run_rng",
     "SCALE_RANGE",
     "SPREAD_RANGE",
@@ -105,10 +106,11 @@ class AuthorityModel:
         return Authority(self.scale * factor, self.sine_amplitude, self.sine_freq_hz)
 
 
-#: The spawn key of a draw of one of a study's points (`run_rng`). numpy's SeedSequence pads a
-#: short entropy list with zeros, so (seed, k, 0) would be (seed, k), the Monte Carlo's run k:
-#: the key puts every per-point draw beyond the padding, apart from every other draw.
-_PER_POINT = (1,)
+#: The spawn key of a draw of one of a study's points (`run_rng`, and the sweep's sensor noise,
+#: `plasma_fcs.studies.definitions.run_sensors`). numpy's SeedSequence pads a short entropy list
+#: with zeros, so (seed, k, 0) would be (seed, k), the Monte Carlo's run k: the key puts every
+#: per-point draw beyond the padding, apart from every other draw.
+PER_POINT = (1,)
 
 
 def run_rng(seed: int, run_index: int, point: int | None = None) -> np.random.Generator:
@@ -119,5 +121,5 @@ def run_rng(seed: int, run_index: int, point: int | None = None) -> np.random.Ge
         sequence = np.random.SeedSequence([int(seed), int(run_index)])
     else:
         entropy = [int(seed), int(point), int(run_index)]
-        sequence = np.random.SeedSequence(entropy, spawn_key=_PER_POINT)
+        sequence = np.random.SeedSequence(entropy, spawn_key=PER_POINT)
     return np.random.default_rng(sequence)

@@ -17,7 +17,7 @@ import numpy as np
 
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.spec import NOMINAL_RUN, RunSpec
-from plasma_fcs.runs.authority import Authority, AuthorityModel
+from plasma_fcs.runs.authority import PER_POINT, Authority, AuthorityModel
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
@@ -112,8 +112,12 @@ def run_sensors(sensors: Sensors, seed: int, index: int, point: int | None = Non
     the worker or the order."""
     if not sensors.active:
         return sensors
-    where = [int(index)] if point is None else [int(point), int(index)]
-    state = np.random.SeedSequence([int(seed), *where, int(sensors.seed)]).generate_state(1)
+    if point is None:
+        sequence = np.random.SeedSequence([int(seed), int(index), int(sensors.seed)])
+    else:  # keyed as the per-point authority draws are (`plasma_fcs.runs.authority.run_rng`)
+        entropy = [int(seed), int(point), int(index), int(sensors.seed)]
+        sequence = np.random.SeedSequence(entropy, spawn_key=PER_POINT)
+    state = sequence.generate_state(1)
     return replace(sensors, seed=int(state[0]) & 0x7FFFFFFF)
 
 

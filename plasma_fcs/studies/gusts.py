@@ -121,6 +121,11 @@ class GustStudy:
             turbulence_from_w20(w20)
         if list(self.limit_grid_kt) != sorted(set(self.limit_grid_kt)):
             raise InputError("limit_grid_kt must be strictly increasing")
+        if self.hold_search == "first_failure" and self.bank_deg == 0.0:
+            raise InputError(
+                "hold_search='first_failure' climbs each target's holds: bank_deg must not be 0 "
+                "(the wings-level target), got 0"
+            )
         w20s = [parse_turbulence(level).w20_kt for level in self.levels]
         if self.hold_search == "first_failure" and len(set(w20s)) != len(w20s):
             raise InputError(
