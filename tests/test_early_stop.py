@@ -10,7 +10,8 @@ import numpy as np
 import pytest
 
 from plasma_fcs import tally
-from plasma_fcs.execution.runner import METRIC_COLUMNS, T63_STOP_FRACTION, RunSpec, execute
+from plasma_fcs.execution.runner import METRIC_COLUMNS, execute
+from plasma_fcs.execution.spec import T63_STOP_FRACTION, RunSpec
 from plasma_fcs.fdm.rig import Rig
 from plasma_fcs.grading.metrics import T63_FRACTION
 from plasma_fcs.laws.bang_bang import paper_law

@@ -70,7 +70,8 @@ def test_a_study_run_pays_its_vehicles_power_as_a_single_run_does():
     """A campaign worker's run (`plasma_fcs.execution.runner.execute`: the envelope, Monte Carlo
     and sweep runs) of the rig built from airframes/plasma_wing.toml: 675 W, not the paper's 180
     W, times the seconds on of the history it keeps at full rate."""
-    from plasma_fcs.execution.runner import RunSpec, execute
+    from plasma_fcs.execution.runner import execute
+    from plasma_fcs.execution.spec import RunSpec
 
     wing = vehicle_of_airframe(load_airframe(REPO / "airframes" / "plasma_wing.toml"), None)
     case = Case(aircraft=wing, alpha_deg=12.0, target_deg=10.0, duration_s=2.0)

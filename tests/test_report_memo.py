@@ -78,14 +78,14 @@ def test_figures_drawn_by_forked_workers_are_the_figures_drawn_here(tmp_path):
     """Issue 22: the report draws its PNGs in forked processes; the files are byte for byte the
     ones drawn in the report's own process, whether given as a figure or as a callable."""
     from plasma_fcs.plot.model import plot_model
-    from plasma_fcs.report.build import _draw_figures
+    from plasma_fcs.report.drawing import draw_figures
 
     files = {}
     for workers in (1, 2):
         # a figure object is drawn once (drawing lays it out): each round builds its own
         figures = {"built": plot_model(), "lazy": plot_model}
         paths = {name: tmp_path / f"{name}-{workers}.png" for name in figures}
-        _draw_figures(figures, paths, workers)
+        draw_figures(figures, paths, workers)
         files[workers] = {name: path.read_bytes() for name, path in paths.items()}
     assert files[1] == files[2]
     assert files[1]["built"][:8] == b"\x89PNG\r\n\x1a\n" and files[1]["built"] == files[1]["lazy"]
@@ -109,14 +109,14 @@ def test_figure_workers_do_not_inherit_the_commands_stop_handler(tmp_path):
     import signal
 
     from plasma_fcs.cli.errors import install_stop_signals
-    from plasma_fcs.report.build import _draw_figures
+    from plasma_fcs.report.drawing import draw_figures
 
     before = signal.getsignal(signal.SIGTERM)
     install_stop_signals()  # as the command line does before a report
     try:
         figures = {name: _figure_in_a_quiet_worker for name in ("a", "b")}
         paths = {name: tmp_path / f"{name}.png" for name in figures}
-        _draw_figures(figures, paths, 2)
+        draw_figures(figures, paths, 2)
     finally:
         signal.signal(signal.SIGTERM, before)
     assert all(path.read_bytes()[:4] == b"\x89PNG" for path in paths.values())

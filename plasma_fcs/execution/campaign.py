@@ -34,7 +34,8 @@ import pandas as pd
 from plasma_fcs.errors import EnvironmentFailure, InputError, PlasmaFcsError, check_range
 from plasma_fcs.execution import cluster
 from plasma_fcs.execution.progress import Progress, study_label
-from plasma_fcs.execution.runner import RunSpec, execute_chunk, take_tally
+from plasma_fcs.execution.runner import execute_chunk, take_tally
+from plasma_fcs.execution.spec import RunSpec
 from plasma_fcs.fdm.model_check import ensure_model_loads
 from plasma_fcs.outputs import describe_path, os_error, replace_atomically
 
@@ -42,6 +43,7 @@ __all__ = [
     "chunk_size_for",
     "CHUNKS",
     "CHUNKS_PER_STUDY",
+    "die_with_parent",
     "end_workers",
     "Execution",
     "folder_lock",
@@ -55,6 +57,7 @@ __all__ = [
     "prepare_out_dir",
     "run_campaign",
     "WORKER_EXIT_S",
+    "worker_signals",
     "WorkerLost",
 ]
 
@@ -293,7 +296,7 @@ def _fly(out_dir, kind, specs, chunks, execution, client) -> dict[str, pd.DataFr
         enabled=execution.progress,
         # a search (`plasma_fcs.runs.gust_searches`) flies several runs as one job
         label=study_label(
-            kind, len(specs), nominal, sum(1 for spec in specs if hasattr(spec, "cases"))
+            kind, len(specs), nominal, sum(1 for spec in specs if getattr(spec, "is_search", False))
         ),
     )
 
@@ -465,13 +468,13 @@ def worker_signals() -> None:
 
 def _worker_init() -> None:
     worker_signals()
-    _die_with_parent()
+    die_with_parent()
     from plasma_fcs.execution import runner
 
     runner._thread_rig.cache_clear()  # a forked worker builds its own rigs
 
 
-def _die_with_parent() -> None:
+def die_with_parent() -> None:
     """Linux: end this worker when the parent dies (a SIGKILL to the parent must not leave
     workers that print BrokenPipeError tracebacks or fly runs nobody will save)."""
     parent = os.getppid()

@@ -17,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs import tally
-from plasma_fcs.execution.spec import NOMINAL_RUN, T63_STOP_FRACTION, RunSpec
+from plasma_fcs.execution.spec import T63_STOP_FRACTION, RunSpec
 from plasma_fcs.fdm.history import history_columns
 from plasma_fcs.grading.metrics import StepMetrics, after_arrival, step_metrics_arrays
 from plasma_fcs.runs.case import Case
@@ -30,12 +30,9 @@ __all__ = [
     "execute_chunk",
     "HISTORY_COLUMNS",
     "METRIC_COLUMNS",
-    "NOMINAL_RUN",
     "PlantMinimumTimeSpec",
-    "RunSpec",
     "take_tally",
     "TALLY_TABLE",
-    "T63_STOP_FRACTION",
 ]
 
 #: History columns kept in study outputs (alpha_deg is in the run's metrics row).
@@ -185,9 +182,10 @@ def execute(spec: RunSpec) -> dict[str, dict[str, np.ndarray]]:
 @dataclass(frozen=True)
 class PlantMinimumTimeSpec:
     """The plant's minimum times of one angle of attack (`plasma_fcs.runs.plant_minimum_time`),
-    as a campaign worker computes them: one rig of the configuration flies every target in
-    order, as the law comparison computed them in its own process before (issue 22: spread over
-    the workers instead, the same numbers bit for bit, tests/test_plant_minimum_time.py).
+    as a campaign worker computes them: one rig of the configuration flies the spec's targets in
+    order. The law comparison gives each spec one target (one spec per (alpha, target), the
+    longest first, so that they share out over the workers; issue 22), so each target flies on
+    a fresh rig (tests/test_plant_minimum_time.py).
 
     ``execute()`` returns one ``metrics`` row per spec (its index and alpha) and one row per
     target in the ``plant`` table: alpha_deg, target_deg, time_s, switch_time_s, linear_time_s.

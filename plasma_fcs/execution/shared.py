@@ -20,7 +20,7 @@ from dataclasses import dataclass
 import numpy as np
 import pandas as pd
 
-from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.execution.spec import RunSpec
 
 __all__ = ["KnownRun", "SharedRuns"]
 

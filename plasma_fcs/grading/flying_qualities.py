@@ -212,14 +212,14 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
     tau_max = 10 * UNBOUNDED_TAU_FACTOR * span
     tb, yb, weight = decimate_log(t, y)
 
-    def sse(tau: float, lag: np.ndarray) -> tuple[float, float]:
+    def sse(tau: float, lag: np.ndarray) -> float:
         # lag = -max(t - t_d, 0) once per delay, weight * basis once for both sums (issue 22):
         # the same operations on the same numbers as before, bit for bit
         basis = -np.expm1(lag / tau)
         weighted = weight * basis
         norm = float((weighted * basis).sum())
         gain = float((weighted * yb).sum()) / norm if norm > 0 else 0.0
-        return float((weight * (yb - gain * basis) ** 2).sum()), gain
+        return float((weight * (yb - gain * basis) ** 2).sum())
 
     if not (0.0 < step and span < MAX_FIT_SPAN_S and np.isfinite(y).all()):
         # a crafted record (time beyond any flight, non-finite rates): no fit, and the
@@ -232,7 +232,7 @@ def fit_rate_response(time_s: np.ndarray, rate_deg_s: np.ndarray) -> RateFit:
     def best_tau(delay: float) -> tuple[float, float]:
         lag = -np.maximum(tb - delay, 0.0)
         found = minimize_scalar(
-            lambda x: sse(math.exp(x), lag)[0],
+            lambda x: sse(math.exp(x), lag),
             method="bounded",
             bounds=(low, high),
             options={"xatol": FIT_LOG_TAU_TOL},

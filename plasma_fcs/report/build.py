@@ -16,9 +16,7 @@ one function of a `ReportData` (the flown results, and where to put figures and 
 from __future__ import annotations
 
 import io
-import multiprocessing
 import os
-import shutil
 import sys
 from collections.abc import Sequence
 from functools import partial
@@ -32,16 +30,14 @@ from plasma_fcs.execution.campaign import (
     Execution,
     folder_lock,
     prepare_out_dir,
-    worker_signals,
 )
 from plasma_fcs.execution.shared import SharedRuns
 from plasma_fcs.fdm.model_check import ensure_model_loads
 from plasma_fcs.outputs import OutputFiles, replace_atomically
-from plasma_fcs.plot.runs import save_png
 from plasma_fcs.report import laws as report_laws
 from plasma_fcs.report.cost import COST_FILE, CostMeter, cost_section
 from plasma_fcs.report.data import OTHER_STUDY_FOLDERS, TITLE, ReportData, ReportOptions
-from plasma_fcs.report.drawing import EarlyFigures
+from plasma_fcs.report.drawing import EarlyFigures, draw_figures
 from plasma_fcs.report.folder import claim_report_folder
 from plasma_fcs.report.memo import MEMO_FOLDER, RunMemo
 from plasma_fcs.report.render import to_html, to_markdown
@@ -300,50 +296,6 @@ def _stage_of(build) -> str:
     return name if name in FLYING_SECTIONS else SECTIONS_STAGE
 
 
-#: The figures being drawn by `_draw_figures`' forked processes (name -> figure, name -> path):
-#: a forked child inherits them, so that figures built by closures need not pickle.
-_DRAWING: tuple[dict, dict] = ({}, {})
-
-
-def _draw_one(name: str) -> None:
-    _draw_one_of(*_DRAWING, name)
-
-
-def _draw_figures(figures: dict, paths: dict, workers: int) -> None:
-    """Draw every figure into its path: in ``workers`` forked processes where the platform
-    forks (issue 22: drawing the PNGs was a serial tail of several seconds), else here. The
-    files are the same either way (the same code on the same data)."""
-    global _DRAWING
-    names = list(figures)
-    workers = min(workers, len(names))
-    if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
-        for name in names:
-            _draw_one_of(figures, paths, name)
-        return
-    _DRAWING = (figures, paths)
-    try:
-        # the workers take the campaign's signals: the parent's stop handler, inherited by the
-        # fork, printed a traceback from a worker the pool ended at its exit
-        pool = multiprocessing.get_context("fork").Pool(workers, initializer=worker_signals)
-        try:
-            # one figure at a time, the costliest first would need their costs: in page order
-            pool.map(_draw_one, names, chunksize=1)
-        except BaseException:
-            pool.terminate()
-            raise
-        else:
-            pool.close()  # every figure drawn: the workers end of themselves, no SIGTERM
-        finally:
-            pool.join()
-    finally:
-        _DRAWING = ({}, {})
-
-
-def _draw_one_of(figures: dict, paths: dict, name: str) -> None:
-    figure = figures[name]
-    save_png(figure() if callable(figure) else figure, paths[name])
-
-
 def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
     studies = _studies(options)
     builders = list(SECTION_BUILDERS)
@@ -376,10 +328,6 @@ def _build(out_dir: Path, options: ReportOptions, extra_sections) -> dict:
         data.memo = memo
     figures_dir = out_dir / "figures"
     figures_dir.mkdir(exist_ok=True)
-    for stale in figures_dir.glob(
-        ".early-*"
-    ):  # a killed report's drawers' folder (we hold the lock)
-        shutil.rmtree(stale, ignore_errors=True)
     workers = options.execution.workers or os.cpu_count() or 1
     # a fresh report draws every figure: those of the sections written so far are drawn in the
     # background while the later sections fly (`plasma_fcs.report.drawing`); a resume may keep
@@ -433,7 +381,7 @@ def _write(out_dir, work, options, data, builders, section_stages, meter, early,
             for name, path in early.collect().items():  # the same PNG as drawn below
                 os.replace(path, files.temporary(f"fig:{name}"))
                 del figures[name]
-            _draw_figures(
+            draw_figures(
                 figures, {name: files.temporary(f"fig:{name}") for name in figures}, workers
             )
             files.temporary("fig-stamp").write_text(stamp)

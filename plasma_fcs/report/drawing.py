@@ -17,25 +17,68 @@ then (every section builder's figure is a callable over results that nothing cha
 
 from __future__ import annotations
 
+import multiprocessing
 import os
 import shutil
 import signal
 import tempfile
 from pathlib import Path
 
-from plasma_fcs.execution.campaign import _die_with_parent, worker_signals
+from plasma_fcs.execution.campaign import die_with_parent, worker_signals
 from plasma_fcs.plot.runs import save_png
 
-__all__ = ["EarlyFigures", "draw_figure"]
+__all__ = ["draw_figure", "draw_figures", "EarlyFigures"]
 
 #: The drawers' niceness: the lowest priority, so that a flying worker keeps its core (CFS gives
 #: a nice-19 process about 1.5 % of a core it shares with a nice-0 one).
 DRAWER_NICENESS = 19
+#: The name of the drawers' private folder begins so.
+_PREFIX = ".early-"
 
 
 def draw_figure(figure, path: Path) -> None:
     """Draw ``figure`` (a matplotlib Figure or a callable that builds one) into ``path``."""
     save_png(figure() if callable(figure) else figure, path)
+
+
+#: The figures being drawn by `draw_figures`' forked processes (name -> figure, name -> path):
+#: a forked child inherits them, so that figures built by closures need not pickle.
+_DRAWING: tuple[dict, dict] = ({}, {})
+
+
+def _draw_one(name: str) -> None:
+    figures, paths = _DRAWING
+    draw_figure(figures[name], paths[name])
+
+
+def draw_figures(figures: dict, paths: dict, workers: int) -> None:
+    """Draw every figure (`draw_figure`) into its path: in ``workers`` forked processes where the
+    platform forks (issue 22: drawing the PNGs was a serial tail of several seconds), else here.
+    The files are the same either way (the same code on the same data)."""
+    global _DRAWING
+    names = list(figures)
+    workers = min(workers, len(names))
+    if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
+        for name in names:
+            draw_figure(figures[name], paths[name])
+        return
+    _DRAWING = (figures, paths)
+    try:
+        # the workers take the campaign's signals: the parent's stop handler, inherited by the
+        # fork, printed a traceback from a worker the pool ended at its exit
+        pool = multiprocessing.get_context("fork").Pool(workers, initializer=worker_signals)
+        try:
+            # one figure at a time, the costliest first would need their costs: in page order
+            pool.map(_draw_one, names, chunksize=1)
+        except BaseException:
+            pool.terminate()
+            raise
+        else:
+            pool.close()  # every figure drawn: the workers end of themselves, no SIGTERM
+        finally:
+            pool.join()
+    finally:
+        _DRAWING = ({}, {})
 
 
 class EarlyFigures:
@@ -58,6 +101,9 @@ class EarlyFigures:
     def __init__(self, folder: Path, enabled: bool) -> None:
         self.enabled = enabled and hasattr(os, "fork")
         self._folder = Path(folder)
+        # what the drawers of a report killed outright left (the caller holds the folder's lock)
+        for stale in self._folder.glob(f"{_PREFIX}*"):
+            shutil.rmtree(stale, ignore_errors=True)
         self._drawing: Path | None = None
         self._pids: list[int] = []
         self._handed: list[str] = []
@@ -74,13 +120,13 @@ class EarlyFigures:
         if not (self.enabled and names):
             return
         if self._drawing is None:
-            self._drawing = Path(tempfile.mkdtemp(prefix=".early-", dir=self._folder))
+            self._drawing = Path(tempfile.mkdtemp(prefix=_PREFIX, dir=self._folder))
         pid = os.fork()
         if pid == 0:  # the drawer: figures only, then out without the parent's exit handlers
             code = 0
             try:
                 worker_signals()  # Ctrl-C is the parent's; SIGKILL from `collect` ends it
-                _die_with_parent()  # no drawer outlives a killed report
+                die_with_parent()  # no drawer outlives a killed report
                 os.nice(DRAWER_NICENESS)
                 for name in names:
                     part = self._drawing / f".{name}.part"

@@ -17,7 +17,7 @@ from pathlib import Path
 import pandas as pd
 
 from plasma_fcs.execution.campaign import Execution, run_campaign
-from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.execution.spec import RunSpec
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M
 from plasma_fcs.report.render import Section

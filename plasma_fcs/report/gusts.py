@@ -18,8 +18,8 @@ from matplotlib.patches import Patch
 from plasma_fcs.execution.campaign import Execution
 from plasma_fcs.report.render import Section
 from plasma_fcs.runs.gusts import HOLD_PEAK_DEG, HOLD_RMS_DEG, LEAD_IN_S
-from plasma_fcs.runs.turbulence import LEVELS, parse_turbulence
-from plasma_fcs.studies.gusts import GustResult, GustStudy, run_gust_study, verdict
+from plasma_fcs.runs.turbulence import LEVELS
+from plasma_fcs.studies.gusts import GustResult, GustStudy, run_gust_study, study_levels, verdict
 from plasma_fcs.studies.sizes import DEFAULT_GUST_SEEDS
 
 #: Gust fields per point in the report by default (the study command defaults to 10; the report
@@ -219,11 +219,7 @@ def _climb_words(result: GustResult) -> str:
     words = []
     if study.hold_search == "first_failure":
         flown = set(result.holds["turbulence"])
-        skipped = [
-            name
-            for name in (parse_turbulence(level).name for level in study.levels)
-            if name not in flown
-        ]
+        skipped = [name for name in study_levels(study) if name not in flown]
         words.append(
             "Each gust field's holds climb the intensities, weakest first, with and without "
             "plasma, and stop after the first at which the law fails: that field's gusts at a "

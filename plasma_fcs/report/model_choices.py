@@ -24,6 +24,7 @@ from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.plant_minimum_time import plant_minimum_time
 from plasma_fcs.runs.simulate import simulate_hold
 from plasma_fcs.vehicles import model_data
+from plasma_fcs.vehicles.actuator import PLASMA_SCALINGS
 
 __all__ = [
     "airspeed_table",
@@ -92,7 +93,7 @@ def _rows(cases: list[Case], execution: Execution | None) -> list[dict]:
 
 
 def _airspeed_cases(speeds_m_s) -> tuple[list, list[Case]]:
-    points = [(scaling, speed) for scaling in ("cmu", "constant") for speed in speeds_m_s]
+    points = [(scaling, speed) for scaling in PLASMA_SCALINGS for speed in speeds_m_s]
     cases = [
         Case(alpha_deg=ALPHA_DEG, airspeed_m_s=speed, dynamics="physical", plasma_scaling=scaling)
         for scaling, speed in points
@@ -167,7 +168,7 @@ def model_choices_section(
         return float(row[column].iloc[0])
 
     low, high = min(SPEEDS_M_S), max(SPEEDS_M_S)
-    ar3, ar10 = (wings[wings["wing"] == w].iloc[0] for w in ("ar3", "ar10"))
+    ar3, ar10 = (wings[wings["wing"] == w].iloc[0] for w in WINGS)
     return (
         Section("Beyond the paper: plasma authority against airspeed, and the wing's aspect ratio")
         .p(

@@ -22,8 +22,8 @@ __all__ = [
     "Authority",
     "AuthorityModel",
     "FREQ_RANGE_HZ",
-    "PER_POINT",
     "run_rng",
+    "run_seed_sequence",
     "SCALE_RANGE",
     "SPREAD_RANGE",
 ]
@@ -106,20 +106,26 @@ class AuthorityModel:
         return Authority(self.scale * factor, self.sine_amplitude, self.sine_freq_hz)
 
 
-#: The spawn key of a draw of one of a study's points (`run_rng`, and the sweep's sensor noise,
-#: `plasma_fcs.studies.definitions.run_sensors`). numpy's SeedSequence pads a short entropy list
-#: with zeros, so (seed, k, 0) would be (seed, k), the Monte Carlo's run k: the key puts every
-#: per-point draw beyond the padding, apart from every other draw.
-PER_POINT = (1,)
+#: The spawn key of a draw of one of a study's points (`run_seed_sequence`). numpy's SeedSequence
+#: pads a short entropy list with zeros, so (seed, k, 0) would be (seed, k), the Monte Carlo's run
+#: k: the key puts every per-point draw beyond the padding, apart from every other draw.
+_PER_POINT = (1,)
+
+
+def run_seed_sequence(
+    seed: int, run_index: int, point: int | None = None, *more: int
+) -> np.random.SeedSequence:
+    """The seed sequence of one run's draw: (seed, run index, *more) and nothing else, or
+    (seed, point, run index, *more), keyed apart, for run ``run_index`` of a study's point
+    ``point``: then the first R runs of a point are the same in a study of R runs as in a larger
+    one. ``more`` tells apart draws of one run (its sensor noise's seed,
+    `plasma_fcs.studies.definitions.run_sensors`)."""
+    if point is None:
+        return np.random.SeedSequence([int(seed), int(run_index), *map(int, more)])
+    entropy = [int(seed), int(point), int(run_index), *map(int, more)]
+    return np.random.SeedSequence(entropy, spawn_key=_PER_POINT)
 
 
 def run_rng(seed: int, run_index: int, point: int | None = None) -> np.random.Generator:
-    """The random generator of one run: seeded by (seed, run index) and nothing else, or by
-    (seed, point, run index) for run ``run_index`` of a study's point ``point``: then the first
-    R runs of a point are the same in a study of R runs as in a larger one."""
-    if point is None:
-        sequence = np.random.SeedSequence([int(seed), int(run_index)])
-    else:
-        entropy = [int(seed), int(point), int(run_index)]
-        sequence = np.random.SeedSequence(entropy, spawn_key=PER_POINT)
-    return np.random.default_rng(sequence)
+    """The random generator of one run's authority draw (`run_seed_sequence`)."""
+    return np.random.default_rng(run_seed_sequence(seed, run_index, point))

@@ -70,6 +70,9 @@ class GustSearchSpec:
     `SEARCHED_TABLE` (same columns).
     """
 
+    #: A job of several runs (the campaign's progress counts it as one search).
+    is_search = True
+
     index: int
     cases: tuple[GustCase, ...]
     row_indices: tuple[int, ...]

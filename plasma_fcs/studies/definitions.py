@@ -17,7 +17,7 @@ import numpy as np
 
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.spec import NOMINAL_RUN, RunSpec
-from plasma_fcs.runs.authority import PER_POINT, Authority, AuthorityModel
+from plasma_fcs.runs.authority import Authority, AuthorityModel, run_seed_sequence
 from plasma_fcs.runs.case import Case
 from plasma_fcs.runs.sensors import Sensors
 from plasma_fcs.runs.series import CommandSeries
@@ -112,12 +112,7 @@ def run_sensors(sensors: Sensors, seed: int, index: int, point: int | None = Non
     the worker or the order."""
     if not sensors.active:
         return sensors
-    if point is None:
-        sequence = np.random.SeedSequence([int(seed), int(index), int(sensors.seed)])
-    else:  # keyed as the per-point authority draws are (`plasma_fcs.runs.authority.run_rng`)
-        entropy = [int(seed), int(point), int(index), int(sensors.seed)]
-        sequence = np.random.SeedSequence(entropy, spawn_key=PER_POINT)
-    state = sequence.generate_state(1)
+    state = run_seed_sequence(seed, index, point, sensors.seed).generate_state(1)
     return replace(sensors, seed=int(state[0]) & 0x7FFFFFFF)
 
 

@@ -37,7 +37,7 @@ import pandas as pd
 from plasma_fcs.budget import check_study
 from plasma_fcs.errors import InputError, check_range
 from plasma_fcs.execution.campaign import Execution, run_campaign
-from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.execution.spec import RunSpec
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M, UNSCALED, CriteriaScaling

@@ -187,11 +187,6 @@ class GustStudy:
         ``hold_search="first_failure"``) come first, the limit's (the longest specs: started
         first, they share out best among the workers), then the other runs."""
         layout = self.layout()
-        if self.limit_search == "whole_grid" and self.hold_search == "every_level":
-            return [
-                GustSpec(index=i, case=case, label=label, history_stride=self._stride(case))
-                for i, (label, case) in enumerate(layout)
-            ]
         searches: dict[tuple[str, int], list[tuple[int, GustCase, bool]]] = {}
         others = []
         for i, (label, case) in enumerate(layout):
@@ -428,6 +423,11 @@ def run_gust_study(
     )
 
 
+def study_levels(study: GustStudy) -> dict[str, float]:
+    """The study's hold intensities, name -> W20 (kt), as its runs name them."""
+    return {t.name: t.w20_kt for t in map(parse_turbulence, study.levels)}
+
+
 def _level_words(name: str, w20_kt: float) -> str:
     """How the verdict names one flown intensity: a MIL-F-8785C level, still air or a W20."""
     if w20_kt == 0.0:
@@ -452,11 +452,7 @@ def verdict(result: GustResult) -> str:
     # had failed at a weaker intensity, counted as failing (`plasma_fcs.runs.gust_searches`)
     climbed = study.hold_search == "first_failure"
     if climbed:
-        levels = {parse_turbulence(level).name: parse_turbulence(level) for level in study.levels}
-        flown = sorted(
-            {**dict(flown), **{name: t.w20_kt for name, t in levels.items()}}.items(),
-            key=lambda item: item[1],
-        )
+        flown = sorted({**dict(flown), **study_levels(study)}.items(), key=lambda item: item[1])
     parts, fractions = [], []
     for target in sorted(set(rows["target_deg"])):
         words, decided = [], []
@@ -581,6 +577,7 @@ __all__ = [
     "intensity_limit",
     "hold_table",
     "inner_loops_summary",
+    "study_levels",
     "verdict",
     "GUST_HISTORY_COLUMNS",
 ]

@@ -90,7 +90,7 @@ class ScenarioComparisonStudy:
         Monte Carlo runs per law, in [1, 1e5] (the issue: 100).
     seed : int
         Seed of the Monte Carlo draws (run i from (seed, i)) and of the sensor noise (each law's
-        from (seed, its place in `LAW_NAMES`): `noise_sensors`, the same at every ``runs``), >= 0.
+        its own, the same at every ``runs``: `noise_sensors`), >= 0.
     alpha_deg, target_deg, dt_s : float
         The case (the paper's nominal one by default).
     airspeed_m_s, plasma_scaling, wing : float, str, str

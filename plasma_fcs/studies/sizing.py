@@ -43,7 +43,7 @@ import numpy as np
 import pandas as pd
 
 from plasma_fcs.errors import InputError, check_choice, check_range
-from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.execution.spec import RunSpec
 from plasma_fcs.fdm.history import history_frame
 from plasma_fcs.grading import flying_qualities as fq
 from plasma_fcs.grading import milspec

@@ -19,7 +19,7 @@ import pandas as pd
 from plasma_fcs.budget import check_study
 from plasma_fcs.errors import InputError
 from plasma_fcs.execution.campaign import Execution, run_campaign
-from plasma_fcs.execution.runner import RunSpec
+from plasma_fcs.execution.spec import RunSpec
 from plasma_fcs.grading.scaling import REFERENCE_SPAN_M
 from plasma_fcs.studies.definitions import parse_range
 from plasma_fcs.studies.flight import vehicle_parameters
