@@ -17,13 +17,12 @@ from __future__ import annotations
 import multiprocessing
 import os
 from collections.abc import Callable, Sequence
-from concurrent.futures import ProcessPoolExecutor
 from dataclasses import dataclass, replace
 
 import numpy as np
 
 from plasma_fcs import tally
-from plasma_fcs.execution.campaign import Execution, _worker_init, end_workers, run_campaign
+from plasma_fcs.execution.campaign import Execution, end_workers, local_pool, run_campaign
 
 __all__ = ["CallSpec", "map_calls", "map_rows"]
 
@@ -67,11 +66,11 @@ def map_rows(
 
 
 def _counted_call(call: Callable):
-    """``call()`` in a worker, with the steps and flights it cost and the process that flew it
-    (the parent counts them, as the campaign counts its chunks': `plasma_fcs.tally`)."""
+    """``call()`` in a worker, with the steps and flights it cost (the parent counts them, as
+    the campaign counts its chunks': `plasma_fcs.tally`)."""
     before = tally.snapshot()
     result = call()
-    return result, tally.since(before), os.getpid()
+    return result, tally.since(before)
 
 
 def map_calls(calls: Sequence[Callable], execution: Execution) -> list:
@@ -89,9 +88,7 @@ def map_calls(calls: Sequence[Callable], execution: Execution) -> list:
     workers = min(execution.workers or os.cpu_count() or 1, len(calls))
     if workers <= 1 or "fork" not in multiprocessing.get_all_start_methods():
         return [call() for call in calls]
-    executor = ProcessPoolExecutor(
-        workers, mp_context=multiprocessing.get_context("fork"), initializer=_worker_init
-    )
+    executor = local_pool(workers)
     try:
         done = list(executor.map(_counted_call, calls))
     except BaseException:
@@ -99,8 +96,7 @@ def map_calls(calls: Sequence[Callable], execution: Execution) -> list:
         raise
     executor.shutdown(wait=True)
     results = []
-    for result, (steps, runs), pid in done:
-        if pid != os.getpid():
-            tally.add(steps, runs)
+    for result, (steps, runs) in done:  # flown in a worker: counted here
+        tally.add(steps, runs)
         results.append(result)
     return results

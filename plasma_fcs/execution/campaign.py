@@ -49,6 +49,7 @@ __all__ = [
     "folder_lock",
     "FORMAT_VERSION",
     "Interrupted",
+    "local_pool",
     "MANIFEST",
     "MAX_CHUNK_RUNS",
     "MAX_WORKERS",
@@ -474,6 +475,17 @@ def _worker_init() -> None:
     runner._thread_rig.cache_clear()  # a forked worker builds its own rigs
 
 
+def local_pool(workers: int) -> ProcessPoolExecutor:
+    """``workers`` local worker processes, forked where the platform forks, each with the
+    campaign's signals and rigs of its own (`_worker_init`).
+
+    ProcessPoolExecutor, not multiprocessing.Pool: a Pool never notices a dead worker and waits
+    forever; the executor breaks (BrokenProcessPool) and we stop with a clear error."""
+    methods = multiprocessing.get_all_start_methods()
+    context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
+    return ProcessPoolExecutor(workers, mp_context=context, initializer=_worker_init)
+
+
 def die_with_parent() -> None:
     """Linux: end this worker when the parent dies (a SIGKILL to the parent must not leave
     workers that print BrokenPipeError tracebacks or fly runs nobody will save)."""
@@ -512,13 +524,7 @@ def _run_local(
         for i in pending:
             finished(i, execute_chunk(chunks[i]))
         return
-    methods = multiprocessing.get_all_start_methods()
-    context = multiprocessing.get_context("fork" if "fork" in methods else "spawn")
-    # ProcessPoolExecutor, not multiprocessing.Pool: a Pool never notices a dead worker and
-    # waits forever; the executor breaks (BrokenProcessPool) and we stop with a clear error.
-    executor = ProcessPoolExecutor(
-        min(workers, len(pending)), mp_context=context, initializer=_worker_init
-    )
+    executor = local_pool(min(workers, len(pending)))
     futures = {}
     in_flight: set = set()
     try:

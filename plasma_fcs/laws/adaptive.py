@@ -100,18 +100,19 @@ class AdaptiveLaw(CompensatedLaw):
         if self.authority_rad_s2 != a0:
             self.set_authority(a0)
         # last, with the estimate's state above in place: CompensatedLaw.reset builds the
-        # hot-loop form, this class's `_damped_closure` on the damped roll read as it is
+        # hot-loop form (`_hot_closure`)
         super().reset()
-        # the estimate changes the law every step: the hot-loop forms exist for the lattice
-        # (the paper's dynamics read as they are) and the damped roll read as it is (the
-        # physical dynamics, free flight); the general path does the rest (sensors, delay)
-        plain = not self.noisy and not self._gain and not self._delay
-        if not plain or self.rest_rate_rad_s != 0.0:
-            self.fast_call = None
-        elif self._lattice:  # this class's, not CompensatedLaw's lattice closure
-            self.fast_call = self._lattice_closure()
-        # else CompensatedLaw.reset's choice stands: `_damped_closure` (this class's) on the
-        # damped roll, None on the undamped roll with a lag
+
+    def _hot_closure(self):
+        """The estimate changes the law every step: the hot-loop forms exist for the lattice
+        (the paper's dynamics read as they are) and the damped roll read as it is (the physical
+        dynamics, free flight), this class's both; the general path does the rest (noise,
+        sensors, delay, the undamped roll with a lag)."""
+        if self.noisy:
+            return None
+        if self._fast:
+            return self._lattice_closure()
+        return self._damped_closure() if self._damped_fast() else None
 
     def _lattice_closure(self):
         """``__call__`` for the lattice law (no damping, no lag, sensors read as they are), with

@@ -109,13 +109,7 @@ class CompensatedLaw:
         """Forget the previous run: the next call is the command set before ``run_ic``."""
         #: The plain lattice law as a closure, for the rig's hot loop (None when the law needs
         #: its general path): the same arithmetic as ``__call__``, a third of its cost.
-        self.fast_call = (
-            self._fast_closure()
-            if self._fast
-            else self._damped_closure()
-            if self._damped_fast()
-            else None
-        )
+        self.fast_call = self._hot_closure()
         self._u: float | None = None
         self._p_prev = 0.0
         self._x = 0.0
@@ -262,6 +256,12 @@ class CompensatedLaw:
             return u
 
         return call
+
+    def _hot_closure(self):
+        """The hot-loop form of the law as it stands, or None for its general path."""
+        if self._fast:
+            return self._fast_closure()
+        return self._damped_closure() if self._damped_fast() else None
 
     def _damped_fast(self) -> bool:
         """The damped roll read as it is (no observer, no delay, no noise band): the hot loop's
